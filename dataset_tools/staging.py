@@ -15,6 +15,7 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any
 
+from lerobot.configs.video import DepthEncoderConfig
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
@@ -64,6 +65,10 @@ class StagedDataset:
         self.staging = self.root.parent / f".{self.root.name}.partial"
         self.repo_id, self.fps, self.features = repo_id, fps, features
         self.overwrite, self.resume, self.create_kwargs = overwrite, resume, create_kwargs
+        # LeRobot's lossless depth encoder, minus x265's per-file banner on stderr.
+        self.create_kwargs.setdefault(
+            "depth_encoder", DepthEncoderConfig(extra_options={"x265-params": "lossless=1:log-level=error"})
+        )
         if overwrite and resume:
             raise ValueError("choose one of --overwrite (replace the dataset) and --resume (continue or append to it)")
         self.dataset: LeRobotDataset | None = None
@@ -117,6 +122,9 @@ class StagedDataset:
         if self.root.exists():
             os.replace(self.root, old)
         os.replace(self.staging, self.root)
+        images = self.root / "images"  # LeRobot's frame staging area, empty once every episode is encoded
+        if images.is_dir() and not any(p.is_file() for p in images.rglob("*")):
+            shutil.rmtree(images)
         if old.exists():
             shutil.rmtree(old)
         log.info("wrote %s (%d episodes)", self.root, len(self.sources))

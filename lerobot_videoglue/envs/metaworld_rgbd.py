@@ -139,7 +139,7 @@ class MetaWorldRGBDEnv(gym.Env):
         r.enable_segmentation_rendering()
         seg = r.render()
         r.disable_segmentation_rendering()
-        mask = (seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM) & np.isin(seg[..., 0], self._object_geoms)
+        mask = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & np.isin(seg[..., 0], self._object_geoms)
 
         cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
         flip = camera in UPSIDE_DOWN_CAMERAS
