@@ -176,8 +176,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seed", type=int, default=0, help="first env seed; each attempt uses the next one")
     parser.add_argument("--steps-after-success", type=int, default=10, help="frames recorded after success")
     parser.add_argument("--keep-failures", action="store_true", help="also keep episodes that did not succeed")
-    parser.add_argument("--overwrite", action="store_true", help="replace an existing dataset at --root")
-    parser.add_argument("--resume", action="store_true", help="continue an interrupted run or append seeds")
+    existing = parser.add_mutually_exclusive_group()
+    existing.add_argument("--overwrite", action="store_true", help="replace an existing dataset at --root")
+    existing.add_argument("--resume", action="store_true", help="continue an interrupted run or append seeds")
     parser.add_argument("--push-to-hub", default=None, metavar="REPO", help="upload to this Hub dataset repo")
     args = parser.parse_args(argv)
     os.environ.setdefault("SVT_LOG", "1")  # the AV1 encoder's banner: errors only
@@ -188,11 +189,14 @@ def main(argv: list[str] | None = None) -> None:
         tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     except ValueError as err:
         parser.error(str(err))
-    report = generate_demos(
-        tasks, args.episodes, args.root, cameras, args.image_size, args.repo_id or f"local/{args.root.name}",
-        args.seed, steps_after_success=args.steps_after_success, keep_failures=args.keep_failures,
-        overwrite=args.overwrite, resume=args.resume,
-    )
+    try:
+        report = generate_demos(
+            tasks, args.episodes, args.root, cameras, args.image_size, args.repo_id or f"local/{args.root.name}",
+            args.seed, steps_after_success=args.steps_after_success, keep_failures=args.keep_failures,
+            overwrite=args.overwrite, resume=args.resume,
+        )
+    except FileExistsError as err:
+        parser.error(str(err))
     dropped = sum(len(v) for v in report.dropped.values())
     log.info("episodes %s | frames %d | dropped (failed) %d %s | %.1f s | %.1f frames/s",
              report.episodes, report.frames, dropped, {k: v for k, v in report.dropped.items() if v},
