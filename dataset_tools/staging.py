@@ -6,6 +6,7 @@ moved to the destination. Every episode records where it came from (a source id:
 finished dataset can be appended to.
 """
 
+import inspect
 import json
 import logging
 import os
@@ -44,7 +45,8 @@ class StagedDataset:
         features: LeRobot features dict (without the automatic index/timestamp features).
         overwrite: replace an existing dataset at `root` once the new one is complete.
         resume: continue an interrupted run from its staging folder, or append to the finished dataset at `root`.
-        create_kwargs: passed on to `LeRobotDataset.create` (e.g. `robot_type`, `use_videos`).
+        create_kwargs: passed on to `LeRobotDataset.create` (e.g. `robot_type`, `use_videos`), and those it also
+            takes (e.g. `streaming_encoding`) to `LeRobotDataset.resume`.
 
     On an exception inside the block the staging folder is finalized and kept (rerun with `resume=True` to go on),
     `root` is left untouched, and the exception propagates.
@@ -69,6 +71,7 @@ class StagedDataset:
         self.create_kwargs.setdefault(
             "depth_encoder", DepthEncoderConfig(extra_options={"x265-params": "lossless=1:log-level=error"})
         )
+        self.create_kwargs.setdefault("video_backend", "pyav")  # torchcodec cannot load without system FFmpeg
         if overwrite and resume:
             raise ValueError("choose one of --overwrite (replace the dataset) and --resume (continue or append to it)")
         self.dataset: LeRobotDataset | None = None
@@ -91,7 +94,7 @@ class StagedDataset:
         if self.staging.exists():
             self.sources = read_sources(self.staging)
             self._source_set = set(self.sources)
-            self.dataset = LeRobotDataset.resume(self.repo_id, root=self.staging)
+            self.dataset = LeRobotDataset.resume(self.repo_id, root=self.staging, **self._resume_kwargs())
             if self.dataset.meta.total_episodes != len(self.sources):
                 raise RuntimeError(
                     f"{self.staging} holds {self.dataset.meta.total_episodes} episodes but "
@@ -117,6 +120,11 @@ class StagedDataset:
             return
         self._move_into_place()
 
+    def _resume_kwargs(self) -> dict[str, Any]:
+        """The create_kwargs that `LeRobotDataset.resume` also takes (writer settings such as streaming_encoding)."""
+        accepted = inspect.signature(LeRobotDataset.resume).parameters
+        return {key: value for key, value in self.create_kwargs.items() if key in accepted}
+
     def _move_into_place(self) -> None:
         old = self.root.parent / f".{self.root.name}.old"
         if self.root.exists():
@@ -130,6 +138,12 @@ class StagedDataset:
         log.info("wrote %s (%d episodes)", self.root, len(self.sources))
 
     # -- writing ------------------------------------------------------------------------------------------------
+    def write_json(self, relative_path: str | Path, payload: Any) -> Path:
+        """Write a JSON side file into the staged dataset (it moves to `root` with it); returns its final path."""
+        assert self.dataset is not None, "use StagedDataset inside a `with` block"
+        _write_json_atomic(self.staging / relative_path, payload)
+        return self.root / relative_path
+
     def has(self, source_id: str) -> bool:
         """Whether an episode from this source is already in the dataset (skip it when resuming)."""
         return source_id in self._source_set
