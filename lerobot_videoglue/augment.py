@@ -103,9 +103,7 @@ def rgb_to_hsv(rgb: Tensor) -> Tensor:
     minc, _ = rgb.min(dim=1)
     delta = maxc - minc
     safe = torch.where(delta > 0, delta, torch.ones_like(delta))
-    hue = torch.where(
-        maxc == r, ((g - b) / safe) % 6, torch.where(maxc == g, (b - r) / safe + 2, (r - g) / safe + 4)
-    )
+    hue = torch.where(maxc == r, ((g - b) / safe) % 6, torch.where(maxc == g, (b - r) / safe + 2, (r - g) / safe + 4))
     hue = torch.where(delta > 0, hue / 6, torch.zeros_like(hue))
     sat = torch.where(maxc > 0, delta / torch.where(maxc > 0, maxc, torch.ones_like(maxc)), torch.zeros_like(maxc))
     return torch.stack([hue, sat, maxc], dim=1)
@@ -173,9 +171,7 @@ def augment_images(
     b, _, height, width = images[0].shape
     for img in images[1:]:
         if img.shape[0] != b or img.shape[2:] != (height, width):
-            raise ValueError(
-                f"all images must share batch and size {(b, height, width)}, got {tuple(img.shape)}"
-            )
+            raise ValueError(f"all images must share batch and size {(b, height, width)}, got {tuple(img.shape)}")
     if not desync:
         params = sample_params(b, height, width, config, generator)
         return [apply_augment(img, params) for img in images]

@@ -15,6 +15,7 @@ eval mode (the EMA copy is), otherwise it drops conditions at random.
 from __future__ import annotations
 
 import copy
+import itertools
 import math
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -30,8 +31,9 @@ Sampler = Literal["ddpm", "ddim"]
 @dataclass
 class DiffusionConfig:
     """num_train_timesteps: N discrete noise levels (AVDC: 100; the SuSIE low-level action head: 20).
-    schedule: 'cosine' (Nichol & Dhariwal, s = 0.008, betas clipped at 0.999; AVDC), 'linear' (DDPM's 1e-4..0.02,
-        rescaled by 1000 / N) or 'scaled_linear' (Stable Diffusion's sqrt-linear 0.00085..0.012).
+    schedule: 'cosine' (Nichol & Dhariwal, s = 0.008, betas clipped at 0.999; AVDC), 'linear' (DDPM's 1e-4..0.02)
+        or 'scaled_linear' (Stable Diffusion's sqrt-linear 0.00085..0.012); both linear ones are defined for 1000
+        steps and their betas are multiplied by 1000 / N so that any N ends at nearly pure noise.
     objective: what the network predicts, 'v' (AVDC), 'eps' or 'x0'.
     min_snr_gamma: min-SNR-gamma loss weighting (Hang et al. 2023; AVDC: 5), None for an unweighted MSE.
     clip_sample: clip the predicted x0 to [-clip_sample_range, clip_sample_range] while sampling.
@@ -71,7 +73,8 @@ def make_betas(schedule: Schedule, num_timesteps: int) -> Tensor:
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
-        return torch.linspace(0.00085**0.5, 0.012**0.5, n, dtype=torch.float64) ** 2
+        scale = 1000 / n
+        return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
@@ -224,7 +227,7 @@ class GaussianDiffusion(nn.Module):
         if not 1 <= steps <= self.num_timesteps:
             raise ValueError(f"steps must be in [1, num_train_timesteps={self.num_timesteps}], got {steps}")
         times = torch.linspace(-1, self.num_timesteps - 1, steps + 1).long().tolist()[::-1]
-        return list(zip(times[:-1], times[1:]))
+        return list(itertools.pairwise(times))
 
     @torch.no_grad()
     def sample(

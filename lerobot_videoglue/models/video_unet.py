@@ -147,22 +147,22 @@ class VideoUNetConfig:
     def tiny(cls, num_frames: int = 1, cond_dim: int = 32, **overrides: object) -> VideoUNetConfig:
         """CPU-sized model for tests and smoke runs (32x32 frames): 16 channels, mult (1,2,2), 1 block per level,
         attention at factor 4 (8x8), a small Perceiver."""
-        settings: dict[str, object] = dict(
-            num_frames=num_frames,
-            base_channels=16,
-            channel_mult=(1, 2, 2),
-            num_res_blocks=1,
-            attention_resolutions=(4,),
-            head_channels=16,
-            norm_groups=8,
-            cond_dim=cond_dim,
-            perceiver_dim=32,
-            perceiver_latents=8,
-            perceiver_mean_latents=2,
-            perceiver_heads=2,
-            perceiver_dim_head=16,
-            perceiver_max_seq_len=64,
-        )
+        settings: dict[str, object] = {
+            "num_frames": num_frames,
+            "base_channels": 16,
+            "channel_mult": (1, 2, 2),
+            "num_res_blocks": 1,
+            "attention_resolutions": (4,),
+            "head_channels": 16,
+            "norm_groups": 8,
+            "cond_dim": cond_dim,
+            "perceiver_dim": 32,
+            "perceiver_latents": 8,
+            "perceiver_mean_latents": 2,
+            "perceiver_heads": 2,
+            "perceiver_dim_head": 16,
+            "perceiver_max_seq_len": 64,
+        }
         settings.update(overrides)
         return cls(**settings)
 
@@ -198,7 +198,9 @@ class FactorizedConv3d(nn.Module):
     zero bias) and is skipped when T = 1.
     """
 
-    def __init__(self, in_channels: int, out_channels: int, kernel_size: int = 3, stride: int = 1, temporal: bool = True):
+    def __init__(
+        self, in_channels: int, out_channels: int, kernel_size: int = 3, stride: int = 1, temporal: bool = True
+    ):
         super().__init__()
         self.spatial = nn.Conv3d(
             in_channels,
@@ -385,9 +387,7 @@ class VideoUNet(nn.Module):
         emb_dim = 4 * c.base_channels
         out_channels = c.out_channels or c.in_channels
 
-        self.time_embed = nn.Sequential(
-            nn.Linear(c.base_channels, emb_dim), nn.SiLU(), nn.Linear(emb_dim, emb_dim)
-        )
+        self.time_embed = nn.Sequential(nn.Linear(c.base_channels, emb_dim), nn.SiLU(), nn.Linear(emb_dim, emb_dim))
         self.cond_embed = ConditionEmbedding(c, emb_dim) if c.text_pooling != "none" else None
 
         def attention(channels: int) -> list[nn.Module]:

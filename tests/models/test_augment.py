@@ -51,7 +51,12 @@ def test_samples_of_a_batch_get_their_own_parameters() -> None:
 
 def test_neutral_config_is_the_identity() -> None:
     neutral = AugmentConfig(
-        crop_scale=(1.0, 1.0), crop_ratio=(1.0, 1.0), brightness=0.0, contrast=(1.0, 1.0), saturation=(1.0, 1.0), hue=0.0
+        crop_scale=(1.0, 1.0),
+        crop_ratio=(1.0, 1.0),
+        brightness=0.0,
+        contrast=(1.0, 1.0),
+        saturation=(1.0, 1.0),
+        hue=0.0,
     )
     images = _images()
     out = apply_augment(images, sample_params(4, 24, 24, neutral, torch.Generator().manual_seed(0)))

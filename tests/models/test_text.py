@@ -60,14 +60,15 @@ def test_unknown_encoder_name_is_rejected() -> None:
 
 
 def test_clip_offline_without_cache_raises_a_clear_error() -> None:
-    with tempfile.TemporaryDirectory() as empty_cache:
-        with pytest.raises(RuntimeError, match="text_encoder='minilm'"):
-            CLIPTextEncoder(local_files_only=True, cache_dir=empty_cache)
+    with tempfile.TemporaryDirectory() as empty_cache, pytest.raises(RuntimeError, match="text_encoder='minilm'"):
+        CLIPTextEncoder(local_files_only=True, cache_dir=empty_cache)
 
 
 def test_perceiver_pools_to_fixed_latents_and_ignores_padding() -> None:
     torch.manual_seed(0)
-    perceiver = PerceiverResampler(input_dim=12, dim=16, depth=2, num_latents=6, num_mean_latents=2, heads=2, dim_head=8)
+    perceiver = PerceiverResampler(
+        input_dim=12, dim=16, depth=2, num_latents=6, num_mean_latents=2, heads=2, dim_head=8
+    )
     tokens = torch.randn(2, 5, 12)
     mask = torch.tensor([[True] * 5, [True, True, False, False, False]])
     out = perceiver(tokens, mask)
