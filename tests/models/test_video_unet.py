@@ -3,7 +3,13 @@
 import pytest
 import torch
 
-from lerobot_videoglue.models.video_unet import FactorizedConv3d, VideoUNet, VideoUNetConfig, count_parameters
+from lerobot_videoglue.models.video_unet import (
+    FactorizedConv3d,
+    TemporalAttention,
+    VideoUNet,
+    VideoUNetConfig,
+    count_parameters,
+)
 
 
 def _randomize(model: torch.nn.Module, seed: int = 0) -> None:
@@ -131,3 +137,21 @@ def test_bad_inputs_and_configs_name_the_field() -> None:
         VideoUNetConfig.tiny(norm_groups=5)
     with pytest.raises(ValueError, match="attention_resolutions"):
         VideoUNetConfig.tiny(attention_resolutions=(3,))
+
+
+def test_optional_temporal_attention_starts_as_identity_and_mixes_frames_once_changed() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=3, temporal_attention=True)).eval()
+    layers = [m for m in model.modules() if isinstance(m, TemporalAttention)]
+    assert layers and not any(
+        isinstance(m, TemporalAttention) for m in VideoUNet(VideoUNetConfig.tiny(num_frames=3)).modules()
+    )
+    layer = layers[0]
+    x = torch.randn(2, layer.norm.num_channels, 3, 4, 4)
+    assert torch.equal(layer(x), x)
+    with torch.no_grad():
+        torch.nn.init.normal_(layer.proj.weight, std=0.1)
+        out = layer(x)
+        later = x.clone()
+        later[:, :, 2] += 1.0
+        assert not torch.allclose(layer(later)[:, :, 0], out[:, :, 0], atol=1e-4)
+    assert model(**_inputs(1, 3, size=8)).shape == (1, 3, 3, 8, 8)

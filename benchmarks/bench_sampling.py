@@ -1,0 +1,255 @@
+"""Subgoal sampling speed: K candidates in one batched call vs K sequential calls, and ms per U-Net forward.
+
+Part 1 draws K = 8 candidates for B = 1 conditioning input with DDIM-10 from the same model in the same process,
+once as `sample(num_samples=8)` (8 rows per U-Net call) and once as 8 calls of `sample(num_samples=1)`; the two
+are timed in alternation and the median is reported. Part 2 times one U-Net forward of the tiny config and of
+AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory: on CPU the process's peak resident set
+while the case ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are
+added when a GPU is visible (fp32 and bf16 autocast).
+
+    python benchmarks/bench_sampling.py [--threads 2] [--repeats 5] [--skip-avdc-cpu] \
+        [--out benchmarks/results/bench_sampling.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, nullcontext
+from pathlib import Path
+
+import torch
+
+from lerobot_videoglue.models.diffusion import GaussianDiffusion
+from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig, count_parameters
+
+PAGE_MIB = os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+def _rss_mib() -> float:
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * PAGE_MIB
+
+
+@contextmanager
+def peak_memory(device: torch.device) -> Iterator[dict[str, float]]:
+    """Yields a dict that holds 'peak_mib' once the block exits."""
+    result: dict[str, float] = {}
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+        torch.cuda.reset_peak_memory_stats(device)
+        yield result
+        torch.cuda.synchronize(device)
+        result["peak_mib"] = torch.cuda.max_memory_allocated(device) / 2**20
+        return
+    peak = [_rss_mib()]
+    stop = threading.Event()
+
+    def poll() -> None:
+        while not stop.is_set():
+            peak[0] = max(peak[0], _rss_mib())
+            time.sleep(0.002)
+
+    thread = threading.Thread(target=poll, daemon=True)
+    thread.start()
+    yield result
+    stop.set()
+    thread.join()
+    result["peak_mib"] = max(peak[0], _rss_mib())
+
+
+def _timed(fn: Callable[[], object], device: torch.device) -> float:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+    start = time.perf_counter()
+    fn()
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+    return (time.perf_counter() - start) * 1000
+
+
+def _conditioning(config: VideoUNetConfig, b: int, size: int, device: torch.device) -> dict[str, torch.Tensor]:
+    g = torch.Generator().manual_seed(0)
+    length = 8
+    return {
+        "cond_frame": (torch.rand(b, config.cond_channels, size, size, generator=g) * 2 - 1).to(device),
+        "text": torch.randn(b, length, config.cond_dim, generator=g).to(device),
+        "text_mask": torch.ones(b, length, dtype=torch.bool, device=device),
+    }
+
+
+def bench_k_candidates(
+    name: str,
+    config: VideoUNetConfig,
+    size: int,
+    device: torch.device,
+    repeats: int,
+    k: int = 8,
+    steps: int = 10,
+    guidance: float | None = None,
+    autocast: bool = False,
+) -> dict[str, object]:
+    model = VideoUNet(config).to(device).eval()
+    diffusion = GaussianDiffusion().to(device)
+    cond = _conditioning(config, 1, size, device)
+    shape = (1, config.in_channels, config.num_frames, size, size)
+    amp = torch.autocast(device.type, dtype=torch.bfloat16) if autocast else nullcontext()
+
+    def batched() -> torch.Tensor:
+        with amp:
+            return diffusion.sample(model, shape, cond, steps=steps, num_samples=k, guidance_weight=guidance)
+
+    def sequential() -> list[torch.Tensor]:
+        with amp:
+            return [diffusion.sample(model, shape, cond, steps=steps, guidance_weight=guidance) for _ in range(k)]
+
+    batched()
+    sequential()
+    times: dict[str, list[float]] = {"batched": [], "sequential": []}
+    memory: dict[str, float] = {}
+    for _ in range(repeats):
+        for label, fn in (("batched", batched), ("sequential", sequential)):
+            with peak_memory(device) as mem:
+                times[label].append(_timed(fn, device))
+            memory[label] = max(memory.get(label, 0.0), mem["peak_mib"])
+    batched_ms, sequential_ms = statistics.median(times["batched"]), statistics.median(times["sequential"])
+    return {
+        "case": name,
+        "device": device.type,
+        "dtype": "bf16-autocast" if autocast else "fp32",
+        "frames": config.num_frames,
+        "size": size,
+        "k": k,
+        "ddim_steps": steps,
+        "guidance": guidance,
+        "params": count_parameters(model),
+        "batched_ms": round(batched_ms, 2),
+        "sequential_ms": round(sequential_ms, 2),
+        "speedup": round(sequential_ms / batched_ms, 2),
+        "batched_peak_mib": round(memory["batched"], 1),
+        "sequential_peak_mib": round(memory["sequential"], 1),
+        "batched_runs_ms": [round(t, 2) for t in times["batched"]],
+        "sequential_runs_ms": [round(t, 2) for t in times["sequential"]],
+    }
+
+
+def bench_forward(
+    name: str,
+    config: VideoUNetConfig,
+    size: int,
+    batch: int,
+    device: torch.device,
+    repeats: int,
+    autocast: bool = False,
+) -> dict[str, object]:
+    model = VideoUNet(config).to(device).eval()
+    g = torch.Generator().manual_seed(0)
+    x = torch.randn(batch, config.in_channels, config.num_frames, size, size, generator=g).to(device)
+    t = torch.full((batch,), 50, device=device)
+    cond = _conditioning(config, batch, size, device)
+    amp = torch.autocast(device.type, dtype=torch.bfloat16) if autocast else nullcontext()
+
+    def forward() -> torch.Tensor:
+        with torch.no_grad(), amp:
+            return model(x, t, **cond)
+
+    forward()
+    with peak_memory(device) as mem:
+        times = [_timed(forward, device) for _ in range(repeats)]
+    return {
+        "case": name,
+        "device": device.type,
+        "dtype": "bf16-autocast" if autocast else "fp32",
+        "batch": batch,
+        "frames": config.num_frames,
+        "size": size,
+        "params": count_parameters(model),
+        "ms_per_forward": round(statistics.median(times), 2),
+        "peak_mib": round(mem["peak_mib"], 1),
+        "runs_ms": [round(t, 2) for t in times],
+    }
+
+
+def print_tables(sampling: list[dict], forwards: list[dict]) -> None:
+    print("\nK candidates, B=1, DDIM-10: one batched call vs K sequential calls (median of runs)")
+    header = f"{'case':<26} {'dev':<5} {'dtype':<14} {'T':>3} {'HxW':>7} {'batched ms':>11} {'seq ms':>10} {'speedup':>8} {'peak MiB b/s':>15}"
+    print(header)
+    print("-" * len(header))
+    for r in sampling:
+        print(
+            f"{r['case']:<26} {r['device']:<5} {r['dtype']:<14} {r['frames']:>3} {r['size']:>3}x{r['size']:<3} "
+            f"{r['batched_ms']:>11.1f} {r['sequential_ms']:>10.1f} {r['speedup']:>7.2f}x "
+            f"{r['batched_peak_mib']:>7.0f}/{r['sequential_peak_mib']:<7.0f}"
+        )
+    print("\nOne U-Net forward (median)")
+    header = f"{'config':<26} {'dev':<5} {'dtype':<14} {'params':>12} {'B':>3} {'T':>3} {'HxW':>7} {'ms/forward':>11} {'peak MiB':>9}"
+    print(header)
+    print("-" * len(header))
+    for r in forwards:
+        print(
+            f"{r['case']:<26} {r['device']:<5} {r['dtype']:<14} {r['params']:>12,} {r['batch']:>3} {r['frames']:>3} "
+            f"{r['size']:>3}x{r['size']:<3} {r['ms_per_forward']:>11.1f} {r['peak_mib']:>9.0f}"
+        )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--threads", type=int, default=2, help="torch intra-op threads on CPU")
+    parser.add_argument("--repeats", type=int, default=5, help="timed runs per case (after one warm-up)")
+    parser.add_argument("--avdc-repeats", type=int, default=2, help="timed AVDC forwards on CPU")
+    parser.add_argument("--skip-avdc-cpu", action="store_true", help="skip the ~200M-parameter forward on CPU")
+    parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "bench_sampling.json")
+    args = parser.parse_args()
+    torch.set_num_threads(args.threads)
+    torch.manual_seed(0)
+
+    cpu = torch.device("cpu")
+    tiny_image = VideoUNetConfig.tiny(num_frames=1)
+    tiny_video = VideoUNetConfig.tiny(num_frames=7)
+    avdc = VideoUNetConfig.avdc_metaworld(num_frames=7)
+    sampling = [
+        bench_k_candidates("tiny T=1 (SuSIE mode)", tiny_image, 32, cpu, args.repeats),
+        bench_k_candidates("tiny T=1 + CFG w=1", tiny_image, 32, cpu, args.repeats, guidance=1.0),
+        bench_k_candidates("tiny T=7 (AVDC mode)", tiny_video, 32, cpu, args.repeats),
+    ]
+    forwards = [bench_forward("tiny T=7", tiny_video, 32, 1, cpu, args.repeats * 4)]
+    if not args.skip_avdc_cpu:
+        forwards.append(bench_forward("AVDC Meta-World T=7", avdc, 128, 1, cpu, args.avdc_repeats))
+
+    if torch.cuda.is_available():
+        gpu = torch.device("cuda")
+        sampling += [
+            bench_k_candidates("tiny T=1 (SuSIE mode)", tiny_image, 32, gpu, args.repeats),
+            bench_k_candidates("AVDC Meta-World T=7", avdc, 128, gpu, args.repeats),
+            bench_k_candidates("AVDC Meta-World T=7", avdc, 128, gpu, args.repeats, autocast=True),
+        ]
+        for autocast in (False, True):
+            forwards += [
+                bench_forward("tiny T=7", tiny_video, 32, 1, gpu, args.repeats * 4, autocast),
+                bench_forward("AVDC Meta-World T=7", avdc, 128, 1, gpu, args.repeats * 4, autocast),
+                bench_forward("AVDC Meta-World T=7", avdc, 128, 8, gpu, args.repeats, autocast),
+            ]
+
+    print_tables(sampling, forwards)
+    environment = {
+        "torch": torch.__version__,
+        "python": platform.python_version(),
+        "cpu": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count(),
+        "threads": args.threads,
+        "load_average_at_end": os.getloadavg(),
+        "gpu": torch.cuda.get_device_name() if torch.cuda.is_available() else None,
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({"environment": environment, "sampling": sampling, "forward": forwards}, indent=1))
+    print(f"\nwrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
