@@ -216,10 +216,13 @@ class FactorizedConv3d(nn.Module):
             nn.init.zeros_(self.temporal.bias)
 
     def forward(self, x: Tensor) -> Tensor:
+        if x.shape[2] == 1:
+            # One frame: the same kernel as a Conv2d on the squeezed view, which is faster (no copy needed).
+            conv = self.spatial
+            out = F.conv2d(x.squeeze(2), conv.weight.squeeze(2), conv.bias, conv.stride[1:], conv.padding[1:])
+            return out.unsqueeze(2)
         x = self.spatial(x)
-        if self.temporal is None or x.shape[2] == 1:
-            return x
-        return self.temporal(x)
+        return x if self.temporal is None else self.temporal(x)
 
 
 class ResBlock(nn.Module):
