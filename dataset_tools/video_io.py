@@ -17,6 +17,7 @@ from dataset_tools.errors import SourceError, reading
 from dataset_tools.frames import ResizeMode, fit
 
 VIDEO_EXTENSIONS = (".mp4", ".webm", ".avi", ".mov", ".gif")
+_TIE_S = 1e-6  # seconds: output ticks this close to the midpoint of two frames take the earlier frame
 
 
 @dataclass(frozen=True)
@@ -31,7 +32,7 @@ class VideoInfo:
 
 def probe_video(path: str | Path) -> VideoInfo:
     """Read the header of a video file; raises `SourceError` if it cannot be opened or has no video stream."""
-    with reading(path), av.open(str(path)) as container:
+    with _open(path) as container:
         stream = _video_stream(container, path)
         return VideoInfo(stream.height, stream.width, _rate(stream), stream.frames or 0)
 
@@ -60,7 +61,7 @@ def read_frames(path: str | Path, *, fps: float | None = None, size: tuple[int, 
 
 def iter_frames(path: str | Path, *, fps: float | None = None, max_frames: int | None = None) -> Iterator[np.ndarray]:
     """Yield (H, W, 3) uint8 RGB frames of a clip, resampled to `fps` when given; see `read_frames`."""
-    with reading(path), av.open(str(path)) as container:
+    with _open(path) as container, reading(path):
         stream = _video_stream(container, path)
         period = 1.0 / _rate(stream)
         decoded = _Decoded(container, stream, path, period)
@@ -89,8 +90,9 @@ class _Decoded(Iterable[tuple[float, np.ndarray]]):
                 self.last = time
                 self.count += 1
                 yield time - self.first, frame.to_ndarray(format="rgb24")
-        except av.FFmpegError as exc:
-            raise SourceError(self.path, f"decoding failed after {self.count} frames ({exc})") from exc
+        except (av.FFmpegError, OSError) as exc:
+            raise SourceError(self.path, f"truncated or corrupt: decoding failed after {self.count} frames "
+                                         f"({type(exc).__name__}: {exc})") from exc
 
     def check_complete(self) -> None:
         """Raise `SourceError` if fewer frames, or clearly less time, were decoded than the header declares."""
@@ -106,20 +108,32 @@ class _Decoded(Iterable[tuple[float, np.ndarray]]):
 
 def _nearest_resample(frames: Iterable[tuple[float, np.ndarray]], fps: float,
                       period: float) -> Iterator[tuple[float, np.ndarray]]:
-    """Output tick k (time k / fps) takes the frame nearest in time; the last frame lasts one source `period`."""
+    """Output tick k (time k / fps) takes the frame nearest in time, the earlier one on a tie (so doubling the rate
+    repeats every frame twice); the last frame lasts one source `period`."""
     tick = 0
     previous: tuple[float, np.ndarray] | None = None
     for time, image in frames:
         if previous is not None:
             boundary = (previous[0] + time) / 2
-            while tick / fps < boundary:
+            while tick / fps <= boundary + _TIE_S:
                 yield tick / fps, previous[1]
                 tick += 1
         previous = (time, image)
     if previous is not None:
-        while tick / fps < previous[0] + period / 2:
+        while tick / fps <= previous[0] + period / 2 + _TIE_S:
             yield tick / fps, previous[1]
             tick += 1
+
+
+def _open(path: str | Path) -> av.container.InputContainer:
+    """Open a video file; raises `SourceError` when FFmpeg cannot (missing, empty, truncated, not a video)."""
+    if not Path(path).is_file():
+        raise SourceError(path, "no such file")
+    try:
+        return av.open(str(path))
+    except (av.FFmpegError, OSError) as exc:
+        raise SourceError(path, f"cannot open it: truncated, corrupt or not a video ({type(exc).__name__}: "
+                                f"{exc.strerror if isinstance(exc, OSError) and exc.strerror else exc})") from exc
 
 
 def _video_stream(container: av.container.InputContainer, path: str | Path) -> av.VideoStream:

@@ -25,6 +25,9 @@ from dataset_tools.staging import StagedDataset
 
 SKIPPED_FILE = Path("meta") / "videoglue_skipped.json"
 _AUTOMATIC = ("timestamp", "frame_index", "episode_index", "index", "task_index")
+# Smallest (height, width) pixels LeRobot's encoders take. Measured: SVT-AV1 (colour) kills the whole process with a
+# floating point exception below 25 px of width and refuses under 4 px of height; x265 (depth) refuses 8 px.
+MIN_COLOUR_SIZE, MIN_DEPTH_SIZE = (8, 32), (16, 16)
 log = logging.getLogger(__name__)
 
 
@@ -94,6 +97,7 @@ def write_dataset(
             or nothing to write.
     """
     start = time.perf_counter() if started is None else started
+    _check_video_sizes(features)
     summary = ConversionSummary(Path(root).resolve())
     bad = [problem for problem in problems if not problem.filtered]
     if bad and on_error == "fail":
@@ -129,6 +133,18 @@ def write_dataset(
 def push_to_hub(root: str | Path, repo_id: str) -> None:
     """Upload the finished dataset at `root` to the Hugging Face Hub as `repo_id` (tagged v3.0 by LeRobot)."""
     LeRobotDataset(repo_id, root=root).push_to_hub()
+
+
+def _check_video_sizes(features: dict[str, dict[str, Any]]) -> None:
+    for name, feature in features.items():
+        if feature["dtype"] != "video":
+            continue
+        depth = feature.get("info", {}).get("is_depth_map", False)
+        low_h, low_w = MIN_DEPTH_SIZE if depth else MIN_COLOUR_SIZE
+        height, width = feature["shape"][:2]
+        if height < low_h or width < low_w:
+            raise ConversionError(f"{name}: {height} x {width} px frames are smaller than the {low_h} x {low_w} px "
+                                  f"LeRobot's {'depth' if depth else 'AV1'} video encoder takes; pass a larger --size")
 
 
 def _handle(skipped: Skipped, summary: ConversionSummary, on_error: OnError) -> None:
