@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from dataset_tools.errors import SourceError
+from dataset_tools.errors import Filtered, SourceError
 from dataset_tools.frames import ResizeMode, fit_stack
 
 IMAGE_PREFIX = "observation.images."
@@ -94,6 +94,7 @@ def conform(episode: Episode, features: dict[str, dict[str, Any]], resize_mode: 
     Raises:
         SourceError: missing or extra streams, zero frames, streams of different lengths, a numeric shape that
             differs from the dataset's, images that are not (T, H, W, 3), or NaN / infinite values.
+        Filtered: a single frame (LeRobot cannot store it next to longer episodes).
     """
     path = episode.path
     missing, extra = sorted(set(features) - set(episode.arrays)), sorted(set(episode.arrays) - set(features))
@@ -104,6 +105,9 @@ def conform(episode: Episode, features: dict[str, dict[str, Any]], resize_mode: 
         raise SourceError(path, f"streams have different frame counts {_lengths(episode.arrays)}")
     if lengths == {0}:
         raise SourceError(path, "zero frames")
+    if lengths == {1}:
+        raise Filtered(path, "a single frame: LeRobot 0.6.1 cannot finalize a dataset that mixes one-frame episodes "
+                             "with longer ones (their image stats have another shape)")
     arrays = {}
     for name, feature in features.items():
         array = episode.arrays[name]

@@ -69,7 +69,7 @@ def write_images(folder: Path, images: np.ndarray, name: str) -> None:
 
 def bridge_trajectory(root: Path, date: str, group: int, traj: int, n: int, *, cameras: int = 1,
                       instruction: str | None = "put the spoon in the pot", actions: int | None = None,
-                      seed: int = 0, size: tuple[int, int] = (16, 16)) -> Path:
+                      seed: int = 0, size: tuple[int, int] = (32, 32)) -> Path:
     """A Bridge V2 raw trajectory with n images per camera, state (n, 7), n - 1 actions (or `actions`)."""
     folder = root / "toykitchen1" / "put_spoon" / date / "raw" / f"traj_group{group}" / f"traj{traj}"
     for camera in range(cameras):
@@ -87,14 +87,15 @@ def bridge_trajectory(root: Path, date: str, group: int, traj: int, n: int, *, c
 
 def calvin_split(root: Path, n: int, annotations: list[tuple[int, int, str]], *, sequences: list[tuple[int, int]],
                  start: int = 1000) -> Path:
-    """A CALVIN split folder: frames `start`..`start + n - 1`, the given (start, end, text) annotations."""
+    """A CALVIN split folder: frames `start`..`start + n - 1` (static camera 32 x 32, gripper 16 x 32, depth
+    32 x 32 and 16 x 16 in metres, robot_obs = the frame id), the given (start, end, text) annotations."""
     root.mkdir(parents=True, exist_ok=True)
-    rgb = frames(n, 16, 16)
-    gripper = frames(n, 8, 8, seed=3)
+    rgb = frames(n, 32, 32)
+    gripper = frames(n, 16, 32, seed=3)
     for t in range(n):
         np.savez(root / f"episode_{start + t:07d}.npz", rgb_static=rgb[t], rgb_gripper=gripper[t],
-                 depth_static=np.full((16, 16), 0.5 + 0.01 * t, np.float32),
-                 depth_gripper=np.full((8, 8), 0.1 + 0.01 * t, np.float32),
+                 depth_static=np.full((32, 32), 0.5 + 0.05 * t, np.float32),
+                 depth_gripper=np.full((16, 16), 0.1 + 0.05 * t, np.float32),
                  actions=np.full(7, t, np.float64), rel_actions=np.full(7, t / 100, np.float64),
                  robot_obs=np.full(15, start + t, np.float64), scene_obs=np.zeros(24))
     np.save(root / "ep_start_end_ids.npy", np.array(sequences))
@@ -116,7 +117,7 @@ def avdc_tree(root: Path, tasks: dict[str, list[int]], *, cameras: tuple[str, ..
         for camera in cameras:
             per_episode = []
             for episode, n in enumerate(lengths):
-                write_images(root / task / camera / str(episode), frames(n, 16, 16, seed=episode), "{}.png")
+                write_images(root / task / camera / str(episode), frames(n, 32, 32, seed=episode), "{}.png")
                 acts = np.stack([np.full(4, t + 100 * episode, np.float64) for t in range(n - 1)])
                 per_episode.append(acts)
                 if actions == "episode":
@@ -128,9 +129,10 @@ def avdc_tree(root: Path, tasks: dict[str, list[int]], *, cameras: tuple[str, ..
 
 def generic_episode(path: Path, n: int, *, task: str = "open the drawer", actions: int | None = None,
                     seed: int = 0) -> Path:
-    """One npz or HDF5 episode: rgb (n, 16, 16, 3), depth (n, 16, 16), state (n, 3), actions (n or `actions`, 2)."""
+    """One npz or HDF5 episode: rgb (n, 32, 32, 3), depth (n, 16, 16) metres, state (n, 3), actions (n or
+    `actions`, 2); the task in `language` (an npz array, or an HDF5 root attribute)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    arrays = {"rgb": frames(n, seed=seed), "depth": np.full((n, 16, 16), 1.0, np.float32),
+    arrays = {"rgb": frames(n, 32, 32, seed=seed), "depth": np.full((n, 16, 16), 1.0, np.float32),
               "state": np.arange(n * 3, dtype=np.float32).reshape(n, 3),
               "actions": np.ones((n if actions is None else actions, 2), np.float32)}
     if path.suffix == ".npz":
