@@ -37,9 +37,9 @@ def add_output_arguments(parser: argparse.ArgumentParser, default_repo_id: str) 
     mode.add_argument("--overwrite", action="store_true", help="replace an existing dataset at --root")
     out.add_argument("--shard", type=parse_shard, metavar="I/N", help="convert only the I-th (from 0) of N "
                      "contiguous slices of the sorted inputs; merge the shards with lerobot-edit-dataset")
-    out.add_argument("--workers", type=int, default=os.cpu_count() or 1,
-                     help="reader processes decoding while the main process writes; 0 reads in the main process "
-                     "(default: %(default)s, the number of CPU cores)")
+    out.add_argument("--workers", type=int, default=max(1, (os.cpu_count() or 2) - 1),
+                     help="reader processes decoding while the main process encodes and writes; 0 reads in the "
+                     "main process (default: %(default)s, one per CPU core besides the writer's)")
     out.add_argument("--push-to-hub", action="store_true", help="upload the finished dataset as --repo-id")
 
 
@@ -54,8 +54,13 @@ def frame_size(values: list[int] | None) -> tuple[int, int] | None:
 
 def run(name: str, convert: Callable[[], "ConversionSummary"]) -> int:
     """Run a conversion with logging and progress bars; print its summary line, or the error and exit 1."""
+    import av
+    from datasets.utils.logging import disable_progress_bar
+
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     os.environ.setdefault("SVT_LOG", "1")  # the AV1 encoder prints its settings for every episode otherwise
+    av.logging.set_libav_level(av.logging.ERROR)  # FFmpeg's per-file notes ("moving the moov atom ...")
+    disable_progress_bar()  # LeRobot's per-episode `datasets` progress bars would break our own
     try:
         with logging_redirect_tqdm():
             summary = convert()

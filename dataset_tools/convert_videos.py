@@ -127,6 +127,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     def convert() -> "ConversionSummary":
         templates = list(args.templates)
         if args.templates_file is not None:
+            if not args.templates_file.is_file():
+                raise ConversionError(f"{args.templates_file}: no such templates file")
             templates += [line.strip() for line in args.templates_file.read_text().splitlines() if line.strip()]
         summary = convert_videos(
             args.videos, args.root, args.repo_id, captions=args.captions, caption_by=args.caption_by,

@@ -2,7 +2,8 @@
 
 Decoding, resizing and checking run in a pool of `workers` processes (spawned, so they import only this package's
 readers, never LeRobot); at most `2 * workers` episodes are in flight, so memory stays bounded however long the
-input list is. `workers=0` reads in the calling process.
+input list is. `workers=0` reads in the calling process. Spawned processes also re-import the `__main__` module
+(the console script), so the converter modules import LeRobot inside their functions, not at the top.
 """
 
 import multiprocessing
@@ -12,6 +13,8 @@ from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import partial
 from typing import Any, Literal
+
+import av
 
 from dataset_tools.episode import Episode, conform
 from dataset_tools.errors import Filtered, SourceError
@@ -57,7 +60,8 @@ def iter_loaded(sources: Sequence[Source], read: Reader, features: dict[str, dic
         for source in sources:
             yield source, job(source)
         return
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=_quiet_ffmpeg) as pool:
         pending: deque[tuple[Source, Future]] = deque()
         remaining = iter(sources)
         try:
@@ -75,3 +79,8 @@ def iter_loaded(sources: Sequence[Source], read: Reader, features: dict[str, dic
         finally:
             for _, future in pending:
                 future.cancel()
+
+
+def _quiet_ffmpeg() -> None:
+    """Reader processes print FFmpeg errors only (not its notes on every file); failures still raise."""
+    av.logging.set_libav_level(av.logging.ERROR)

@@ -107,11 +107,15 @@ def write_dataset(
                               f"{listed}{more}")
     for problem in problems:
         _handle(problem, summary, on_error)
+    # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is ~2x faster here. Its
+    # queue must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).
     with StagedDataset(root, repo_id, fps, features, overwrite=overwrite, resume=resume, robot_type=robot_type,
-                       streaming_encoding=True) as out:
+                       streaming_encoding=True, encoder_queue_maxsize=0) as out:
         _check_same_dataset(out, features, fps)
         todo = [source for source in sources if not out.has(source.source_id)]
         summary.already_present = len(sources) - len(todo)
+        log.info("%d inputs to convert (%d already in the dataset, %d problems found while listing) with %d reader "
+                 "processes", len(todo), summary.already_present, len(problems), workers)
         with tqdm(total=len(todo), desc=desc, unit="episode") as bar:
             for _, result in iter_loaded(todo, read, features, resize_mode, workers):
                 if isinstance(result, Skipped):

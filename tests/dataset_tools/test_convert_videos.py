@@ -119,6 +119,8 @@ def test_an_interrupted_run_resumed_equals_an_uninterrupted_one(clips, converted
     _, resumed = read_back(root)
     _, uninterrupted = converted[2]
     assert [e.source for e in resumed] == ORDER and same_episodes(resumed, uninterrupted)
+    with pytest.raises(ConversionError, match="was written with other options"):
+        convert_videos(videos, root, "local/test", captions=manifest, resume=True, size=(16, 32))
 
 
 def test_two_shards_merged_with_lerobot_equal_one_unsharded_run(clips, converted, tmp_path):

@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
+from convert_fakes import frame_ids, frames, truncate, write_video
 
 from dataset_tools.errors import SourceError
 from dataset_tools.frames import fit
 from dataset_tools.video_io import probe_video, read_frames
-from convert_fakes import frame_ids, frames, truncate, write_video
 
 
 @pytest.mark.parametrize("suffix", [".mp4", ".webm", ".avi", ".mov", ".gif"])
