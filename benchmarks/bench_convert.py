@@ -193,7 +193,7 @@ def main() -> None:
               f"{row['seconds']:>8} {row['frames_per_s']:>9}")
     print(f"\n{'dataloader (batch 8, 2 workers)':<36} {'obs offsets':>16} {'action':>8} {'samples/s':>10}")
     for name, result in loaders.items():
-        print(f"{name:<36} {str(result['observation_offsets']):>16} {str(result['action_offsets']):>8} "
+        print(f"{name:<36} {result['observation_offsets']!s:>16} {result['action_offsets']!s:>8} "
               f"{result['samples_per_s']:>10}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"rows": rows, "dataloader": loaders, "cpu_count": os.cpu_count(),

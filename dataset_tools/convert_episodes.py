@@ -69,7 +69,7 @@ def convert_episodes(
         raise ConversionError(f"unknown layout {layout!r}; choose from {sorted(LAYOUTS)}")
     options = options or LayoutOptions()
     if mapping is not None:
-        options = replace(options, mapping=read_mapping(Path(mapping)), mapping_path=str(mapping))
+        options = replace(options, mapping=read_mapping(Path(mapping)))
     listing = LAYOUTS[layout](Path(input_dir), options)
     fps = fps or listing.fps
     if not fps:

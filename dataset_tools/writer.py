@@ -7,6 +7,7 @@ logs it and lists it in `meta/videoglue_skipped.json` of the dataset. Inputs fil
 too but never fail a run. It returns a `ConversionSummary` whose `line()` is the closing summary.
 """
 
+import copy
 import logging
 import time
 from collections.abc import Sequence
@@ -109,8 +110,8 @@ def write_dataset(
         _handle(problem, summary, on_error)
     # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is ~2x faster here. Its
     # queue must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).
-    with StagedDataset(root, repo_id, fps, features, overwrite=overwrite, resume=resume, robot_type=robot_type,
-                       streaming_encoding=True, encoder_queue_maxsize=0) as out:
+    with StagedDataset(root, repo_id, fps, copy.deepcopy(features), overwrite=overwrite, resume=resume,
+                       robot_type=robot_type, streaming_encoding=True, encoder_queue_maxsize=0) as out:
         _check_same_dataset(out, features, fps)
         todo = [source for source in sources if not out.has(source.source_id)]
         summary.already_present = len(sources) - len(todo)

@@ -22,7 +22,6 @@ class LayoutOptions:
             generic keep them as action-only data with task "", CALVIN drops its unannotated play).
         depth: read depth cameras where the layout has them (CALVIN, generic).
         mapping: generic layout: the parsed mapping file (see `layouts.generic`).
-        mapping_path: generic layout: where the mapping came from (named in errors).
         state_key: Bridge: `obs_dict.pkl` key of `observation.state` ("full_state" as BridgeData's authors, or
             "state").
         calvin_action: CALVIN: "rel_actions" (relative, scaled to [-1, 1]) or "actions" (absolute).
@@ -35,7 +34,6 @@ class LayoutOptions:
     unlabelled: Unlabelled | None = None
     depth: bool = True
     mapping: dict[str, Any] | None = None
-    mapping_path: str = ""
     state_key: str = "full_state"
     calvin_action: str = "rel_actions"
     calvin_caption: str = "ann"
