@@ -18,6 +18,7 @@ import numpy as np
 from tqdm import tqdm
 
 from dataset_tools.staging import StagedDataset
+from dataset_tools.writer import push_to_hub
 from lerobot_videoglue.envs.configuration_metaworld_rgbd import feature_keys
 from lerobot_videoglue.envs.metaworld_rgbd import META_WORLD_FPS, MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks
@@ -158,13 +159,6 @@ def generate_demos(
     return report
 
 
-def push_dataset(root: Path, hub_repo_id: str, private: bool = False) -> None:
-    """Upload the dataset at `root` to the Hub as `hub_repo_id` (tagged with the codebase version)."""
-    from lerobot.datasets.lerobot_dataset import LeRobotDataset
-
-    LeRobotDataset(hub_repo_id, root=root, video_backend="pyav").push_to_hub(private=private)
-
-
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="videoglue-metaworld-demos", description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", required=True, help="comma list of Meta-World v3 tasks, e.g. door-open-v3,push-v3")
@@ -202,7 +196,7 @@ def main(argv: list[str] | None = None) -> None:
              report.episodes, report.frames, dropped, {k: v for k, v in report.dropped.items() if v},
              report.seconds, report.frames_per_second)
     if args.push_to_hub:
-        push_dataset(args.root, args.push_to_hub)
+        push_to_hub(args.root, args.push_to_hub)
 
 
 if __name__ == "__main__":

@@ -137,7 +137,7 @@ def write_dataset(
 
 def push_to_hub(root: str | Path, repo_id: str) -> None:
     """Upload the finished dataset at `root` to the Hugging Face Hub as `repo_id` (tagged v3.0 by LeRobot)."""
-    LeRobotDataset(repo_id, root=root).push_to_hub()
+    LeRobotDataset(repo_id, root=root, video_backend="pyav").push_to_hub()
 
 
 def _check_video_sizes(features: dict[str, dict[str, Any]]) -> None:

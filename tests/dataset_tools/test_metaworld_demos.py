@@ -111,3 +111,12 @@ def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path,
     assert [e["length"] for e in resumed.meta.episodes] == [e["length"] for e in fresh.meta.episodes]
     for i in (0, resumed.meta.total_frames - 1):
         torch.testing.assert_close(resumed[i]["action"], fresh[i]["action"])
+
+
+def test_push_to_hub_uploads_the_dataset_at_root_under_the_hub_id(demo_root, monkeypatch):
+    from dataset_tools.writer import push_to_hub
+
+    pushed = []
+    monkeypatch.setattr(LeRobotDataset, "push_to_hub", lambda self, **kw: pushed.append((self.repo_id, self.root)))
+    push_to_hub(demo_root, "someone/mw-demos")
+    assert pushed == [("someone/mw-demos", demo_root)]
