@@ -72,6 +72,10 @@ class StagedDataset:
             "depth_encoder", DepthEncoderConfig(extra_options={"x265-params": "lossless=1:log-level=error"})
         )
         self.create_kwargs.setdefault("video_backend", "pyav")  # torchcodec cannot load without system FFmpeg
+        # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is faster here. Its queue
+        # must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).
+        self.create_kwargs.setdefault("streaming_encoding", True)
+        self.create_kwargs.setdefault("encoder_queue_maxsize", 0)
         if overwrite and resume:
             raise ValueError("choose one of --overwrite (replace the dataset) and --resume (continue or append to it)")
         self.dataset: LeRobotDataset | None = None

@@ -108,10 +108,8 @@ def write_dataset(
                               f"{listed}{more}")
     for problem in problems:
         _handle(problem, summary, on_error)
-    # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is ~2x faster here. Its
-    # queue must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).
     with StagedDataset(root, repo_id, fps, copy.deepcopy(features), overwrite=overwrite, resume=resume,
-                       robot_type=robot_type, streaming_encoding=True, encoder_queue_maxsize=0) as out:
+                       robot_type=robot_type) as out:
         _check_same_dataset(out, features, fps)
         todo = [source for source in sources if not out.has(source.source_id)]
         summary.already_present = len(sources) - len(todo)
