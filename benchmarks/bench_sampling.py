@@ -2,12 +2,13 @@
 
 Part 1 draws K = 8 candidates for B = 1 conditioning input with DDIM-10 from the same model in the same process,
 once as `sample(num_samples=8)` (8 rows per U-Net call) and once as 8 calls of `sample(num_samples=1)`; the two
-are timed in alternation and the median is reported. Part 2 times one U-Net forward of the tiny config and of
-AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory: on CPU the process's peak resident set
+are timed in alternation. Each case reports the fastest of its timed runs (the machine may be shared: other load
+only ever adds time) and the median; the speedup uses the fastest runs. Part 2 times one U-Net forward of the
+tiny config and of AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory: on CPU the process's peak resident set
 while the case ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are
 added when a GPU is visible (fp32 and bf16 autocast).
 
-    python benchmarks/bench_sampling.py [--threads 2] [--repeats 5] [--skip-avdc-cpu] \
+    python benchmarks/bench_sampling.py [--threads 2] [--repeats 7] [--skip-avdc-cpu] \
         [--out benchmarks/results/bench_sampling.json]
 """
 
@@ -118,7 +119,7 @@ def bench_k_candidates(
             with peak_memory(device) as mem:
                 times[label].append(_timed(fn, device))
             memory[label] = max(memory.get(label, 0.0), mem["peak_mib"])
-    batched_ms, sequential_ms = statistics.median(times["batched"]), statistics.median(times["sequential"])
+    batched_ms, sequential_ms = min(times["batched"]), min(times["sequential"])
     return {
         "case": name,
         "device": device.type,
@@ -132,6 +133,9 @@ def bench_k_candidates(
         "batched_ms": round(batched_ms, 2),
         "sequential_ms": round(sequential_ms, 2),
         "speedup": round(sequential_ms / batched_ms, 2),
+        "batched_median_ms": round(statistics.median(times["batched"]), 2),
+        "sequential_median_ms": round(statistics.median(times["sequential"]), 2),
+        "median_speedup": round(statistics.median(times["sequential"]) / statistics.median(times["batched"]), 2),
         "batched_peak_mib": round(memory["batched"], 1),
         "sequential_peak_mib": round(memory["sequential"], 1),
         "batched_runs_ms": [round(t, 2) for t in times["batched"]],
@@ -170,44 +174,73 @@ def bench_forward(
         "frames": config.num_frames,
         "size": size,
         "params": count_parameters(model),
-        "ms_per_forward": round(statistics.median(times), 2),
+        "ms_per_forward": round(min(times), 2),
+        "median_ms_per_forward": round(statistics.median(times), 2),
         "peak_mib": round(mem["peak_mib"], 1),
         "runs_ms": [round(t, 2) for t in times],
     }
 
 
+def _table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
+    """Print rows as a fixed-width table; columns are (header, key, width); the first column is left-aligned."""
+    print(f"\n{title}")
+    aligns = ["<"] + [">"] * (len(columns) - 1)
+    print(" ".join(f"{header:{a}{width}}" for (header, _, width), a in zip(columns, aligns, strict=True)))
+    print("-" * (sum(width + 1 for _, _, width in columns) - 1))
+    for row in rows:
+        print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
+
+
 def print_tables(sampling: list[dict], forwards: list[dict]) -> None:
-    print("\nK candidates, B=1, DDIM-10: one batched call vs K sequential calls (median of runs)")
-    header = f"{'case':<26} {'dev':<5} {'dtype':<14} {'T':>3} {'HxW':>7} {'batched ms':>11} {'seq ms':>10} {'speedup':>8} {'peak MiB b/s':>15}"
-    print(header)
-    print("-" * len(header))
-    for r in sampling:
-        print(
-            f"{r['case']:<26} {r['device']:<5} {r['dtype']:<14} {r['frames']:>3} {r['size']:>3}x{r['size']:<3} "
-            f"{r['batched_ms']:>11.1f} {r['sequential_ms']:>10.1f} {r['speedup']:>7.2f}x "
-            f"{r['batched_peak_mib']:>7.0f}/{r['sequential_peak_mib']:<7.0f}"
-        )
-    print("\nOne U-Net forward (median)")
-    header = f"{'config':<26} {'dev':<5} {'dtype':<14} {'params':>12} {'B':>3} {'T':>3} {'HxW':>7} {'ms/forward':>11} {'peak MiB':>9}"
-    print(header)
-    print("-" * len(header))
-    for r in forwards:
-        print(
-            f"{r['case']:<26} {r['device']:<5} {r['dtype']:<14} {r['params']:>12,} {r['batch']:>3} {r['frames']:>3} "
-            f"{r['size']:>3}x{r['size']:<3} {r['ms_per_forward']:>11.1f} {r['peak_mib']:>9.0f}"
-        )
+    for rows in (sampling, forwards):
+        for r in rows:
+            r["hw"] = f"{r['size']}x{r['size']}"
+    _table(
+        "K candidates, B=1, DDIM-10: one batched call vs K sequential calls (fastest run, ms)",
+        [
+            ("case", "case", 24),
+            ("dev", "device", 5),
+            ("dtype", "dtype", 13),
+            ("T", "frames", 3),
+            ("HxW", "hw", 7),
+            ("batched", "batched_ms", 9),
+            ("sequential", "sequential_ms", 10),
+            ("speedup", "speedup", 7),
+            ("median sp.", "median_speedup", 10),
+            ("peak MiB b", "batched_peak_mib", 10),
+            ("peak MiB s", "sequential_peak_mib", 10),
+        ],
+        sampling,
+    )
+    _table(
+        "One U-Net forward (ms)",
+        [
+            ("config", "case", 24),
+            ("dev", "device", 5),
+            ("dtype", "dtype", 13),
+            ("params", "params", 11),
+            ("B", "batch", 3),
+            ("T", "frames", 3),
+            ("HxW", "hw", 7),
+            ("fastest", "ms_per_forward", 9),
+            ("median", "median_ms_per_forward", 9),
+            ("peak MiB", "peak_mib", 9),
+        ],
+        forwards,
+    )
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--threads", type=int, default=2, help="torch intra-op threads on CPU")
-    parser.add_argument("--repeats", type=int, default=5, help="timed runs per case (after one warm-up)")
-    parser.add_argument("--avdc-repeats", type=int, default=2, help="timed AVDC forwards on CPU")
+    parser.add_argument("--repeats", type=int, default=7, help="timed runs per case (after one warm-up)")
+    parser.add_argument("--avdc-repeats", type=int, default=3, help="timed AVDC forwards on CPU")
     parser.add_argument("--skip-avdc-cpu", action="store_true", help="skip the ~200M-parameter forward on CPU")
     parser.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "bench_sampling.json")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
+    load_at_start = os.getloadavg()
 
     cpu = torch.device("cpu")
     tiny_image = VideoUNetConfig.tiny(num_frames=1)
@@ -243,6 +276,7 @@ def main() -> None:
         "cpu": platform.processor() or platform.machine(),
         "cpu_count": os.cpu_count(),
         "threads": args.threads,
+        "load_average_at_start": load_at_start,
         "load_average_at_end": os.getloadavg(),
         "gpu": torch.cuda.get_device_name() if torch.cuda.is_available() else None,
     }
