@@ -132,16 +132,17 @@ class VideoUNetConfig:
     def avdc_metaworld(cls, num_frames: int = 7, cond_dim: int = 384, **overrides: object) -> VideoUNetConfig:
         """AVDC's Meta-World U-Net (UnetMW): 128 channels, mult (1,2,3,4,5), 2 blocks, attention at 8 and 16,
         heads of 32 channels, for 128x128 frames. AVDC fed CLIP (cond_dim 512); our default text is MiniLM (384)."""
-        return cls(
-            num_frames=num_frames,
-            base_channels=128,
-            channel_mult=(1, 2, 3, 4, 5),
-            num_res_blocks=2,
-            attention_resolutions=(8, 16),
-            head_channels=32,
-            cond_dim=cond_dim,
-            **overrides,
-        )
+        settings: dict[str, object] = {
+            "num_frames": num_frames,
+            "base_channels": 128,
+            "channel_mult": (1, 2, 3, 4, 5),
+            "num_res_blocks": 2,
+            "attention_resolutions": (8, 16),
+            "head_channels": 32,
+            "cond_dim": cond_dim,
+        }
+        settings.update(overrides)
+        return cls(**settings)
 
     @classmethod
     def tiny(cls, num_frames: int = 1, cond_dim: int = 32, **overrides: object) -> VideoUNetConfig:
