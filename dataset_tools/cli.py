@@ -52,15 +52,24 @@ def frame_size(values: list[int] | None) -> tuple[int, int] | None:
     return (values[0], values[-1])
 
 
-def run(name: str, convert: Callable[[], "ConversionSummary"]) -> int:
-    """Run a conversion with logging and progress bars; print its summary line, or the error and exit 1."""
+def setup_console_output() -> None:
+    """INFO logging, and silence what the encoders and `datasets` print for every episode (our tqdm bars stay)."""
     import av
     from datasets.utils.logging import disable_progress_bar
 
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    logging.getLogger().setLevel(logging.INFO)  # also when an import already configured the root logger
     os.environ.setdefault("SVT_LOG", "1")  # the AV1 encoder prints its settings for every episode otherwise
     av.logging.set_libav_level(av.logging.ERROR)  # FFmpeg's per-file notes ("moving the moov atom ...")
     disable_progress_bar()  # LeRobot's per-episode `datasets` progress bars would break our own
+
+
+def run(name: str, convert: Callable[[], "ConversionSummary"], push_to: str | None = None) -> int:
+    """Run a conversion with logging and progress bars; print its summary line, or the error and exit 1.
+
+    With `push_to` (a Hub dataset repo id), the finished dataset is then uploaded there.
+    """
+    setup_console_output()
     try:
         with logging_redirect_tqdm():
             summary = convert()
@@ -68,4 +77,8 @@ def run(name: str, convert: Callable[[], "ConversionSummary"]) -> int:
         log.error("%s", exc)
         return 1
     print(summary.line(name))
+    if push_to is not None:
+        from dataset_tools.writer import push_to_hub
+
+        push_to_hub(summary.root, push_to)
     return 0

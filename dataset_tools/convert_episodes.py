@@ -134,17 +134,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         calvin_action=args.calvin_action, calvin_caption=args.calvin_caption, play_len=args.play_len)
 
     def convert() -> "ConversionSummary":
-        summary = convert_episodes(
+        return convert_episodes(
             args.layout, args.input, args.root, args.repo_id, options=options, mapping=args.mapping,
             size=frame_size(args.size), resize_mode=args.resize, fps=args.fps, on_error=args.on_error,
             resume=args.resume, overwrite=args.overwrite, shard=args.shard, workers=args.workers)
-        if args.push_to_hub:
-            from dataset_tools.writer import push_to_hub
 
-            push_to_hub(args.root, args.repo_id)
-        return summary
-
-    return run("videoglue-convert-episodes", convert)
+    return run("videoglue-convert-episodes", convert, push_to=args.repo_id if args.push_to_hub else None)
 
 
 if __name__ == "__main__":

@@ -130,18 +130,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             if not args.templates_file.is_file():
                 raise ConversionError(f"{args.templates_file}: no such templates file")
             templates += [line.strip() for line in args.templates_file.read_text().splitlines() if line.strip()]
-        summary = convert_videos(
+        return convert_videos(
             args.videos, args.root, args.repo_id, captions=args.captions, caption_by=args.caption_by,
             templates=templates, camera=args.camera, size=frame_size(args.size), resize_mode=args.resize,
             fps=args.fps, max_frames=args.max_frames, min_frames=args.min_frames, on_error=args.on_error,
             resume=args.resume, overwrite=args.overwrite, shard=args.shard, workers=args.workers)
-        if args.push_to_hub:
-            from dataset_tools.writer import push_to_hub
 
-            push_to_hub(args.root, args.repo_id)
-        return summary
-
-    return run("videoglue-convert-videos", convert)
+    return run("videoglue-convert-videos", convert, push_to=args.repo_id if args.push_to_hub else None)
 
 
 if __name__ == "__main__":

@@ -7,9 +7,7 @@ instruction as `task`. Only successful episodes are kept unless `keep_failures`;
 
 import argparse
 import logging
-import os
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -17,6 +15,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from dataset_tools.cli import setup_console_output
 from dataset_tools.staging import StagedDataset
 from dataset_tools.writer import push_to_hub
 from lerobot_videoglue.envs.configuration_metaworld_rgbd import feature_keys
@@ -76,7 +75,7 @@ def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int) -
     for t in range(env._max_episode_steps):
         action = np.clip(policy.get_action(env.raw_observation), -1.0, 1.0).astype(np.float32)
         frame = frame_from_observation(obs, env.cameras)
-        obs, reward, success, truncated, info = env.step(action)
+        obs, reward, _, _, info = env.step(action)
         solved_at = t if solved_at is None and info["is_success"] else solved_at
         frame.update({"action": action, "next.reward": np.array([reward], np.float32),
                       "next.success": np.array([solved_at is not None])})
@@ -175,8 +174,7 @@ def main(argv: list[str] | None = None) -> None:
     existing.add_argument("--resume", action="store_true", help="continue an interrupted run or append seeds")
     parser.add_argument("--push-to-hub", default=None, metavar="REPO", help="upload to this Hub dataset repo")
     args = parser.parse_args(argv)
-    os.environ.setdefault("SVT_LOG", "1")  # the AV1 encoder's banner: errors only
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s", force=True)
+    setup_console_output()
     if args.episodes < 1:
         parser.error("--episodes must be at least 1")
     try:

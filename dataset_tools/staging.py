@@ -14,7 +14,7 @@ import shutil
 from collections.abc import Iterable
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import Any, Self
 
 from lerobot.configs.video import DepthEncoderConfig
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
@@ -83,7 +83,7 @@ class StagedDataset:
         self._source_set: set[str] = set()
 
     # -- lifecycle ----------------------------------------------------------------------------------------------
-    def __enter__(self) -> "StagedDataset":
+    def __enter__(self) -> Self:
         if self.root.exists() and not (self.overwrite or self.resume):
             raise FileExistsError(
                 f"{self.root} already exists: pass --overwrite to replace it or --resume to append to it"

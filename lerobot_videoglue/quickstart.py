@@ -43,13 +43,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--image-size", type=int, default=128)
     args = parser.parse_args(argv)
     os.environ.setdefault("MUJOCO_GL", "egl")
-    os.environ.setdefault("SVT_LOG", "1")
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s", force=True)
 
+    from dataset_tools.cli import setup_console_output
     from dataset_tools.metaworld_demos import generate_demos
     from lerobot_videoglue.envs.metaworld_tasks import parse_tasks
     from lerobot_videoglue.viz import save_image
 
+    setup_console_output()
     root = args.out / "metaworld"
     report = generate_demos(parse_tasks(args.tasks, "--tasks"), args.episodes, root, [args.camera],
                             args.image_size, repo_id="local/metaworld", overwrite=root.exists())

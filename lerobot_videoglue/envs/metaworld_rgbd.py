@@ -13,8 +13,9 @@ The Meta-World env is built lazily on first `reset`, inside the worker process o
 worker owns its own GL context.
 """
 
+import os
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -28,6 +29,9 @@ from lerobot_videoglue.envs.metaworld_tasks import (
     parse_tasks,
     task_descriptions,
 )
+
+# Offscreen rendering without a display: EGL unless the user chose a backend (read when mujoco is first imported).
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 META_WORLD_FPS = 80  # frame_skip 5 x timestep 2.5 ms
 MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps
@@ -44,7 +48,7 @@ class MetaWorldRGBDEnv(gym.Env):
         fast_render: no shadows, no multisampling, no reflections (about 10x faster on a CPU renderer).
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": META_WORLD_FPS}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": META_WORLD_FPS}
 
     def __init__(
         self,

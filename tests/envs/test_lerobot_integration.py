@@ -40,7 +40,7 @@ def test_make_env_rolls_out_two_async_envs():
         assert list(vec.get_attr("task_description")) == ["Reach a goal position"] * 2
         assert list(vec.get_attr("task")) == ["reach-v3"] * 2
         for _ in range(5):
-            obs, _, terminated, truncated, info = vec.step(np.zeros((2, 4), np.float32))
+            obs, _, terminated, truncated, _ = vec.step(np.zeros((2, 4), np.float32))
         assert truncated.all() or terminated.any()
         batch = preprocess_observation(obs)
         batch["task"] = list(vec.call("task_description"))

@@ -37,7 +37,7 @@ def test_true_object_position_projects_into_object_mask(task):
 
 
 def test_depth_pixel_backprojects_and_reprojects_to_the_same_pixel(push_env):
-    env, obs = push_env
+    _, obs = push_env
     rng = np.random.default_rng(0)
     for cam in CORNERS:
         proj = obs[f"camera_matrix.{cam}"].astype(np.float64)
@@ -80,7 +80,7 @@ def test_image_depth_and_mask_share_one_upright_orientation(push_env):
 
 def test_step_reports_success_and_keeps_shapes(push_env):
     env, _ = push_env
-    obs, reward, terminated, truncated, info = env.step(np.zeros(4, np.float32))
+    obs, _, terminated, truncated, info = env.step(np.zeros(4, np.float32))
     assert set(info) >= {"is_success"} and not terminated and not truncated
     assert obs["pixels"]["corner"].shape == (128, 128, 3) and obs["pixels"]["corner"].dtype == np.uint8
     assert obs["depth.corner"].shape == (128, 128) and obs["depth.corner"].dtype == np.float32
