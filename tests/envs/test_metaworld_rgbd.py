@@ -98,3 +98,29 @@ def test_unknown_task_error_lists_valid_names():
 def test_unknown_camera_is_refused():
     with pytest.raises(ValueError, match="corner4"):
         MetaWorldRGBDEnv("push-v3", cameras="corner4")
+
+
+def test_expert_reaches_success_which_terminates_the_episode():
+    from dataset_tools.metaworld_demos import expert_policy
+
+    env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=200)
+    try:
+        env.reset(seed=0)
+        policy = expert_policy(env.task)
+        for _ in range(200):
+            _, _, terminated, truncated, info = env.step(policy.get_action(env.raw_observation))
+            if terminated or truncated:
+                break
+        assert terminated and info["is_success"] and not truncated
+    finally:
+        env.close()
+
+
+def test_episode_length_truncates_without_success():
+    env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=3)
+    try:
+        env.reset(seed=0)
+        flags = [env.step(np.zeros(4, np.float32))[2:4] for _ in range(3)]
+        assert flags == [(False, False), (False, False), (False, True)]
+    finally:
+        env.close()
