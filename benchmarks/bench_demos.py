@@ -1,9 +1,11 @@
-"""Demo-generation throughput: frames/s of `generate_demos` at 128x128 with one and with three cameras.
+"""Demo-generation throughput: frames/s of `generate_demos` at 128x128 with one and three cameras, rendering in
+the writing process (workers 0) or in worker processes.
 
-Both settings run in the same process, one after the other, on the same tasks and seeds. Frames/s counts dataset
-frames (one per env step, every camera included), wall time from env construction to the dataset in place.
+All settings run in the same process, one after the other, on the same tasks and seeds. Frames/s counts dataset
+frames (one per env step, all cameras together), wall time from the first env (or worker start) to the dataset in
+place.
 
-    python benchmarks/bench_demos.py [--episodes 3] [--out benchmarks/results/bench_demos.json]
+    python benchmarks/bench_demos.py [--episodes 3] [--workers 0,1] [--out benchmarks/results/bench_demos.json]
 """
 
 import argparse
@@ -23,18 +25,23 @@ def main() -> None:
     parser.add_argument("--tasks", default="button-press-v3,door-open-v3")
     parser.add_argument("--episodes", type=int, default=3)
     parser.add_argument("--image-size", type=int, default=128)
+    parser.add_argument("--workers", default="0,1", help="comma list of worker-process counts to compare")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/bench_demos.json"))
     args = parser.parse_args()
     rows = []
-    for cameras in (["corner2"], ["corner", "corner2", "corner3"]):
+    settings = [(cams, int(w)) for cams in (["corner2"], ["corner", "corner2", "corner3"])
+                for w in args.workers.split(",")]
+    for cameras, workers in settings:
         with tempfile.TemporaryDirectory() as tmp:
-            r = generate_demos(args.tasks.split(","), args.episodes, Path(tmp) / "ds", cameras, args.image_size)
-        rows.append({"cameras": len(cameras), "episodes": sum(r.episodes.values()), "frames": r.frames,
-                     "seconds": round(r.seconds, 2), "frames_per_s": round(r.frames_per_second, 1),
+            r = generate_demos(args.tasks.split(","), args.episodes, Path(tmp) / "ds", cameras, args.image_size,
+                               workers=workers)
+        rows.append({"cameras": len(cameras), "workers": workers, "episodes": sum(r.episodes.values()),
+                     "frames": r.frames, "seconds": round(r.seconds, 2), "frames_per_s": round(r.frames_per_second, 1),
                      "camera_frames_per_s": round(r.frames_per_second * len(cameras), 1)})
-    print(f"{'cameras':>8} {'episodes':>9} {'frames':>7} {'seconds':>8} {'frames/s':>9} {'cam-frames/s':>13}")
+    print(f"{'cameras':>8} {'workers':>8} {'episodes':>9} {'frames':>7} {'seconds':>8} {'frames/s':>9} "
+          f"{'cam-frames/s':>13}")
     for row in rows:
-        print(f"{row['cameras']:>8} {row['episodes']:>9} {row['frames']:>7} {row['seconds']:>8} "
+        print(f"{row['cameras']:>8} {row['workers']:>8} {row['episodes']:>9} {row['frames']:>7} {row['seconds']:>8} "
               f"{row['frames_per_s']:>9} {row['camera_frames_per_s']:>13}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"image_size": args.image_size, "tasks": args.tasks, "rows": rows,

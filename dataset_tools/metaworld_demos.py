@@ -10,17 +10,16 @@ import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
-import numpy as np
 from tqdm import tqdm
 
 from dataset_tools.cli import setup_console_output
+from dataset_tools.expert_rollouts import ExpertRollouts
 from dataset_tools.staging import StagedDataset
 from dataset_tools.writer import push_to_hub
 from lerobot_videoglue.envs.configuration_metaworld_rgbd import feature_keys
-from lerobot_videoglue.envs.metaworld_rgbd import META_WORLD_FPS, MetaWorldRGBDEnv
-from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks
+from lerobot_videoglue.envs.metaworld_rgbd import META_WORLD_FPS
+from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks, task_descriptions
 
 log = logging.getLogger("videoglue-metaworld-demos")
 HWC = ["height", "width", "channels"]
@@ -41,48 +40,6 @@ def demo_features(cameras: list[str], image_size: int) -> dict[str, dict]:
     features["next.reward"] = {"dtype": "float32", "shape": (1,), "names": None}
     features["next.success"] = {"dtype": "bool", "shape": (1,), "names": None}
     return features
-
-
-def expert_policy(task: str) -> Any:
-    """Meta-World's scripted expert for a task (an object with `get_action(obs39) -> (4,)`)."""
-    from metaworld.policies import ENV_POLICY_MAP
-
-    return ENV_POLICY_MAP[task]()
-
-
-def frame_from_observation(obs: dict[str, Any], cameras: list[str]) -> dict[str, Any]:
-    """Env observation -> the dataset's observation features for one frame (no action, no task yet)."""
-    frame: dict[str, Any] = {"observation.state": obs["agent_pos"].astype(np.float32)}
-    for cam in cameras:
-        keys = feature_keys(cam)
-        frame[keys["image"]] = obs["pixels"][cam]
-        frame[keys["depth"]] = obs[f"depth.{cam}"][..., None]
-        frame[keys["object_mask"]] = obs[f"object_mask.{cam}"][..., None].astype(np.uint16)
-        frame[keys["camera_matrix"]] = obs[f"camera_matrix.{cam}"]
-    return frame
-
-
-def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int) -> tuple[list[dict[str, Any]], bool]:
-    """Roll out the expert from `reset(seed)`; frame t holds the observation before action t.
-
-    The episode ends `steps_after_success` steps after the task is first solved, or at the env's episode length.
-    Returns the frames and whether the task was solved.
-    """
-    policy = expert_policy(env.task)
-    obs, _ = env.reset(seed=seed)
-    frames: list[dict[str, Any]] = []
-    solved_at: int | None = None
-    for t in range(env._max_episode_steps):
-        action = np.clip(policy.get_action(env.raw_observation), -1.0, 1.0).astype(np.float32)
-        frame = frame_from_observation(obs, env.cameras)
-        obs, reward, _, _, info = env.step(action)
-        solved_at = t if solved_at is None and info["is_success"] else solved_at
-        frame.update({"action": action, "next.reward": np.array([reward], np.float32),
-                      "next.success": np.array([solved_at is not None])})
-        frames.append(frame)
-        if solved_at is not None and t - solved_at >= steps_after_success:
-            break
-    return frames, solved_at is not None
 
 
 @dataclass
@@ -112,11 +69,13 @@ def generate_demos(
     keep_failures: bool = False,
     overwrite: bool = False,
     resume: bool = False,
+    workers: int = 0,
 ) -> DemoReport:
     """Write `episodes` expert demos of every task to a LeRobotDataset at `root`.
 
     Seeds `seed, seed + 1, ...` are tried per task until `episodes` succeed (or were kept, with `keep_failures`),
     at most `max_attempts_factor * episodes` seeds. With `resume`, seeds already in the dataset are skipped.
+    `workers` processes render episodes while this one writes (0: render here); the dataset is the same either way.
     """
     cameras = list(cameras)
     report = DemoReport()
@@ -125,34 +84,33 @@ def generate_demos(
     with StagedDataset(root, repo_id, META_WORLD_FPS, features, overwrite=overwrite, resume=resume,
                        robot_type="sawyer") as out:
         bar = tqdm(total=episodes * len(tasks), desc="demos", unit="ep")
-        for task in tasks:
-            env = MetaWorldRGBDEnv(task, cameras=cameras, image_size=image_size)
-            kept = sum(1 for s in out.sources if s.startswith(f"{task}/"))
-            bar.update(min(kept, episodes))
-            report.dropped[task] = []
-            try:
-                for s in range(seed, seed + max_attempts_factor * episodes):
-                    if kept >= episodes:
-                        break
-                    source = f"{task}/seed={s}"
-                    if out.has(source):
-                        continue
-                    frames, solved = record_episode(env, s, steps_after_success)
-                    if not solved:
-                        report.dropped[task].append(s)
-                        if not keep_failures:
-                            continue
-                    for frame in frames:
-                        frame["task"] = env.task_description
-                    report.frames += out.add_episode(source, iter(frames))
-                    kept += 1
-                    bar.update(1)
-            finally:
-                env.close()
-            report.episodes[task] = kept
-            if kept < episodes:
-                log.warning("%s: only %d of %d episodes succeeded within %d seeds", task, kept, episodes,
-                            max_attempts_factor * episodes)
+        with ExpertRollouts(cameras, image_size, steps_after_success, workers) as experts:
+            for task in tasks:
+                kept = sum(1 for s in out.sources if s.startswith(f"{task}/"))
+                bar.update(min(kept, episodes))
+                report.dropped[task] = []
+                seeds = [s for s in range(seed, seed + max_attempts_factor * episodes)
+                         if not out.has(f"{task}/seed={s}")]
+                rollouts = experts.rollouts(task, seeds)
+                try:
+                    for s, frames, solved in rollouts:
+                        if kept >= episodes:
+                            break
+                        if not solved:
+                            report.dropped[task].append(s)
+                            if not keep_failures:
+                                continue
+                        for frame in frames:
+                            frame["task"] = task_descriptions()[task]
+                        report.frames += out.add_episode(f"{task}/seed={s}", iter(frames))
+                        kept += 1
+                        bar.update(1)
+                finally:
+                    rollouts.close()
+                report.episodes[task] = kept
+                if kept < episodes:
+                    log.warning("%s: only %d of %d episodes succeeded within %d seeds", task, kept, episodes,
+                                max_attempts_factor * episodes)
         bar.close()
     report.seconds = time.perf_counter() - start
     return report
@@ -168,6 +126,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repo-id", default=None, help="dataset id (default: local/<root folder name>)")
     parser.add_argument("--seed", type=int, default=0, help="first env seed; each attempt uses the next one")
     parser.add_argument("--steps-after-success", type=int, default=10, help="frames recorded after success")
+    parser.add_argument("--workers", type=int, default=0, help="processes rendering episodes while the main one "
+                        "writes (0: render in the main process; use cores - 1 on bigger machines)")
     parser.add_argument("--keep-failures", action="store_true", help="also keep episodes that did not succeed")
     existing = parser.add_mutually_exclusive_group()
     existing.add_argument("--overwrite", action="store_true", help="replace an existing dataset at --root")
@@ -185,7 +145,7 @@ def main(argv: list[str] | None = None) -> None:
         report = generate_demos(
             tasks, args.episodes, args.root, cameras, args.image_size, args.repo_id or f"local/{args.root.name}",
             args.seed, steps_after_success=args.steps_after_success, keep_failures=args.keep_failures,
-            overwrite=args.overwrite, resume=args.resume,
+            overwrite=args.overwrite, resume=args.resume, workers=args.workers,
         )
     except FileExistsError as err:
         parser.error(str(err))

@@ -7,8 +7,9 @@ import pytest
 import torch
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-from dataset_tools import metaworld_demos
-from dataset_tools.metaworld_demos import generate_demos, main, record_episode
+from dataset_tools import expert_rollouts
+from dataset_tools.expert_rollouts import record_episode
+from dataset_tools.metaworld_demos import generate_demos, main
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
 
@@ -89,7 +90,7 @@ def test_bad_task_name_is_a_usage_error(tmp_path, capsys):
 def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path, monkeypatch):
     root = tmp_path / "mw"
     calls = {"n": 0}
-    real = metaworld_demos.record_episode
+    real = expert_rollouts.record_episode
 
     def crash_on_second(env, seed, steps_after_success):
         calls["n"] += 1
@@ -97,11 +98,11 @@ def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path,
             raise KeyboardInterrupt
         return real(env, seed, steps_after_success)
 
-    monkeypatch.setattr(metaworld_demos, "record_episode", crash_on_second)
+    monkeypatch.setattr(expert_rollouts, "record_episode", crash_on_second)
     with pytest.raises(KeyboardInterrupt):
         generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0)
     assert not root.exists()
-    monkeypatch.setattr(metaworld_demos, "record_episode", real)
+    monkeypatch.setattr(expert_rollouts, "record_episode", real)
     generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0, resume=True)
     resumed = load(root, offsets=None)
     assert resumed.num_episodes == 2
@@ -120,3 +121,15 @@ def test_push_to_hub_uploads_the_dataset_at_root_under_the_hub_id(demo_root, mon
     monkeypatch.setattr(LeRobotDataset, "push_to_hub", lambda self, **kw: pushed.append((self.repo_id, self.root)))
     push_to_hub(demo_root, "someone/mw-demos")
     assert pushed == [("someone/mw-demos", demo_root)]
+
+
+def test_worker_processes_write_the_same_dataset_as_one_process(tmp_path):
+    kwargs = {"cameras": ["corner2"], "image_size": 32, "steps_after_success": 0}
+    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "one", **kwargs)
+    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "two", workers=2, **kwargs)
+    one, two = load(tmp_path / "one", offsets=None), load(tmp_path / "two", offsets=None)
+    assert [e["length"] for e in one.meta.episodes] == [e["length"] for e in two.meta.episodes]
+    assert list(one.meta.tasks.index) == list(two.meta.tasks.index)
+    for i in range(0, one.meta.total_frames, 17):
+        torch.testing.assert_close(one[i]["action"], two[i]["action"])
+        torch.testing.assert_close(one[i]["observation.state"], two[i]["observation.state"])

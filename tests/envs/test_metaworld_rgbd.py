@@ -101,7 +101,7 @@ def test_unknown_camera_is_refused():
 
 
 def test_expert_reaches_success_which_terminates_the_episode():
-    from dataset_tools.metaworld_demos import expert_policy
+    from dataset_tools.expert_rollouts import expert_policy
 
     env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=200)
     try:
