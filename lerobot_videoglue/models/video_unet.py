@@ -250,8 +250,9 @@ class ResBlock(nn.Module):
         return self.skip(x) + self.out_layers(h)
 
 
-class SpatialAttention(nn.Module):
-    """Residual multi-head self-attention over the H*W pixels of each frame; (B, C, T, H, W) -> same shape."""
+class _SelfAttention(nn.Module):
+    """Multi-head self-attention over token sequences (N, L, C) -> (N, L, C), after a GroupNorm of the feature map;
+    the output projection is zero-initialised, so a residual block built on it starts as the identity."""
 
     def __init__(self, channels: int, heads: int, groups: int):
         super().__init__()
@@ -259,26 +260,24 @@ class SpatialAttention(nn.Module):
         self.norm = nn.GroupNorm(groups, channels)
         self.qkv = nn.Linear(channels, 3 * channels)
         self.proj = zero_init(nn.Linear(channels, channels))
+
+    def attend(self, tokens: Tensor) -> Tensor:
+        q, k, v = rearrange(self.qkv(tokens), "n l (three heads d) -> three n heads l d", three=3, heads=self.heads)
+        return self.proj(rearrange(F.scaled_dot_product_attention(q, k, v), "n heads l d -> n l (heads d)"))
+
+
+class SpatialAttention(_SelfAttention):
+    """Residual multi-head self-attention over the H*W pixels of each frame; (B, C, T, H, W) -> same shape."""
 
     def forward(self, x: Tensor) -> Tensor:
         b, _, t, h, w = x.shape
-        tokens = rearrange(self.norm(x), "b c t h w -> (b t) (h w) c")
-        q, k, v = rearrange(self.qkv(tokens), "n l (three heads d) -> three n heads l d", three=3, heads=self.heads)
-        out = rearrange(F.scaled_dot_product_attention(q, k, v), "n heads l d -> n l (heads d)")
-        out = rearrange(self.proj(out), "(b t) (h w) c -> b c t h w", b=b, t=t, h=h, w=w)
-        return x + out
+        out = self.attend(rearrange(self.norm(x), "b c t h w -> (b t) (h w) c"))
+        return x + rearrange(out, "(b t) (h w) c -> b c t h w", b=b, t=t, h=h, w=w)
 
 
-class TemporalAttention(nn.Module):
+class TemporalAttention(_SelfAttention):
     """Residual multi-head self-attention over the T frames at each pixel, with sinusoidal frame positions added
     to its input; (B, C, T, H, W) -> same shape. Identity at init (zero output projection) and for T = 1."""
-
-    def __init__(self, channels: int, heads: int, groups: int):
-        super().__init__()
-        self.heads = heads
-        self.norm = nn.GroupNorm(groups, channels)
-        self.qkv = nn.Linear(channels, 3 * channels)
-        self.proj = zero_init(nn.Linear(channels, channels))
 
     def forward(self, x: Tensor) -> Tensor:
         b, c, t, h, w = x.shape
@@ -286,10 +285,7 @@ class TemporalAttention(nn.Module):
             return x
         tokens = rearrange(self.norm(x), "b c t h w -> (b h w) t c")
         tokens = tokens + timestep_embedding(torch.arange(t, device=x.device), c).to(tokens.dtype)
-        q, k, v = rearrange(self.qkv(tokens), "n l (three heads d) -> three n heads l d", three=3, heads=self.heads)
-        out = rearrange(F.scaled_dot_product_attention(q, k, v), "n heads l d -> n l (heads d)")
-        out = rearrange(self.proj(out), "(b h w) t c -> b c t h w", b=b, h=h, w=w)
-        return x + out
+        return x + rearrange(self.attend(tokens), "(b h w) t c -> b c t h w", b=b, h=h, w=w)
 
 
 class Downsample(nn.Module):
