@@ -4,8 +4,8 @@ Part 1 draws K = 8 candidates for B = 1 conditioning input with DDIM-10 from the
 once as `sample(num_samples=8)` (8 rows per U-Net call) and once as 8 calls of `sample(num_samples=1)`; the two
 are timed in alternation. Each case reports the fastest of its timed runs (the machine may be shared: other load
 only ever adds time) and the median; the speedup uses the fastest runs. Part 2 times one U-Net forward of the
-tiny config and of AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory: on CPU the process's peak resident set
-while the case ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are
+tiny config and of AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory, measured in one extra
+untimed run: on CPU the process's peak resident set while it ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are
 added when a GPU is visible (fp32 and bf16 autocast).
 
     python benchmarks/bench_sampling.py [--threads 2] [--repeats 7] [--skip-avdc-cpu] \
@@ -116,9 +116,12 @@ def bench_k_candidates(
     memory: dict[str, float] = {}
     for _ in range(repeats):
         for label, fn in (("batched", batched), ("sequential", sequential)):
-            with peak_memory(device) as mem:
-                times[label].append(_timed(fn, device))
-            memory[label] = max(memory.get(label, 0.0), mem["peak_mib"])
+            times[label].append(_timed(fn, device))
+    # Peak memory in separate runs: the resident-set poller's thread would otherwise share the GIL with timed runs.
+    for label, fn in (("batched", batched), ("sequential", sequential)):
+        with peak_memory(device) as mem:
+            fn()
+        memory[label] = mem["peak_mib"]
     batched_ms, sequential_ms = min(times["batched"]), min(times["sequential"])
     return {
         "case": name,
@@ -164,8 +167,9 @@ def bench_forward(
             return model(x, t, **cond)
 
     forward()
-    with peak_memory(device) as mem:
-        times = [_timed(forward, device) for _ in range(repeats)]
+    times = [_timed(forward, device) for _ in range(repeats)]
+    with peak_memory(device) as mem:  # separate run: the poller thread stays out of the timings
+        forward()
     return {
         "case": name,
         "device": device.type,

@@ -14,6 +14,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from dataset_tools.cli import setup_console_output
+from dataset_tools.episode import IMAGE_NAMES
 from dataset_tools.expert_rollouts import ExpertRollouts
 from dataset_tools.staging import StagedDataset
 from dataset_tools.writer import push_to_hub
@@ -22,7 +23,6 @@ from lerobot_videoglue.envs.metaworld_rgbd import META_WORLD_FPS
 from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks, task_descriptions
 
 log = logging.getLogger("videoglue-metaworld-demos")
-HWC = ["height", "width", "channels"]
 
 
 def demo_features(cameras: list[str], image_size: int) -> dict[str, dict]:
@@ -31,9 +31,9 @@ def demo_features(cameras: list[str], image_size: int) -> dict[str, dict]:
     features: dict[str, dict] = {}
     for cam in cameras:
         keys = feature_keys(cam)
-        features[keys["image"]] = {"dtype": "video", "shape": (s, s, 3), "names": HWC}
-        features[keys["depth"]] = {"dtype": "video", "shape": (s, s, 1), "names": HWC, "info": {"is_depth_map": True}}
-        features[keys["object_mask"]] = {"dtype": "image", "shape": (s, s, 1), "names": HWC}
+        features[keys["image"]] = {"dtype": "video", "shape": (s, s, 3), "names": IMAGE_NAMES}
+        features[keys["depth"]] = {"dtype": "video", "shape": (s, s, 1), "names": IMAGE_NAMES, "info": {"is_depth_map": True}}
+        features[keys["object_mask"]] = {"dtype": "image", "shape": (s, s, 1), "names": IMAGE_NAMES}
         features[keys["camera_matrix"]] = {"dtype": "float32", "shape": (3, 4), "names": ["row", "col"]}
     features["observation.state"] = {"dtype": "float32", "shape": (4,), "names": ["x", "y", "z", "gripper"]}
     features["action"] = {"dtype": "float32", "shape": (4,), "names": ["dx", "dy", "dz", "gripper"]}

@@ -15,6 +15,7 @@ class ReadEpisode:
     task: str
     length: int
     arrays: dict[str, np.ndarray]  # feature -> (T, ...); video frames as (T, H, W, C) in [0, 255]
+    video_keys: frozenset[str]  # the lossy features, compared within codec noise
 
 
 def read_back(root: Path, repo_id: str = "local/test") -> tuple[LeRobotDataset, list[ReadEpisode]]:
@@ -36,13 +37,18 @@ def read_back(root: Path, repo_id: str = "local/test") -> tuple[LeRobotDataset, 
     for number in sorted(per_episode):
         arrays = {k: np.stack(v) for k, v in per_episode[number]["arrays"].items()}
         episodes.append(ReadEpisode(sources[number] if sources else "", per_episode[number]["task"],
-                                    len(next(iter(arrays.values()))), arrays))
+                                    len(next(iter(arrays.values()))), arrays, frozenset(ds.meta.video_keys)))
     return ds, episodes
 
 
 def same_episodes(a: list[ReadEpisode], b: list[ReadEpisode], atol: float = 3.0) -> bool:
-    """Same tasks, lengths and (within codec noise) the same frames and values, in the same order."""
+    """Same tasks, lengths, frames within codec noise (`atol` on [0, 255] video keys) and exactly equal values of
+    every other feature, in the same order."""
     if [(e.task, e.length) for e in a] != [(e.task, e.length) for e in b]:
         return False
-    return all(x.arrays.keys() == y.arrays.keys() and all(np.allclose(x.arrays[k], y.arrays[k], atol=atol)
-                                                         for k in x.arrays) for x, y in zip(a, b, strict=True))
+
+    def same(key: str, x: np.ndarray, y: np.ndarray) -> bool:
+        return bool(np.allclose(x, y, atol=atol)) if key in a[0].video_keys else np.array_equal(x, y)
+
+    return all(x.arrays.keys() == y.arrays.keys() and all(same(k, x.arrays[k], y.arrays[k]) for k in x.arrays)
+               for x, y in zip(a, b, strict=True))
