@@ -74,16 +74,28 @@ def make_calvin(split: Path, segments: int, length: int) -> None:
     split.mkdir(parents=True)
     total = segments * length
     for t in range(total):
-        np.savez(split / f"episode_{t:07d}.npz", rgb_static=scene(t, 200, 200, 0), rgb_gripper=scene(t, 84, 84, 1),
-                 depth_static=np.full((200, 200), 1.0 + 0.001 * t, np.float32),
-                 depth_gripper=np.full((84, 84), 0.2 + 0.001 * t, np.float32), actions=np.zeros(7),
-                 rel_actions=np.zeros(7), robot_obs=np.zeros(15), scene_obs=np.zeros(24))
+        np.savez(
+            split / f"episode_{t:07d}.npz",
+            rgb_static=scene(t, 200, 200, 0),
+            rgb_gripper=scene(t, 84, 84, 1),
+            depth_static=np.full((200, 200), 1.0 + 0.001 * t, np.float32),
+            depth_gripper=np.full((84, 84), 0.2 + 0.001 * t, np.float32),
+            actions=np.zeros(7),
+            rel_actions=np.zeros(7),
+            robot_obs=np.zeros(15),
+            scene_obs=np.zeros(24),
+        )
     np.save(split / "ep_start_end_ids.npy", np.array([[0, total - 1]]))
     (split / "lang_annotations").mkdir()
     spans = [(s * length, (s + 1) * length - 1) for s in range(segments)]
-    np.save(split / "lang_annotations" / "auto_lang_ann.npy", {
-        "language": {"ann": [f"open the drawer {s}" for s in range(segments)], "task": ["open_drawer"] * segments},
-        "info": {"indx": spans, "episodes": []}}, allow_pickle=True)
+    np.save(
+        split / "lang_annotations" / "auto_lang_ann.npy",
+        {
+            "language": {"ann": [f"open the drawer {s}" for s in range(segments)], "task": ["open_drawer"] * segments},
+            "info": {"indx": spans, "episodes": []},
+        },
+        allow_pickle=True,
+    )
 
 
 def make_avdc(root: Path, episodes: int, length: int) -> None:
@@ -103,12 +115,23 @@ def make_avdc(root: Path, episodes: int, length: int) -> None:
 def make_generic(folder: Path, count: int, length: int) -> Path:
     folder.mkdir(parents=True)
     for i in range(count):
-        np.savez(folder / f"ep{i}.npz", rgb=np.stack([scene(t, 128, 128, i) for t in range(length)]),
-                 state=np.zeros((length, 8), np.float32), actions=np.zeros((length, 7), np.float32),
-                 language=np.array(f"stack the cups {i}"))
+        np.savez(
+            folder / f"ep{i}.npz",
+            rgb=np.stack([scene(t, 128, 128, i) for t in range(length)]),
+            state=np.zeros((length, 8), np.float32),
+            actions=np.zeros((length, 7), np.float32),
+            language=np.array(f"stack the cups {i}"),
+        )
     mapping = folder.parent / "map.json"
-    mapping.write_text(json.dumps({"fps": 10, "task": "language", "features": {
-        "observation.images.front": "rgb", "observation.state": "state", "action": "actions"}}))
+    mapping.write_text(
+        json.dumps(
+            {
+                "fps": 10,
+                "task": "language",
+                "features": {"observation.images.front": "rgb", "observation.state": "state", "action": "actions"},
+            }
+        )
+    )
     return mapping
 
 
@@ -121,8 +144,9 @@ def dataloader_speed(root: Path, observation: list[int], action: list[int] | Non
     if action is not None:
         delta["action"] = [o / meta.fps for o in action]
     ds = LeRobotDataset("local/bench", root=root, video_backend="pyav", delta_timestamps=delta)
-    loader = torch.utils.data.DataLoader(ds, batch_size=8, shuffle=True, num_workers=2,
-                                         generator=torch.Generator().manual_seed(0))
+    loader = torch.utils.data.DataLoader(
+        ds, batch_size=8, shuffle=True, num_workers=2, generator=torch.Generator().manual_seed(0)
+    )
     iterator = iter(loader)
     batch = next(iterator)  # worker start-up and first decode are not counted
     start, samples = time.perf_counter(), 0
@@ -135,8 +159,14 @@ def dataloader_speed(root: Path, observation: list[int], action: list[int] | Non
         samples += len(batch["index"])
     seconds = time.perf_counter() - start
     shapes = {k: list(v.shape) for k, v in batch.items() if hasattr(v, "shape") and k.startswith(("obs", "act"))}
-    return {"samples": samples, "seconds": round(seconds, 2), "samples_per_s": round(samples / seconds, 1),
-            "observation_offsets": observation, "action_offsets": action, "batch_shapes": shapes}
+    return {
+        "samples": samples,
+        "seconds": round(seconds, 2),
+        "samples_per_s": round(samples / seconds, 1),
+        "observation_offsets": observation,
+        "action_offsets": action,
+        "batch_shapes": shapes,
+    }
 
 
 def main() -> None:
@@ -149,6 +179,7 @@ def main() -> None:
     parser.add_argument("--batches", type=int, default=30, help="dataloader batches timed per dataset")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/bench_convert.json"))
     args = parser.parse_args()
+
     def n(count: int) -> int:
         return max(2, round(count * args.scale))
 
@@ -164,40 +195,60 @@ def main() -> None:
         print(f"inputs written in {time.perf_counter() - inputs_start:.0f} s")
         jobs = {
             "videos (240x320 mp4 -> 128x128)": lambda root, w: convert_videos(
-                tmp / "clips", root, "local/bench", size=(128, 128), workers=w),
+                tmp / "clips", root, "local/bench", size=(128, 128), workers=w
+            ),
             "bridge (480x640 jpg -> 128x128)": lambda root, w: convert_episodes(
-                "bridge", tmp / "bridge", root, "local/bench", size=(128, 128), resize_mode="squash", workers=w),
+                "bridge", tmp / "bridge", root, "local/bench", size=(128, 128), resize_mode="squash", workers=w
+            ),
             "calvin (200x200 + 84x84, 2 depth)": lambda root, w: convert_episodes(
-                "calvin", tmp / "calvin" / "training", root, "local/bench", workers=w),
+                "calvin", tmp / "calvin" / "training", root, "local/bench", workers=w
+            ),
             "avdc (3 cameras 128x128 png)": lambda root, w: convert_episodes(
-                "avdc", tmp / "avdc", root, "local/bench", workers=w),
+                "avdc", tmp / "avdc", root, "local/bench", workers=w
+            ),
             "generic (npz 128x128)": lambda root, w: convert_episodes(
-                "generic", tmp / "generic", root, "local/bench", mapping=mapping, workers=w,
-                options=LayoutOptions()),
+                "generic", tmp / "generic", root, "local/bench", mapping=mapping, workers=w, options=LayoutOptions()
+            ),
         }
         for name, job in jobs.items():
             for workers in (0, 1, 2):
                 root = tmp / "out" / f"{name.split()[0]}-{workers}"
                 summary = job(root, workers)
-                rows.append({"converter": name, "workers": workers, "episodes": summary.episodes,
-                             "frames": summary.frames, "seconds": round(summary.seconds, 2),
-                             "frames_per_s": round(summary.frames_per_s, 1)})
-                print(f"{name:<36} workers={workers}: {summary.episodes} episodes, {summary.frames} frames, "
-                      f"{summary.seconds:.1f} s, {summary.frames_per_s:.1f} frames/s", flush=True)
+                rows.append(
+                    {
+                        "converter": name,
+                        "workers": workers,
+                        "episodes": summary.episodes,
+                        "frames": summary.frames,
+                        "seconds": round(summary.seconds, 2),
+                        "frames_per_s": round(summary.frames_per_s, 1),
+                    }
+                )
+                print(
+                    f"{name:<36} workers={workers}: {summary.episodes} episodes, {summary.frames} frames, "
+                    f"{summary.seconds:.1f} s, {summary.frames_per_s:.1f} frames/s",
+                    flush=True,
+                )
         loaders["avdc on videos"] = dataloader_speed(tmp / "out" / "videos-2", list(range(8)), None, args.batches)
-        loaders["videoglue on bridge"] = dataloader_speed(tmp / "out" / "bridge-2", [0, 16, 20, 24],
-                                                          list(range(4)), args.batches)
+        loaders["videoglue on bridge"] = dataloader_speed(
+            tmp / "out" / "bridge-2", [0, 16, 20, 24], list(range(4)), args.batches
+        )
     print(f"\n{'converter':<36} {'workers':>7} {'episodes':>8} {'frames':>7} {'seconds':>8} {'frames/s':>9}")
     for row in rows:
-        print(f"{row['converter']:<36} {row['workers']:>7} {row['episodes']:>8} {row['frames']:>7} "
-              f"{row['seconds']:>8} {row['frames_per_s']:>9}")
+        print(
+            f"{row['converter']:<36} {row['workers']:>7} {row['episodes']:>8} {row['frames']:>7} "
+            f"{row['seconds']:>8} {row['frames_per_s']:>9}"
+        )
     print(f"\n{'dataloader (batch 8, 2 workers)':<36} {'obs offsets':>16} {'action':>8} {'samples/s':>10}")
     for name, result in loaders.items():
-        print(f"{name:<36} {result['observation_offsets']!s:>16} {result['action_offsets']!s:>8} "
-              f"{result['samples_per_s']:>10}")
+        print(
+            f"{name:<36} {result['observation_offsets']!s:>16} {result['action_offsets']!s:>8} "
+            f"{result['samples_per_s']:>10}"
+        )
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"rows": rows, "dataloader": loaders, "cpu_count": os.cpu_count(),
-                                    "scale": args.scale}, indent=1))
+    args.out.write_text(
+        json.dumps({"rows": rows, "dataloader": loaders, "cpu_count": os.cpu_count(), "scale": args.scale}, indent=1)
+    )
 
 
 if __name__ == "__main__":

@@ -29,23 +29,40 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/bench_demos.json"))
     args = parser.parse_args()
     rows = []
-    settings = [(cams, int(w)) for cams in (["corner2"], ["corner", "corner2", "corner3"])
-                for w in args.workers.split(",")]
+    settings = [
+        (cams, int(w)) for cams in (["corner2"], ["corner", "corner2", "corner3"]) for w in args.workers.split(",")
+    ]
     for cameras, workers in settings:
         with tempfile.TemporaryDirectory() as tmp:
-            r = generate_demos(args.tasks.split(","), args.episodes, Path(tmp) / "ds", cameras, args.image_size,
-                               workers=workers)
-        rows.append({"cameras": len(cameras), "workers": workers, "episodes": sum(r.episodes.values()),
-                     "frames": r.frames, "seconds": round(r.seconds, 2), "frames_per_s": round(r.frames_per_second, 1),
-                     "camera_frames_per_s": round(r.frames_per_second * len(cameras), 1)})
-    print(f"{'cameras':>8} {'workers':>8} {'episodes':>9} {'frames':>7} {'seconds':>8} {'frames/s':>9} "
-          f"{'cam-frames/s':>13}")
+            r = generate_demos(
+                args.tasks.split(","), args.episodes, Path(tmp) / "ds", cameras, args.image_size, workers=workers
+            )
+        rows.append(
+            {
+                "cameras": len(cameras),
+                "workers": workers,
+                "episodes": sum(r.episodes.values()),
+                "frames": r.frames,
+                "seconds": round(r.seconds, 2),
+                "frames_per_s": round(r.frames_per_second, 1),
+                "camera_frames_per_s": round(r.frames_per_second * len(cameras), 1),
+            }
+        )
+    print(
+        f"{'cameras':>8} {'workers':>8} {'episodes':>9} {'frames':>7} {'seconds':>8} {'frames/s':>9} "
+        f"{'cam-frames/s':>13}"
+    )
     for row in rows:
-        print(f"{row['cameras']:>8} {row['workers']:>8} {row['episodes']:>9} {row['frames']:>7} {row['seconds']:>8} "
-              f"{row['frames_per_s']:>9} {row['camera_frames_per_s']:>13}")
+        print(
+            f"{row['cameras']:>8} {row['workers']:>8} {row['episodes']:>9} {row['frames']:>7} {row['seconds']:>8} "
+            f"{row['frames_per_s']:>9} {row['camera_frames_per_s']:>13}"
+        )
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"image_size": args.image_size, "tasks": args.tasks, "rows": rows,
-                                    "cpu_count": os.cpu_count()}, indent=1))
+    args.out.write_text(
+        json.dumps(
+            {"image_size": args.image_size, "tasks": args.tasks, "rows": rows, "cpu_count": os.cpu_count()}, indent=1
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -4,9 +4,11 @@ Part 1 draws K = 8 candidates for B = 1 conditioning input with DDIM-10 from the
 once as `sample(num_samples=8)` (8 rows per U-Net call) and once as 8 calls of `sample(num_samples=1)`; the two
 are timed in alternation. Each case reports the fastest of its timed runs (the machine may be shared: other load
 only ever adds time) and the median; the speedup uses the fastest runs. Part 2 times one U-Net forward of the
-tiny config and of AVDC's Meta-World config (B = 1, T = 7). Each row records peak memory, measured in one extra
-untimed run: on CPU the process's peak resident set while it ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are
-added when a GPU is visible (fp32 and bf16 autocast).
+tiny config and of AVDC's Meta-World config (B = 1, T = 7), and of the tiny image model at B = 1, 2, 4, 8 (timed
+in alternation) with a fitted cost model ms(B) = fixed + per_row * B, which bounds what batching K candidates
+gains. Each row records peak memory, measured in one extra untimed run: on CPU the process's peak resident set
+while it ran (sampled every 2 ms, MiB), on CUDA `torch.cuda.max_memory_allocated` (MiB). CUDA rows are added when
+a GPU is visible (fp32 and bf16 autocast).
 
     python benchmarks/bench_sampling.py [--threads 2] [--repeats 7] [--skip-avdc-cpu] \
         [--out benchmarks/results/bench_sampling.json]
@@ -185,6 +187,59 @@ def bench_forward(
     }
 
 
+def bench_batch_sweep(
+    name: str,
+    config: VideoUNetConfig,
+    size: int,
+    device: torch.device,
+    repeats: int,
+    batches: tuple[int, ...] = (1, 2, 4, 8),
+) -> dict[str, object]:
+    """Fastest forward time of one model at each batch size B, the sizes timed in alternation (so that load drifting
+    on a shared machine hits all of them alike), and a least-squares fit ms(B) = fixed + per_row * B. Batching K
+    candidates only saves the fixed part (per-call overhead), so k * ms(1) / ms(k) is the speedup a batched
+    K-candidate sampler can reach over k sequential ones."""
+    model = VideoUNet(config).to(device).eval()
+    g = torch.Generator().manual_seed(0)
+    inputs = {
+        b: (
+            torch.randn(b, config.in_channels, config.num_frames, size, size, generator=g).to(device),
+            torch.full((b,), 50, device=device),
+            _conditioning(config, b, size, device),
+        )
+        for b in batches
+    }
+
+    def forward(b: int) -> Callable[[], torch.Tensor]:
+        x, t, cond = inputs[b]
+        return lambda: model(x, t, **cond)
+
+    times: dict[int, list[float]] = {b: [] for b in batches}
+    with torch.no_grad():
+        for b in batches:
+            forward(b)()
+        for _ in range(repeats):
+            for b in batches:
+                times[b].append(_timed(forward(b), device))
+    fastest = [min(times[b]) for b in batches]
+    mean_b, mean_t = statistics.fmean(batches), statistics.fmean(fastest)
+    per_row = sum((b - mean_b) * (t - mean_t) for b, t in zip(batches, fastest, strict=True)) / sum(
+        (b - mean_b) ** 2 for b in batches
+    )
+    k = batches[-1]
+    return {
+        "case": name,
+        "device": device.type,
+        "size": size,
+        "ms_by_batch": {b: round(t, 2) for b, t in zip(batches, fastest, strict=True)},
+        "median_ms_by_batch": {b: round(statistics.median(times[b]), 2) for b in batches},
+        "fixed_ms": round(mean_t - per_row * mean_b, 2),
+        "per_row_ms": round(per_row, 2),
+        "rows": k,
+        "forward_speedup": round(k * fastest[0] / fastest[-1], 2),
+    }
+
+
 def _table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
     """Print rows as a fixed-width table; columns are (header, key, width); the first column is left-aligned."""
     print(f"\n{title}")
@@ -195,7 +250,7 @@ def _table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) ->
         print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
 
 
-def print_tables(sampling: list[dict], forwards: list[dict]) -> None:
+def print_tables(sampling: list[dict], forwards: list[dict], cost_model: dict) -> None:
     for rows in (sampling, forwards):
         for r in rows:
             r["hw"] = f"{r['size']}x{r['size']}"
@@ -232,6 +287,12 @@ def print_tables(sampling: list[dict], forwards: list[dict]) -> None:
         ],
         forwards,
     )
+    print(
+        f"\nCost model of one {cost_model['case']} forward on {cost_model['device']} (fastest ms by batch size "
+        f"{cost_model['ms_by_batch']}): ms(B) = {cost_model['fixed_ms']} + {cost_model['per_row_ms']} * B; one "
+        f"forward of {cost_model['rows']} rows is {cost_model['forward_speedup']}x faster than {cost_model['rows']} "
+        "forwards of 1 row"
+    )
 
 
 def main() -> None:
@@ -255,6 +316,7 @@ def main() -> None:
         bench_k_candidates("tiny T=1 + CFG w=1", tiny_image, 32, cpu, args.repeats, guidance=1.0),
         bench_k_candidates("tiny T=7 (AVDC mode)", tiny_video, 32, cpu, args.repeats),
     ]
+    cost_model = bench_batch_sweep("tiny T=1", tiny_image, 32, cpu, args.repeats * 4)
     forwards = [bench_forward("tiny T=7", tiny_video, 32, 1, cpu, args.repeats * 4)]
     if not args.skip_avdc_cpu:
         forwards.append(bench_forward("AVDC Meta-World T=7", avdc, 128, 1, cpu, args.avdc_repeats))
@@ -273,7 +335,7 @@ def main() -> None:
                 bench_forward("AVDC Meta-World T=7", avdc, 128, 8, gpu, args.repeats, autocast),
             ]
 
-    print_tables(sampling, forwards)
+    print_tables(sampling, forwards, cost_model)
     environment = {
         "torch": torch.__version__,
         "python": platform.python_version(),
@@ -285,7 +347,12 @@ def main() -> None:
         "gpu": torch.cuda.get_device_name() if torch.cuda.is_available() else None,
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"environment": environment, "sampling": sampling, "forward": forwards}, indent=1))
+    args.out.write_text(
+        json.dumps(
+            {"environment": environment, "sampling": sampling, "forward": forwards, "cpu_cost_model": cost_model},
+            indent=1,
+        )
+    )
     print(f"\nwrote {args.out}")
 
 

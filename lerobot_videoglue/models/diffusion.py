@@ -9,7 +9,9 @@ Data x0 is expected in [-1, 1] (predicted x0 is clipped there by default).
 The denoiser protocol: `model(x_t, t, **model_kwargs)` with x_t (B, ...) and t (B,) int64 returns a tensor shaped
 like x_t holding the `objective` prediction. For guided sampling it is also called with `drop_cond` (B,) bool,
 True on the rows that must ignore their condition (`VideoUNet` follows this protocol). Sample with the model in
-eval mode (the EMA copy is), otherwise it drops conditions at random.
+eval mode (the EMA copy is), otherwise it drops conditions at random. A denoiser may also define
+`encode_condition(model_kwargs) -> model_kwargs` for work that depends on the conditioning alone: `sample` calls it
+once on the B input rows, before repeating them K times, and passes its result at every step.
 """
 
 from __future__ import annotations
@@ -259,7 +261,11 @@ class GaussianDiffusion(nn.Module):
             raise ValueError(f"sampler must be 'ddpm' or 'ddim', got {sampler!r}")
         device = self.alpha.device
         full_shape = (shape[0] * num_samples, *shape[1:])
-        kwargs = _repeat_kwargs(model_kwargs or {}, num_samples)
+        kwargs = model_kwargs or {}
+        encode_condition = getattr(model, "encode_condition", None)
+        if encode_condition is not None:
+            kwargs = encode_condition(kwargs)
+        kwargs = _repeat_kwargs(kwargs, num_samples)
         if noise is None:
             x = torch.randn(full_shape, generator=generator, device=device)
         elif tuple(noise.shape) != full_shape:

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import torch
 import torch.nn.functional as F
@@ -320,7 +320,7 @@ class EmbedSequential(nn.ModuleList):
 
 
 class ConditionEmbedding(nn.Module):
-    """Text conditioning -> (B, E) vector added to the timestep embedding; zero where the condition is dropped.
+    """Text conditioning -> (B, E) vector added to the timestep embedding (the U-Net zeroes it on dropped rows).
 
     'perceiver': tokens (B, L, cond_dim), mask (B, L) -> Perceiver latents -> Linear -> mean over latents.
     'vector':    (B, cond_dim) -> Linear.
@@ -347,22 +347,19 @@ class ConditionEmbedding(nn.Module):
         else:
             self.proj = nn.Linear(config.cond_dim, emb_dim)
 
-    def forward(self, text: Tensor, mask: Tensor | None, drop: Tensor) -> Tensor:
+    def forward(self, text: Tensor, mask: Tensor | None) -> Tensor:
         if self.perceiver is not None:
             if text.ndim != 3 or text.shape[-1] != self.cond_dim:
                 raise ValueError(
                     f"text_pooling='perceiver' expects text tokens (B, L, cond_dim={self.cond_dim}), "
                     f"got {tuple(text.shape)}"
                 )
-            emb = self.proj(self.perceiver(text, mask)).mean(dim=1)
-        else:
-            if text.ndim != 2 or text.shape[-1] != self.cond_dim:
-                raise ValueError(
-                    f"text_pooling='vector' expects one text vector (B, cond_dim={self.cond_dim}), "
-                    f"got {tuple(text.shape)}"
-                )
-            emb = self.proj(text)
-        return torch.where(rearrange(drop, "b -> b 1"), torch.zeros_like(emb), emb)
+            return self.proj(self.perceiver(text, mask)).mean(dim=1)
+        if text.ndim != 2 or text.shape[-1] != self.cond_dim:
+            raise ValueError(
+                f"text_pooling='vector' expects one text vector (B, cond_dim={self.cond_dim}), got {tuple(text.shape)}"
+            )
+        return self.proj(text)
 
 
 class VideoUNet(nn.Module):
@@ -376,7 +373,10 @@ class VideoUNet(nn.Module):
             None only for text_pooling='none'.
         drop_cond: (B,) bool, True = drop the text condition for that row (the unconditional branch of CFG).
             None: in training mode each row is dropped with probability cond_drop_prob; in eval mode none are.
+        cond_emb: (B, 4 * base_channels) the text's embedding from `encode_condition`, instead of `text`.
     Returns (B, out_channels, T, H, W).
+
+    The model runs in the dtype of its weights (fp32, bf16 autocast, or weights and inputs cast to bf16).
     """
 
     def __init__(self, config: VideoUNetConfig):
@@ -438,6 +438,16 @@ class VideoUNet(nn.Module):
             zero_init(FactorizedConv3d(ch, out_channels, temporal=temporal)),
         )
 
+    def encode_condition(self, model_kwargs: dict[str, Any]) -> dict[str, Any]:
+        """Sampling hook of the diffusion core: `text` (and `text_mask`) -> their (B, 4 * base_channels) embedding
+        `cond_emb`, the same at every denoising step and for every candidate, so the sampler computes it once per
+        call on the B input rows instead of once per step on B * K rows. Other entries pass through."""
+        if self.cond_embed is None or model_kwargs.get("text") is None:
+            return model_kwargs
+        kwargs = dict(model_kwargs)
+        text, mask = kwargs.pop("text"), kwargs.pop("text_mask", None)
+        return {**kwargs, "cond_emb": self.cond_embed(text, mask)}
+
     def _run(self, block: EmbedSequential, h: Tensor, emb: Tensor) -> Tensor:
         if self.config.gradient_checkpointing and self.training and torch.is_grad_enabled():
             return checkpoint(block, h, emb, use_reentrant=False)
@@ -451,6 +461,7 @@ class VideoUNet(nn.Module):
         text: Tensor | None = None,
         text_mask: Tensor | None = None,
         drop_cond: Tensor | None = None,
+        cond_emb: Tensor | None = None,
     ) -> Tensor:
         c = self.config
         if x.ndim != 5 or x.shape[1] != c.in_channels:
@@ -470,19 +481,29 @@ class VideoUNet(nn.Module):
         if t.shape != (b,):
             raise ValueError(f"t must be (B,) = ({b},), got {tuple(t.shape)}")
 
-        emb = self.time_embed(timestep_embedding(t, c.base_channels))
-        if self.cond_embed is not None:
-            if text is None:
-                raise ValueError(f"text_pooling={c.text_pooling!r} needs `text`; pass drop_cond to go unconditional")
+        emb = self.time_embed(timestep_embedding(t, c.base_channels).to(x.dtype))
+        if self.cond_embed is None:
+            if text is not None or cond_emb is not None:
+                raise ValueError("text_pooling='none' builds an unconditional model; got `text` or `cond_emb`")
+        else:
+            if (text is None) == (cond_emb is None):
+                raise ValueError(
+                    f"text_pooling={c.text_pooling!r} needs exactly one of `text` or `cond_emb`; "
+                    "pass drop_cond to go unconditional"
+                )
+            if cond_emb is None:
+                cond_emb = self.cond_embed(text, text_mask)
+            elif cond_emb.shape != emb.shape:
+                raise ValueError(
+                    f"cond_emb must be (B, 4 * base_channels) = {tuple(emb.shape)}, got {tuple(cond_emb.shape)}"
+                )
             if drop_cond is None:
                 drop_cond = (
                     torch.rand(b, device=x.device) < c.cond_drop_prob
                     if self.training
                     else torch.zeros(b, dtype=torch.bool, device=x.device)
                 )
-            emb = emb + self.cond_embed(text, text_mask, drop_cond)
-        elif text is not None:
-            raise ValueError("text_pooling='none' builds an unconditional model; got a `text` argument")
+            emb = emb + torch.where(rearrange(drop_cond, "b -> b 1"), torch.zeros_like(cond_emb), cond_emb)
 
         h = torch.cat([x, repeat(cond_frame, "b c h w -> b c t h w", t=frames)], dim=1)
         skips = []

@@ -115,6 +115,29 @@ def test_k_samples_give_b_times_k_distinct_rows_equal_to_sequential_calls() -> N
         assert torch.allclose(alone[0], batched[row], atol=1e-4)
 
 
+def test_the_text_condition_is_encoded_once_per_sampling_call_with_the_same_result() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=1)).eval()
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in model.parameters():
+            p.add_(torch.randn(p.shape, generator=g) * 0.05)
+    calls = []
+    model.cond_embed.perceiver.register_forward_hook(lambda module, args, out: calls.append(out.shape[0]))
+    diffusion, b, k = GaussianDiffusion(), 2, 3
+    kwargs = {
+        "cond_frame": torch.rand(b, 3, 8, 8) * 2 - 1,
+        "text": torch.randn(b, 5, 32),
+        "text_mask": torch.tensor([[True] * 5, [True] * 3 + [False] * 2]),
+    }
+    noise = torch.randn(b * k, 3, 1, 8, 8, generator=torch.Generator().manual_seed(5))
+    args = {"steps": 4, "num_samples": k, "noise": noise, "guidance_weight": 1.5}
+    encoded_once = diffusion.sample(model, (b, 3, 1, 8, 8), kwargs, **args)
+    assert calls == [b]
+    every_step = diffusion.sample(CallCounter(model), (b, 3, 1, 8, 8), kwargs, **args)  # hides encode_condition
+    assert calls == [b] + [2 * b * k] * 4
+    assert torch.allclose(encoded_once, every_step, atol=1e-5)
+
+
 def test_sampling_is_reproducible_under_a_generator() -> None:
     model, diffusion = _randomized_unet(1), GaussianDiffusion()
     kwargs = {"cond_frame": torch.zeros(1, 3, 8, 8), "text": torch.ones(1, 8)}

@@ -92,6 +92,24 @@ def test_training_mode_drops_the_condition_with_its_probability() -> None:
     assert 16 <= int(is_uncond.sum()) <= 48
 
 
+def test_encoded_condition_gives_the_text_path_and_is_dropped_like_it() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
+    _randomize(model)
+    inputs = _inputs(3, 2, size=8)
+    encoded = model.encode_condition(inputs)
+    assert "text" not in encoded and "text_mask" not in encoded and encoded["cond_emb"].shape == (3, 64)
+    drop = torch.tensor([False, True, False])
+    with torch.no_grad():
+        assert torch.allclose(model(**encoded), model(**inputs), atol=1e-6)
+        assert torch.allclose(model(**encoded, drop_cond=drop), model(**inputs, drop_cond=drop), atol=1e-6)
+        unconditional = model(**dict(encoded, cond_emb=torch.randn(3, 64)), drop_cond=torch.ones(3, dtype=torch.bool))
+        assert torch.allclose(unconditional[1], model(**encoded, drop_cond=drop)[1], atol=1e-6)
+    with pytest.raises(ValueError, match="exactly one of `text` or `cond_emb`"):
+        model(**inputs, cond_emb=encoded["cond_emb"])
+    with pytest.raises(ValueError, match="cond_emb must be"):
+        model(**dict(encoded, cond_emb=torch.randn(3, 32)))
+
+
 def test_gradient_checkpointing_gives_the_same_gradients() -> None:
     grads = []
     for checkpointing in (False, True):
@@ -112,6 +130,18 @@ def test_forward_and_backward_under_bf16_autocast_on_cpu() -> None:
     assert out.shape == (2, 3, 2, 8, 8) and torch.isfinite(out).all()
     out.float().square().mean().backward()
     assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+
+
+def test_bf16_weights_run_in_bf16_close_to_fp32() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
+    _randomize(model)
+    inputs = _inputs(2, 2, size=8)
+    half = {k: v.bfloat16() if v.is_floating_point() else v for k, v in inputs.items()}
+    with torch.no_grad():
+        reference = model(**inputs)
+        out = model.to(torch.bfloat16)(**half)
+    assert out.dtype == torch.bfloat16
+    assert (out.float() - reference).norm() / reference.norm() < 0.05
 
 
 def test_tiny_and_avdc_metaworld_configs_are_constructible() -> None:
