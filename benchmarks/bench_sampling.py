@@ -87,6 +87,15 @@ def _conditioning(config: VideoUNetConfig, b: int, size: int, device: torch.devi
     }
 
 
+def _forward_inputs(
+    config: VideoUNetConfig, b: int, size: int, device: torch.device
+) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
+    """(x_t, t, conditioning) for one U-Net forward of b rows at noise level t = 50."""
+    g = torch.Generator().manual_seed(0)
+    x = torch.randn(b, config.in_channels, config.num_frames, size, size, generator=g).to(device)
+    return x, torch.full((b,), 50, device=device), _conditioning(config, b, size, device)
+
+
 def bench_k_candidates(
     name: str,
     config: VideoUNetConfig,
@@ -158,10 +167,7 @@ def bench_forward(
     autocast: bool = False,
 ) -> dict[str, object]:
     model = VideoUNet(config).to(device).eval()
-    g = torch.Generator().manual_seed(0)
-    x = torch.randn(batch, config.in_channels, config.num_frames, size, size, generator=g).to(device)
-    t = torch.full((batch,), 50, device=device)
-    cond = _conditioning(config, batch, size, device)
+    x, t, cond = _forward_inputs(config, batch, size, device)
     amp = torch.autocast(device.type, dtype=torch.bfloat16) if autocast else nullcontext()
 
     def forward() -> torch.Tensor:
@@ -200,15 +206,7 @@ def bench_batch_sweep(
     candidates only saves the fixed part (per-call overhead), so k * ms(1) / ms(k) is the speedup a batched
     K-candidate sampler can reach over k sequential ones."""
     model = VideoUNet(config).to(device).eval()
-    g = torch.Generator().manual_seed(0)
-    inputs = {
-        b: (
-            torch.randn(b, config.in_channels, config.num_frames, size, size, generator=g).to(device),
-            torch.full((b,), 50, device=device),
-            _conditioning(config, b, size, device),
-        )
-        for b in batches
-    }
+    inputs = {b: _forward_inputs(config, b, size, device) for b in batches}
 
     def forward(b: int) -> Callable[[], torch.Tensor]:
         x, t, cond = inputs[b]
