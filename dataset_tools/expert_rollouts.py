@@ -15,29 +15,23 @@ from typing import Any, Self
 
 import numpy as np
 
-from lerobot_videoglue.envs.configuration_metaworld_rgbd import feature_keys
+from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys, env_key
+from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
 Frame = dict[str, Any]
 Rollout = tuple[int, list[Frame], bool]  # seed, frames, solved
 
 
-def expert_policy(task: str) -> Any:
-    """Meta-World's scripted expert for a task (an object with `get_action(obs39) -> (4,)`)."""
-    from metaworld.policies import ENV_POLICY_MAP
-
-    return ENV_POLICY_MAP[task]()
-
-
 def frame_from_observation(obs: dict[str, Any], cameras: Sequence[str]) -> Frame:
     """Env observation -> the dataset's observation features for one frame (no action, no task yet)."""
-    frame: Frame = {"observation.state": obs["agent_pos"].astype(np.float32)}
+    frame: Frame = {STATE_KEY: obs["agent_pos"].astype(np.float32)}
     for cam in cameras:
-        keys = feature_keys(cam)
-        frame[keys["image"]] = obs["pixels"][cam]
-        frame[keys["depth"]] = obs[f"depth.{cam}"][..., None]
-        frame[keys["object_mask"]] = obs[f"object_mask.{cam}"][..., None].astype(np.uint16)
-        frame[keys["camera_matrix"]] = obs[f"camera_matrix.{cam}"]
+        keys = camera_keys(cam)
+        frame[keys.image] = obs["pixels"][cam]
+        frame[keys.depth] = obs[env_key(keys.depth)][..., None]
+        frame[keys.object_mask] = obs[env_key(keys.object_mask)][..., None].astype(np.uint16)
+        frame[keys.camera_matrix] = obs[env_key(keys.camera_matrix)]
     return frame
 
 
@@ -47,12 +41,11 @@ def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int) -
     The episode ends `steps_after_success` steps after the task is first solved, or at the env's episode length.
     Returns the frames and whether the task was solved.
     """
-    policy = expert_policy(env.task)
     obs, _ = env.reset(seed=seed)
     frames: list[Frame] = []
     solved_at: int | None = None
     for t in range(env._max_episode_steps):
-        action = np.clip(policy.get_action(env.raw_observation), -1.0, 1.0).astype(np.float32)
+        action = expert_action(env.task, env.raw_observation)
         frame = frame_from_observation(obs, env.cameras)
         obs, reward, _, _, info = env.step(action)
         solved_at = t if solved_at is None and info["is_success"] else solved_at

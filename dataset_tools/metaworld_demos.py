@@ -18,7 +18,7 @@ from dataset_tools.episode import IMAGE_NAMES
 from dataset_tools.expert_rollouts import ExpertRollouts
 from dataset_tools.staging import StagedDataset
 from dataset_tools.writer import push_to_hub
-from lerobot_videoglue.envs.configuration_metaworld_rgbd import feature_keys
+from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 from lerobot_videoglue.envs.metaworld_rgbd import META_WORLD_FPS
 from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks, task_descriptions
 
@@ -30,12 +30,12 @@ def demo_features(cameras: list[str], image_size: int) -> dict[str, dict]:
     s = image_size
     features: dict[str, dict] = {}
     for cam in cameras:
-        keys = feature_keys(cam)
-        features[keys["image"]] = {"dtype": "video", "shape": (s, s, 3), "names": IMAGE_NAMES}
-        features[keys["depth"]] = {"dtype": "video", "shape": (s, s, 1), "names": IMAGE_NAMES, "info": {"is_depth_map": True}}
-        features[keys["object_mask"]] = {"dtype": "image", "shape": (s, s, 1), "names": IMAGE_NAMES}
-        features[keys["camera_matrix"]] = {"dtype": "float32", "shape": (3, 4), "names": ["row", "col"]}
-    features["observation.state"] = {"dtype": "float32", "shape": (4,), "names": ["x", "y", "z", "gripper"]}
+        keys = camera_keys(cam)
+        features[keys.image] = {"dtype": "video", "shape": (s, s, 3), "names": IMAGE_NAMES}
+        features[keys.depth] = {"dtype": "video", "shape": (s, s, 1), "names": IMAGE_NAMES, "info": {"is_depth_map": True}}
+        features[keys.object_mask] = {"dtype": "image", "shape": (s, s, 1), "names": IMAGE_NAMES}
+        features[keys.camera_matrix] = {"dtype": "float32", "shape": (3, 4), "names": ["row", "col"]}
+    features[STATE_KEY] = {"dtype": "float32", "shape": (4,), "names": ["x", "y", "z", "gripper"]}
     features["action"] = {"dtype": "float32", "shape": (4,), "names": ["dx", "dy", "dz", "gripper"]}
     features["next.reward"] = {"dtype": "float32", "shape": (1,), "names": None}
     features["next.success"] = {"dtype": "bool", "shape": (1,), "names": None}

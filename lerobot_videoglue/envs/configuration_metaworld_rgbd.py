@@ -7,21 +7,12 @@ import gymnasium as gym
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.envs.configs import EnvConfig
 from lerobot.processor import PolicyProcessorPipeline
-from lerobot.utils.constants import ACTION, OBS_IMAGES, OBS_STATE
+from lerobot.utils.constants import ACTION, OBS_STATE
 
+from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks
 
 GYM_ID = "lerobot_videoglue/MetaWorldRGBD-v0"
-
-
-def feature_keys(camera: str) -> dict[str, str]:
-    """Observation keys written for one camera, shared by the env and the demo datasets."""
-    return {
-        "image": f"{OBS_IMAGES}.{camera}",
-        "depth": f"observation.depth.{camera}",
-        "object_mask": f"observation.object_mask.{camera}",
-        "camera_matrix": f"observation.camera_matrix.{camera}",
-    }
 
 
 @EnvConfig.register_subclass("metaworld_rgbd")
@@ -59,14 +50,14 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
                          "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(4,))}
         self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE}
         for cam in cameras:
-            keys = feature_keys(cam)
-            self.features[f"pixels/{cam}"] = PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 3))
-            self.features[f"depth.{cam}"] = PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 1))
-            self.features[f"object_mask.{cam}"] = PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 1))
-            self.features[f"camera_matrix.{cam}"] = PolicyFeature(type=FeatureType.STATE, shape=(3, 4))
-            self.features_map.update({f"pixels/{cam}": keys["image"], f"depth.{cam}": keys["depth"],
-                                      f"object_mask.{cam}": keys["object_mask"],
-                                      f"camera_matrix.{cam}": keys["camera_matrix"]})
+            keys = camera_keys(cam)
+            self.features[keys.env_pixels] = PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 3))
+            self.features_map[keys.env_pixels] = keys.image
+            for key, feature in ((keys.depth, PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 1))),
+                                 (keys.object_mask, PolicyFeature(type=FeatureType.VISUAL, shape=(s, s, 1))),
+                                 (keys.camera_matrix, PolicyFeature(type=FeatureType.STATE, shape=(3, 4)))):
+                self.features[env_key(key)] = feature
+                self.features_map[env_key(key)] = key
 
     @property
     def package_name(self) -> str:

@@ -21,7 +21,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from lerobot_videoglue.envs.camera import projection_matrix
+from lerobot_videoglue.camera import projection_matrix
+from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
     OBJECT_BODIES,
     UPSIDE_DOWN_CAMERAS,
@@ -79,15 +80,16 @@ class MetaWorldRGBDEnv(gym.Env):
         self._steps = 0
 
         h = w = image_size
-        self.observation_space = spaces.Dict(
-            {
-                "pixels": spaces.Dict({c: spaces.Box(0, 255, (h, w, 3), np.uint8) for c in self.cameras}),
-                "agent_pos": spaces.Box(-np.inf, np.inf, (4,), np.float32),
-                **{f"depth.{c}": spaces.Box(0.0, np.inf, (h, w), np.float32) for c in self.cameras},
-                **{f"object_mask.{c}": spaces.Box(0, 1, (h, w), np.uint8) for c in self.cameras},
-                **{f"camera_matrix.{c}": spaces.Box(-np.inf, np.inf, (3, 4), np.float32) for c in self.cameras},
-            }
-        )
+        spaces_by_key: dict[str, spaces.Space] = {
+            "pixels": spaces.Dict({c: spaces.Box(0, 255, (h, w, 3), np.uint8) for c in self.cameras}),
+            "agent_pos": spaces.Box(-np.inf, np.inf, (4,), np.float32),
+        }
+        for cam in self.cameras:
+            keys = camera_keys(cam)
+            spaces_by_key[env_key(keys.depth)] = spaces.Box(0.0, np.inf, (h, w), np.float32)
+            spaces_by_key[env_key(keys.object_mask)] = spaces.Box(0, 1, (h, w), np.uint8)
+            spaces_by_key[env_key(keys.camera_matrix)] = spaces.Box(-np.inf, np.inf, (3, 4), np.float32)
+        self.observation_space = spaces.Dict(spaces_by_key)
         self.action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
 
     # -- simulator ------------------------------------------------------------------------------------------
@@ -159,11 +161,11 @@ class MetaWorldRGBDEnv(gym.Env):
     def _observation(self) -> dict[str, Any]:
         obs: dict[str, Any] = {"pixels": {}, "agent_pos": self._raw_obs[:4].astype(np.float32)}
         for cam in self.cameras:
-            views = self.render_camera(cam)
+            views, keys = self.render_camera(cam), camera_keys(cam)
             obs["pixels"][cam] = views["rgb"]
-            obs[f"depth.{cam}"] = views["depth"]
-            obs[f"object_mask.{cam}"] = views["mask"]
-            obs[f"camera_matrix.{cam}"] = views["camera_matrix"]
+            obs[env_key(keys.depth)] = views["depth"]
+            obs[env_key(keys.object_mask)] = views["mask"]
+            obs[env_key(keys.camera_matrix)] = views["camera_matrix"]
         self._last_frame = obs["pixels"][self.cameras[0]]
         return obs
 

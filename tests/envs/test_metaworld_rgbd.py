@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from lerobot_videoglue.envs.camera import backproject, project
+from lerobot_videoglue.camera import backproject, project
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
 CORNERS = ("corner", "corner2", "corner3")
@@ -101,7 +101,7 @@ def test_unknown_camera_is_refused():
 
 
 def test_expert_reaches_success_which_terminates_the_episode():
-    from dataset_tools.expert_rollouts import expert_policy
+    from lerobot_videoglue.envs.metaworld_experts import expert_policy
 
     env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=200)
     try:
