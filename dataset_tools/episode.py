@@ -21,6 +21,7 @@ import numpy as np
 from dataset_tools.errors import Filtered, SourceError
 from dataset_tools.frames import ResizeMode, fit_stack
 from lerobot_videoglue.envs.keys import DEPTH_PREFIX, IMAGE_PREFIX
+
 IMAGE_NAMES = ["height", "width", "channels"]
 
 
