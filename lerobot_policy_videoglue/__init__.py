@@ -1,3 +1,3 @@
 """Discovery shim: LeRobot imports the module named like the distribution; this registers everything."""
 
-import lerobot_videoglue  # noqa: F401
+import lerobot_videoglue.plugin  # noqa: F401

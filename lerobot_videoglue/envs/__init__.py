@@ -1,10 +1,2 @@
-"""Env plugins. Importing this registers `--env.type=metaworld_rgbd` and its gym id (no simulator import)."""
-
-import gymnasium as gym
-
-from lerobot_videoglue.envs.configuration_metaworld_rgbd import GYM_ID, MetaWorldRGBDEnvConfig
-
-if GYM_ID not in gym.registry:
-    gym.register(id=GYM_ID, entry_point="lerobot_videoglue.envs.metaworld_rgbd:MetaWorldRGBDEnv")
-
-__all__ = ["GYM_ID", "MetaWorldRGBDEnvConfig"]
+"""Env plugins: `metaworld_rgbd` (its EnvConfig and gym id are registered by `configuration_metaworld_rgbd`), the
+per-camera key scheme (`keys`, importable without LeRobot or a simulator) and Meta-World's scripted experts."""

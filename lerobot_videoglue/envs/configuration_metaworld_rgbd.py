@@ -13,6 +13,9 @@ from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks
 
 GYM_ID = "lerobot_videoglue/MetaWorldRGBD-v0"
+# Registered here, the module forkserver workers import to unpickle `make_metaworld_rgbd`.
+if GYM_ID not in gym.registry:
+    gym.register(id=GYM_ID, entry_point="lerobot_videoglue.envs.metaworld_rgbd:MetaWorldRGBDEnv")
 
 
 @EnvConfig.register_subclass("metaworld_rgbd")

@@ -14,6 +14,7 @@ from lerobot_videoglue.models.text import (
     TextEncoder,
     make_text_encoder,
 )
+from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
 from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig, count_parameters
 
 __all__ = [
@@ -28,8 +29,11 @@ __all__ = [
     "ResNetConfig",
     "TextEmbedding",
     "TextEncoder",
+    "VideoGenerator",
     "VideoUNet",
     "VideoUNetConfig",
     "count_parameters",
+    "from_diffusion_space",
     "make_text_encoder",
+    "to_diffusion_space",
 ]

@@ -12,7 +12,7 @@ def test_lerobot_eval_loop_rolls_out_a_policy_on_two_async_envs(tmp_path):
     from lerobot.policies.factory import make_policy, make_pre_post_processors
     from lerobot.scripts.lerobot_eval import eval_policy_all
 
-    from lerobot_videoglue.envs import MetaWorldRGBDEnvConfig
+    from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
 
     env_cfg = MetaWorldRGBDEnvConfig(task="button-press-v3", camera="corner2", image_size=64, episode_length=8)
     # A built-in policy that reads the RGB camera and the state (it treats every image feature as RGB).

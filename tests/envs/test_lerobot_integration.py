@@ -19,7 +19,7 @@ def test_plugin_is_discovered_by_lerobot():
 
 
 def test_config_rejects_unknown_task_with_valid_names():
-    from lerobot_videoglue.envs import MetaWorldRGBDEnvConfig
+    from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
 
     with pytest.raises(ValueError, match="Valid v3 names: .*push-v3"):
         MetaWorldRGBDEnvConfig(task="push-v9")
@@ -29,7 +29,7 @@ def test_make_env_rolls_out_two_async_envs():
     from lerobot.envs.factory import make_env
     from lerobot.envs.utils import preprocess_observation
 
-    from lerobot_videoglue.envs import MetaWorldRGBDEnvConfig
+    from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
 
     cfg = MetaWorldRGBDEnvConfig(task="reach-v3", camera="corner2", image_size=64, episode_length=5)
     envs = make_env(cfg, n_envs=2, use_async_envs=True)
