@@ -20,9 +20,7 @@ import numpy as np
 
 from dataset_tools.errors import Filtered, SourceError
 from dataset_tools.frames import ResizeMode, fit_stack
-from lerobot_videoglue.envs.keys import DEPTH_PREFIX, IMAGE_PREFIX
-
-IMAGE_NAMES = ["height", "width", "channels"]
+from lerobot_videoglue.envs.keys import DEPTH_PREFIX, IMAGE_PREFIX, camera_features, camera_stream_of_key
 
 
 @dataclass
@@ -77,11 +75,9 @@ def features_of(episode: Episode) -> dict[str, dict[str, Any]]:
     """LeRobot features dict for the arrays of `episode` (images and depth as video, the rest float32)."""
     features: dict[str, dict[str, Any]] = {}
     for name, array in episode.arrays.items():
-        if is_image(name):
-            features[name] = {"dtype": "video", "shape": tuple(array.shape[1:3]) + (3,), "names": IMAGE_NAMES}
-        elif is_depth(name):
-            features[name] = {"dtype": "video", "shape": tuple(array.shape[1:3]) + (1,), "names": IMAGE_NAMES,
-                              "info": {"is_depth_map": True}}
+        if is_image(name) or is_depth(name):
+            camera, stream = camera_stream_of_key(name)
+            features |= camera_features(camera, *array.shape[1:3], streams=(stream,))
         else:
             features[name] = {"dtype": "float32", "shape": tuple(array.shape[1:]) or (1,), "names": None}
     return features

@@ -6,13 +6,13 @@ zeros (black, or 0 m depth meaning "no reading"); `squash` resizes both axes ind
 nearest neighbour so that no depth is invented between foreground and background.
 """
 
-from typing import Literal
+from typing import Literal, get_args
 
 import cv2
 import numpy as np
 
 ResizeMode = Literal["crop", "pad", "squash"]
-RESIZE_MODES: tuple[str, ...] = ("crop", "pad", "squash")
+RESIZE_MODES: tuple[str, ...] = get_args(ResizeMode)
 
 
 def fit(image: np.ndarray, size: tuple[int, int], mode: ResizeMode = "crop", *, depth: bool = False) -> np.ndarray:
