@@ -99,17 +99,17 @@ def make_calvin(split: Path, segments: int, length: int) -> None:
 
 
 def make_avdc(root: Path, episodes: int, length: int) -> None:
+    """AVDC's released Meta-World layout: frames 00.png ..., each episode folder's action.pkl the camera's list."""
     import cv2
 
     for camera in ("corner", "corner2", "corner3"):
-        actions = []
+        actions = [[np.zeros(4) for _ in range(length - 1)] for _ in range(episodes)]
         for e in range(episodes):
-            folder = root / "door-open" / camera / str(e)
+            folder = root / "door-open" / camera / f"{e:03d}"
             folder.mkdir(parents=True)
             for t in range(length):
-                cv2.imwrite(str(folder / f"{t}.png"), scene(t, 128, 128, e)[..., ::-1])
-            actions.append(np.zeros((length - 1, 4)))
-        (root / "door-open" / camera / "action.pkl").write_bytes(pickle.dumps(actions))
+                cv2.imwrite(str(folder / f"{t:02d}.png"), scene(t, 128, 128, e)[..., ::-1])
+            (folder / "action.pkl").write_bytes(pickle.dumps(actions))
 
 
 def make_generic(folder: Path, count: int, length: int) -> Path:
@@ -139,11 +139,13 @@ def dataloader_speed(root: Path, observation: list[int], action: list[int] | Non
     import torch
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    meta = LeRobotDataset("local/bench", root=root, video_backend="pyav").meta
+    from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+
+    meta = LeRobotDataset("local/bench", root=root, video_backend=VIDEO_BACKEND).meta
     delta = {k: [o / meta.fps for o in observation] for k in meta.features if k.startswith("observation.")}
     if action is not None:
         delta["action"] = [o / meta.fps for o in action]
-    ds = LeRobotDataset("local/bench", root=root, video_backend="pyav", delta_timestamps=delta)
+    ds = LeRobotDataset("local/bench", root=root, video_backend=VIDEO_BACKEND, delta_timestamps=delta)
     loader = torch.utils.data.DataLoader(
         ds, batch_size=8, shuffle=True, num_workers=2, generator=torch.Generator().manual_seed(0)
     )
@@ -173,6 +175,7 @@ def main() -> None:
     from dataset_tools.convert_episodes import convert_episodes
     from dataset_tools.convert_videos import convert_videos
     from dataset_tools.layouts import LayoutOptions
+    from dataset_tools.options import OutputOptions
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scale", type=float, default=1.0, help="multiply the number of clips and episodes")
@@ -195,19 +198,21 @@ def main() -> None:
         print(f"inputs written in {time.perf_counter() - inputs_start:.0f} s")
         jobs = {
             "videos (240x320 mp4 -> 128x128)": lambda root, w: convert_videos(
-                tmp / "clips", root, "local/bench", size=(128, 128), workers=w
+                tmp / "clips", OutputOptions(root, "local/bench", size=(128, 128), workers=w)
             ),
             "bridge (480x640 jpg -> 128x128)": lambda root, w: convert_episodes(
-                "bridge", tmp / "bridge", root, "local/bench", size=(128, 128), resize_mode="squash", workers=w
+                "bridge", tmp / "bridge", OutputOptions(root, "local/bench", size=(128, 128), resize_mode="squash",
+                                                        workers=w)
             ),
             "calvin (200x200 + 84x84, 2 depth)": lambda root, w: convert_episodes(
-                "calvin", tmp / "calvin" / "training", root, "local/bench", workers=w
+                "calvin", tmp / "calvin" / "training", OutputOptions(root, "local/bench", workers=w)
             ),
             "avdc (3 cameras 128x128 png)": lambda root, w: convert_episodes(
-                "avdc", tmp / "avdc", root, "local/bench", workers=w
+                "avdc", tmp / "avdc", OutputOptions(root, "local/bench", workers=w)
             ),
             "generic (npz 128x128)": lambda root, w: convert_episodes(
-                "generic", tmp / "generic", root, "local/bench", mapping=mapping, workers=w, options=LayoutOptions()
+                "generic", tmp / "generic", OutputOptions(root, "local/bench", workers=w), mapping=mapping,
+                options=LayoutOptions()
             ),
         }
         for name, job in jobs.items():

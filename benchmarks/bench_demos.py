@@ -20,6 +20,7 @@ os.environ.setdefault("SVT_LOG", "1")
 
 def main() -> None:
     from dataset_tools.metaworld_demos import generate_demos
+    from dataset_tools.options import OutputOptions
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default="button-press-v3,door-open-v3")
@@ -34,9 +35,8 @@ def main() -> None:
     ]
     for cameras, workers in settings:
         with tempfile.TemporaryDirectory() as tmp:
-            r = generate_demos(
-                args.tasks.split(","), args.episodes, Path(tmp) / "ds", cameras, args.image_size, workers=workers
-            )
+            out = OutputOptions(Path(tmp) / "ds", size=(args.image_size, args.image_size), workers=workers)
+            r = generate_demos(args.tasks.split(","), args.episodes, out, cameras=cameras)
         rows.append(
             {
                 "cameras": len(cameras),
@@ -44,8 +44,8 @@ def main() -> None:
                 "episodes": sum(r.episodes.values()),
                 "frames": r.frames,
                 "seconds": round(r.seconds, 2),
-                "frames_per_s": round(r.frames_per_second, 1),
-                "camera_frames_per_s": round(r.frames_per_second * len(cameras), 1),
+                "frames_per_s": round(r.frames_per_s, 1),
+                "camera_frames_per_s": round(r.frames_per_s * len(cameras), 1),
             }
         )
     print(

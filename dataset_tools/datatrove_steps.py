@@ -91,7 +91,7 @@ def merge_after_shards(convert: ConvertShard, merge: MergeShards, options: Execu
     """The datatrove executor of the merge, depending on the executor of the shards (running it runs both)."""
     if options.kind == "local":
         shards = LocalPipelineExecutor([convert], tasks=options.tasks, workers=min(options.tasks, os.cpu_count() or 1),
-                                       logging_dir=str(logs / "shards"), start_method="spawn")
+                                       logging_dir=str(logs / "shards"), start_method="fork")
         return LocalPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), depends=shards)
     common = {"partition": options.partition, "time": options.time, "cpus_per_task": options.cpus_per_task,
               "mem_per_cpu_gb": options.mem_per_cpu_gb, "venv_path": python_environment()}

@@ -77,6 +77,7 @@ def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputO
     Raises:
         ConversionError: a shard failed, no shard wrote an episode, or --resume on a dataset already merged.
     """
+    import dataset_tools.writer  # noqa: F401  (LeRobot, loaded once here: forked shard processes inherit it)
     from dataset_tools.datatrove_steps import ConvertShard, MergeShards, merge_after_shards
 
     start = time.perf_counter() if started is None else started

@@ -207,10 +207,10 @@ def test_every_layout_refuses_a_tree_of_another_shape_saying_what_it_expected(tm
     metaworld = avdc_metaworld_tree(tmp_path / "mw", {"door-open": {"corner": [3]}})
     bridge_numpy_file(tmp_path / "np" / "wipe" / "train" / "out.npy", [2])
     cases = [("avdc", thor, r"found Bread/000/frames/00.png, AVDC's iTHOR layout .*--layout avdc-thor"),
-             ("avdc", metaworld / "door-open", r"found corner/000/00.png, expected <task>/<camera>/<episode>/"
-                                               r"<frame>.png .*one level too deep"),
-             ("avdc-thor", metaworld, r"found door-open/corner/000/00.png, expected <target>/<episode>/frames/"
-                                      r"<frame>.png .*--layout avdc"),
+             ("avdc", metaworld / "door-open", (r"found corner/000/00.png, expected <task>/<camera>/<episode>/"
+                                               r"<frame>.png .*one level too deep")),
+             ("avdc-thor", metaworld, (r"found door-open/corner/000/00.png, expected <target>/<episode>/frames/"
+                                      r"<frame>.png .*--layout avdc")),
              ("bridge", tmp_path / "np", r"no Bridge trajectories .*expected traj<N>/ .*--layout bridge-numpy"),
              ("bridge-numpy", metaworld, r"no out.npy files under it; expected <task>/<train\|val>/out.npy")]
     for layout, tree, message in cases:
