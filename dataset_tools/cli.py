@@ -19,6 +19,7 @@ from dataset_tools.errors import ConversionError
 from dataset_tools.frames import RESIZE_MODES
 from dataset_tools.options import DEFAULT_WORKERS, ON_ERROR_CHOICES, OutputOptions
 from dataset_tools.sharding import parse_shard
+from lerobot_videoglue.torchcodec_notice import shorten_torchcodec_fallback_warning
 
 log = logging.getLogger("dataset_tools")
 
@@ -60,9 +61,9 @@ def add_output_arguments(parser: argparse.ArgumentParser, *, reads_inputs: bool 
                      "with --executor local: 0, the shards run in parallel)")
     out.add_argument("--push-to-hub", metavar="REPO", help="upload the finished dataset to this Hub dataset repo")
     run = parser.add_argument_group("many processes or machines (datatrove)")
-    run.add_argument("--executor", choices=EXECUTORS, help="convert --tasks shards with datatrove's local or Slurm "
+    run.add_argument("--executor", choices=EXECUTORS, help="write --shards shards with datatrove's local or Slurm "
                      "executor, then merge them into --root")
-    run.add_argument("--tasks", type=int, default=1, help="number of shards for --executor (default: %(default)s)")
+    run.add_argument("--shards", type=int, default=1, help="number of shards for --executor (default: %(default)s)")
     run.add_argument("--logs-dir", help="datatrove's logs and completion marks (default: beside --root)")
     run.add_argument("--partition", help="Slurm partition (--executor slurm)")
     run.add_argument("--time", default="04:00:00", help="Slurm time limit per shard (default: %(default)s)")
@@ -90,15 +91,15 @@ def executor_options(args: argparse.Namespace) -> ExecutorOptions | None:
     """The executor settings of parsed arguments; None without --executor.
 
     Raises:
-        ConversionError: --tasks without --executor, or --shard with it (the executor makes the shards).
+        ConversionError: --shards without --executor, or --shard with it (the executor makes the shards).
     """
     if args.executor is None:
-        if args.tasks != 1:
-            raise ConversionError(f"--tasks {args.tasks} needs --executor local|slurm")
+        if args.shards != 1:
+            raise ConversionError(f"--shards {args.shards} needs --executor local|slurm")
         return None
     if args.shard is not None:
-        raise ConversionError("--executor makes the shards itself (--tasks N): drop --shard")
-    return ExecutorOptions(args.executor, args.tasks, args.logs_dir, args.partition, args.time, args.cpus_per_task,
+        raise ConversionError("--executor makes the shards itself (--shards N): drop --shard")
+    return ExecutorOptions(args.executor, args.shards, args.logs_dir, args.partition, args.time, args.cpus_per_task,
                            args.mem_per_cpu_gb)
 
 
@@ -112,6 +113,7 @@ def setup_console_output() -> None:
     os.environ.setdefault("SVT_LOG", "1")  # the AV1 encoder prints its settings for every episode otherwise
     av.logging.set_libav_level(av.logging.ERROR)  # FFmpeg's per-file notes ("moving the moov atom ...")
     disable_progress_bar()  # LeRobot's per-episode `datasets` progress bars would break our own
+    shorten_torchcodec_fallback_warning()
 
 
 def run(name: str, work: Callable[[OutputOptions], Summary], args: argparse.Namespace) -> int:

@@ -59,8 +59,6 @@ def convert_episodes(
         ConversionError: an existing destination (checked first), unknown layout, a tree without the layout's shape,
             unreadable layout files, or bad input with `out.on_error` "fail".
     """
-    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
-
     start = time.perf_counter()
     out.check_destination()
     if layout not in LAYOUTS:
@@ -78,6 +76,8 @@ def convert_episodes(
     mine = select_shard(listing.entries, out.shard)
     if not mine:
         return empty_shard(out.root, out.shard, len(listing.entries))
+    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
+
     features = features_of(_probe_first(listing.entries, listing.read, out.on_error))
     if out.size is not None:
         features = {name: _resized(feature, out.size) if is_image(name) or is_depth(name) else feature
@@ -107,7 +107,8 @@ def _resized(feature: dict[str, Any], size: tuple[int, int]) -> dict[str, Any]:
     return {**feature, "shape": (*size, feature["shape"][-1])}
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line of `videoglue-convert-episodes` (every flag with its help text)."""
     parser = argparse.ArgumentParser(prog="videoglue-convert-episodes", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--layout", required=True, choices=sorted(LAYOUTS), help="layout of --input")
@@ -135,6 +136,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--allow-pickle", action="store_true", help="bridge-numpy: unpickle the out.npy files; "
                         "this RUNS CODE stored in them: only for files you trust")
     add_output_arguments(parser)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     options = LayoutOptions(
         cameras=tuple(c.strip() for c in args.cameras.split(",") if c.strip()) if args.cameras else None,

@@ -52,8 +52,6 @@ def convert_videos(
         ConversionError: an existing destination (checked first), no videos, unreadable captions, or bad input with
             `out.on_error` "fail".
     """
-    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
-
     start = time.perf_counter()
     out.check_destination()
     videos = Path(videos)
@@ -66,6 +64,8 @@ def convert_videos(
     mine = select_shard(entries, out.shard)
     if not mine:
         return empty_shard(out.root, out.shard, len(entries))
+    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
+
     probed_size, probed_fps = _probe_first(clips, out.on_error)
     size = out.size or probed_size
     fps = out.fps or max(1, round(probed_fps))
@@ -91,7 +91,8 @@ def _probe_first(clips: Sequence[Clip], on_error: OnError) -> tuple[tuple[int, i
     raise ConversionError(f"none of the {len(clips)} videos can be opened")
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line of `videoglue-convert-videos` (every flag with its help text)."""
     parser = argparse.ArgumentParser(prog="videoglue-convert-videos", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--videos", required=True, type=Path, help="folder of mp4/webm/avi/mov/gif videos")
@@ -109,6 +110,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--min-frames", type=int, default=1, help="leave out clips with fewer frames "
                         "(default: %(default)s)")
     add_output_arguments(parser)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     templates = list(args.templates)
     if args.templates_file is not None:

@@ -26,13 +26,13 @@ class ConvertShard(PipelineStep):
     name = "convert shard"
     type = "videoglue"
 
-    def __init__(self, tool: str, work: Callable[[OutputOptions], object], out: OutputOptions, tasks: int) -> None:
+    def __init__(self, tool: str, work: Callable[[OutputOptions], object], out: OutputOptions, shards: int) -> None:
         super().__init__()
-        self.tool, self.work, self.out, self.tasks = tool, work, out, tasks
+        self.tool, self.work, self.out, self.shards = tool, work, out, shards
 
     def run(self, data: object = None, rank: int = 0, world_size: int = 1) -> None:
-        if world_size != self.tasks:
-            raise ConversionError(f"the executor runs {world_size} tasks, the shards were planned for {self.tasks}")
+        if world_size != self.shards:
+            raise ConversionError(f"the executor runs {world_size} tasks, the shards were planned for {self.shards}")
         summary = self.work(shard_options(self.out, rank, world_size))
         log.info("%s", summary.line(f"{self.tool} shard {rank}/{world_size}"))
 
@@ -43,16 +43,16 @@ class MergeShards(PipelineStep):
     name = "merge shards"
     type = "videoglue"
 
-    def __init__(self, tool: str, out: OutputOptions, tasks: int) -> None:
+    def __init__(self, tool: str, out: OutputOptions, shards: int) -> None:
         super().__init__()
-        self.tool, self.out, self.tasks = tool, out, tasks
+        self.tool, self.out, self.shards = tool, out, shards
 
     def run(self, data: object = None, rank: int = 0, world_size: int = 1) -> None:
-        merge_shards(self.out, self.tasks)
+        merge_shards(self.out, self.shards)
 
 
-def merge_shards(out: OutputOptions, tasks: int) -> None:
-    """Merge shards 0..tasks-1 of `out.root` (those that wrote a dataset) into `out.root`, then delete them.
+def merge_shards(out: OutputOptions, count: int) -> None:
+    """Merge shards 0..count-1 of `out.root` (those that wrote a dataset) into `out.root`, then delete them.
 
     The merged dataset is built beside `out.root` and moved into place when complete; its source list and its
     skipped/filtered report are those of the shards, in order. With `out.push_to_hub`, it is then uploaded.
@@ -65,10 +65,10 @@ def merge_shards(out: OutputOptions, tasks: int) -> None:
     from dataset_tools.staging import SOURCES_FILE, move_into_place, read_sources, staging_path, write_json_atomic
     from dataset_tools.writer import push_to_hub
 
-    shards = [shard_options(out, rank, tasks) for rank in range(tasks)]
+    shards = [shard_options(out, rank, count) for rank in range(count)]
     written = [shard for shard in shards if (shard.root / "meta" / "info.json").is_file()]
     if not written:
-        raise ConversionError(f"none of the {tasks} shards in {shards_dir(out.root)} wrote a dataset")
+        raise ConversionError(f"none of the {count} shards in {shards_dir(out.root)} wrote a dataset")
     staging = staging_path(out.root)
     if staging.exists():
         shutil.rmtree(staging)
@@ -81,7 +81,7 @@ def merge_shards(out: OutputOptions, tasks: int) -> None:
     move_into_place(staging, out.root.resolve())
     for shard in written:
         shutil.rmtree(shard.root)
-    log.info("merged %d shards (%d empty) into %s", len(written), tasks - len(written), out.root)
+    log.info("merged %d shards (%d empty) into %s", len(written), count - len(written), out.root)
     if out.push_to_hub is not None:
         push_to_hub(out.root, out.push_to_hub)
 
@@ -90,12 +90,12 @@ def merge_after_shards(convert: ConvertShard, merge: MergeShards, options: Execu
                        logs: Path) -> PipelineExecutor:
     """The datatrove executor of the merge, depending on the executor of the shards (running it runs both)."""
     if options.kind == "local":
-        shards = LocalPipelineExecutor([convert], tasks=options.tasks, workers=min(options.tasks, os.cpu_count() or 1),
+        shards = LocalPipelineExecutor([convert], tasks=options.shards, workers=min(options.shards, os.cpu_count() or 1),
                                        logging_dir=str(logs / "shards"), start_method="fork")
         return LocalPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), depends=shards)
     common = {"partition": options.partition, "time": options.time, "cpus_per_task": options.cpus_per_task,
               "mem_per_cpu_gb": options.mem_per_cpu_gb, "venv_path": python_environment()}
-    shards = SlurmPipelineExecutor([convert], tasks=options.tasks, logging_dir=str(logs / "shards"),
+    shards = SlurmPipelineExecutor([convert], tasks=options.shards, logging_dir=str(logs / "shards"),
                                    job_name=f"{convert.tool}-shards", **common)
     return SlurmPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), job_name=f"{convert.tool}-merge",
                                  depends=shards, **common)

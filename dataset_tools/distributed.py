@@ -33,14 +33,14 @@ class ExecutorOptions:
     """How to run the shards.
 
     Attributes:
-        kind: "local" (processes on this machine) or "slurm" (an array job of `tasks` jobs).
-        tasks: number of shards N.
+        kind: "local" (processes on this machine) or "slurm" (an array job of `shards` jobs).
+        shards: number of shards N.
         logs_dir: datatrove's logs and completion marks; None: `<parent>/.<name>.shards/logs`.
         partition, time, cpus_per_task, mem_per_cpu_gb: Slurm job settings (time as HH:MM:SS per shard).
     """
 
     kind: ExecutorKind
-    tasks: int
+    shards: int
     logs_dir: str | None = None
     partition: str | None = None
     time: str = "04:00:00"
@@ -50,8 +50,8 @@ class ExecutorOptions:
     def __post_init__(self) -> None:
         if self.kind not in EXECUTORS:
             raise ConversionError(f"--executor {self.kind!r}: choose from {EXECUTORS}")
-        if self.tasks < 1:
-            raise ConversionError(f"--tasks {self.tasks}: give at least 1 shard")
+        if self.shards < 1:
+            raise ConversionError(f"--shards {self.shards}: give at least 1 shard")
         if self.kind == "slurm" and not self.partition:
             raise ConversionError("--executor slurm needs --partition (see `sinfo --format=%R`)")
 
@@ -62,15 +62,15 @@ def shards_dir(root: Path) -> Path:
     return root.parent / f".{root.name}.shards"
 
 
-def shard_options(out: OutputOptions, rank: int, tasks: int) -> OutputOptions:
-    """The options of shard `rank` of `tasks`: its own folder and id, no upload (the merged dataset is uploaded)."""
+def shard_options(out: OutputOptions, rank: int, shards: int) -> OutputOptions:
+    """The options of shard `rank` of `shards`: its own folder and id, no upload (the merged dataset is uploaded)."""
     return replace(out, root=shards_dir(out.root) / f"{rank:05d}", repo_id=f"{out.repo_id}-shard{rank:05d}",
-                   shard=(rank, tasks), overwrite=False, push_to_hub=None)
+                   shard=(rank, shards), overwrite=False, push_to_hub=None)
 
 
 def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputOptions, executor: ExecutorOptions,
                 started: float | None = None) -> ConversionSummary:
-    """Run `work` (a tool's conversion, picklable) as `executor.tasks` shards, then merge them into `out.root`.
+    """Run `work` (a tool's conversion, picklable) as `executor.shards` shards, then merge them into `out.root`.
 
     Returns the summary of the merged dataset (local), or a not-written summary saying what was submitted (Slurm).
 
@@ -93,9 +93,9 @@ def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputO
                 shutil.rmtree(earlier)
     if executor.kind == "local" and out.workers:
         log.info("--executor local: the %d shards are the parallel processes; each reads its inputs itself "
-                 "(--workers 0)", executor.tasks)
+                 "(--workers 0)", executor.shards)
         out = replace(out, workers=0)
-    merge = merge_after_shards(ConvertShard(name, work, out, executor.tasks), MergeShards(name, out, executor.tasks),
+    merge = merge_after_shards(ConvertShard(name, work, out, executor.shards), MergeShards(name, out, executor.shards),
                                executor, logs)
     try:
         merge.run()  # local: runs the shards first; Slurm: submits the shard array and the merge job after it
@@ -105,13 +105,13 @@ def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputO
         raise ConversionError(f"{name}: a shard failed ({type(exc).__name__}: {exc}); see the logs in {logs}, fix "
                               f"the input and rerun with --resume to convert only the unfinished shards") from exc
     if executor.kind == "slurm":
-        submitted = (f"submitted {executor.tasks} shard jobs and a merge job to Slurm partition "
+        submitted = (f"submitted {executor.shards} shard jobs and a merge job to Slurm partition "
                      f"{executor.partition}; logs in {logs}")
         return ConversionSummary(out.root.resolve(), written=False, notes=[submitted])
     shutil.rmtree(shards, ignore_errors=True)  # the shard datasets are merged; their logs are no longer needed
     summary = summary_of(out.root)
     summary.seconds = time.perf_counter() - start
-    summary.notes.append(f"merged {executor.tasks} shards")
+    summary.notes.append(f"merged {executor.shards} shards")
     return summary
 
 

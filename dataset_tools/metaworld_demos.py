@@ -144,7 +144,8 @@ def generate_demos(
     return report
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line of `videoglue-metaworld-demos` (every flag with its help text)."""
     parser = argparse.ArgumentParser(prog="videoglue-metaworld-demos", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--tasks", required=True, help="comma list of Meta-World v3 tasks, e.g. door-open-v3,push-v3")
@@ -157,6 +158,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                         "first solved (default: %(default)s)")
     parser.add_argument("--keep-failures", action="store_true", help="also keep episodes that did not succeed")
     add_output_arguments(parser, reads_inputs=False)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be at least 1")

@@ -8,7 +8,8 @@ LeRobot's Meta-World datasets see the same strings.
 import json
 import os
 from functools import cache
-from importlib.resources import files
+from importlib.util import find_spec
+from pathlib import Path
 
 META_WORLD_FPS = 80  # simulation steps per second: frame_skip 5 x timestep 2.5 ms
 MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps in one episode
@@ -82,7 +83,8 @@ UPSIDE_DOWN_CAMERAS: frozenset[str] = frozenset({"corner", "corner2", "corner3"}
 @cache
 def task_descriptions() -> dict[str, str]:
     """Task name -> natural-language instruction, e.g. 'door-open-v3' -> 'Open a door with a revolving joint'."""
-    text = files("lerobot.envs").joinpath("metaworld_config.json").read_text()
+    (lerobot_dir,) = find_spec("lerobot").submodule_search_locations  # found without importing LeRobot (slow)
+    text = (Path(lerobot_dir) / "envs" / "metaworld_config.json").read_text()
     return dict(json.loads(text)["TASK_DESCRIPTIONS"])
 
 

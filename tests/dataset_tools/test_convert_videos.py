@@ -143,7 +143,7 @@ def test_datatrove_local_executor_with_two_shards_merges_to_an_unsharded_run(cli
     videos, manifest = clips
     root = tmp_path / "merged"
     assert cli.main(["--videos", str(videos), "--captions", str(manifest), "--root", str(root), "--repo-id",
-                     "local/merged", "--executor", "local", "--tasks", "2"]) == 0
+                     "local/merged", "--executor", "local", "--shards", "2"]) == 0
     line = capsys.readouterr().out.strip().splitlines()[-1]
     assert line.startswith("videoglue-convert-videos: 5 episodes, 31 frames") and "[merged 2 shards]" in line
     _, merged = read_back(root, "local/merged")
