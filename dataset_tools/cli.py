@@ -8,7 +8,6 @@ Importing this module is cheap (no LeRobot), so every tool answers `--help` at o
 import argparse
 import logging
 import os
-import time
 from collections.abc import Callable
 from typing import Protocol
 
@@ -123,14 +122,13 @@ def run(name: str, work: Callable[[OutputOptions], Summary], args: argparse.Name
     returns 1 (the destination is checked before anything is listed or probed).
     """
     setup_console_output()
-    started = time.perf_counter()
     try:
         out = output_options(args)
         executor = executor_options(args)
         out.check_destination()
         with logging_redirect_tqdm():
             if executor is not None:
-                print(run_sharded(name, work, out, executor, started).line(name))
+                print(run_sharded(name, work, out, executor).line(name))
                 return 0
             summary = work(out)
     except ConversionError as exc:

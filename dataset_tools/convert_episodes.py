@@ -59,8 +59,10 @@ def convert_episodes(
         ConversionError: an existing destination (checked first), unknown layout, a tree without the layout's shape,
             unreadable layout files, or bad input with `out.on_error` "fail".
     """
-    start = time.perf_counter()
     out.check_destination()
+    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
+
+    start = time.perf_counter()  # the summary's frames/s counts listing, probing and writing, not LeRobot's import
     if layout not in LAYOUTS:
         raise ConversionError(f"unknown layout {layout!r}; choose from {sorted(LAYOUTS)}")
     options = options or LayoutOptions()
@@ -76,8 +78,6 @@ def convert_episodes(
     mine = select_shard(listing.entries, out.shard)
     if not mine:
         return empty_shard(out.root, out.shard, len(listing.entries))
-    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
-
     features = features_of(_probe_first(listing.entries, listing.read, out.on_error))
     if out.size is not None:
         features = {name: _resized(feature, out.size) if is_image(name) or is_depth(name) else feature

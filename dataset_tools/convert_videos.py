@@ -52,8 +52,10 @@ def convert_videos(
         ConversionError: an existing destination (checked first), no videos, unreadable captions, or bad input with
             `out.on_error` "fail".
     """
-    start = time.perf_counter()
     out.check_destination()
+    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
+
+    start = time.perf_counter()  # the summary's frames/s counts listing, probing and writing, not LeRobot's import
     videos = Path(videos)
     entries = list_clips(videos, Path(captions) if captions is not None else None, caption_by=caption_by,
                          templates=templates)
@@ -64,8 +66,6 @@ def convert_videos(
     mine = select_shard(entries, out.shard)
     if not mine:
         return empty_shard(out.root, out.shard, len(entries))
-    from dataset_tools.writer import write_dataset  # LeRobot loads here: reader processes re-import this module
-
     probed_size, probed_fps = _probe_first(clips, out.on_error)
     size = out.size or probed_size
     fps = out.fps or max(1, round(probed_fps))

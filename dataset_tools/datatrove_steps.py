@@ -4,9 +4,11 @@ import json
 import logging
 import os
 import shutil
+import signal
 from collections.abc import Callable
 from pathlib import Path
 
+import multiprocess
 from datatrove.executor import LocalPipelineExecutor
 from datatrove.executor.base import PipelineExecutor
 from datatrove.executor.slurm import SlurmPipelineExecutor
@@ -33,7 +35,16 @@ class ConvertShard(PipelineStep):
     def run(self, data: object = None, rank: int = 0, world_size: int = 1) -> None:
         if world_size != self.shards:
             raise ConversionError(f"the executor runs {world_size} tasks, the shards were planned for {self.shards}")
-        summary = self.work(shard_options(self.out, rank, world_size))
+        from dataset_tools.staging import clear_stop_request, request_stop
+
+        # When one shard fails, datatrove's local pool terminates the others (SIGTERM): they stop before their next
+        # episode, as after an interrupt, so each partial dataset is finalized and --resume can continue it.
+        clear_stop_request()
+        previous = signal.signal(signal.SIGTERM, request_stop)
+        try:
+            summary = self.work(shard_options(self.out, rank, world_size))
+        finally:
+            signal.signal(signal.SIGTERM, previous)
         log.info("%s", summary.line(f"{self.tool} shard {rank}/{world_size}"))
 
 
@@ -90,8 +101,11 @@ def merge_after_shards(convert: ConvertShard, merge: MergeShards, options: Execu
                        logs: Path) -> PipelineExecutor:
     """The datatrove executor of the merge, depending on the executor of the shards (running it runs both)."""
     if options.kind == "local":
+        # Shard processes fork from a server process that imported LeRobot once (forking this process, which runs
+        # threads, can deadlock the children; spawning them would import LeRobot in each).
+        multiprocess.get_context("forkserver").set_forkserver_preload(["dataset_tools.writer"])
         shards = LocalPipelineExecutor([convert], tasks=options.shards, workers=min(options.shards, os.cpu_count() or 1),
-                                       logging_dir=str(logs / "shards"), start_method="fork")
+                                       logging_dir=str(logs / "shards"), start_method="forkserver")
         return LocalPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), depends=shards)
     common = {"partition": options.partition, "time": options.time, "cpus_per_task": options.cpus_per_task,
               "mem_per_cpu_gb": options.mem_per_cpu_gb, "venv_path": python_environment()}

@@ -68,8 +68,8 @@ def shard_options(out: OutputOptions, rank: int, shards: int) -> OutputOptions:
                    shard=(rank, shards), overwrite=False, push_to_hub=None)
 
 
-def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputOptions, executor: ExecutorOptions,
-                started: float | None = None) -> ConversionSummary:
+def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputOptions,
+                executor: ExecutorOptions) -> ConversionSummary:
     """Run `work` (a tool's conversion, picklable) as `executor.shards` shards, then merge them into `out.root`.
 
     Returns the summary of the merged dataset (local), or a not-written summary saying what was submitted (Slurm).
@@ -77,10 +77,10 @@ def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputO
     Raises:
         ConversionError: a shard failed, no shard wrote an episode, or --resume on a dataset already merged.
     """
-    import dataset_tools.writer  # noqa: F401  (LeRobot, loaded once here: forked shard processes inherit it)
+    import dataset_tools.writer  # noqa: F401  (LeRobot, for the merge; imported before the clock starts)
     from dataset_tools.datatrove_steps import ConvertShard, MergeShards, merge_after_shards
 
-    start = time.perf_counter() if started is None else started
+    start = time.perf_counter()
     shards = shards_dir(out.root)
     if out.resume and out.root.exists():
         raise ConversionError(f"{out.root.resolve()} is already merged: --resume with --executor continues an "

@@ -11,6 +11,7 @@ import json
 import logging
 import os
 import shutil
+import threading
 from collections.abc import Iterable
 from pathlib import Path
 from types import TracebackType
@@ -23,6 +24,18 @@ from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
 log = logging.getLogger(__name__)
+_stop_requested = threading.Event()
+
+
+def request_stop(signum: int | None = None, frame: object = None) -> None:
+    """Ask every `StagedDataset` of this process to stop before its next episode, as after an interrupt: the episodes
+    written so far stay resumable. Safe to use as a signal handler (it only sets a flag; an exception raised by the
+    handler could land inside the encoder and leave the dataset unfinishable)."""
+    _stop_requested.set()
+
+
+def clear_stop_request() -> None:
+    _stop_requested.clear()
 
 
 def read_sources(dataset_root: Path) -> list[str]:
@@ -172,6 +185,8 @@ class StagedDataset:
         If `frames` raises part-way, the partial episode is discarded and the exception propagates.
         """
         assert self.dataset is not None, "use StagedDataset inside a `with` block"
+        if _stop_requested.is_set():
+            raise KeyboardInterrupt(f"stop requested before episode {source_id!r}")
         if self.has(source_id):
             raise ValueError(f"episode source {source_id!r} is already in the dataset")
         count = 0

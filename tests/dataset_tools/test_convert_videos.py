@@ -152,6 +152,21 @@ def test_datatrove_local_executor_with_two_shards_merges_to_an_unsharded_run(cli
     assert not (tmp_path / ".merged.shards").exists() and not (tmp_path / ".merged.partial").exists()
 
 
+def test_a_failing_shard_stops_the_sharded_run_and_resume_finishes_it_after_the_fix(tmp_path, caplog):
+    videos, manifest = make_clips(tmp_path / "clips")
+    truncate(videos / "sub/c9.mov", keep=0.4)
+    root = tmp_path / "merged"
+    argv = ["--videos", str(videos), "--captions", str(manifest), "--root", str(root), "--executor", "local",
+            "--shards", "2"]
+    assert cli.main(argv) == 1
+    assert "sub/c9.mov: " in caplog.text and not root.exists()
+    (videos / "sub/c9.mov").unlink()
+    manifest.write_text("".join(line + "\n" for line in manifest.read_text().splitlines() if "c9.mov" not in line))
+    assert cli.main([*argv, "--resume"]) == 0
+    _, merged = read_back(root)
+    assert [e.source for e in merged] == [name for name in ORDER if name != "sub/c9.mov"]
+
+
 def test_the_console_script_prints_the_summary_and_reports_bad_input(clips, tmp_path, capsys, caplog):
     videos, manifest = clips
     root = tmp_path / "out"

@@ -11,6 +11,7 @@ from convert_fakes import frames, write_video
 
 from dataset_tools import convert_episodes, convert_videos, metaworld_demos
 from dataset_tools.convert_videos import convert_videos as convert_videos_fn
+from dataset_tools.errors import ConversionError
 from dataset_tools.metaworld_demos import generate_demos
 from dataset_tools.options import OutputOptions
 from lerobot_videoglue.torchcodec_notice import SHORT_NOTICE
@@ -86,3 +87,22 @@ def test_lerobots_torchcodec_fallback_warning_is_one_line_once_the_plugin_is_imp
         assert warnings == []
     else:
         assert warnings == [SHORT_NOTICE]
+
+
+def test_the_slurm_executor_runs_n_shard_jobs_then_one_merge_job_that_depends_on_them(tmp_path):
+    from datatrove.executor.slurm import SlurmPipelineExecutor
+
+    from dataset_tools.datatrove_steps import ConvertShard, MergeShards, merge_after_shards
+    from dataset_tools.distributed import ExecutorOptions
+
+    with pytest.raises(ConversionError, match="--executor slurm needs --partition"):
+        ExecutorOptions("slurm", 8)
+    out = OutputOptions(tmp_path / "data")
+    options = ExecutorOptions("slurm", 8, partition="cpu", time="01:00:00", cpus_per_task=6)
+    merge = merge_after_shards(ConvertShard("tool", print, out, 8), MergeShards("tool", out, 8), options,
+                               tmp_path / "logs")
+    shards = merge.depends
+    assert isinstance(merge, SlurmPipelineExecutor) and isinstance(shards, SlurmPipelineExecutor)
+    assert (shards.world_size, merge.world_size) == (8, 1)
+    assert (shards.partition, shards.time, shards.cpus_per_task) == ("cpu", "01:00:00", 6)
+    assert isinstance(shards.pipeline[0], ConvertShard) and isinstance(merge.pipeline[0], MergeShards)
