@@ -9,7 +9,6 @@ import argparse
 import logging
 import os
 from collections.abc import Callable
-from typing import Protocol
 
 from tqdm.contrib.logging import logging_redirect_tqdm
 
@@ -18,20 +17,10 @@ from dataset_tools.errors import ConversionError
 from dataset_tools.frames import RESIZE_MODES
 from dataset_tools.options import DEFAULT_WORKERS, ON_ERROR_CHOICES, OutputOptions
 from dataset_tools.sharding import parse_shard
+from dataset_tools.summary import RunSummary
 from lerobot_videoglue.torchcodec_notice import shorten_torchcodec_fallback_warning
 
 log = logging.getLogger("dataset_tools")
-
-
-class Summary(Protocol):
-    """What every tool's work returns: `line(name)` is its closing summary, `root` the dataset it wrote."""
-
-    written: bool
-
-    def line(self, name: str) -> str: ...
-
-    @property
-    def root(self) -> os.PathLike: ...
 
 
 def add_output_arguments(parser: argparse.ArgumentParser, *, reads_inputs: bool = True) -> None:
@@ -115,7 +104,7 @@ def setup_console_output() -> None:
     shorten_torchcodec_fallback_warning()
 
 
-def run(name: str, work: Callable[[OutputOptions], Summary], args: argparse.Namespace) -> int:
+def run(name: str, work: Callable[[OutputOptions], RunSummary], args: argparse.Namespace) -> int:
     """Run a tool's `work` on the parsed output options, in this process or sharded by an executor.
 
     Prints the summary line and uploads the dataset with --push-to-hub; on bad input or options it logs one line and

@@ -17,7 +17,7 @@ from datatrove.pipeline.base import PipelineStep
 from dataset_tools.distributed import ExecutorOptions, python_environment, shard_options, shards_dir
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import OutputOptions
-from dataset_tools.summary import SKIPPED_FILE
+from dataset_tools.summary import SKIPPED_FILE, RunSummary
 
 log = logging.getLogger("dataset_tools")
 
@@ -28,7 +28,7 @@ class ConvertShard(PipelineStep):
     name = "convert shard"
     type = "videoglue"
 
-    def __init__(self, tool: str, work: Callable[[OutputOptions], object], out: OutputOptions, shards: int) -> None:
+    def __init__(self, tool: str, work: Callable[[OutputOptions], RunSummary], out: OutputOptions, shards: int) -> None:
         super().__init__()
         self.tool, self.work, self.out, self.shards = tool, work, out, shards
 

@@ -21,7 +21,7 @@ from typing import Literal, get_args
 
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import OutputOptions
-from dataset_tools.summary import SKIPPED_FILE, ConversionSummary
+from dataset_tools.summary import SKIPPED_FILE, ConversionSummary, RunSummary
 
 ExecutorKind = Literal["local", "slurm"]
 EXECUTORS: tuple[str, ...] = get_args(ExecutorKind)
@@ -68,7 +68,7 @@ def shard_options(out: OutputOptions, rank: int, shards: int) -> OutputOptions:
                    shard=(rank, shards), overwrite=False, push_to_hub=None)
 
 
-def run_sharded(name: str, work: Callable[[OutputOptions], object], out: OutputOptions,
+def run_sharded(name: str, work: Callable[[OutputOptions], RunSummary], out: OutputOptions,
                 executor: ExecutorOptions) -> ConversionSummary:
     """Run `work` (a tool's conversion, picklable) as `executor.shards` shards, then merge them into `out.root`.
 

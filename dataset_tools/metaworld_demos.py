@@ -14,13 +14,12 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import partial
-from pathlib import Path
 
 from dataset_tools.cli import add_output_arguments, run
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import OutputOptions
 from dataset_tools.sharding import select_shard
-from dataset_tools.summary import empty_shard_note
+from dataset_tools.summary import RunSummary, empty_shard_note
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_features
 from lerobot_videoglue.envs.metaworld_tasks import META_WORLD_FPS, parse_cameras, parse_tasks
 
@@ -42,31 +41,16 @@ def demo_features(cameras: Sequence[str], image_size: int) -> dict[str, dict]:
 
 
 @dataclass
-class DemoReport:
-    """What a run wrote: episodes and frames per task, dropped (failed) seeds, wall time; `written` is False when
-    this run's shard had no task."""
+class DemoReport(RunSummary):
+    """A demo run: episodes kept per task and the seeds dropped because the expert failed."""
 
-    root: Path
     episodes: dict[str, int] = field(default_factory=dict)
-    frames: int = 0
     dropped: dict[str, list[int]] = field(default_factory=dict)
-    seconds: float = 0.0
-    written: bool = True
-    notes: list[str] = field(default_factory=list)
 
-    @property
-    def frames_per_s(self) -> float:
-        return self.frames / self.seconds if self.seconds > 0 else 0.0
-
-    def line(self, name: str) -> str:
-        """One closing line: episodes per task, frames, dropped seeds, seconds, frames/s, destination."""
-        notes = f" [{'; '.join(self.notes)}]" if self.notes else ""
-        if not self.written:
-            return f"{name}: nothing written{notes}"
+    def details(self) -> str:
         dropped = {task: seeds for task, seeds in self.dropped.items() if seeds}
-        return (f"{name}: {sum(self.episodes.values())} episodes {self.episodes}, {self.frames} frames, "
-                f"{sum(map(len, dropped.values()))} dropped (failed) seeds {dropped}, {self.seconds:.1f} s, "
-                f"{self.frames_per_s:.1f} frames/s -> {self.root}{notes}")
+        return (f"{sum(self.episodes.values())} episodes {self.episodes}, {self.frames} frames, "
+                f"{sum(map(len, dropped.values()))} dropped (failed) seeds {dropped}")
 
 
 def generate_demos(
