@@ -75,7 +75,6 @@ def generate_demos(
         ConversionError: an existing destination (checked first), a non-square size, or a frame rate other than
             Meta-World's.
     """
-    start = time.perf_counter()
     out.check_destination()
     size = out.size or (DEFAULT_SIZE, DEFAULT_SIZE)
     if size[0] != size[1]:
@@ -91,6 +90,7 @@ def generate_demos(
     from dataset_tools.staging import StagedDataset
     from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
 
+    start = time.perf_counter()  # the summary's frames/s counts rendering and writing, not the imports
     cameras, image_size = list(cameras), size[0]
     report = DemoReport(out.root.resolve())
     with StagedDataset(out.root, out.repo_id, META_WORLD_FPS, demo_features(cameras, image_size),
