@@ -102,8 +102,11 @@ def merge_after_shards(convert: ConvertShard, merge: MergeShards, options: Execu
     """The datatrove executor of the merge, depending on the executor of the shards (running it runs both)."""
     if options.kind == "local":
         # Shard processes fork from a server process that imported LeRobot once (forking this process, which runs
-        # threads, can deadlock the children; spawning them would import LeRobot in each).
+        # threads, can deadlock the children; spawning them would import LeRobot in each). datatrove also starts a
+        # multiprocess Manager with the default context, so that default is the forkserver too (a forked Manager of
+        # a process with threads hung in the test suite).
         multiprocess.get_context("forkserver").set_forkserver_preload(["dataset_tools.writer"])
+        multiprocess.set_start_method("forkserver", force=True)
         shards = LocalPipelineExecutor([convert], tasks=options.shards, workers=min(options.shards, os.cpu_count() or 1),
                                        logging_dir=str(logs / "shards"), start_method="forkserver")
         return LocalPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), depends=shards)
