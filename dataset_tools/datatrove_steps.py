@@ -35,7 +35,7 @@ class ConvertShard(PipelineStep):
     def run(self, data: object = None, rank: int = 0, world_size: int = 1) -> None:
         if world_size != self.shards:
             raise ConversionError(f"the executor runs {world_size} tasks, the shards were planned for {self.shards}")
-        from dataset_tools.staging import clear_stop_request, request_stop
+        from dataset_tools.staging import clear_stop_request, request_stop, stop_requested
 
         # When one shard fails, datatrove's local pool terminates the others (SIGTERM): they stop before their next
         # episode, as after an interrupt, so each partial dataset is finalized and --resume can continue it.
@@ -45,6 +45,11 @@ class ConvertShard(PipelineStep):
             summary = self.work(shard_options(self.out, rank, world_size))
         finally:
             signal.signal(signal.SIGTERM, previous)
+            if stop_requested():
+                # Then end as the SIGTERM asked: a worker that went back to the pool's task queue would wait forever
+                # on a queue lock held by a sibling the pool has already terminated (the pool then waits on it).
+                signal.signal(signal.SIGTERM, signal.SIG_DFL)
+                os.kill(os.getpid(), signal.SIGTERM)
         log.info("%s", summary.line(f"{self.tool} shard {rank}/{world_size}"))
 
 

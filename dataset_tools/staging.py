@@ -38,6 +38,11 @@ def clear_stop_request() -> None:
     _stop_requested.clear()
 
 
+def stop_requested() -> bool:
+    """Whether `request_stop` was called since the last `clear_stop_request`."""
+    return _stop_requested.is_set()
+
+
 def read_sources(dataset_root: Path) -> list[str]:
     """Source id of every episode of a dataset written by this module, in episode order."""
     path = Path(dataset_root) / SOURCES_FILE
