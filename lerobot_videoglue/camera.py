@@ -53,3 +53,53 @@ def backproject(proj: np.ndarray, pixels: np.ndarray, depth: np.ndarray) -> np.n
     depth = np.asarray(depth, dtype=np.float64).reshape(-1, 1)
     rhs = np.concatenate([pixels, np.ones((len(pixels), 1))], 1) * depth - proj[:, 3]
     return np.linalg.solve(proj[:, :3], rhs.T).T
+
+
+def resize_camera_matrix(proj: np.ndarray, from_hw: tuple[int, int], to_hw: tuple[int, int]) -> np.ndarray:
+    """The (3, 4) projection of the same camera for the image resized from `from_hw` to `to_hw` (height, width).
+
+    With pixel centres at integer values, a pixel u of the W-wide image is at u' = (u + 0.5) * W' / W - 0.5 in the
+    W'-wide one (what `cv2.resize` and bilinear interpolation with half-pixel centres do). Depth (the last row) is
+    unchanged, so back-projection keeps working.
+    """
+    (h, w), (h2, w2) = from_hw, to_hw
+    if min(h, w, h2, w2) <= 0:
+        raise ValueError(f"image sizes must be positive, got {from_hw} -> {to_hw}")
+    sx, sy = w2 / w, h2 / h
+    scale = np.array([[sx, 0.0, 0.5 * sx - 0.5], [0.0, sy, 0.5 * sy - 0.5], [0.0, 0.0, 1.0]])
+    return scale @ np.asarray(proj, dtype=np.float64)
+
+
+def resize_pixels(pixels: np.ndarray, from_hw: tuple[int, int], to_hw: tuple[int, int]) -> np.ndarray:
+    """Pixel coordinates (N, 2) as (u, v) of an image of size `from_hw` -> the same points in the `to_hw` image."""
+    (h, w), (h2, w2) = from_hw, to_hw
+    scale = np.array([w2 / w, h2 / h])
+    return (np.asarray(pixels, dtype=np.float64) + 0.5) * scale - 0.5
+
+
+def camera_center(proj: np.ndarray) -> np.ndarray:
+    """(3,) world position of the camera (metres): the point that P maps to zero, -P[:, :3]^-1 P[:, 3]."""
+    proj = np.asarray(proj, dtype=np.float64)
+    return -np.linalg.solve(proj[:, :3], proj[:, 3])
+
+
+def decompose_projection(proj: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Split P = K [R | t] into intrinsics K (3, 3) with positive focal lengths, rotation R (3, 3) and t (3,).
+
+    R maps world directions to the camera frame (x right, y down, z forward in the image as P draws it), so a
+    world point X is at R @ X + t in camera coordinates and its depth is the third coordinate. For the 180-degree
+    rotated corner cameras the rotation is absorbed into R (R = diag(-1, -1, 1) R_upright), still a proper rotation.
+    """
+    proj = np.asarray(proj, dtype=np.float64)
+    # RQ decomposition of the left 3x3 block: M = K R with K upper triangular.
+    flip = np.flipud(np.eye(3))
+    q, r = np.linalg.qr((flip @ proj[:, :3]).T)
+    k = flip @ r.T @ flip
+    rot = flip @ q.T
+    signs = np.diag(np.sign(np.diag(k)))
+    k, rot = k @ signs, signs @ rot
+    t = np.linalg.solve(k, proj[:, 3])
+    if np.linalg.det(rot) < 0:  # P was scaled by a negative number: same camera, opposite sign of P
+        rot, t = -rot, -t
+    scale = k[2, 2]
+    return k / scale, rot, t

@@ -1,0 +1,219 @@
+"""Optical flow between consecutive frames of a video, behind one interface.
+
+A `FlowEstimator` maps frames (T, H, W, 3) uint8 RGB to flows (T-1, H, W, 2) float32 in pixels: flows[k][v, u]
+is where pixel (u, v) of frame k moves in frame k+1, as (du, dv) with u to the right and v down.
+
+Backends (`make_flow_estimator(name, **options)`):
+    "dis"        OpenCV's DIS (default), a preset plus optional overrides of its parameters.
+    "farneback"  OpenCV's Farneback.
+    "raft"       torchvision's RAFT (small or large); needs a weights file, since nothing is downloaded here.
+Every backend takes `upsample`: the AVDC trick of computing flow on frames resized by that factor (the reference
+resized its 128x128 / 320x240 frames to 640x480 for GMFlow), then resizing the flow back and scaling it.
+`rigid_flow` computes the true flow of a scene of rigid bodies from depth and their motions (diagnostics, tests).
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import pairwise
+from pathlib import Path
+from typing import Literal, Protocol, get_args, runtime_checkable
+
+import cv2
+import numpy as np
+
+from lerobot_videoglue.camera import backproject, project
+
+FlowBackend = Literal["dis", "farneback", "raft"]
+FLOW_BACKENDS: tuple[str, ...] = get_args(FlowBackend)
+DEFAULT_FLOW_BACKEND: FlowBackend = "dis"
+DISPreset = Literal["ultrafast", "fast", "medium"]
+_DIS_PRESETS = {
+    "ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST,
+    "fast": cv2.DISOPTICAL_FLOW_PRESET_FAST,
+    "medium": cv2.DISOPTICAL_FLOW_PRESET_MEDIUM,
+}
+
+
+@runtime_checkable
+class FlowEstimator(Protocol):
+    """Frames (T, H, W, 3) uint8 RGB, T >= 2 -> flows (T-1, H, W, 2) float32, pixels (see the module docstring)."""
+
+    name: str
+
+    def __call__(self, frames: np.ndarray) -> np.ndarray: ...
+
+
+def check_frames(frames: np.ndarray) -> np.ndarray:
+    """Validate a (T, H, W, 3) uint8 video with T >= 2 and return it as a contiguous array."""
+    frames = np.asarray(frames)
+    if frames.ndim != 4 or frames.shape[-1] != 3 or frames.shape[0] < 2:
+        raise ValueError(f"flow needs frames of shape (T >= 2, H, W, 3), got {frames.shape}")
+    if frames.dtype != np.uint8:
+        raise ValueError(f"flow needs uint8 RGB frames, got {frames.dtype}")
+    return np.ascontiguousarray(frames)
+
+
+def resize_flow(flow: np.ndarray, size_hw: tuple[int, int]) -> np.ndarray:
+    """Resize a flow field (H, W, 2) or a stack (T, H, W, 2) to `size_hw` and scale its vectors to the new pixels."""
+    if flow.ndim == 4:
+        return np.stack([resize_flow(f, size_hw) for f in flow])
+    h, w = flow.shape[:2]
+    h2, w2 = size_hw
+    if (h, w) == (h2, w2):
+        return flow.astype(np.float32, copy=False)
+    resized = cv2.resize(flow, (w2, h2), interpolation=cv2.INTER_LINEAR)
+    return (resized * np.array([w2 / w, h2 / h], np.float32)).astype(np.float32)
+
+
+@dataclass
+class _PairwiseFlow:
+    """A flow backend that runs one frame pair at a time, on frames optionally upsampled by `upsample`."""
+
+    name: str
+    pair: Callable[[np.ndarray, np.ndarray], np.ndarray]  # two (H, W, 3) uint8 frames -> (H, W, 2) float32
+    upsample: float = 1.0
+
+    def __call__(self, frames: np.ndarray) -> np.ndarray:
+        frames = check_frames(frames)
+        h, w = frames.shape[1:3]
+        if self.upsample != 1.0:
+            size = (round(w * self.upsample), round(h * self.upsample))
+            frames = np.stack([cv2.resize(f, size, interpolation=cv2.INTER_LINEAR) for f in frames])
+        flows = np.stack([self.pair(a, b) for a, b in pairwise(frames)])
+        return resize_flow(flows, (h, w))
+
+
+def dis_flow(
+    preset: DISPreset = "medium", upsample: float = 1.0, patch_size: int | None = None, patch_stride: int | None = None,
+    finest_scale: int | None = None, gradient_descent_iterations: int | None = None,
+    variational_refinement_iterations: int | None = None,
+) -> FlowEstimator:
+    """OpenCV DIS flow: a preset ('ultrafast', 'fast', 'medium'), each parameter given overriding the preset's.
+
+    Args:
+        upsample: compute flow on frames resized by this factor (>= 1 helps small, fast objects).
+        patch_size, patch_stride: pixels (of the upsampled frame); smaller follows small objects.
+        finest_scale: the pyramid level where refinement stops (0 = full resolution).
+        gradient_descent_iterations, variational_refinement_iterations: per-level iteration counts.
+    """
+    if preset not in _DIS_PRESETS:
+        raise ValueError(f"DIS preset must be one of {sorted(_DIS_PRESETS)}, got {preset!r}")
+    if upsample <= 0:
+        raise ValueError(f"`upsample` must be positive, got {upsample}")
+    dis = cv2.DISOpticalFlow_create(_DIS_PRESETS[preset])
+    for setter, value in (
+        (dis.setPatchSize, patch_size), (dis.setPatchStride, patch_stride), (dis.setFinestScale, finest_scale),
+        (dis.setGradientDescentIterations, gradient_descent_iterations),
+        (dis.setVariationalRefinementIterations, variational_refinement_iterations),
+    ):
+        if value is not None:
+            setter(int(value))
+
+    def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        gray_a, gray_b = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY) for x in (a, b))
+        return dis.calc(gray_a, gray_b, None).astype(np.float32)
+
+    return _PairwiseFlow(f"dis-{preset}", pair, upsample)
+
+
+def farneback_flow(
+    upsample: float = 1.0, pyr_scale: float = 0.5, levels: int = 3, winsize: int = 15, iterations: int = 3,
+    poly_n: int = 5, poly_sigma: float = 1.2,
+) -> FlowEstimator:
+    """OpenCV Farneback flow with its usual parameters (winsize in pixels of the upsampled frame)."""
+    if upsample <= 0:
+        raise ValueError(f"`upsample` must be positive, got {upsample}")
+
+    def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        gray_a, gray_b = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY) for x in (a, b))
+        flow = cv2.calcOpticalFlowFarneback(gray_a, gray_b, None, pyr_scale, levels, winsize, iterations, poly_n,
+                                            poly_sigma, 0)
+        return flow.astype(np.float32)
+
+    return _PairwiseFlow("farneback", pair, upsample)
+
+
+def raft_flow(
+    weights: str | Path | None = None, model: Literal["small", "large"] = "small", upsample: float = 1.0,
+    num_flow_updates: int = 12, device: str = "cpu",
+) -> FlowEstimator:
+    """torchvision RAFT with weights from a local file (a state dict, e.g. torchvision's `raft_small` weights file).
+
+    Frames are padded to a multiple of 8 pixels. Nothing is downloaded: without `weights` this raises.
+
+    Raises:
+        ValueError: no weights given, or an unknown model.
+        FileNotFoundError: the weights file does not exist.
+    """
+    if weights is None:
+        raise ValueError(
+            "the 'raft' flow backend needs `weights`: a local file with torchvision's RAFT state dict "
+            "(torchvision.models.optical_flow.Raft_Small_Weights / Raft_Large_Weights); nothing can be downloaded "
+            "here. Use the 'dis' backend otherwise."
+        )
+    if model not in ("small", "large"):
+        raise ValueError(f"RAFT model must be 'small' or 'large', got {model!r}")
+    path = Path(weights)
+    if not path.is_file():
+        raise FileNotFoundError(f"RAFT weights file not found: {path}")
+    import torch
+    from torchvision.models import optical_flow
+
+    net = (optical_flow.raft_small if model == "small" else optical_flow.raft_large)(weights=None)
+    net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    net = net.eval().to(device)
+
+    def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        h, w = a.shape[:2]
+        ph, pw = -h % 8, -w % 8
+        x = torch.from_numpy(np.stack([a, b])).permute(0, 3, 1, 2).float().to(device) / 127.5 - 1.0
+        x = torch.nn.functional.pad(x, (0, pw, 0, ph), mode="replicate")
+        with torch.inference_mode():
+            flow = net(x[:1], x[1:], num_flow_updates=num_flow_updates)[-1][0]
+        return flow[:, :h, :w].permute(1, 2, 0).cpu().numpy().astype(np.float32)
+
+    return _PairwiseFlow(f"raft-{model}", pair, upsample)
+
+
+_FACTORIES: dict[str, Callable[..., FlowEstimator]] = {"dis": dis_flow, "farneback": farneback_flow, "raft": raft_flow}
+
+
+def make_flow_estimator(name: str = DEFAULT_FLOW_BACKEND, **options: object) -> FlowEstimator:
+    """The flow backend `name` ('dis', 'farneback' or 'raft') built with its keyword options (see each factory).
+
+    Raises:
+        ValueError: unknown backend (lists the valid names) or option.
+    """
+    if name not in _FACTORIES:
+        raise ValueError(f"unknown flow backend {name!r}; valid: {', '.join(FLOW_BACKENDS)}")
+    try:
+        return _FACTORIES[name](**options)
+    except TypeError as err:
+        raise ValueError(f"flow backend {name!r}: {err}") from err
+
+
+def rigid_flow(
+    depth: np.ndarray, camera_matrix: np.ndarray, labels: np.ndarray, rotations: np.ndarray, translations: np.ndarray
+) -> np.ndarray:
+    """The true flow (H, W, 2) of a scene of rigid parts: pixel -> 3-D point (depth) -> its part's motion -> pixel.
+
+    Args:
+        depth: (H, W) planar depth, metres.
+        camera_matrix: (3, 4) world-to-pixel projection of this image.
+        labels: (H, W) int, the index of each pixel's part in `rotations`/`translations`, or -1 for static pixels.
+        rotations, translations: (K, 3, 3) and (K, 3): part k moves world points X to R_k X + t_k.
+    Returns:
+        (H, W, 2) float32 flow in pixels, zero on static pixels. Occlusions are not modelled: a pixel's flow is
+        where its surface point goes, visible or not.
+    """
+    h, w = depth.shape
+    flow = np.zeros((h, w, 2), np.float32)
+    v, u = np.nonzero(labels >= 0)
+    if len(u) == 0:
+        return flow
+    pixels = np.stack([u, v], 1).astype(np.float64)
+    points = backproject(camera_matrix, pixels, depth[v, u])
+    k = labels[v, u]
+    moved = np.einsum("nij,nj->ni", rotations[k], points) + translations[k]
+    flow[v, u] = (project(camera_matrix, moved)[0] - pixels).astype(np.float32)
+    return flow

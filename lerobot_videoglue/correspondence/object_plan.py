@@ -1,0 +1,198 @@
+"""From a video of the task (generated or true) to the object's 3-D path: AVDC's plan.
+
+Points sampled in the first frame's object mask are lifted to 3-D with the first frame's depth; a grasp point is
+the medoid of the samples with the median depth around it. The points are moved along the flow of each frame pair
+(bilinear lookup), the object's rigid motion is fitted to where they land, correspondences that disagree with it
+are dropped for good, and the fitted motion moves the 3-D points (whose projections start the next step, as in
+the reference) and, chained, the grasp point: one 3-D subgoal per frame.
+
+Resolutions: the video (h, w) may differ from the depth/mask/camera-matrix image (H, W) (a 64x64 or 128x128
+generated video, the env's image at its own size). Points are sampled and lifted at (H, W) and tracked at (h, w)
+through `camera.resize_pixels` / `camera.resize_camera_matrix`.
+"""
+
+import time
+from dataclasses import asdict, dataclass, field, replace
+
+import numpy as np
+
+from lerobot_videoglue.camera import backproject, camera_center, project, resize_camera_matrix, resize_pixels
+from lerobot_videoglue.correspondence.flow import FlowEstimator
+from lerobot_videoglue.correspondence.points import inside, medoid, sample_mask, warp
+from lerobot_videoglue.correspondence.rigid import FitOptions, RigidFit, fit_object_motion
+
+
+@dataclass
+class PlanTiming:
+    """Seconds spent on one plan: flow, sampling and tracking points, rigid fits, and all of it."""
+
+    flow_s: float = 0.0
+    tracking_s: float = 0.0
+    fit_s: float = 0.0
+    total_s: float = 0.0
+
+    def as_dict(self) -> dict[str, float]:
+        return {k: round(v, 5) for k, v in asdict(self).items()}
+
+
+@dataclass
+class ObjectPlan:
+    """The object's planned motion: a grasp point and one rigid motion per frame pair.
+
+    Attributes:
+        grasp_point: (3,) world point on the object to grasp or push, metres.
+        motions: (T-1, 4, 4) world-frame rigid motion from frame k to k+1 (identity after tracking was lost).
+        camera_matrix: (3, 4) projection of the video's frames (h, w); `None` for a plan built by hand.
+        grasp_pixel: (2,) the grasp point in the first video frame, pixels.
+        points_world: (N, 3) the sampled object points in the first frame, metres.
+        tracks: (T, N, 2) where each point is in each video frame (the fitted motion's projection), pixels;
+            NaN once a point was dropped as an outlier or left the image.
+        fits: the T-1 per-step `RigidFit`s (`None` for steps after tracking was lost).
+        lost_at: the first frame pair whose fit failed (too few points left), or None.
+        timing: seconds per stage.
+        flows: (T-1, h, w, 2) the flows the plan used (for pictures), pixels.
+    """
+
+    grasp_point: np.ndarray
+    motions: np.ndarray
+    camera_matrix: np.ndarray | None = None
+    grasp_pixel: np.ndarray | None = None
+    points_world: np.ndarray | None = None
+    tracks: np.ndarray | None = None
+    fits: list[RigidFit | None] = field(default_factory=list)
+    lost_at: int | None = None
+    timing: PlanTiming = field(default_factory=PlanTiming)
+    flows: np.ndarray | None = None
+
+    @classmethod
+    def from_motions(cls, grasp_point: np.ndarray, motions: np.ndarray,
+                     camera_matrix: np.ndarray | None = None) -> "ObjectPlan":
+        """A plan from a grasp point (3,) and per-step motions (T-1, 4, 4) only (tests, hand-made plans)."""
+        return cls(np.asarray(grasp_point, np.float64), np.asarray(motions, np.float64), camera_matrix)
+
+    @property
+    def num_frames(self) -> int:
+        return len(self.motions) + 1
+
+    @property
+    def subgoals(self) -> np.ndarray:
+        """(T, 3) world points: subgoal 0 is the grasp point, subgoal k+1 = motion k applied to subgoal k."""
+        points = [self.grasp_point]
+        for m in self.motions:
+            points.append(m[:3, :3] @ points[-1] + m[:3, 3])
+        return np.stack(points)
+
+    @property
+    def displacement_m(self) -> float:
+        """The farthest any subgoal gets from the grasp point, metres (0 when the plan found no motion)."""
+        return float(np.linalg.norm(self.subgoals - self.grasp_point, axis=1).max())
+
+    def with_grasp_point(self, grasp_point: np.ndarray) -> "ObjectPlan":
+        """The same object motion applied to another grasp point (e.g. shifted from the visible surface)."""
+        return replace(self, grasp_point=np.asarray(grasp_point, np.float64))
+
+    def away_from_camera(self) -> np.ndarray:
+        """(3,) unit horizontal direction from the camera to the grasp point (for shifting a grasp behind the
+        visible surface toward the object's centre)."""
+        if self.camera_matrix is None:
+            raise ValueError("this plan has no camera matrix")
+        d = self.grasp_point - camera_center(self.camera_matrix)
+        d[2] = 0.0
+        return d / max(np.linalg.norm(d), 1e-9)
+
+
+def plan_object_motion(
+    frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
+    flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
+    rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, keep_flows: bool = True,
+) -> ObjectPlan:
+    """AVDC's object plan from a video.
+
+    Args:
+        frames: (T, h, w, 3) uint8 video whose first frame is the current observation. With precomputed flows,
+            (1, h, w, 3) (the current frame alone) is enough.
+        depth: (H, W) the first frame's planar depth, metres.
+        mask: (H, W) bool, the object part to grasp or push.
+        camera_matrix: (3, 4) world-to-pixel projection of the (H, W) image.
+        flow: a `FlowEstimator`, or precomputed flows (T-1, h, w, 2) in video pixels.
+        num_points: points sampled from the mask (with replacement, sub-pixel jitter); the reference uses 500.
+        fit: rigid-fit options (default `FitOptions()`).
+        rng: random generator or seed for sampling and RANSAC.
+        grasp_radius_px: the grasp depth is the median depth of samples within this many (H, W) pixels of the
+            medoid.
+        keep_flows: store the flows in the plan (for pictures).
+    Returns:
+        `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
+    Raises:
+        ValueError: shapes that do not fit together, or an empty mask.
+    """
+    t_start = time.perf_counter()
+    rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    frames = np.asarray(frames)
+    depth = np.asarray(depth, dtype=np.float64)
+    mask = np.asarray(mask).astype(bool)
+    proj = np.asarray(camera_matrix, dtype=np.float64)
+    if frames.ndim != 4 or frames.shape[-1] != 3:
+        raise ValueError(f"frames must be (T, h, w, 3), got {frames.shape}")
+    if depth.ndim != 2 or mask.shape != depth.shape:
+        raise ValueError(f"depth and mask must both be (H, W), got {depth.shape} and {mask.shape}")
+    if proj.shape != (3, 4):
+        raise ValueError(f"camera_matrix must be (3, 4), got {proj.shape}")
+    video_hw, image_hw = frames.shape[1:3], depth.shape
+    timing = PlanTiming()
+
+    t0 = time.perf_counter()
+    flows = np.asarray(flow(frames) if isinstance(flow, FlowEstimator) else flow, dtype=np.float32)
+    timing.flow_s = time.perf_counter() - t0
+    if flows.ndim != 4 or flows.shape[1:] != (*video_hw, 2) or len(flows) < 1:
+        raise ValueError(f"flows must be (T-1, {video_hw[0]}, {video_hw[1]}, 2) for the frames' size, got {flows.shape}")
+    if len(frames) > 1 and len(flows) != len(frames) - 1:
+        raise ValueError(f"{len(flows)} flows for {len(frames)} frames (need T-1)")
+
+    t0 = time.perf_counter()
+    samples = sample_mask(mask, num_points, rng)
+    pixel_ids = np.clip(np.round(samples).astype(np.int64), 0, [image_hw[1] - 1, image_hw[0] - 1])
+    # Depth of each sample's own (object) pixel: bilinear lookup would mix in the background at the mask's edge.
+    points = backproject(proj, samples, depth[pixel_ids[:, 1], pixel_ids[:, 0]])
+    center = samples[medoid(samples)]
+    near = np.linalg.norm(samples - center, axis=1) < grasp_radius_px
+    grasp_point = backproject(proj, center, np.median(depth[pixel_ids[near, 1], pixel_ids[near, 0]]))[0]
+    video_proj = resize_camera_matrix(proj, image_hw, video_hw)
+    timing.tracking_s += time.perf_counter() - t0
+
+    steps = len(flows)
+    motions = np.tile(np.eye(4), (steps, 1, 1))
+    tracks = np.full((steps + 1, num_points, 2), np.nan)
+    alive = np.arange(num_points)
+    uv = resize_pixels(samples, image_hw, video_hw)
+    tracks[0] = uv
+    current = points
+    fits: list[RigidFit | None] = [None] * steps
+    lost_at = None
+    for k in range(steps):
+        t0 = time.perf_counter()
+        landed = warp(flows[k], uv)
+        visible = inside(landed, video_hw)
+        timing.tracking_s += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        try:
+            step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
+        except ValueError:
+            timing.fit_s += time.perf_counter() - t0
+            lost_at = k
+            break
+        timing.fit_s += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        keep = visible.copy()
+        keep[visible] = step_fit.inliers
+        fits[k], motions[k] = step_fit, step_fit.matrix
+        current, alive = step_fit.apply(current[keep]), alive[keep]
+        uv = project(video_proj, current)[0]
+        tracks[k + 1, alive] = uv
+        timing.tracking_s += time.perf_counter() - t0
+    timing.total_s = time.perf_counter() - t_start
+    return ObjectPlan(
+        grasp_point=grasp_point, motions=motions, camera_matrix=video_proj,
+        grasp_pixel=resize_pixels(center[None], image_hw, video_hw)[0], points_world=points, tracks=tracks,
+        fits=fits, lost_at=lost_at, timing=timing, flows=flows if keep_flows else None,
+    )
