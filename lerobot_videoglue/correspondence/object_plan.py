@@ -145,7 +145,7 @@ def plan_object_motion(
     flows = np.asarray(flow(frames) if isinstance(flow, FlowEstimator) else flow, dtype=np.float32)
     timing.flow_s = time.perf_counter() - t0
     if flows.ndim != 4 or flows.shape[1:] != (*video_hw, 2) or len(flows) < 1:
-        raise ValueError(f"flows must be (T-1, {video_hw[0]}, {video_hw[1]}, 2) for the frames' size, got {flows.shape}")
+        raise ValueError(f"flows must be (T-1, {video_hw[0]}, {video_hw[1]}, 2) for the frames, got {flows.shape}")
     if len(frames) > 1 and len(flows) != len(frames) - 1:
         raise ValueError(f"{len(flows)} flows for {len(frames)} frames (need T-1)")
 

@@ -257,33 +257,25 @@ def _pnp(
     return rotation, translation, inliers
 
 
-def _fit_local(
-    points: np.ndarray, pixels: np.ndarray, proj: np.ndarray, options: FitOptions, x0: np.ndarray | None = None
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """Local fit on the given correspondences -> (R, t) in the world, residual norms (N,), noise estimate (px)."""
-    center = points.mean(0)
-    start = np.zeros(6) if x0 is None else x0
-    floor_var = options.noise_floor_px**2
-    no_prior = np.zeros(6)
-    precision = np.r_[np.full(3, options.prior_rotation_rad**-2), np.full(3, options.prior_translation_m**-2)]
-    # First as if the data were clean (the prior has almost no weight): its residuals estimate the noise.
-    x = _levenberg_marquardt(points, pixels, proj, center, floor_var, precision if options.prior else no_prior,
-                             start, options.max_iterations)
-    residual = _residual_norms(points, pixels, proj, center, x)
-    dof = max(2 * len(points) - 6, 1)
-    noise_var = max(float((residual**2).sum()) / dof, floor_var)
-    if options.prior and noise_var > floor_var:
-        x = _levenberg_marquardt(points, pixels, proj, center, noise_var, precision, np.zeros(6),
-                                 options.max_iterations)
-        residual = _residual_norms(points, pixels, proj, center, x)
-    rotation = so3_exp(x[:3])
-    return rotation, center + x[3:] - rotation @ center, residual, float(np.sqrt(noise_var))
+def _prior_precision(options: FitOptions) -> np.ndarray:
+    """(6,) inverse variances of the prior on x = (rotation vector, translation); zero without the prior."""
+    if not options.prior:
+        return np.zeros(6)
+    return np.r_[np.full(3, options.prior_rotation_rad**-2), np.full(3, options.prior_translation_m**-2)]
 
 
 def _residual_norms(points: np.ndarray, pixels: np.ndarray, proj: np.ndarray, center: np.ndarray,
                     x: np.ndarray) -> np.ndarray:
     moved = (points - center) @ so3_exp(x[:3]).T + center + x[3:]
     return np.linalg.norm(_project(proj, moved)[0] - pixels, axis=1)
+
+
+def _robust_sigma(points: np.ndarray, pixels: np.ndarray, proj: np.ndarray, center: np.ndarray,
+                  x: np.ndarray) -> float:
+    """Per-coordinate pixel noise from the residuals of all correspondences (median absolute deviation, so a
+    minority of outliers does not inflate it)."""
+    moved = (points - center) @ so3_exp(x[:3]).T + center + x[3:]
+    return 1.4826 * float(np.median(np.abs(_project(proj, moved)[0] - pixels)))
 
 
 def _world_to_params(rotation: np.ndarray, translation: np.ndarray, center: np.ndarray) -> np.ndarray:
@@ -312,26 +304,45 @@ def fit_object_motion(
     points, pixels, proj = _check_inputs(points_world, pixels_next, camera_matrix)
     options = replace(options or FitOptions(), **overrides)
     rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-    n = len(points)
-    x0 = None
     if options.solver == "pnp":
         rotation, translation, inliers = _pnp(points, pixels, proj, options)
-        x0 = _world_to_params(rotation, translation, points[inliers].mean(0))
+        start = _world_to_params(rotation, translation, points[inliers].mean(0))
     else:
         src, _ = _project(proj, points)
         inliers = _similarity_ransac(src, pixels, options.ransac_iterations, options.ransac_threshold_px, rng)
-    for attempt in range(2 if options.reselect_inliers else 1):
-        if inliers.sum() < MIN_POINTS:
-            raise ValueError(f"only {int(inliers.sum())} of {n} correspondences agree on one motion "
-                             f"(need {MIN_POINTS})")
-        _check_spread(points[inliers])
-        if options.solver == "pnp" and not options.prior and attempt == 0:
-            residual = np.linalg.norm(_project(proj, points @ rotation.T + translation)[0] - pixels, axis=1)
-            noise = float(np.sqrt(np.mean(residual[inliers] ** 2) / 2.0))
-        else:
-            rotation, translation, _, noise = _fit_local(points[inliers], pixels[inliers], proj, options, x0)
-            residual = np.linalg.norm(_project(proj, points @ rotation.T + translation)[0] - pixels, axis=1)
-        if options.reselect_inliers and attempt == 0:
-            inliers = residual < max(options.ransac_threshold_px, 3.0 * noise)
-            x0 = None
-    return RigidFit(rotation, translation, inliers, float(residual[inliers].mean()))
+        start = np.zeros(6)
+    _check_consensus(points, inliers)
+    precision = _prior_precision(options)
+    floor_var = options.noise_floor_px**2
+    center = points[inliers].mean(0)
+    # As if the data were clean (the prior has almost no weight at the noise floor): the residuals of this fit
+    # measure the noise, and pick the inliers of the rigid motion (not of a 2-D similarity).
+    if options.solver == "local" or options.prior or options.reselect_inliers:
+        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, floor_var, precision, start,
+                                 options.max_iterations)
+    else:
+        x = start
+    sigma = _robust_sigma(points, pixels, proj, center, x)
+    if options.reselect_inliers:
+        inliers = _residual_norms(points, pixels, proj, center, x) < max(options.ransac_threshold_px, 3.5 * sigma)
+        _check_consensus(points, inliers)
+        rotation = so3_exp(x[:3])
+        translation = center + x[3:] - rotation @ center
+        center = points[inliers].mean(0)
+        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, floor_var, precision,
+                                 _world_to_params(rotation, translation, center), options.max_iterations)
+    noise_var = max(sigma**2, floor_var)
+    if options.prior and noise_var > floor_var:
+        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, noise_var, precision, np.zeros(6),
+                                 options.max_iterations)
+    rotation = so3_exp(x[:3])
+    translation = center + x[3:] - rotation @ center
+    residual = _residual_norms(points[inliers], pixels[inliers], proj, center, x)
+    return RigidFit(rotation, translation, inliers, float(residual.mean()))
+
+
+def _check_consensus(points: np.ndarray, inliers: np.ndarray) -> None:
+    if inliers.sum() < MIN_POINTS:
+        raise ValueError(f"only {int(inliers.sum())} of {len(points)} correspondences agree on one motion "
+                         f"(need {MIN_POINTS})")
+    _check_spread(points[inliers])

@@ -3,7 +3,8 @@
 Observation (for every camera `<cam>` of the env):
     pixels[<cam>]          (H, W, 3) uint8 RGB, upright.
     depth.<cam>            (H, W) float32, planar depth in metres (background is MuJoCo's far plane).
-    object_mask.<cam>      (H, W) uint8, 1 on the task object's geoms (MuJoCo segmentation, chosen by body name).
+    object_mask.<cam>      (H, W) uint8, 1 on the task object's geoms (MuJoCo segmentation, chosen by name: the
+                           part to grasp or push for AVDC's tasks, `MASK_GEOMS`, else the object's bodies).
     camera_matrix.<cam>    (3, 4) float32 world-to-pixel projection, consistent with the upright image.
     agent_pos              (4,) float32 hand xyz (metres) and gripper opening.
 LeRobot's `preprocess_observation` turns these into `observation.images.<cam>`, `observation.depth.<cam>`,
@@ -15,6 +16,7 @@ worker owns its own GL context.
 
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -24,6 +26,7 @@ from gymnasium import spaces
 from lerobot_videoglue.camera import projection_matrix
 from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
+    MASK_GEOMS,
     OBJECT_BODIES,
     UPSIDE_DOWN_CAMERAS,
     parse_cameras,
@@ -110,6 +113,8 @@ class MetaWorldRGBDEnv(gym.Env):
         self._sim = sim
         self._renderer = mujoco.Renderer(sim.model, self.image_size, self.image_size)
         self._object_geoms = object_geom_ids(sim.model, OBJECT_BODIES[self.task])
+        if self.task in MASK_GEOMS:
+            self._object_geoms = select_geoms(sim.model, self._object_geoms, MASK_GEOMS[self.task])
 
     @property
     def sim(self) -> Any:
@@ -130,7 +135,13 @@ class MetaWorldRGBDEnv(gym.Env):
 
     # -- rendering ------------------------------------------------------------------------------------------
     def render_camera(self, camera: str) -> dict[str, np.ndarray]:
-        """RGB (H, W, 3) uint8, depth (H, W) float32 metres, mask (H, W) uint8 and camera matrix (3, 4) float32."""
+        """One camera's views of the current state.
+
+        Returns:
+            rgb (H, W, 3) uint8, depth (H, W) float32 metres, mask (H, W) uint8 (the object mask),
+            segmentation (H, W) int32 (the geom id of each pixel, -1 where no geom) and camera_matrix (3, 4)
+            float32, all in the returned (upright) orientation.
+        """
         import mujoco
 
         self._ensure_sim()
@@ -145,7 +156,8 @@ class MetaWorldRGBDEnv(gym.Env):
         r.enable_segmentation_rendering()
         seg = r.render()
         r.disable_segmentation_rendering()
-        mask = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & np.isin(seg[..., 0], self._object_geoms)
+        geom_ids = np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1).astype(np.int32)
+        mask = np.isin(geom_ids, self._object_geoms)
 
         cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
         flip = camera in UPSIDE_DOWN_CAMERAS
@@ -153,7 +165,9 @@ class MetaWorldRGBDEnv(gym.Env):
             data.cam_xpos[cam_id], data.cam_xmat[cam_id], float(model.cam_fovy[cam_id]),
             self.image_size, self.image_size, rotate_180=flip,
         )
-        images = {"rgb": rgb, "depth": depth.astype(np.float32), "mask": mask.astype(np.uint8)}
+        images = {
+            "rgb": rgb, "depth": depth.astype(np.float32), "mask": mask.astype(np.uint8), "segmentation": geom_ids,
+        }
         if flip:
             images = {k: np.ascontiguousarray(np.flip(v, (0, 1))) for k, v in images.items()}
         return {**images, "camera_matrix": proj.astype(np.float32)}
@@ -187,6 +201,16 @@ class MetaWorldRGBDEnv(gym.Env):
         return self._observation(), {"is_success": False}
 
     def step(self, action: np.ndarray) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
+        reward, success = self.step_without_render(action)
+        truncated = self._steps >= self._max_episode_steps and not success
+        info = {"is_success": success, "task": self.task}
+        return self._observation(), reward, success, truncated, info
+
+    def step_without_render(self, action: np.ndarray) -> tuple[float, bool]:
+        """Advance the simulator one step without rendering (rendering is ~95% of a step's time on a CPU).
+
+        `raw_observation` holds the new 39-D state. Returns the reward and whether the task is solved.
+        """
         if self._raw_obs is None:
             raise RuntimeError("call reset() before step()")
         action = np.asarray(action, dtype=np.float32)
@@ -194,10 +218,43 @@ class MetaWorldRGBDEnv(gym.Env):
             raise ValueError(f"action must have shape (4,) (dx, dy, dz, gripper), got {action.shape}")
         self._raw_obs, reward, _, _, sim_info = self._sim.step(np.clip(action, -1.0, 1.0))
         self._steps += 1
-        success = bool(sim_info.get("success", 0.0))
-        truncated = self._steps >= self._max_episode_steps and not success
-        info = {"is_success": success, "task": self.task}
-        return self._observation(), float(reward), success, truncated, info
+        return float(reward), bool(sim_info.get("success", 0.0))
+
+    def snapshot(self) -> "SimSnapshot":
+        """The complete simulator state, for `restore` to replay from bit-exactly.
+
+        Meta-World's own `get_env_state` copies qpos/qvel only (the mocap, and so the hand, diverges on replay);
+        this copies MuJoCo's full integration state plus the env's step counters and the previous-frame part of
+        the observation.
+        """
+        import mujoco
+
+        if self._raw_obs is None:
+            raise RuntimeError("call reset() before snapshot()")
+        model, data, sim = self._sim.model, self._sim.data, self._sim
+        physics = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
+        mujoco.mj_getState(model, data, physics, mujoco.mjtState.mjSTATE_INTEGRATION)
+        last_stable = sim._last_stable_obs
+        return SimSnapshot(
+            physics=physics, path_length=int(sim.curr_path_length), prev_obs=np.array(sim._prev_obs, copy=True),
+            last_stable_obs=None if last_stable is None else np.array(last_stable, copy=True),
+            raw_obs=self._raw_obs.copy(), steps=self._steps,
+        )
+
+    def restore(self, snapshot: "SimSnapshot") -> None:
+        """Put the simulator back in a `snapshot()`'s state (the next steps replay it bit-exactly)."""
+        import mujoco
+
+        self._ensure_sim()
+        model, data, sim = self._sim.model, self._sim.data, self._sim
+        mujoco.mj_setState(model, data, snapshot.physics, mujoco.mjtState.mjSTATE_INTEGRATION)
+        mujoco.mj_forward(model, data)
+        sim.curr_path_length = snapshot.path_length
+        sim._prev_obs = snapshot.prev_obs.copy()
+        sim._last_stable_obs = None if snapshot.last_stable_obs is None else snapshot.last_stable_obs.copy()
+        self._raw_obs = snapshot.raw_obs.copy()
+        self._steps = snapshot.steps
+        self._last_frame = None
 
     def close(self) -> None:
         if self._renderer is not None:
@@ -206,6 +263,49 @@ class MetaWorldRGBDEnv(gym.Env):
         if self._sim is not None:
             self._sim.close()
             self._sim = None
+
+
+@dataclass(frozen=True)
+class SimSnapshot:
+    """A `MetaWorldRGBDEnv` state: MuJoCo's `mjSTATE_INTEGRATION` vector and the env's Python-side state."""
+
+    physics: np.ndarray
+    path_length: int
+    prev_obs: np.ndarray
+    last_stable_obs: np.ndarray | None
+    raw_obs: np.ndarray
+    steps: int
+
+
+def select_geoms(model: Any, geoms: np.ndarray, names: Sequence[str]) -> np.ndarray:
+    """The geoms among `geoms` that match `names`: a geom name, a mesh name, or "<body>#<k>" (the body's k-th geom).
+
+    Raises:
+        ValueError: a name that matches none of the visible (group 0-2) geoms, listing what is there.
+    """
+    import mujoco
+
+    obj = mujoco.mjtObj
+
+    def labels(g: int) -> set[str]:
+        body = int(model.geom_bodyid[g])
+        out = {f"{mujoco.mj_id2name(model, obj.mjOBJ_BODY, body)}#{g - model.body_geomadr[body]}"}
+        if (name := mujoco.mj_id2name(model, obj.mjOBJ_GEOM, g)) is not None:
+            out.add(name)
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH:
+            out.add(mujoco.mj_id2name(model, obj.mjOBJ_MESH, int(model.geom_dataid[g])))
+        return out
+
+    visible = [int(g) for g in geoms if model.geom_group[g] <= 2]
+    found = {g: labels(g) for g in visible}
+    chosen = []
+    for name in names:
+        matches = [g for g, lab in found.items() if name in lab]
+        if not matches:
+            listed = [sorted(v) for v in found.values()]
+            raise ValueError(f"mask geom {name!r} is not among the object's visible geoms: {listed}")
+        chosen.extend(matches)
+    return np.array(sorted(set(chosen)), dtype=np.int64)
 
 
 def object_geom_ids(model: Any, body_names: Sequence[str]) -> np.ndarray:

@@ -64,6 +64,34 @@ OBJECT_BODIES: dict[str, tuple[str, ...]] = {
     "window-close-v3": ("windowb_a",),
 }
 
+# The part of the object AVDC's pipeline samples points on (the thing to grasp or push), for AVDC's 11 tasks: the
+# reference's per-task geoms (`name2maskid.json`), selected here by name. An entry is a geom name, a mesh name, or
+# "<body>#<k>" (the body's k-th geom) for unnamed geoms without a mesh; it must match a visible geom in the task's
+# object subtree. The whole door body would put door-open's grasp point on the panel instead of the handle.
+MASK_GEOMS: dict[str, tuple[str, ...]] = {
+    "assembly-v3": ("WrenchHandle", "asmbly_peg#2"),
+    "basketball-v3": ("basketballinner", "basketballouter"),
+    "button-press-topdown-v3": ("btnGeom", "stopbuttonrod"),
+    "button-press-v3": ("btnGeom", "stopbuttonrod"),
+    "door-close-v3": ("door", "handle"),
+    "door-open-v3": ("handle",),
+    "faucet-close-v3": ("faucethandle1", "faucet_link2#2"),
+    "faucet-open-v3": ("faucethandle1", "faucet_link2#2"),
+    "hammer-v3": ("HammerHandle",),
+    "handle-press-v3": ("handle_press_grip", "handle_press_lever"),
+    "shelf-place-v3": ("objGeom",),
+}
+AVDC_TASKS: tuple[str, ...] = (
+    "door-open-v3", "door-close-v3", "basketball-v3", "shelf-place-v3", "button-press-v3", "button-press-topdown-v3",
+    "faucet-close-v3", "faucet-open-v3", "handle-press-v3", "hammer-v3", "assembly-v3",
+)
+# The reference's grasp-or-push table (its `name2mode.json`): more reliable than deciding from a noisy first plan.
+AVDC_MODES: dict[str, str] = {
+    "door-open-v3": "push", "door-close-v3": "push", "button-press-v3": "push", "button-press-topdown-v3": "push",
+    "faucet-open-v3": "push", "faucet-close-v3": "push", "handle-press-v3": "push",
+    "basketball-v3": "grasp", "shelf-place-v3": "grasp", "hammer-v3": "grasp", "assembly-v3": "grasp",
+}
+
 # Cameras of the Meta-World model, and those whose xyaxes make them render upside-down (rotated 180 degrees).
 CAMERAS: tuple[str, ...] = ("corner", "corner2", "corner3", "topview", "behindGripper", "gripperPOV")
 UPSIDE_DOWN_CAMERAS: frozenset[str] = frozenset({"corner", "corner2", "corner3"})

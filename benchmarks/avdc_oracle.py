@@ -1,0 +1,329 @@
+"""AVDC's action pipeline driven by oracle videos (the true future) on Meta-World v3: the ceiling that AVDC's
+geometry and controller set for any video model put in front of them.
+
+At each plan (the first and every replan) the scripted expert is rolled forward from a copy of the simulator state
+until success + 10 steps or 500 steps; 8 frames are kept as AVDC's video model would produce them (the current one,
+6 evenly spaced, the last); the state is restored; flow -> object plan -> controller act in the real env. Protocol
+of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success within 500 steps.
+
+    python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
+        [--flow dis|dis-medium|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
+        [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0] [--compare PATH]
+
+`--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
+separates flow error from geometry and control error. Prints a task x camera table whose last line is
+`mean success: <percent>%` and writes every episode (success, steps, replans, failure reason, per-plan timing) to
+the JSON. `--compare PATH` checks that this run's episodes equal those of an earlier JSON.
+"""
+
+import argparse
+import json
+import multiprocessing
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
+from lerobot_videoglue.correspondence.flow import make_flow_estimator, resize_flow
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
+from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
+from lerobot_videoglue.envs.metaworld_rgbd import MAX_PATH_LENGTH, MetaWorldRGBDEnv
+from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse_cameras, parse_tasks
+
+CAMERAS = ("corner", "corner2", "corner3")
+EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
+FLOWS = ("dis", "dis-medium", "farneback", "true")
+# DIS tuned for small, fast objects (the prototype's settings): small patches, dense, down to full resolution.
+TUNED_DIS = {"preset": "medium", "patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
+REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
+MIN_MOTION_M = 0.005  # a plan whose subgoals move less than this found no object motion
+LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
+
+
+@dataclass(frozen=True)
+class OracleSettings:
+    """One configuration of the oracle run (every episode is a function of these, the task, camera and seed)."""
+
+    image_size: int = 128  # the env's render size: depth, mask, camera matrix
+    video_size: int | None = None  # the oracle frames resized to this (a video model's size); None: image_size
+    flow: str = "dis"  # "dis" (tuned), "dis-medium", "farneback", "true"
+    upsample: float = 4.0  # flow computed on frames resized by this factor
+    solver: str = "prior"
+    mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
+    num_points: int = 500
+    thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
+
+    def flow_estimator(self) -> Any:
+        if self.flow == "dis":
+            return make_flow_estimator("dis", upsample=self.upsample, **{k: v for k, v in TUNED_DIS.items()})
+        if self.flow == "dis-medium":
+            return make_flow_estimator("dis", preset="medium", upsample=self.upsample)
+        if self.flow == "farneback":
+            return make_flow_estimator("farneback", upsample=self.upsample)
+        return None
+
+
+def _resize_frames(frames: np.ndarray, size: int) -> np.ndarray:
+    if frames.shape[1] == size:
+        return frames
+    return np.stack([cv2.resize(f, (size, size), interpolation=cv2.INTER_AREA) for f in frames])
+
+
+def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, estimator: Any,
+              rng: np.random.Generator) -> tuple[ObjectPlan | None, dict[str, Any], np.ndarray]:
+    """One oracle plan from the env's current state -> (plan or None, its record for the JSON, video frames)."""
+    true_flow = settings.flow == "true"
+    t0 = time.perf_counter()
+    views = ("rgb", "depth", "mask", "segmentation") if true_flow else ("rgb", "depth", "mask")
+    video = expert_video(env, avdc_frame_steps, camera, views=views, poses=true_flow)
+    rollout_s = time.perf_counter() - t0
+    size = settings.video_size or settings.image_size
+    frames = _resize_frames(video.views["rgb"], size)
+    flow = resize_flow(video.true_flows(), (size, size)) if true_flow else estimator
+    record: dict[str, Any] = {"expert_length": video.length, "expert_success": video.success}
+    try:
+        plan = plan_object_motion(
+            frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
+            num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
+        )
+    except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
+        record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
+        return None, record, frames
+    alive = ~np.isnan(plan.tracks[-1, :, 0])
+    record.update(
+        displacement_m=round(plan.displacement_m, 4), points_left=int(alive.sum()), lost_at=plan.lost_at,
+        timing={"rollout_s": round(rollout_s, 4), **plan.timing.as_dict(),
+                "plan_s": round(rollout_s + plan.timing.total_s, 4)},
+    )
+    return (plan if plan.displacement_m >= MIN_MOTION_M else None), record, frames
+
+
+def run_episode(env: MetaWorldRGBDEnv, camera: str, seed: int, settings: OracleSettings,
+                pictures: Path | None = None) -> dict[str, Any]:
+    """One oracle episode of `env.task` from `reset(seed)`; returns its JSON record (and saves pictures)."""
+    t_start = time.perf_counter()
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    estimator = settings.flow_estimator()
+    ctrl = AVDCController(settings.thresholds, mode=AVDC_MODES[env.task] if settings.mode_table else None)
+    plans: list[dict[str, Any]] = []
+    first, record, first_frames = make_plan(env, camera, settings, estimator, rng)
+    plans.append({"step": 0, **record})
+    start_height = env.object_position()[2]
+    lift = 0.0
+    hand_path = [env.raw_observation[:3].copy()]
+    success_step = None
+    last_plan_ok = first is not None
+    steps = 0
+    if first is not None:
+        ctrl.set_plan(first)
+        for steps in range(1, MAX_PATH_LENGTH + 1):
+            hand = env.raw_observation[:3]
+            out = ctrl.step(hand)
+            if out.replan_due:
+                plan, record, _ = make_plan(env, camera, settings, estimator, rng)
+                plans.append({"step": steps - 1, **record})
+                last_plan_ok = plan is not None
+                out = ctrl.replan(plan, hand)
+            _, solved = env.step_without_render(out.action)
+            hand_path.append(env.raw_observation[:3].copy())
+            lift = max(lift, env.object_position()[2] - start_height)
+            if solved:
+                success_step = steps
+                break
+    success = success_step is not None
+    if success:
+        reason = None
+    elif not last_plan_ok:
+        reason = "no object motion found"
+    elif ctrl.mode == "grasp" and lift < LIFT_M:
+        reason = "grasp missed"
+    elif ctrl.stalled:
+        reason = "stalled"
+    else:
+        reason = "timeout"
+    episode = {
+        "task": env.task, "camera": camera, "seed": seed, "success": success, "steps": steps,
+        "success_step": success_step, "replans": len(plans) - 1, "mode": ctrl.mode, "reason": reason,
+        "object_lift_m": round(float(lift), 4), "plans": plans, "wall_s": round(time.perf_counter() - t_start, 3),
+    }
+    if pictures is not None and first is not None:
+        save_pictures(pictures / f"{env.task}_{camera}_{seed}", first_frames, first, np.array(hand_path))
+    return episode
+
+
+def save_pictures(stem: Path, frames: np.ndarray, plan: ObjectPlan, hand_path: np.ndarray) -> None:
+    """The first plan's pictures: plan on the first frame, hand path, flows, and the plan as a GIF."""
+    from lerobot_videoglue.viz import (
+        draw_hand_path,
+        draw_plan,
+        flow_to_color,
+        image_grid,
+        plan_frames,
+        save_animation,
+        save_image,
+    )
+
+    top = float(np.linalg.norm(plan.flows, axis=-1).max())
+    flows = [cv2.resize(flow_to_color(f, top), (256, 256), interpolation=cv2.INTER_NEAREST) for f in plan.flows]
+    sheet = image_grid([[draw_plan(frames[0], plan), draw_hand_path(frames[0], hand_path, plan.camera_matrix,
+                                                                     plan.subgoals)], flows[:4], flows[4:]])
+    save_image(stem.with_suffix(".png"), sheet)
+    save_animation(stem.with_suffix(".gif"), plan_frames(frames, plan))
+
+
+_worker_envs: dict[tuple[str, str, int], MetaWorldRGBDEnv] = {}
+
+
+def _episode_job(job: tuple[str, str, int, OracleSettings, str | None]) -> dict[str, Any]:
+    task, camera, seed, settings, pictures = job
+    key = (task, camera, settings.image_size)
+    if key not in _worker_envs:
+        _close_worker_envs()
+        _worker_envs[key] = MetaWorldRGBDEnv(task, cameras=camera, image_size=settings.image_size)
+    return run_episode(_worker_envs[key], camera, seed, settings, Path(pictures) if pictures else None)
+
+
+def _close_worker_envs() -> None:
+    for env in _worker_envs.values():
+        env.close()
+    _worker_envs.clear()
+
+
+def _worker_init() -> None:
+    cv2.setNumThreads(1)
+
+
+def run(jobs: list[tuple[str, str, int, OracleSettings, str | None]], workers: int) -> list[dict[str, Any]]:
+    """Run episode jobs in `workers` spawned processes (0: here), with a progress bar; sorted results."""
+    from tqdm import tqdm
+
+    if workers == 0:
+        _worker_init()
+        try:
+            results = [_episode_job(j) for j in tqdm(jobs, desc="episodes")]
+        finally:
+            _close_worker_envs()
+    else:
+        with multiprocessing.get_context("spawn").Pool(workers, initializer=_worker_init) as pool:
+            results = list(tqdm(pool.imap_unordered(_episode_job, jobs), total=len(jobs), desc="episodes"))
+    return sorted(results, key=lambda e: (AVDC_TASKS.index(e["task"]) if e["task"] in AVDC_TASKS else 99,
+                                          e["task"], CAMERAS.index(e["camera"]) if e["camera"] in CAMERAS else 9,
+                                          e["camera"], e["seed"]))
+
+
+def summarize(episodes: list[dict[str, Any]]) -> dict[str, Any]:
+    """Success rates per task x camera, per task, the mean over tasks and cameras, easy-task mean, reasons."""
+    cells: dict[str, dict[str, list[bool]]] = {}
+    for e in episodes:
+        cells.setdefault(e["task"], {}).setdefault(e["camera"], []).append(e["success"])
+    table = {t: {c: 100.0 * float(np.mean(v)) for c, v in cams.items()} for t, cams in cells.items()}
+    per_task = {t: float(np.mean(list(row.values()))) for t, row in table.items()}
+    easy = [per_task[t] for t in EASY_TASKS if t in per_task]
+    reasons: dict[str, int] = {}
+    for e in episodes:
+        if e["reason"]:
+            reasons[e["reason"]] = reasons.get(e["reason"], 0) + 1
+    plans = [p for e in episodes for p in e["plans"] if "flow_s" in p["timing"]]
+    timing = {k: round(float(np.mean([p["timing"][k] for p in plans])), 4)
+              for k in ("rollout_s", "flow_s", "tracking_s", "fit_s", "total_s", "plan_s")} if plans else {}
+    return {
+        "table": table, "per_task": per_task,
+        "mean_success": float(np.mean([v for row in table.values() for v in row.values()])),
+        "easy_mean_success": float(np.mean(easy)) if easy else None, "reasons": reasons, "episodes": len(episodes),
+        "mean_plan_timing_s": timing,
+    }
+
+
+def print_table(summary: dict[str, Any], cameras: list[str]) -> None:
+    width = max(len(t) for t in summary["table"]) + 1
+    print(f"{'task':<{width}}" + "".join(f"{c:>9}" for c in cameras) + f"{'mean':>9}")
+    for task, row in summary["table"].items():
+        cells = "".join(f"{row[c]:>8.0f}%" if c in row else f"{'-':>9}" for c in cameras)
+        print(f"{task:<{width}}{cells}{summary['per_task'][task]:>8.1f}%")
+    if summary["easy_mean_success"] is not None:
+        print(f"easy tasks ({len([t for t in EASY_TASKS if t in summary['table']])}): "
+              f"{summary['easy_mean_success']:.1f}%")
+    print(f"failure reasons: {summary['reasons']}")
+    print(f"mean time per plan (s): {summary['mean_plan_timing_s']}")
+    print(f"mean success: {summary['mean_success']:.1f}%")
+
+
+def compare(episodes: list[dict[str, Any]], path: Path) -> list[str]:
+    """Episodes of this run that differ from the same (task, camera, seed) in an earlier JSON (keys compared:
+    success, steps, replans, reason, mode). Raises if one is missing there."""
+    earlier = {(e["task"], e["camera"], e["seed"]): e for e in json.loads(path.read_text())["episodes"]}
+    keys = ("success", "steps", "replans", "reason", "mode")
+    differ = []
+    for e in episodes:
+        ident = (e["task"], e["camera"], e["seed"])
+        if ident not in earlier:
+            raise ValueError(f"{path} has no episode {ident}")
+        if any(e[k] != earlier[ident][k] for k in keys):
+            differ.append(f"{ident}: {[(k, earlier[ident][k], e[k]) for k in keys if e[k] != earlier[ident][k]]}")
+    return differ
+
+
+def main(argv: list[str] | None = None) -> dict[str, Any]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tasks", default=",".join(AVDC_TASKS))
+    parser.add_argument("--cameras", default=",".join(CAMERAS))
+    parser.add_argument("--seeds", type=int, default=25, help="seeds 0..N-1")
+    parser.add_argument("--first-seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=0)
+    parser.add_argument("--flow", choices=FLOWS, default="dis")
+    parser.add_argument("--upsample", type=float, default=4.0)
+    parser.add_argument("--solver", choices=sorted(SOLVER_PRESETS), default="prior")
+    parser.add_argument("--image-size", type=int, default=128)
+    parser.add_argument("--video-size", type=int, default=None)
+    parser.add_argument("--mode-from-plan", action="store_true", help="grasp/push from the first plan's dz rule")
+    parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.grasp_shift_m)
+    parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
+    parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
+    parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
+    parser.add_argument("--compare", type=Path, default=None, help="check episodes against an earlier JSON")
+    args = parser.parse_args(argv)
+    tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
+    settings = OracleSettings(
+        image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
+        solver=args.solver, mode_table=not args.mode_from_plan,
+        thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift),
+    )
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
+    jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds
+             else None) for t in tasks for c in cameras for s in seeds]
+    load_start, t0 = os.getloadavg(), time.perf_counter()
+    episodes = run(jobs, args.workers)
+    summary = summarize(episodes)
+    result = {
+        "settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds),
+        "workers": args.workers, "cpu_count": os.cpu_count(), "load_average_start": load_start,
+        "load_average_end": os.getloadavg(), "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
+        "episodes": episodes,
+    }
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    tmp = args.json.with_name(f".{args.json.name}.tmp")
+    tmp.write_text(json.dumps(result, indent=1))
+    os.replace(tmp, args.json)
+    print_table(summary, cameras)
+    if args.compare is not None:
+        differ = compare(episodes, args.compare)
+        print(f"compared with {args.compare}: {len(episodes) - len(differ)}/{len(episodes)} episodes identical")
+        for line in differ:
+            print("  differs:", line)
+        if differ:
+            sys.exit(1)
+    return result
+
+
+if __name__ == "__main__":
+    main()
