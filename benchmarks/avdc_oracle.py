@@ -45,7 +45,6 @@ FLOWS = ("dis", "dis-medium", "farneback", "true")
 # DIS tuned for small, fast objects (the prototype's settings): small patches, dense, down to full resolution.
 TUNED_DIS = {"preset": "medium", "patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
-MIN_MOTION_M = 0.005  # a plan whose subgoals move less than this found no object motion
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
 
@@ -60,6 +59,8 @@ class OracleSettings:
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
+    max_color_change: float | None = None
+    min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
 
     def flow_estimator(self) -> Any:
@@ -94,6 +95,7 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
         plan = plan_object_motion(
             frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
+            max_color_change=settings.max_color_change,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -104,7 +106,7 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
         timing={"rollout_s": round(rollout_s, 4), **plan.timing.as_dict(),
                 "plan_s": round(rollout_s + plan.timing.total_s, 4)},
     )
-    return (plan if plan.displacement_m >= MIN_MOTION_M else None), record, frames
+    return (plan if plan.displacement_m >= settings.min_motion_m else None), record, frames
 
 
 def run_episode(env: MetaWorldRGBDEnv, camera: str, seed: int, settings: OracleSettings,
@@ -115,13 +117,21 @@ def run_episode(env: MetaWorldRGBDEnv, camera: str, seed: int, settings: OracleS
     rng = np.random.default_rng(seed)
     estimator = settings.flow_estimator()
     ctrl = AVDCController(settings.thresholds, mode=AVDC_MODES[env.task] if settings.mode_table else None)
-    plans: list[dict[str, Any]] = []
-    first, record, first_frames = make_plan(env, camera, settings, estimator, rng)
-    plans.append({"step": 0, **record})
+    records: list[dict[str, Any]] = []
+    drawn: list[tuple[int, np.ndarray, ObjectPlan | None]] = []  # (step, frames, plan) for pictures
+
+    def new_plan(step: int) -> ObjectPlan | None:
+        plan, record, frames = make_plan(env, camera, settings, estimator, rng)
+        records.append({"step": step, **record})
+        if pictures is not None:
+            drawn.append((step, frames, plan))
+        return plan
+
     start_height = env.object_position()[2]
     lift = 0.0
     hand_path = [env.raw_observation[:3].copy()]
     success_step = None
+    first = new_plan(0)
     last_plan_ok = first is not None
     steps = 0
     if first is not None:
@@ -130,8 +140,7 @@ def run_episode(env: MetaWorldRGBDEnv, camera: str, seed: int, settings: OracleS
             hand = env.raw_observation[:3]
             out = ctrl.step(hand)
             if out.replan_due:
-                plan, record, _ = make_plan(env, camera, settings, estimator, rng)
-                plans.append({"step": steps - 1, **record})
+                plan = new_plan(steps - 1)
                 last_plan_ok = plan is not None
                 out = ctrl.replan(plan, hand)
             _, solved = env.step_without_render(out.action)
@@ -153,16 +162,16 @@ def run_episode(env: MetaWorldRGBDEnv, camera: str, seed: int, settings: OracleS
         reason = "timeout"
     episode = {
         "task": env.task, "camera": camera, "seed": seed, "success": success, "steps": steps,
-        "success_step": success_step, "replans": len(plans) - 1, "mode": ctrl.mode, "reason": reason,
-        "object_lift_m": round(float(lift), 4), "plans": plans, "wall_s": round(time.perf_counter() - t_start, 3),
+        "success_step": success_step, "replans": len(records) - 1, "mode": ctrl.mode, "reason": reason,
+        "object_lift_m": round(float(lift), 4), "plans": records, "wall_s": round(time.perf_counter() - t_start, 3),
     }
-    if pictures is not None and first is not None:
-        save_pictures(pictures / f"{env.task}_{camera}_{seed}", first_frames, first, np.array(hand_path))
+    if pictures is not None:
+        save_pictures(pictures / f"{env.task}_{camera}_{seed}", drawn, np.array(hand_path))
     return episode
 
 
-def save_pictures(stem: Path, frames: np.ndarray, plan: ObjectPlan, hand_path: np.ndarray) -> None:
-    """The first plan's pictures: plan on the first frame, hand path, flows, and the plan as a GIF."""
+def save_pictures(stem: Path, drawn: list[tuple[int, np.ndarray, ObjectPlan | None]], hand_path: np.ndarray) -> None:
+    """Per plan, a row: the plan on its first frame, the hand path it led to, its flows; the first plan as a GIF."""
     from lerobot_videoglue.viz import (
         draw_hand_path,
         draw_plan,
@@ -173,12 +182,21 @@ def save_pictures(stem: Path, frames: np.ndarray, plan: ObjectPlan, hand_path: n
         save_image,
     )
 
-    top = float(np.linalg.norm(plan.flows, axis=-1).max())
-    flows = [cv2.resize(flow_to_color(f, top), (256, 256), interpolation=cv2.INTER_NEAREST) for f in plan.flows]
-    sheet = image_grid([[draw_plan(frames[0], plan), draw_hand_path(frames[0], hand_path, plan.camera_matrix,
-                                                                     plan.subgoals)], flows[:4], flows[4:]])
-    save_image(stem.with_suffix(".png"), sheet)
-    save_animation(stem.with_suffix(".gif"), plan_frames(frames, plan))
+    rows, labels = [], []
+    for i, (step, frames, plan) in enumerate(drawn):
+        end = drawn[i + 1][0] if i + 1 < len(drawn) else len(hand_path) - 1
+        if plan is None:
+            rows.append([cv2.resize(frames[0], (256, 256), interpolation=cv2.INTER_NEAREST)])
+        else:
+            top = float(np.linalg.norm(plan.flows, axis=-1).max())
+            flows = [cv2.resize(flow_to_color(f, top), (256, 256), interpolation=cv2.INTER_NEAREST)
+                     for f in plan.flows[::2]]
+            path = draw_hand_path(frames[0], hand_path[step:end + 1], plan.camera_matrix, plan.subgoals)
+            rows.append([draw_plan(frames[0], plan), path, *flows])
+        labels.append(f"step {step}")
+    save_image(stem.with_suffix(".png"), image_grid(rows, labels))
+    if drawn and drawn[0][2] is not None:
+        save_animation(stem.with_suffix(".gif"), plan_frames(drawn[0][1], drawn[0][2]))
 
 
 _worker_envs: dict[tuple[str, str, int], MetaWorldRGBDEnv] = {}
@@ -287,6 +305,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--video-size", type=int, default=None)
     parser.add_argument("--mode-from-plan", action="store_true", help="grasp/push from the first plan's dz rule")
     parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.grasp_shift_m)
+    parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
+    parser.add_argument("--push-backoff-3d", action="store_true")
+    parser.add_argument("--max-color-change", type=float, default=None)
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
@@ -295,8 +316,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
-        solver=args.solver, mode_table=not args.mode_from_plan,
-        thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift),
+        solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
+        thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
+                                        push_backoff_3d=args.push_backoff_3d),
     )
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds

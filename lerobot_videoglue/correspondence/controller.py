@@ -49,6 +49,8 @@ class ControllerThresholds:
     push_direction_min_m: float = 0.1
     grasp_mode_dz_m: float = 0.1
     grasp_shift_m: float = 0.0
+    grasp_close_steps: int = 0  # grasp mode: steps to hold still with the gripper closing before moving on
+    push_backoff_3d: bool = False  # back off against the 3-D direction of motion (reference: its xy direction)
     stall_m: float = 0.001
     plan_timeout: int = 15  # steps
     max_replans: int = 5  # plans after the first
@@ -93,6 +95,7 @@ class AVDCController:
         self.grasp = np.zeros(3)
         self.subgoals: list[np.ndarray] = []
         self._last_hand: np.ndarray | None = None
+        self._hold = 0
 
     @property
     def replans_left(self) -> int:
@@ -122,15 +125,16 @@ class AVDCController:
         if self.mode == "push":
             subgoals = subgoals - np.array([0.0, 0.0, th.push_lower_m])
             self.grasped = False
-            direction = np.zeros(2)
+            dims = 3 if th.push_backoff_3d else 2
+            direction = np.zeros(dims)
             for s in subgoals:
-                offset = s[:2] - self.grasp[:2]
+                offset = s[:dims] - self.grasp[:dims]
                 norm = np.linalg.norm(offset)
                 if norm > 1e-9:
                     direction = offset / norm
                 if norm > th.push_direction_min_m:
                     break
-            self.grasp[:2] -= th.push_backoff_m * direction
+            self.grasp[:dims] -= th.push_backoff_m * direction
         self.subgoals = [s for s in subgoals]
 
     def step(self, hand_position: np.ndarray) -> ControlStep:
@@ -138,7 +142,8 @@ class AVDCController:
         hand = np.asarray(hand_position, np.float64)[:3]
         if not self.subgoals:
             raise RuntimeError("call set_plan() before step()")
-        if self._last_hand is not None and np.linalg.norm(hand - self._last_hand) < self.thresholds.stall_m:
+        moved = np.inf if self._last_hand is None else np.linalg.norm(hand - self._last_hand)
+        if moved < self.thresholds.stall_m and self._hold == 0:  # holding still to grasp is not a stall
             self.countdown -= 1
         self._last_hand = hand
         if self.countdown <= 0 and self.replans_left > 0:
@@ -158,6 +163,10 @@ class AVDCController:
             return self.grasp
         if not self.grasped:
             self.grasped = True
+            self._hold = th.grasp_close_steps if self.mode == "grasp" else 0
+            return self.grasp
+        if self._hold > 0:
+            self._hold -= 1
             return self.grasp
         reach = th.reach_push_m if self.mode == "push" else th.reach_grasp_m
         if np.linalg.norm(hand - self.subgoals[0]) > reach:

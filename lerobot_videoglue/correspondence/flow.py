@@ -26,6 +26,7 @@ from lerobot_videoglue.camera import backproject, project
 FlowBackend = Literal["dis", "farneback", "raft"]
 FLOW_BACKENDS: tuple[str, ...] = get_args(FlowBackend)
 DEFAULT_FLOW_BACKEND: FlowBackend = "dis"
+RAFT_MIN_SIDE = 128
 DISPreset = Literal["ultrafast", "fast", "medium"]
 _DIS_PRESETS = {
     "ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST,
@@ -139,7 +140,8 @@ def raft_flow(
 ) -> FlowEstimator:
     """torchvision RAFT with weights from a local file (a state dict, e.g. torchvision's `raft_small` weights file).
 
-    Frames are padded to a multiple of 8 pixels. Nothing is downloaded: without `weights` this raises.
+    Frames smaller than 128 pixels are resized up to it (RAFT's correlation pyramid needs that much), then padded
+    to a multiple of 8. Nothing is downloaded: without `weights` this raises.
 
     Raises:
         ValueError: no weights given, or an unknown model.
@@ -165,12 +167,16 @@ def raft_flow(
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         h, w = a.shape[:2]
-        ph, pw = -h % 8, -w % 8
+        scale = max(1.0, RAFT_MIN_SIDE / min(h, w))  # RAFT's correlation pyramid needs >= 128 pixels
+        if scale > 1.0:
+            size = (round(w * scale), round(h * scale))
+            a, b = (cv2.resize(x, size, interpolation=cv2.INTER_LINEAR) for x in (a, b))
+        big_h, big_w = a.shape[:2]
         x = torch.from_numpy(np.stack([a, b])).permute(0, 3, 1, 2).float().to(device) / 127.5 - 1.0
-        x = torch.nn.functional.pad(x, (0, pw, 0, ph), mode="replicate")
+        x = torch.nn.functional.pad(x, (0, -big_w % 8, 0, -big_h % 8), mode="replicate")
         with torch.inference_mode():
             flow = net(x[:1], x[1:], num_flow_updates=num_flow_updates)[-1][0]
-        return flow[:, :h, :w].permute(1, 2, 0).cpu().numpy().astype(np.float32)
+        return resize_flow(flow[:, :big_h, :big_w].permute(1, 2, 0).cpu().numpy().astype(np.float32), (h, w))
 
     return _PairwiseFlow(f"raft-{model}", pair, upsample)
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from lerobot_videoglue.camera import backproject, camera_center, project, resize_camera_matrix, resize_pixels
 from lerobot_videoglue.correspondence.flow import FlowEstimator
-from lerobot_videoglue.correspondence.points import inside, medoid, sample_mask, warp
+from lerobot_videoglue.correspondence.points import bilinear, inside, medoid, sample_mask, warp
 from lerobot_videoglue.correspondence.rigid import FitOptions, RigidFit, fit_object_motion
 
 
@@ -104,7 +104,8 @@ class ObjectPlan:
 def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
-    rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, keep_flows: bool = True,
+    rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
+    keep_flows: bool = True,
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
 
@@ -120,6 +121,9 @@ def plan_object_motion(
         rng: random generator or seed for sampling and RANSAC.
         grasp_radius_px: the grasp depth is the median depth of samples within this many (H, W) pixels of the
             medoid.
+        max_color_change: drop a point for good when its colour in a frame differs from its first-frame colour by
+            more than this (Euclidean RGB distance, 0-441): the point is covered, typically by the gripper, and
+            the flow there moves the occluder. None: no check (the reference). Needs all T frames.
         keep_flows: store the flows in the plan (for pictures).
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
@@ -151,12 +155,13 @@ def plan_object_motion(
 
     t0 = time.perf_counter()
     samples = sample_mask(mask, num_points, rng)
-    pixel_ids = np.clip(np.round(samples).astype(np.int64), 0, [image_hw[1] - 1, image_hw[0] - 1])
-    # Depth of each sample's own (object) pixel: bilinear lookup would mix in the background at the mask's edge.
-    points = backproject(proj, samples, depth[pixel_ids[:, 1], pixel_ids[:, 0]])
+    # Bilinear depth over object pixels only (plain bilinear lookup mixes in the background at the mask's edge).
+    weight = bilinear(mask.astype(np.float64), samples)
+    sample_depth = bilinear(np.where(mask, depth, 0.0), samples) / np.maximum(weight, 1e-9)
+    points = backproject(proj, samples, sample_depth)
     center = samples[medoid(samples)]
     near = np.linalg.norm(samples - center, axis=1) < grasp_radius_px
-    grasp_point = backproject(proj, center, np.median(depth[pixel_ids[near, 1], pixel_ids[near, 0]]))[0]
+    grasp_point = backproject(proj, center, np.median(sample_depth[near]))[0]
     video_proj = resize_camera_matrix(proj, image_hw, video_hw)
     timing.tracking_s += time.perf_counter() - t0
 
@@ -166,6 +171,8 @@ def plan_object_motion(
     alive = np.arange(num_points)
     uv = resize_pixels(samples, image_hw, video_hw)
     tracks[0] = uv
+    check_color = max_color_change is not None and len(frames) == steps + 1
+    colors = bilinear(frames[0], uv) if check_color else None
     current = points
     fits: list[RigidFit | None] = [None] * steps
     lost_at = None
@@ -173,6 +180,8 @@ def plan_object_motion(
         t0 = time.perf_counter()
         landed = warp(flows[k], uv)
         visible = inside(landed, video_hw)
+        if check_color:
+            visible &= np.linalg.norm(bilinear(frames[k + 1], landed) - colors, axis=1) <= max_color_change
         timing.tracking_s += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
@@ -187,6 +196,8 @@ def plan_object_motion(
         keep[visible] = step_fit.inliers
         fits[k], motions[k] = step_fit, step_fit.matrix
         current, alive = step_fit.apply(current[keep]), alive[keep]
+        if check_color:
+            colors = colors[keep]
         uv = project(video_proj, current)[0]
         tracks[k + 1, alive] = uv
         timing.tracking_s += time.perf_counter() - t0

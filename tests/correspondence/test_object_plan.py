@@ -1,0 +1,93 @@
+"""AVDC's object plan on scenes with exact flow: the chained subgoals of a known motion end at the right 3-D point,
+also when the video is smaller than the depth image; flow that disagrees is dropped; bad input is refused."""
+
+import numpy as np
+import pytest
+from scenes import about, look_at, plane_flows
+
+from lerobot_videoglue.camera import resize_camera_matrix
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.rigid import so3_exp
+
+CAMERA = look_at(np.array([1.2, -0.6, 1.1]), np.array([0.0, 0.7, 0.1]))
+NORMAL = np.array([0.6, -0.6, 0.5]) / np.linalg.norm([0.6, -0.6, 0.5])  # a face turned toward the camera
+CENTER = np.array([0.0, 0.7, 0.1])
+
+
+def scene(size: int = 128, steps: int = 7):
+    """A plane patch (the object) rotating about and moving with its centre; exact flows, first-frame depth,
+    its mask, and the true per-step motions."""
+    motions, center = [], CENTER.copy()
+    for _ in range(steps):
+        m = about(center, so3_exp(np.array([0.0, 0.05, 0.08])), np.array([0.01, -0.008, 0.012]))
+        motions.append(m)
+        center = m[:3, :3] @ center + m[:3, 3]
+    proj = resize_camera_matrix(CAMERA, (128, 128), (size, size))
+    flows, depth = plane_flows(proj, NORMAL, NORMAL @ CENTER, motions, (size, size))
+    rows, cols = np.mgrid[0:size, 0:size] * (128 / size)
+    mask = (np.abs(cols - 64) < 10) & (np.abs(rows - 64) < 8)
+    return flows, depth, mask, np.stack(motions)
+
+
+def chain(point: np.ndarray, motions: np.ndarray) -> np.ndarray:
+    for m in motions:
+        point = m[:3, :3] @ point + m[:3, 3]
+    return point
+
+
+def test_chained_plan_of_a_known_motion_ends_at_the_right_point():
+    flows, depth, mask, motions = scene()
+    frames = np.zeros((1, 128, 128, 3), np.uint8)  # precomputed flows: the current frame is enough
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
+    assert plan.subgoals.shape == (8, 3) and plan.lost_at is None
+    np.testing.assert_allclose(plan.subgoals[0], plan.grasp_point)
+    np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-4)
+    np.testing.assert_allclose(plan.motions, motions, atol=2e-4)
+    # The grasp point lies on the object (the plane, inside the patch near its middle).
+    assert abs(NORMAL @ plan.grasp_point - NORMAL @ CENTER) < 1e-3
+    assert np.linalg.norm(plan.grasp_point - CENTER) < 0.03
+    assert (~np.isnan(plan.tracks[-1, :, 0])).all()  # exact flow: no point dropped
+    assert set(plan.timing.as_dict()) == {"flow_s", "tracking_s", "fit_s", "total_s"}
+
+
+def test_plan_on_a_video_smaller_than_the_depth_image():
+    flows64, _, _, motions = scene(size=64)
+    _, depth, mask, _ = scene(size=128)
+    plan = plan_object_motion(np.zeros((8, 64, 64, 3), np.uint8), depth, mask, CAMERA, flows64, rng=0)
+    np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=5e-4)
+    np.testing.assert_allclose(plan.camera_matrix, resize_camera_matrix(CAMERA, (128, 128), (64, 64)))
+    assert plan.tracks.max() < 64 and plan.grasp_pixel.max() < 64
+
+
+def test_points_whose_flow_disagrees_are_dropped_for_good():
+    flows, depth, mask, motions = scene()
+    flows[2, :, :64] += 6.0  # the left half of the object "moves" 6 px more in step 2
+    plan = plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, mask, CAMERA, flows, rng=0)
+    left = plan.tracks[0, :, 0] < 63
+    assert np.isnan(plan.tracks[3:, left, 0]).all() and not np.isnan(plan.tracks[-1, ~left & (plan.tracks[0, :, 0] > 65), 0]).any()
+    np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-3)
+
+
+def test_points_that_change_colour_are_dropped_as_covered():
+    flows, depth, mask, _ = scene()
+    frames = np.full((8, 128, 128, 3), 200, np.uint8)
+    frames[4:, :, :64] = 20  # from frame 4 on, something dark covers the left half
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    left = plan.tracks[0, :, 0] < 60
+    assert not np.isnan(plan.tracks[3, left, 0]).any() and np.isnan(plan.tracks[4:, left, 0]).all()
+    unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
+    assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
+
+
+def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():
+    motions = np.tile(np.eye(4), (3, 1, 1))
+    motions[:, :3, 3] = [0.0, 0.0, 0.05]
+    plan = ObjectPlan.from_motions(np.zeros(3), motions)
+    np.testing.assert_allclose(plan.subgoals[:, 2], [0.0, 0.05, 0.1, 0.15])
+    assert plan.displacement_m == pytest.approx(0.15)
+    np.testing.assert_allclose(plan.with_grasp_point(np.ones(3)).subgoals[-1], [1.0, 1.0, 1.15])
+    flows, depth, mask, _ = scene()
+    with pytest.raises(ValueError, match="empty"):
+        plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, np.zeros_like(mask), CAMERA, flows)
+    with pytest.raises(ValueError, match="flows must be"):
+        plan_object_motion(np.zeros((1, 64, 64, 3), np.uint8), depth, mask, CAMERA, flows)
