@@ -7,7 +7,7 @@ until success + 10 steps or 500 steps; 8 frames are kept as AVDC's video model w
 of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success within 500 steps.
 
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
-        [--flow dis|dis-medium|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
+        [--flow dis|dis-tuned|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
         [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0] [--compare PATH]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
@@ -41,9 +41,9 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse
 
 CAMERAS = ("corner", "corner2", "corner3")
 EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
-FLOWS = ("dis", "dis-medium", "farneback", "true")
+FLOWS = ("dis", "dis-tuned", "farneback", "true")
 # DIS tuned for small, fast objects (the prototype's settings): small patches, dense, down to full resolution.
-TUNED_DIS = {"preset": "medium", "patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
+TUNED_DIS = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
@@ -54,20 +54,21 @@ class OracleSettings:
 
     image_size: int = 128  # the env's render size: depth, mask, camera matrix
     video_size: int | None = None  # the oracle frames resized to this (a video model's size); None: image_size
-    flow: str = "dis"  # "dis" (tuned), "dis-medium", "farneback", "true"
+    flow: str = "dis"  # "dis" (medium preset), "dis-tuned", "farneback", "true" (the simulator's)
     upsample: float = 4.0  # flow computed on frames resized by this factor
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
     max_color_change: float | None = None
+    from_first_frame: bool = False
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
 
     def flow_estimator(self) -> Any:
         if self.flow == "dis":
-            return make_flow_estimator("dis", upsample=self.upsample, **{k: v for k, v in TUNED_DIS.items()})
-        if self.flow == "dis-medium":
             return make_flow_estimator("dis", preset="medium", upsample=self.upsample)
+        if self.flow == "dis-tuned":
+            return make_flow_estimator("dis", preset="medium", upsample=self.upsample, **TUNED_DIS)
         if self.flow == "farneback":
             return make_flow_estimator("farneback", upsample=self.upsample)
         return None
@@ -95,7 +96,7 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
         plan = plan_object_motion(
             frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
-            max_color_change=settings.max_color_change,
+            max_color_change=settings.max_color_change, from_first_frame=settings.from_first_frame,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -308,6 +309,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
     parser.add_argument("--push-backoff-3d", action="store_true")
     parser.add_argument("--max-color-change", type=float, default=None)
+    parser.add_argument("--from-first-frame", action="store_true")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
@@ -317,6 +319,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
+        from_first_frame=args.from_first_frame,
         thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
                                         push_backoff_3d=args.push_backoff_3d),
     )

@@ -105,7 +105,7 @@ def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
-    keep_flows: bool = True,
+    from_first_frame: bool = False, keep_flows: bool = True,
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
 
@@ -124,6 +124,10 @@ def plan_object_motion(
         max_color_change: drop a point for good when its colour in a frame differs from its first-frame colour by
             more than this (Euclidean RGB distance, 0-441): the point is covered, typically by the gripper, and
             the flow there moves the occluder. None: no check (the reference). Needs all T frames.
+        from_first_frame: fit each frame's motion from the first frame's 3-D points (the motion so far, its prior
+            scaled by the steps taken) instead of from the previous frame (the reference). Depth along the
+            viewing ray is better determined by the larger motion than by seven small ones, each pulled to zero
+            by the prior.
         keep_flows: store the flows in the plan (for pictures).
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
@@ -173,9 +177,11 @@ def plan_object_motion(
     tracks[0] = uv
     check_color = max_color_change is not None and len(frames) == steps + 1
     colors = bilinear(frames[0], uv) if check_color else None
-    current = points
+    current, origin = points, points
+    total = np.eye(4)  # motion from the first frame to frame k
     fits: list[RigidFit | None] = [None] * steps
     lost_at = None
+    fit = fit or FitOptions()
     for k in range(steps):
         t0 = time.perf_counter()
         landed = warp(flows[k], uv)
@@ -185,7 +191,12 @@ def plan_object_motion(
         timing.tracking_s += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
-            step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
+            if from_first_frame:  # the motion from frame 0 to k+1; its prior allows k+1 steps' worth
+                options = replace(fit, prior_translation_m=fit.prior_translation_m * (k + 1),
+                                  prior_rotation_rad=fit.prior_rotation_rad * (k + 1))
+                step_fit = fit_object_motion(origin[visible], landed[visible], video_proj, options=options, rng=rng)
+            else:
+                step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
         except ValueError:
             timing.fit_s += time.perf_counter() - t0
             lost_at = k
@@ -194,8 +205,16 @@ def plan_object_motion(
         t0 = time.perf_counter()
         keep = visible.copy()
         keep[visible] = step_fit.inliers
-        fits[k], motions[k] = step_fit, step_fit.matrix
-        current, alive = step_fit.apply(current[keep]), alive[keep]
+        if from_first_frame:
+            motions[k] = step_fit.matrix @ np.linalg.inv(total)
+            total = step_fit.matrix
+            origin = origin[keep]
+            current = step_fit.apply(origin)
+        else:
+            motions[k] = step_fit.matrix
+            current = step_fit.apply(current[keep])
+        fits[k] = step_fit
+        alive = alive[keep]
         if check_color:
             colors = colors[keep]
         uv = project(video_proj, current)[0]

@@ -25,6 +25,7 @@ from lerobot_videoglue.camera import decompose_projection
 Solver = Literal["local", "pnp"]
 SOLVERS: tuple[str, ...] = get_args(Solver)
 MIN_POINTS = 4
+RANSAC_VOTERS = 200  # correspondences each RANSAC hypothesis is scored on
 
 
 @dataclass(frozen=True)
@@ -109,15 +110,14 @@ class RigidFit:
 
 
 def skew(v: np.ndarray) -> np.ndarray:
-    """(..., 3) -> (..., 3, 3) cross-product matrices, skew(a) @ b = a x b."""
-    z = np.zeros(v.shape[:-1])
-    x, y, w = v[..., 0], v[..., 1], v[..., 2]
-    return np.stack([np.stack([z, -w, y], -1), np.stack([w, z, -x], -1), np.stack([-y, x, z], -1)], -2)
+    """(3,) -> (3, 3) cross-product matrix, skew(a) @ b = a x b."""
+    x, y, z = float(v[0]), float(v[1]), float(v[2])
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
 def so3_exp(w: np.ndarray) -> np.ndarray:
     """Rotation vector (3,) radians -> rotation matrix (3, 3) (Rodrigues)."""
-    theta = float(np.linalg.norm(w))
+    theta = float(np.sqrt(w @ w))
     k = skew(w)
     if theta < 1e-8:
         return np.eye(3) + k + 0.5 * k @ k
@@ -126,13 +126,20 @@ def so3_exp(w: np.ndarray) -> np.ndarray:
 
 def so3_log(rotation: np.ndarray) -> np.ndarray:
     """Rotation matrix (3, 3) -> rotation vector (3,) radians."""
-    vec, _ = cv2.Rodrigues(np.asarray(rotation, dtype=np.float64))
-    return vec.ravel()
+    rotation = np.asarray(rotation, dtype=np.float64)
+    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
+    theta = float(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0)))
+    if theta < 1e-6:
+        return 0.5 * axis
+    if theta > np.pi - 1e-3:  # sin(theta) ~ 0: the axis is ill-conditioned this way
+        vec, _ = cv2.Rodrigues(rotation)
+        return vec.ravel()
+    return theta / (2.0 * np.sin(theta)) * axis
 
 
 def so3_left_jacobian(w: np.ndarray) -> np.ndarray:
     """J_l(w) (3, 3): exp(w + d) = exp(J_l(w) d) exp(w) to first order in d."""
-    theta = float(np.linalg.norm(w))
+    theta = float(np.sqrt(w @ w))
     k = skew(w)
     if theta < 1e-6:
         return np.eye(3) + 0.5 * k + k @ k / 6.0
@@ -179,49 +186,57 @@ def _levenberg_marquardt(
     point behind the camera) are refused and the damping raised.
     """
     rel = points - center
+    lin, offset = proj[:, :3], proj[:, 3] + center @ proj[:, :3].T
+    target = pixels.ravel()
 
-    def residual(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-        rot = so3_exp(x[:3])
-        moved = rel @ rot.T + center + x[3:]
-        uv, w = _project(proj, moved)
-        r = uv - pixels
-        cost = float((r**2).sum() / noise_var + (prior_precision * x**2).sum()) if (w > 1e-6).all() else np.inf
-        return r, uv, w, cost
+    def evaluate(x: np.ndarray) -> tuple[float, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        rotated = rel @ so3_exp(x[:3]).T
+        hom = (rotated + x[3:]) @ lin.T + offset
+        w = hom[:, 2]
+        if not (w > 1e-6).all():
+            return np.inf, rotated, rotated, w, rotated
+        uv = hom[:, :2] / w[:, None]
+        r = uv.ravel() - target
+        return float(r @ r / noise_var + prior_precision @ (x * x)), r, uv, w, rotated
 
     x = x0.astype(np.float64).copy()
-    r, uv, w, cost = residual(x)
+    cost, r, uv, w, rotated = evaluate(x)
     if not np.isfinite(cost):
         raise ValueError("points are behind the camera at the initial motion")
-    damping = 1e-3
+    damping = 1e-6  # start as Gauss-Newton; raised when a step fails
+    jac = np.empty((2 * len(points), 6))
     for _ in range(max_iterations):
-        rot = so3_exp(x[:3])
-        rotated = rel @ rot.T
-        # d(pixel)/d(moved point): (N, 2, 3).
-        jac_proj = (proj[None, :2, :3] - uv[:, :, None] * proj[None, 2:3, :3]) / w[:, None, None]
-        d_rot = -skew(rotated) @ so3_left_jacobian(x[:3])  # (N, 3, 3)
-        jac = np.concatenate([jac_proj @ d_rot, jac_proj], axis=2)  # (N, 2, 6)
-        hessian = np.einsum("nki,nkj->ij", jac, jac) / noise_var + np.diag(prior_precision)
-        gradient = np.einsum("nki,nk->i", jac, r) / noise_var + prior_precision * x
-        improved = False
-        while damping < 1e12:
+        # d(pixel)/d(moved point), rows (2N, 3); d(moved)/d(w) = -[R(X - c)]x J_l(w): row a -> ((R(X - c)) x a) J_l.
+        a = ((lin[None, :2, :] - uv[:, :, None] * lin[None, 2:3, :]) / w[:, None, None]).reshape(-1, 3)
+        q = np.repeat(rotated, 2, axis=0)
+        cross = np.stack([q[:, 1] * a[:, 2] - q[:, 2] * a[:, 1], q[:, 2] * a[:, 0] - q[:, 0] * a[:, 2],
+                          q[:, 0] * a[:, 1] - q[:, 1] * a[:, 0]], axis=1)
+        jac[:, :3] = cross @ so3_left_jacobian(x[:3])
+        jac[:, 3:] = a
+        hessian = jac.T @ jac / noise_var + np.diag(prior_precision)
+        gradient = jac.T @ r / noise_var + prior_precision * x
+        while True:
             step = np.linalg.solve(hessian + damping * np.diag(np.diag(hessian)), -gradient)
-            r_new, uv_new, w_new, cost_new = residual(x + step)
-            if cost_new < cost:
-                x, r, uv, w = x + step, r_new, uv_new, w_new
-                improved, converged = True, cost - cost_new <= 1e-12 * max(cost, 1e-300)
-                cost = cost_new
-                damping = max(damping / 10.0, 1e-9)
+            new = evaluate(x + step)
+            if new[0] < cost or damping > 1e12:
                 break
             damping *= 10.0
-        if not improved or converged or np.abs(step).max() < 1e-12:
+        if new[0] >= cost:
+            break
+        decrease = cost - new[0]
+        x = x + step
+        cost, r, uv, w, rotated = new
+        damping = max(damping / 10.0, 1e-9)
+        if np.abs(step).max() < 1e-8 or decrease <= 1e-10 * cost:
             break
     return x
 
 
-def _similarity_ransac(
+def similarity_inliers(
     src: np.ndarray, dst: np.ndarray, iterations: int, threshold: float, rng: np.random.Generator
 ) -> np.ndarray:
-    """The reference's inliers: 2-D similarities (rotation, scale, translation) from random pairs; (N,) bool."""
+    """The reference's inliers: the correspondences (N,) bool within `threshold` pixels of the 2-D similarity
+    (rotation, scale, translation) that the most agree with, among `iterations` fitted to random pairs."""
     n = len(src)
     first = rng.integers(0, n, size=iterations)
     second = (first + rng.integers(1, n, size=iterations)) % n  # a different point
@@ -230,9 +245,11 @@ def _similarity_ransac(
     ok = np.abs(span) > 1e-9
     a = np.where(ok, (zd[second] - zd[first]) / np.where(ok, span, 1.0), 1.0)
     b = np.where(ok, zd[first] - a * zs[first], 0.0)
-    error = np.abs(a[:, None] * zs[None, :] + b[:, None] - zd[None, :])
-    votes = (error < threshold).sum(1)
-    return error[int(np.argmax(votes))] < threshold
+    voters = rng.integers(0, n, size=min(n, RANSAC_VOTERS))  # score hypotheses on a random subset
+    miss = a[:, None] * zs[None, voters] + b[:, None] - zd[None, voters]
+    votes = (miss.real**2 + miss.imag**2 < threshold**2).sum(1)
+    best = int(np.argmax(votes))
+    return np.abs(a[best] * zs + b[best] - zd) < threshold
 
 
 def _pnp(
@@ -309,7 +326,7 @@ def fit_object_motion(
         start = _world_to_params(rotation, translation, points[inliers].mean(0))
     else:
         src, _ = _project(proj, points)
-        inliers = _similarity_ransac(src, pixels, options.ransac_iterations, options.ransac_threshold_px, rng)
+        inliers = similarity_inliers(src, pixels, options.ransac_iterations, options.ransac_threshold_px, rng)
         start = np.zeros(6)
     _check_consensus(points, inliers)
     precision = _prior_precision(options)
@@ -323,18 +340,20 @@ def fit_object_motion(
     else:
         x = start
     sigma = _robust_sigma(points, pixels, proj, center, x)
+    noise_var = max(sigma**2, floor_var)
     if options.reselect_inliers:
         inliers = _residual_norms(points, pixels, proj, center, x) < max(options.ransac_threshold_px, 3.5 * sigma)
         _check_consensus(points, inliers)
         rotation = so3_exp(x[:3])
         translation = center + x[3:] - rotation @ center
         center = points[inliers].mean(0)
-        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, floor_var, precision,
-                                 _world_to_params(rotation, translation, center), options.max_iterations)
-    noise_var = max(sigma**2, floor_var)
-    if options.prior and noise_var > floor_var:
-        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, noise_var, precision, np.zeros(6),
-                                 options.max_iterations)
+        x = _world_to_params(rotation, translation, center)
+    if options.reselect_inliers or (options.prior and noise_var > floor_var):
+        # With the prior weighed by the measured noise; from zero motion when there is noise (the clean-data fit
+        # may have run off along the viewing ray), else from the clean-data fit.
+        start = np.zeros(6) if options.prior and noise_var > 100.0 * floor_var else x
+        x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center,
+                                 noise_var if options.prior else floor_var, precision, start, options.max_iterations)
     rotation = so3_exp(x[:3])
     translation = center + x[3:] - rotation @ center
     residual = _residual_norms(points[inliers], pixels[inliers], proj, center, x)

@@ -35,10 +35,11 @@ def chain(point: np.ndarray, motions: np.ndarray) -> np.ndarray:
     return point
 
 
-def test_chained_plan_of_a_known_motion_ends_at_the_right_point():
+@pytest.mark.parametrize("from_first_frame", [False, True])
+def test_chained_plan_of_a_known_motion_ends_at_the_right_point(from_first_frame):
     flows, depth, mask, motions = scene()
     frames = np.zeros((1, 128, 128, 3), np.uint8)  # precomputed flows: the current frame is enough
-    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, from_first_frame=from_first_frame)
     assert plan.subgoals.shape == (8, 3) and plan.lost_at is None
     np.testing.assert_allclose(plan.subgoals[0], plan.grasp_point)
     np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-4)
