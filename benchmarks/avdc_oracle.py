@@ -31,6 +31,10 @@ import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.common import write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
@@ -263,7 +267,7 @@ def summarize(episodes: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def print_table(summary: dict[str, Any], cameras: list[str]) -> None:
+def print_summary(summary: dict[str, Any], cameras: list[str]) -> None:
     width = max(len(t) for t in summary["table"]) + 1
     print(f"{'task':<{width}}" + "".join(f"{c:>9}" for c in cameras) + f"{'mean':>9}")
     for task, row in summary["table"].items():
@@ -331,15 +335,11 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     summary = summarize(episodes)
     result = {
         "settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds),
-        "workers": args.workers, "cpu_count": os.cpu_count(), "load_average_start": load_start,
-        "load_average_end": os.getloadavg(), "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
+        "workers": args.workers, "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
         "episodes": episodes,
     }
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.json.with_name(f".{args.json.name}.tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    os.replace(tmp, args.json)
-    print_table(summary, cameras)
+    write_result(args.json, result, load_start)
+    print_summary(summary, cameras)
     if args.compare is not None:
         differ = compare(episodes, args.compare)
         print(f"compared with {args.compare}: {len(episodes) - len(differ)}/{len(episodes)} episodes identical")

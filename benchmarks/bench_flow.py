@@ -13,8 +13,8 @@ the same pairs in one process, one OpenCV thread unless `--threads`.
 """
 
 import argparse
-import json
 import os
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,10 @@ import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.common import print_table, write_result
 from lerobot_videoglue.correspondence.flow import make_flow_estimator
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
@@ -140,14 +144,14 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
             row = {"size": f"{size[1]}x{size[0]}", "pairs": len(pairs), **evaluate(name, backend, options, pairs,
                                                                                     args.repeats)}
             rows.append(row)
-            print(f"{row['size']:>8} {name:<18} {row['ms_per_pair']:>8.2f} ms  EPE object {row['epe_object_px']:.2f}"
-                  f" px (median {row['epe_object_median_px']:.2f}, <1px {100 * row['object_within_1px']:.0f}%),"
-                  f" moving {row['epe_moving_px']:.2f} px", flush=True)
+            print(f"{row['size']} {name}: {row['ms_per_pair']} ms, EPE object {row['epe_object_px']} px", flush=True)
+    print_table("Optical flow on Meta-World oracle frames (EPE against the simulator's true flow)", [
+        ("size", "size", 8), ("setting", "setting", 18), ("ms/pair", "ms_per_pair", 8),
+        ("EPE obj px", "epe_object_px", 10), ("median px", "epe_object_median_px", 9),
+        ("obj <1px", "object_within_1px", 8), ("EPE moving px", "epe_moving_px", 13)], rows)
     result = {"rows": rows, "tasks": tasks, "seeds": args.seeds, "threads": args.threads,
-              "raft": "not measured: needs a weights file (nothing can be downloaded here)",
-              "cpu_count": os.cpu_count(), "load_average_start": load_start, "load_average_end": os.getloadavg()}
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(result, indent=1))
+              "raft": "not measured: needs a weights file (nothing can be downloaded here)"}
+    write_result(args.json, result, load_start)
     return result
 
 

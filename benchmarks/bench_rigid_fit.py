@@ -12,8 +12,8 @@ The reference ran its restarts in 8 processes; here they run one after another (
 """
 
 import argparse
-import json
 import os
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -23,6 +23,10 @@ from scipy.optimize import minimize
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.common import print_table, write_result
 from lerobot_videoglue.camera import backproject, project
 from lerobot_videoglue.correspondence.points import sample_mask
 from lerobot_videoglue.correspondence.rigid import (
@@ -145,16 +149,13 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
             "ms_per_fit": round(float(np.mean(cell["ms"])), 2),
             "speedup_vs_reference": round(float(ref_ms / np.mean(cell["ms"])), 1),
         })
-    print(f"\n{'noise':>6} {'method':<36} {'t err mm (mean/median)':>24} {'rot err deg (mean/median)':>26} "
-          f"{'ms/fit':>9} {'speedup':>8}")
-    for row in rows:
-        print(f"{row['noise_px']:>6} {row['method']:<36} {row['translation_error_mm_mean']:>12.3f} / "
-              f"{row['translation_error_mm_median']:<9.3f} {row['rotation_error_deg_mean']:>13.3f} / "
-              f"{row['rotation_error_deg_median']:<10.3f} {row['ms_per_fit']:>9.2f} {row['speedup_vs_reference']:>7.1f}x")
-    result = {"rows": rows, "trials_per_object": args.trials, "objects": list(clouds), "outliers": OUTLIERS,
-              "cpu_count": os.cpu_count(), "load_average_start": load_start, "load_average_end": os.getloadavg()}
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(result, indent=1))
+    print_table(f"Rigid fit: {OUTLIERS:.0%} outliers, {len(clouds)} objects x {args.trials} motions per noise level", [
+        ("noise px", "noise_px", 8), ("method", "method", 34), ("t err mm", "translation_error_mm_mean", 9),
+        ("median", "translation_error_mm_median", 7), ("rot err deg", "rotation_error_deg_mean", 11),
+        ("median", "rotation_error_deg_median", 7), ("ms/fit", "ms_per_fit", 9),
+        ("speedup", "speedup_vs_reference", 8)], rows)
+    result = {"rows": rows, "trials_per_object": args.trials, "objects": list(clouds), "outliers": OUTLIERS}
+    write_result(args.json, result, load_start)
     return result
 
 

@@ -21,6 +21,7 @@ import json
 import os
 import platform
 import statistics
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -29,6 +30,9 @@ from pathlib import Path
 
 import torch
 
+if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks.common import print_table
 from lerobot_videoglue.models.diffusion import GaussianDiffusion
 from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig, count_parameters
 
@@ -238,21 +242,11 @@ def bench_batch_sweep(
     }
 
 
-def _table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
-    """Print rows as a fixed-width table; columns are (header, key, width); the first column is left-aligned."""
-    print(f"\n{title}")
-    aligns = ["<"] + [">"] * (len(columns) - 1)
-    print(" ".join(f"{header:{a}{width}}" for (header, _, width), a in zip(columns, aligns, strict=True)))
-    print("-" * (sum(width + 1 for _, _, width in columns) - 1))
-    for row in rows:
-        print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
-
-
 def print_tables(sampling: list[dict], forwards: list[dict], cost_model: dict) -> None:
     for rows in (sampling, forwards):
         for r in rows:
             r["hw"] = f"{r['size']}x{r['size']}"
-    _table(
+    print_table(
         "K candidates, B=1, DDIM-10: one batched call vs K sequential calls (fastest run, ms)",
         [
             ("case", "case", 24),
@@ -269,7 +263,7 @@ def print_tables(sampling: list[dict], forwards: list[dict], cost_model: dict) -
         ],
         sampling,
     )
-    _table(
+    print_table(
         "One U-Net forward (ms)",
         [
             ("config", "case", 24),

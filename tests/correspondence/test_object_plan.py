@@ -64,8 +64,8 @@ def test_points_whose_flow_disagrees_are_dropped_for_good():
     flows, depth, mask, motions = scene()
     flows[2, :, :64] += 6.0  # the left half of the object "moves" 6 px more in step 2
     plan = plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, mask, CAMERA, flows, rng=0)
-    left = plan.tracks[0, :, 0] < 63
-    assert np.isnan(plan.tracks[3:, left, 0]).all() and not np.isnan(plan.tracks[-1, ~left & (plan.tracks[0, :, 0] > 65), 0]).any()
+    left, right = plan.tracks[0, :, 0] < 63, plan.tracks[0, :, 0] > 65
+    assert np.isnan(plan.tracks[3:, left, 0]).all() and not np.isnan(plan.tracks[-1, right, 0]).any()
     np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-3)
 
 
