@@ -64,7 +64,8 @@ class OracleSettings:
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
     max_color_change: float | None = None
-    from_first_frame: bool = False
+    carry_hidden: bool = True  # hidden points ride along with the object (else: dropped, the reference)
+    consistency_px: float | None = 1.0  # forward-backward flow check (None: off)
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
 
@@ -100,7 +101,8 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
         plan = plan_object_motion(
             frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
-            max_color_change=settings.max_color_change, from_first_frame=settings.from_first_frame,
+            max_color_change=settings.max_color_change, carry_hidden=settings.carry_hidden,
+            consistency_px=settings.consistency_px,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -313,7 +315,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
     parser.add_argument("--push-backoff-3d", action="store_true")
     parser.add_argument("--max-color-change", type=float, default=None)
-    parser.add_argument("--from-first-frame", action="store_true")
+    parser.add_argument("--drop-hidden", action="store_true", help="drop points that fail the checks for good")
+    parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
@@ -323,7 +326,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
-        from_first_frame=args.from_first_frame,
+        carry_hidden=not args.drop_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
         thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
                                         push_backoff_3d=args.push_backoff_3d),
     )

@@ -46,9 +46,9 @@ class ObjectPlan:
         grasp_pixel: (2,) the grasp point in the first video frame, pixels.
         points_world: (N, 3) the sampled object points in the first frame, metres.
         tracks: (T, N, 2) where each point is in each video frame (the fitted motion's projection), pixels;
-            NaN once a point was dropped as an outlier or left the image.
+            NaN once a point was dropped (an outlier, or hidden without `carry_hidden`).
         fits: the T-1 per-step `RigidFit`s (`None` for steps after tracking was lost).
-        lost_at: the first frame pair whose fit failed (too few points left), or None.
+        lost_at: the first frame pair whose fit failed (too few points visible), or None.
         timing: seconds per stage.
         flows: (T-1, h, w, 2) the flows the plan used (for pictures), pixels.
     """
@@ -105,7 +105,8 @@ def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
-    from_first_frame: bool = False, keep_flows: bool = True,
+    consistency_px: float | None = 1.0, backward_flows: np.ndarray | None = None, carry_hidden: bool = True,
+    keep_flows: bool = True,
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
 
@@ -124,10 +125,16 @@ def plan_object_motion(
         max_color_change: drop a point for good when its colour in a frame differs from its first-frame colour by
             more than this (Euclidean RGB distance, 0-441): the point is covered, typically by the gripper, and
             the flow there moves the occluder. None: no check (the reference). Needs all T frames.
-        from_first_frame: fit each frame's motion from the first frame's 3-D points (the motion so far, its prior
-            scaled by the steps taken) instead of from the previous frame (the reference). Depth along the
-            viewing ray is better determined by the larger motion than by seven small ones, each pulled to zero
-            by the prior.
+        consistency_px: forward-backward check: a point whose forward flow, followed back by the backward flow,
+            misses its start by more than this many video pixels (+5% of the displacement) is dropped for good
+            (it was covered, typically by the arm passing in front, and the flow there follows the occluder).
+            Backward flows come from the estimator run on the reversed video, or from `backward_flows`; None:
+            no check (the reference).
+        backward_flows: (T-1, h, w, 2) precomputed flows from frame k+1 back to frame k, pixels.
+        carry_hidden: points that fail those checks (or leave the image) are left out of that step's fit but ride
+            along with the fitted motion, to be used again when they are visible again; a step with too few
+            visible points repeats the previous step's motion (`lost_at` is the first such step). False: they
+            are dropped for good and the plan stops at the first step it cannot fit (the reference).
         keep_flows: store the flows in the plan (for pictures).
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
@@ -151,11 +158,16 @@ def plan_object_motion(
 
     t0 = time.perf_counter()
     flows = np.asarray(flow(frames) if isinstance(flow, FlowEstimator) else flow, dtype=np.float32)
+    if consistency_px is not None and backward_flows is None and isinstance(flow, FlowEstimator):
+        backward_flows = flow(frames[::-1])[::-1]
     timing.flow_s = time.perf_counter() - t0
     if flows.ndim != 4 or flows.shape[1:] != (*video_hw, 2) or len(flows) < 1:
         raise ValueError(f"flows must be (T-1, {video_hw[0]}, {video_hw[1]}, 2) for the frames, got {flows.shape}")
     if len(frames) > 1 and len(flows) != len(frames) - 1:
         raise ValueError(f"{len(flows)} flows for {len(frames)} frames (need T-1)")
+    if backward_flows is not None and np.shape(backward_flows) != flows.shape:
+        raise ValueError(f"backward flows {np.shape(backward_flows)} must match the flows {flows.shape}")
+    check_back = consistency_px is not None and backward_flows is not None
 
     t0 = time.perf_counter()
     samples = sample_mask(mask, num_points, rng)
@@ -177,43 +189,40 @@ def plan_object_motion(
     tracks[0] = uv
     check_color = max_color_change is not None and len(frames) == steps + 1
     colors = bilinear(frames[0], uv) if check_color else None
-    current, origin = points, points
-    total = np.eye(4)  # motion from the first frame to frame k
+    current = points
     fits: list[RigidFit | None] = [None] * steps
     lost_at = None
-    fit = fit or FitOptions()
+    previous = np.eye(4)
     for k in range(steps):
         t0 = time.perf_counter()
         landed = warp(flows[k], uv)
         visible = inside(landed, video_hw)
+        if check_back:
+            miss = np.linalg.norm(warp(backward_flows[k], landed) - uv, axis=1)
+            visible &= miss <= consistency_px + 0.05 * np.linalg.norm(landed - uv, axis=1)
         if check_color:
             visible &= np.linalg.norm(bilinear(frames[k + 1], landed) - colors, axis=1) <= max_color_change
         timing.tracking_s += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
-            if from_first_frame:  # the motion from frame 0 to k+1; its prior allows k+1 steps' worth
-                options = replace(fit, prior_translation_m=fit.prior_translation_m * (k + 1),
-                                  prior_rotation_rad=fit.prior_rotation_rad * (k + 1))
-                step_fit = fit_object_motion(origin[visible], landed[visible], video_proj, options=options, rng=rng)
-            else:
-                step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
+            step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
+            motion = step_fit.matrix
         except ValueError:
-            timing.fit_s += time.perf_counter() - t0
-            lost_at = k
-            break
+            step_fit = None
+            if not carry_hidden:
+                timing.fit_s += time.perf_counter() - t0
+                lost_at = k
+                break
+            lost_at = k if lost_at is None else lost_at
+            motion = previous  # too few points to see: the object keeps moving as it did
         timing.fit_s += time.perf_counter() - t0
         t0 = time.perf_counter()
-        keep = visible.copy()
-        keep[visible] = step_fit.inliers
-        if from_first_frame:
-            motions[k] = step_fit.matrix @ np.linalg.inv(total)
-            total = step_fit.matrix
-            origin = origin[keep]
-            current = step_fit.apply(origin)
-        else:
-            motions[k] = step_fit.matrix
-            current = step_fit.apply(current[keep])
-        fits[k] = step_fit
+        # Outliers among the visible points go for good; hidden points go too, or ride along with the object.
+        keep = np.ones(len(current), bool) if carry_hidden else visible.copy()
+        if step_fit is not None:
+            keep[visible] = step_fit.inliers
+        motions[k], fits[k], previous = motion, step_fit, motion
+        current = current[keep] @ motion[:3, :3].T + motion[:3, 3]
         alive = alive[keep]
         if check_color:
             colors = colors[keep]

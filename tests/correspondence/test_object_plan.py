@@ -35,11 +35,10 @@ def chain(point: np.ndarray, motions: np.ndarray) -> np.ndarray:
     return point
 
 
-@pytest.mark.parametrize("from_first_frame", [False, True])
-def test_chained_plan_of_a_known_motion_ends_at_the_right_point(from_first_frame):
+def test_chained_plan_of_a_known_motion_ends_at_the_right_point():
     flows, depth, mask, motions = scene()
     frames = np.zeros((1, 128, 128, 3), np.uint8)  # precomputed flows: the current frame is enough
-    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, from_first_frame=from_first_frame)
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
     assert plan.subgoals.shape == (8, 3) and plan.lost_at is None
     np.testing.assert_allclose(plan.subgoals[0], plan.grasp_point)
     np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-4)
@@ -69,15 +68,32 @@ def test_points_whose_flow_disagrees_are_dropped_for_good():
     np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-3)
 
 
-def test_points_that_change_colour_are_dropped_as_covered():
-    flows, depth, mask, _ = scene()
+def test_covered_points_are_dropped_or_ride_along_with_the_object():
+    flows, depth, mask, motions = scene()
     frames = np.full((8, 128, 128, 3), 200, np.uint8)
     frames[4:, :, :64] = 20  # from frame 4 on, something dark covers the left half
-    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
-    left = plan.tracks[0, :, 0] < 60
-    assert not np.isnan(plan.tracks[3, left, 0]).any() and np.isnan(plan.tracks[4:, left, 0]).all()
-    unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
+    dropped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
+                                 carry_hidden=False)
+    left = dropped.tracks[0, :, 0] < 60
+    assert not np.isnan(dropped.tracks[3, left, 0]).any() and np.isnan(dropped.tracks[4:, left, 0]).all()
+    carried = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    assert not np.isnan(carried.tracks[-1, :, 0]).any()  # hidden, not lost: they follow the fitted motion
+    np.testing.assert_allclose(carried.subgoals[-1], chain(carried.grasp_point, motions), atol=1e-4)
+    unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, carry_hidden=False)
     assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
+
+
+def test_a_step_with_the_object_hidden_repeats_the_previous_motion():
+    flows, depth, mask, motions = scene()
+    frames = np.full((8, 128, 128, 3), 200, np.uint8)
+    frames[3] = 20  # frame 3 shows nothing of the object
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    assert plan.lost_at == 2 and plan.fits[2] is None and plan.fits[3] is not None
+    np.testing.assert_allclose(plan.motions[2], plan.motions[1])
+    stopped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
+                                 carry_hidden=False)
+    assert stopped.lost_at == 2 and all(f is None for f in stopped.fits[2:])
+    np.testing.assert_allclose(stopped.motions[2:], np.tile(np.eye(4), (5, 1, 1)))
 
 
 def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():
