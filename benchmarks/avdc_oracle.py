@@ -64,10 +64,10 @@ class OracleSettings:
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
     max_color_change: float | None = None
-    carry_hidden: bool = True  # hidden points ride along with the object (else: dropped, the reference)
+    carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
     consistency_px: float | None = 1.0  # forward-backward flow check (None: off)
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
-    thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
+    thresholds: ControllerThresholds = field(default_factory=ControllerThresholds.tuned)
 
     def flow_estimator(self) -> Any:
         if self.flow == "dis":
@@ -313,9 +313,10 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--mode-from-plan", action="store_true", help="grasp/push from the first plan's dz rule")
     parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.grasp_shift_m)
     parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
-    parser.add_argument("--push-backoff-3d", action="store_true")
+    parser.add_argument("--backoff", choices=("3d", "xy"), default="3d",
+                        help="push approach against the motion's 3-D direction, or its xy direction (the reference)")
     parser.add_argument("--max-color-change", type=float, default=None)
-    parser.add_argument("--drop-hidden", action="store_true", help="drop points that fail the checks for good")
+    parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
     parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
@@ -326,9 +327,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
-        carry_hidden=not args.drop_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
-        thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
-                                        push_backoff_3d=args.push_backoff_3d),
+        carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
+        thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
+                                              push_backoff_3d=args.backoff == "3d"),
     )
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds

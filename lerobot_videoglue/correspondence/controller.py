@@ -55,6 +55,12 @@ class ControllerThresholds:
     plan_timeout: int = 15  # steps
     max_replans: int = 5  # plans after the first
 
+    @classmethod
+    def tuned(cls, **overrides: object) -> "ControllerThresholds":
+        """The values the oracle run chose where they differ from the reference: the push approach backs off
+        against the motion's 3-D direction (button-press-topdown: 0/3 -> 3/3 episodes with true flow)."""
+        return cls(**{"push_backoff_3d": True, **overrides})
+
     def __post_init__(self) -> None:
         if self.plan_timeout < 1 or self.max_replans < 0:
             raise ValueError("ControllerThresholds: plan_timeout must be >= 1 and max_replans >= 0")

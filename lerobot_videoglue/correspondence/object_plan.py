@@ -105,7 +105,7 @@ def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
-    consistency_px: float | None = 1.0, backward_flows: np.ndarray | None = None, carry_hidden: bool = True,
+    consistency_px: float | None = 1.0, backward_flows: np.ndarray | None = None, carry_hidden: bool = False,
     keep_flows: bool = True,
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
@@ -133,8 +133,9 @@ def plan_object_motion(
         backward_flows: (T-1, h, w, 2) precomputed flows from frame k+1 back to frame k, pixels.
         carry_hidden: points that fail those checks (or leave the image) are left out of that step's fit but ride
             along with the fitted motion, to be used again when they are visible again; a step with too few
-            visible points repeats the previous step's motion (`lost_at` is the first such step). False: they
-            are dropped for good and the plan stops at the first step it cannot fit (the reference).
+            visible points repeats the previous step's motion (`lost_at` is the first such step). False (the
+            default, as the reference): they are dropped for good and the plan stops at the first step it cannot
+            fit (on the oracle run, 15 of 18 easy episodes vs 14 of 18 carrying them).
         keep_flows: store the flows in the plan (for pictures).
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.

@@ -72,26 +72,25 @@ def test_covered_points_are_dropped_or_ride_along_with_the_object():
     flows, depth, mask, motions = scene()
     frames = np.full((8, 128, 128, 3), 200, np.uint8)
     frames[4:, :, :64] = 20  # from frame 4 on, something dark covers the left half
-    dropped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
-                                 carry_hidden=False)
+    dropped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
     left = dropped.tracks[0, :, 0] < 60
     assert not np.isnan(dropped.tracks[3, left, 0]).any() and np.isnan(dropped.tracks[4:, left, 0]).all()
-    carried = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    carried = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
+                                 carry_hidden=True)
     assert not np.isnan(carried.tracks[-1, :, 0]).any()  # hidden, not lost: they follow the fitted motion
     np.testing.assert_allclose(carried.subgoals[-1], chain(carried.grasp_point, motions), atol=1e-4)
-    unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, carry_hidden=False)
+    unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
     assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
 
 
 def test_a_step_with_the_object_hidden_repeats_the_previous_motion():
-    flows, depth, mask, motions = scene()
+    flows, depth, mask, _ = scene()
     frames = np.full((8, 128, 128, 3), 200, np.uint8)
     frames[3] = 20  # frame 3 shows nothing of the object
-    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0, carry_hidden=True)
     assert plan.lost_at == 2 and plan.fits[2] is None and plan.fits[3] is not None
     np.testing.assert_allclose(plan.motions[2], plan.motions[1])
-    stopped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
-                                 carry_hidden=False)
+    stopped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
     assert stopped.lost_at == 2 and all(f is None for f in stopped.fits[2:])
     np.testing.assert_allclose(stopped.motions[2:], np.tile(np.eye(4), (5, 1, 1)))
 
