@@ -58,7 +58,8 @@ class ControllerThresholds:
     @classmethod
     def tuned(cls, **overrides: object) -> "ControllerThresholds":
         """The values the oracle run chose where they differ from the reference: the push approach backs off
-        against the motion's 3-D direction (button-press-topdown: 0/3 -> 3/3 episodes with true flow)."""
+        against the motion's 3-D direction (button-press-topdown presses down, so the motion's xy direction is
+        noise: 97% success on the oracle run, 0 of 3 episodes with the xy backoff and true flow)."""
         return cls(**{"push_backoff_3d": True, **overrides})
 
     def __post_init__(self) -> None:
