@@ -63,3 +63,43 @@ def save_image(path: str | Path, image: np.ndarray) -> Path:
         raise OSError(f"could not write image {tmp}")
     os.replace(tmp, path)
     return path
+
+
+CHOSEN_COLOUR = (40, 200, 40)
+
+
+def ranked_candidates_grid(
+    current: Sequence[np.ndarray], candidates: Sequence[Sequence[np.ndarray]], scores: np.ndarray | None,
+    chosen: Sequence[int], row_labels: Sequence[str] | None = None, min_tile: int = 96,
+) -> np.ndarray:
+    """One row per high-level decision: the current frame, then its K candidate subgoals from the highest score
+    to the lowest, each tile labelled with its score, the chosen candidate framed in green.
+
+    Args:
+        current: N frames, (h, w, 3) / (3, h, w), uint8 or float [0, 1].
+        candidates: N rows of K candidates, the same size as the frames.
+        scores: (N, K) classifier logits, or None (no ranking: candidates stay in sampling order, unlabelled).
+        chosen: N indices into each row's candidates (in sampling order).
+        min_tile: tiles smaller than this are enlarged (nearest neighbour) so the labels stay readable.
+    """
+    if len(current) != len(candidates) or len(chosen) != len(current):
+        raise ValueError(f"{len(current)} frames, {len(candidates)} candidate rows and {len(chosen)} choices differ")
+    rows = []
+    for n, (frame, row) in enumerate(zip(current, candidates, strict=True)):
+        order = np.argsort(-np.asarray(scores[n]), kind="stable") if scores is not None else np.arange(len(row))
+        tiles = [_enlarge(to_uint8_hwc(frame), min_tile)]
+        for k in order:
+            tile = _enlarge(to_uint8_hwc(row[k]), min_tile).copy()
+            if scores is not None:
+                cv2.putText(tile, f"{float(scores[n][k]):.2f}", (3, 12), cv2.FONT_HERSHEY_SIMPLEX, 0.35,
+                            (255, 255, 255), 1, cv2.LINE_AA)
+            if k == chosen[n]:
+                cv2.rectangle(tile, (0, 0), (tile.shape[1] - 1, tile.shape[0] - 1), CHOSEN_COLOUR, 2)
+            tiles.append(tile)
+        rows.append(tiles)
+    return image_grid(rows, row_labels)
+
+
+def _enlarge(image: np.ndarray, min_side: int) -> np.ndarray:
+    factor = -(-min_side // min(image.shape[:2]))
+    return image if factor <= 1 else cv2.resize(image, None, fx=factor, fy=factor, interpolation=cv2.INTER_NEAREST)

@@ -1,0 +1,216 @@
+"""Goal-conditioned low-level action heads: SuSIE's diffusion policy and an inverse-dynamics model.
+
+Both read the current image and a goal image (B, 3, H, W) in [0, 1], stacked on channels (obs || goal, 6 channels,
+scaled to [-1, 1]) into one ResNet with coordinate channels (SuSIE's "early goal concat"), and work on actions
+normalised to [-1, 1] (the caller normalises).
+
+`DiffusionActionHead` (SuSIE `gc_ddpm_bc`): learnable Fourier features of the diffusion step (32) -> MLP (64, 32),
+concatenated with the image features and the flattened noisy chunk of `chunk_size` actions, -> an MLP-ResNet
+(3 blocks of width 256: dropout 0.1 -> LayerNorm -> Linear 1024 -> SiLU -> Linear 256, residual) -> SiLU ->
+Linear to the chunk's noise. The diffusion itself (20 DDPM steps, cosine schedule, eps-prediction, samples
+clipped to the action box) is the shared `GaussianDiffusion`; the head follows its denoiser protocol and encodes
+the images once per sampling call (`encode_condition`).
+
+`InverseDynamicsHead` (UniPi's low level): (s_t, s_{t+1}) -> a_t by regression (MSE), for plans made of
+consecutive frames.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import torch
+from torch import Tensor, nn
+
+from lerobot_videoglue.models.diffusion import DiffusionConfig, GaussianDiffusion
+from lerobot_videoglue.models.resnet import ResNet, ResNetConfig
+
+
+def susie_action_diffusion() -> DiffusionConfig:
+    """SuSIE's low-level diffusion: 20 steps, cosine schedule, eps-prediction, unweighted MSE, samples clipped to
+    [-1, 1] (the normalised action box)."""
+    return DiffusionConfig(num_train_timesteps=20, schedule="cosine", objective="eps", min_snr_gamma=None,
+                           clip_sample=True, clip_sample_range=1.0)
+
+
+def stacked_encoder() -> ResNetConfig:
+    """SuSIE's `resnetv1-34-bridge` on obs || goal: ResNet-34, GroupNorm(4), coordinate channels, 6 input channels."""
+    return ResNetConfig(depth=34, in_channels=6, coord_channels=True)
+
+
+@dataclass
+class DiffusionActionHeadConfig:
+    """encoder: ResNet over obs || goal (in_channels 6). chunk_size: actions predicted per call (SuSIE: 4).
+    time_features: learnable Fourier features of the step (32); time_hidden: the MLP's hidden width (64), its
+    output is time_features wide. hidden_dim, num_blocks, dropout: the MLP-ResNet (256, 3, 0.1).
+    diffusion: the action diffusion (SuSIE: 20 DDPM steps, cosine, eps)."""
+
+    encoder: ResNetConfig = field(default_factory=stacked_encoder)
+    chunk_size: int = 4
+    time_features: int = 32
+    time_hidden: int = 64
+    hidden_dim: int = 256
+    num_blocks: int = 3
+    dropout: float = 0.1
+    diffusion: DiffusionConfig = field(default_factory=susie_action_diffusion)
+
+    def __post_init__(self) -> None:
+        if self.encoder.in_channels != 6:
+            raise ValueError(f"the action head stacks obs and goal: encoder.in_channels must be 6, "
+                             f"got {self.encoder.in_channels}")
+        for name in ("chunk_size", "time_features", "time_hidden", "hidden_dim", "num_blocks"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.time_features % 2:
+            raise ValueError(f"time_features must be even (cos and sin halves), got {self.time_features}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
+
+
+@dataclass
+class InverseDynamicsConfig:
+    """encoder: ResNet over s_t || s_{t+1} (in_channels 6); hidden_dim, num_blocks, dropout: the MLP-ResNet."""
+
+    encoder: ResNetConfig = field(default_factory=stacked_encoder)
+    hidden_dim: int = 256
+    num_blocks: int = 3
+    dropout: float = 0.1
+
+    def __post_init__(self) -> None:
+        if self.encoder.in_channels != 6:
+            raise ValueError(f"inverse dynamics stacks two frames: encoder.in_channels must be 6, "
+                             f"got {self.encoder.in_channels}")
+        if self.hidden_dim < 1 or self.num_blocks < 1:
+            raise ValueError(f"hidden_dim and num_blocks must be >= 1, got {self.hidden_dim}, {self.num_blocks}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
+
+
+def stack_images(obs: Tensor, goal: Tensor) -> Tensor:
+    """(B, 3, H, W) obs and goal in [0, 1] -> (B, 6, H, W) in [-1, 1]."""
+    if obs.shape != goal.shape or obs.ndim != 4 or obs.shape[1] != 3:
+        raise ValueError(f"obs and goal must both be (B, 3, H, W), got {tuple(obs.shape)} and {tuple(goal.shape)}")
+    return torch.cat([obs, goal], dim=1) * 2 - 1
+
+
+class FourierFeatures(nn.Module):
+    """(B, 1) scalars -> (B, dim) [cos(2 pi x W), sin(2 pi x W)] with a learnable (dim / 2,) frequency vector
+    W ~ N(0, 0.2^2) (jaxrl_m's learnable Fourier features)."""
+
+    def __init__(self, dim: int):
+        super().__init__()
+        self.weight = nn.Parameter(torch.randn(dim // 2) * 0.2)
+
+    def forward(self, x: Tensor) -> Tensor:
+        angles = 2 * math.pi * x * self.weight
+        return torch.cat([angles.cos(), angles.sin()], dim=-1)
+
+
+class MLPResNetBlock(nn.Module):
+    """x + Linear(SiLU(Linear_4x(LayerNorm(dropout(x)))))."""
+
+    def __init__(self, dim: int, dropout: float):
+        super().__init__()
+        self.net = nn.Sequential(nn.Dropout(dropout), nn.LayerNorm(dim), nn.Linear(dim, 4 * dim), nn.SiLU(),
+                                 nn.Linear(4 * dim, dim))
+
+    def forward(self, x: Tensor) -> Tensor:
+        return x + self.net(x)
+
+
+class MLPResNet(nn.Module):
+    """(B, in_dim) -> Linear(hidden) -> num_blocks residual blocks -> SiLU -> Linear -> (B, out_dim)."""
+
+    def __init__(self, in_dim: int, out_dim: int, hidden_dim: int, num_blocks: int, dropout: float):
+        super().__init__()
+        self.net = nn.Sequential(nn.Linear(in_dim, hidden_dim),
+                                 *(MLPResNetBlock(hidden_dim, dropout) for _ in range(num_blocks)),
+                                 nn.SiLU(), nn.Linear(hidden_dim, out_dim))
+
+    def forward(self, x: Tensor) -> Tensor:
+        return self.net(x)
+
+
+class DiffusionActionHead(nn.Module):
+    """Goal-conditioned diffusion over a chunk of normalised actions (B, chunk_size, action_dim) in [-1, 1].
+
+    As a denoiser: forward(x_t (B, chunk, A), t (B,), features (B, F)) -> predicted noise (B, chunk, A), and
+    `encode_condition({"obs", "goal"}) -> {"features"}` runs the ResNet once per sampling call.
+    """
+
+    def __init__(self, config: DiffusionActionHeadConfig, action_dim: int):
+        super().__init__()
+        if action_dim < 1:
+            raise ValueError(f"action_dim must be >= 1, got {action_dim}")
+        self.config = config
+        self.action_dim = action_dim
+        c = config
+        self.encoder = ResNet(c.encoder)
+        self.time_embed = nn.Sequential(FourierFeatures(c.time_features), nn.Linear(c.time_features, c.time_hidden),
+                                        nn.SiLU(), nn.Linear(c.time_hidden, c.time_features))
+        flat = c.chunk_size * action_dim
+        self.score = MLPResNet(self.encoder.out_dim + c.time_features + flat, flat, c.hidden_dim, c.num_blocks,
+                               c.dropout)
+        self.diffusion = GaussianDiffusion(c.diffusion)
+
+    def encode_condition(self, model_kwargs: dict[str, Any]) -> dict[str, Any]:
+        """{"obs", "goal"} images (B, 3, H, W) in [0, 1] -> {"features": (B, F)}; other entries pass through."""
+        kwargs = dict(model_kwargs)
+        obs, goal = kwargs.pop("obs"), kwargs.pop("goal")
+        return {**kwargs, "features": self.encoder(stack_images(obs, goal))}
+
+    def forward(self, x: Tensor, t: Tensor, features: Tensor) -> Tensor:
+        b = x.shape[0]
+        if x.shape[1:] != (self.config.chunk_size, self.action_dim):
+            raise ValueError(f"x must be (B, chunk_size={self.config.chunk_size}, action_dim={self.action_dim}), "
+                             f"got {tuple(x.shape)}")
+        time = self.time_embed(t.float().view(b, 1))
+        out = self.score(torch.cat([features, time, x.reshape(b, -1)], dim=-1))
+        return out.view_as(x)
+
+    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None) -> Tensor:
+        """Scalar eps-MSE. obs, goal: (B, 3, H, W) in [0, 1]; actions: (B, chunk, A) normalised to [-1, 1];
+        mask: optional (B, chunk) bool, True where the action is real (not padding past the episode's end)."""
+        features = self.encode_condition({"obs": obs, "goal": goal})
+        weights = None if mask is None else mask.unsqueeze(-1)
+        return self.diffusion.training_loss(self, actions, features, mask=weights)
+
+    @torch.no_grad()
+    def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,
+               generator: torch.Generator | None = None) -> Tensor:
+        """(B, chunk, A) normalised actions by ancestral DDPM (all diffusion steps); `denoiser` replaces this
+        head (pass the EMA copy)."""
+        shape = (obs.shape[0], self.config.chunk_size, self.action_dim)
+        return self.diffusion.sample(self if denoiser is None else denoiser, shape, {"obs": obs, "goal": goal},
+                                     sampler="ddpm", generator=generator)
+
+
+class InverseDynamicsHead(nn.Module):
+    """(s_t, s_{t+1}) images (B, 3, H, W) in [0, 1] -> a_t (B, action_dim), normalised to [-1, 1]."""
+
+    def __init__(self, config: InverseDynamicsConfig, action_dim: int):
+        super().__init__()
+        if action_dim < 1:
+            raise ValueError(f"action_dim must be >= 1, got {action_dim}")
+        self.config = config
+        self.action_dim = action_dim
+        self.encoder = ResNet(config.encoder)
+        self.mlp = MLPResNet(self.encoder.out_dim, action_dim, config.hidden_dim, config.num_blocks, config.dropout)
+
+    def forward(self, obs: Tensor, next_obs: Tensor) -> Tensor:
+        return self.mlp(self.encoder(stack_images(obs, next_obs)))
+
+    def loss(self, obs: Tensor, next_obs: Tensor, action: Tensor, mask: Tensor | None = None) -> Tensor:
+        """Scalar MSE. action: (B, A) normalised; mask: optional (B,) bool, True where next_obs is a real frame."""
+        errors = (self(obs, next_obs) - action).pow(2).mean(dim=-1)
+        if mask is None:
+            return errors.mean()
+        weights = mask.to(errors.dtype)
+        return (errors * weights).sum() / weights.sum().clamp(min=1.0)
+
+    @torch.no_grad()
+    def predict(self, obs: Tensor, next_obs: Tensor) -> Tensor:
+        """(B, A) normalised actions, clamped to [-1, 1]."""
+        return self(obs, next_obs).clamp(-1.0, 1.0)

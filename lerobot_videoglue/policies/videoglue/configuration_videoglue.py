@@ -1,0 +1,506 @@
+"""Configs of the VideoGlue (GHIL-Glue) policy: the composite `videoglue` and its three trainable parts.
+
+Types (each `lerobot-train --policy.type=<type>`):
+    videoglue_subgoal     the language-conditioned subgoal generator: an image `subgoal_horizon` steps ahead
+                          (mode 'susie', SuSIE) or a `video_frames`-frame video (mode 'unipi', UniPi). Needs a
+                          camera and `task`; no actions (trains on actionless video).
+    videoglue_lowlevel    the goal-conditioned low level: SuSIE's diffusion policy over chunks of actions ('susie')
+                          or inverse dynamics between consecutive frames ('unipi'). Needs a camera and actions.
+    videoglue_classifier  the progress classifier f(s, g, l) that ranks candidate subgoals. Needs a camera and
+                          language-labelled episodes.
+    videoglue             all three: trains every part that is not loaded frozen from `*_path`, acts by
+                          generating `num_candidates` subgoals, keeping the classifier's best, and following it.
+
+Fields are grouped by the part that owns them (`SubgoalFields`, `LowLevelFields`, `ClassifierFields`); a part's
+config and the composite share those fields, so a part loaded from `*_path` brings its own values into the
+composite's config (which is how the composite's checkpoint embeds it). Defaults are the papers' values; the
+`configs/policy/*_tiny.json` train configs hold CPU-sized ones.
+
+Deviation forced by LeRobot: one `observation_delta_indices` list is decoded for every `observation.*` key of the
+dataset (every camera, depth and mask, at every offset). The composite decodes the union of what its training
+parts need: offset 0, `subgoal_horizon` (or 0..`video_frames` - 1), the low level's goal offsets 0..24 and the
+classifier's positives 16..24, all 25 offsets 0..24 at the paper's `goal_offset_stride=1`. Goals and positives are
+drawn uniformly among the decoded offsets, so `goal_offset_stride=4` (the tiny configs) trains on the goals
+{0, 4, ..., 24} and the positives {16, 20, 24} with 7 decoded frames instead of 25 (measured: 1.7x more samples/s
+on RGB-only demos, 1.7x with depth and masks; `benchmarks/bench_videoglue_loader.py`). Drop cameras, depth and
+masks the policy does not read from the training dataset (`lerobot-edit-dataset remove_feature`): 3x faster.
+
+Other deviations from the papers, all forced by running offline on our data: the subgoal generator is the project's
+pixel-space video U-Net (AVDC's recipe: v-prediction, cosine, min-SNR 5) instead of SuSIE's latent InstructPix2Pix
+or DynamiCrafter, with text guidance only (SuSIE's context-guidance weight needs a U-Net that can drop its image
+condition); the text is MiniLM instead of MUSE; actions are min-max normalised to [-1, 1] inside the low level
+(GHIL-Glue used raw CALVIN actions, already in [-1, 1]); UniPi's low level is a regression inverse-dynamics model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Literal, get_args
+
+from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
+from lerobot.optim import AdamWConfig, CosineDecayWithWarmupSchedulerConfig
+from lerobot.utils.constants import ACTION
+
+from lerobot_videoglue.augment import AugmentConfig
+from lerobot_videoglue.envs.keys import IMAGE_PREFIX, PER_PIXEL_PREFIXES
+from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
+from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler
+from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig
+from lerobot_videoglue.models.text import TextEncoderName
+from lerobot_videoglue.models.video_generator import CondRange
+from lerobot_videoglue.models.video_unet import VideoUNetConfig
+
+Mode = Literal["susie", "unipi"]
+MODES: tuple[Mode, ...] = get_args(Mode)
+Part = Literal["subgoal", "lowlevel", "classifier"]
+PARTS: tuple[Part, ...] = get_args(Part)
+ActionNormalization = Literal["min_max", "none"]
+ACTION_NORMALIZATIONS: tuple[ActionNormalization, ...] = get_args(ActionNormalization)
+PART_TYPES: dict[Part, str] = {"subgoal": "videoglue_subgoal", "lowlevel": "videoglue_lowlevel",
+                               "classifier": "videoglue_classifier"}
+
+
+def paper_unet() -> VideoUNetConfig:
+    """The subgoal U-Net at paper scale: AVDC's Meta-World U-Net (128 channels, 5 levels, 128x128 frames);
+    `num_frames` and `cond_dim` are set from the mode and the text encoder."""
+    return VideoUNetConfig.avdc_metaworld(num_frames=1)
+
+
+def _check_size(name: str, size: tuple[int, int] | None) -> tuple[int, int] | None:
+    if size is None:
+        return None
+    size = tuple(size)
+    if len(size) != 2 or min(size) < 1:
+        raise ValueError(f"{name} must be (height, width) in pixels, got {size}")
+    return size
+
+
+def _check_range(name: str, low_high: tuple[int, int], minimum: int) -> tuple[int, int]:
+    low_high = tuple(low_high)
+    if len(low_high) != 2 or low_high[0] < minimum or low_high[1] < low_high[0]:
+        raise ValueError(f"{name} must be (low, high) frame offsets with {minimum} <= low <= high, got {low_high}")
+    return low_high
+
+
+@dataclass
+class SubgoalFields:
+    """The subgoal generator (`VideoGenerator`: the project's video U-Net + Gaussian diffusion + frozen text).
+
+    subgoal_horizon: frames between the current image and the generated subgoal in mode 'susie' (SuSIE: 20).
+    video_frames: frames of a generated plan in mode 'unipi', the current one included (UniPi: 16), so the U-Net
+        predicts `video_frames - 1` consecutive future frames.
+    subgoal_image_size: (H, W) the generator works at; None = the camera's size. H and W must be divisible by the
+        U-Net's downsampling 2 ** (len(channel_mult) - 1).
+    subgoal_unet: the denoiser (`num_frames` and `cond_dim` follow from the mode and the text encoder).
+    subgoal_diffusion: schedule and objective (AVDC's: 100 steps, cosine, v-prediction, min-SNR 5).
+    subgoal_cond_range: the current frame enters the U-Net in [-1, 1] ('symmetric') or [0, 1] ('unit', AVDC).
+    subgoal_ema_decay: EMA of the U-Net's weights, used for sampling (SuSIE: 0.999).
+    subgoal_sampler, subgoal_sampling_steps: DDIM with 50 steps (SuSIE, GHIL-Glue), or 'ddpm' (all steps).
+    subgoal_guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); SuSIE's
+        prompt weight 7.5 in the eps_u + s (eps_c - eps_u) convention is w = 6.5. None = no guidance (half the cost).
+    subgoal_lr, subgoal_weight_decay: AdamW (SuSIE: 1e-4, 0.01).
+    """
+
+    subgoal_horizon: int = 20
+    video_frames: int = 16
+    subgoal_image_size: tuple[int, int] | None = None
+    subgoal_unet: VideoUNetConfig = field(default_factory=paper_unet)
+    subgoal_diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+    subgoal_cond_range: CondRange = "symmetric"
+    subgoal_ema_decay: float = 0.999
+    subgoal_sampler: Sampler = "ddim"
+    subgoal_sampling_steps: int = 50
+    subgoal_guidance_weight: float | None = 6.5
+    subgoal_lr: float = 1e-4
+    subgoal_weight_decay: float = 0.01
+
+
+@dataclass
+class LowLevelFields:
+    """The goal-conditioned low level.
+
+    lowlevel_image_size: (H, W) the low level works at; None = the camera's size.
+    lowlevel_diffusion_head: SuSIE's diffusion policy (mode 'susie'): ResNet-34 on obs || goal with coordinate
+        channels, MLP-ResNet denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
+    lowlevel_inverse_dynamics: (s_t, s_{t+1}) -> a_t (mode 'unipi').
+    lowlevel_goal_range: (low, high) frames ahead of the observation its goal is drawn from, uniformly, both ends
+        included (SuSIE: 0..24). Goals past the episode's end are its last frame (hindsight).
+    desync_policy_aug: independent augmentation draws for the observation and the goal (GHIL-Glue: true); false =
+        one draw shared by both (SuSIE).
+    lowlevel_augment: crop and colour jitter (SuSIE / GHIL-Glue appendix B).
+    lowlevel_ema_decay: EMA of the head's weights, used for acting (SuSIE: target update rate 0.002).
+    temporal_ensembling: act with the uniform average of the overlapping chunks predicted at every step (SuSIE);
+        false = execute each chunk open loop.
+    action_dim: action width, filled from the dataset (or the env at eval).
+    action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
+        kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
+    lowlevel_lr, lowlevel_weight_decay: AdamW (SuSIE: Adam, 3e-4).
+    """
+
+    lowlevel_image_size: tuple[int, int] | None = None
+    lowlevel_diffusion_head: DiffusionActionHeadConfig = field(default_factory=DiffusionActionHeadConfig)
+    lowlevel_inverse_dynamics: InverseDynamicsConfig = field(default_factory=InverseDynamicsConfig)
+    lowlevel_goal_range: tuple[int, int] = (0, 24)
+    desync_policy_aug: bool = True
+    lowlevel_augment: AugmentConfig = field(default_factory=AugmentConfig)
+    lowlevel_ema_decay: float = 0.998
+    temporal_ensembling: bool = True
+    action_dim: int | None = None
+    action_normalization: ActionNormalization = "min_max"
+    lowlevel_lr: float = 3e-4
+    lowlevel_weight_decay: float = 0.0
+
+
+@dataclass
+class ClassifierFields:
+    """The progress classifier f(s, g, l).
+
+    classifier_image_size: (H, W) it works at; None = the camera's size.
+    classifier_model: two FiLM ResNet-34 encoders, MLP 256-256 with LayerNorm and dropout 0.1 (GHIL-Glue).
+    classifier_goal_range: positives (s_t, s_{t+k}, l) with k uniform in this range, both ends included (16..24).
+    classifier_negatives: 50% positives; negatives 40% wrong instruction, 40% reversed, 20% wrong goal.
+    desync_classifier_aug: independent augmentation draws for s and g (GHIL-Glue: true).
+    classifier_augment: crop and colour jitter (GHIL-Glue appendix B).
+    classifier_lr, classifier_weight_decay: AdamW (GHIL-Glue: Adam, 3e-4).
+    """
+
+    classifier_image_size: tuple[int, int] | None = None
+    classifier_model: ProgressClassifierConfig = field(default_factory=ProgressClassifierConfig)
+    classifier_goal_range: tuple[int, int] = (16, 24)
+    classifier_negatives: NegativeSamplingConfig = field(default_factory=NegativeSamplingConfig)
+    desync_classifier_aug: bool = True
+    classifier_augment: AugmentConfig = field(default_factory=AugmentConfig)
+    classifier_lr: float = 3e-4
+    classifier_weight_decay: float = 0.0
+
+
+PART_FIELDS: dict[Part, type] = {"subgoal": SubgoalFields, "lowlevel": LowLevelFields, "classifier": ClassifierFields}
+
+
+@dataclass
+class VideoGlueBaseConfig(PreTrainedConfig):
+    """Fields every VideoGlue type shares (not a registered type itself).
+
+    mode: 'susie' (image subgoals, diffusion low level) or 'unipi' (video plans, inverse dynamics).
+    camera_key: the RGB camera the policy reads; None = the first RGB camera of the dataset (depth and masks are
+        never read). Every other input feature is dropped from `input_features`.
+    text_encoder: frozen sentence encoder for the instructions: 'minilm' (default, ships in a PyPI wheel, works
+        offline), 'clip' (needs the Hub), 'hashed' (weight-free, for tests). Embeddings are cached per string and
+        not saved with the weights.
+    goal_offset_stride: the low level's goals and the classifier's positives are drawn from every
+        `goal_offset_stride`-th offset of their ranges (1 = every offset, the paper); larger strides decode fewer
+        frames per sample (see the module docstring).
+    warmup_steps, decay_steps: learning-rate schedule, linear warm-up then cosine decay to 0 (GHIL-Glue: 2000
+        warm-up steps; LeRobot scales both down when `--steps` is shorter than `decay_steps`).
+    grad_clip_norm: clipping of the global gradient norm over all trained parameters (LeRobot clips once per step).
+    """
+
+    mode: Mode = "susie"
+    camera_key: str | None = None
+    text_encoder: TextEncoderName = "minilm"
+    goal_offset_stride: int = 1
+    warmup_steps: int = 2000
+    decay_steps: int = 1_000_000
+    grad_clip_norm: float = 10.0
+
+    normalization_mapping: dict[str, NormalizationMode] = field(
+        default_factory=lambda: {
+            "VISUAL": NormalizationMode.IDENTITY,
+            "STATE": NormalizationMode.IDENTITY,
+            "ACTION": NormalizationMode.IDENTITY,
+        }
+    )
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
+        if self.goal_offset_stride < 1:
+            raise ValueError(f"goal_offset_stride must be >= 1, got {self.goal_offset_stride}")
+        if isinstance(self, SubgoalFields):
+            self._post_init_subgoal()
+        if isinstance(self, LowLevelFields):
+            self._post_init_lowlevel()
+        if isinstance(self, ClassifierFields):
+            self._post_init_classifier()
+
+    def _post_init_subgoal(self) -> None:
+        if self.subgoal_horizon < 1:
+            raise ValueError(f"subgoal_horizon must be >= 1 frame, got {self.subgoal_horizon}")
+        if self.video_frames < 2:
+            raise ValueError(f"video_frames must be >= 2 (the current frame and at least one more), "
+                             f"got {self.video_frames}")
+        self.subgoal_image_size = _check_size("subgoal_image_size", self.subgoal_image_size)
+        self.subgoal_unet.num_frames = 1 if self.mode == "susie" else self.video_frames - 1
+        if self.subgoal_sampling_steps < 1:
+            raise ValueError(f"subgoal_sampling_steps must be >= 1, got {self.subgoal_sampling_steps}")
+        if not 0.0 <= self.subgoal_ema_decay < 1.0:
+            raise ValueError(f"subgoal_ema_decay must be in [0, 1), got {self.subgoal_ema_decay}")
+
+    def _post_init_lowlevel(self) -> None:
+        self.lowlevel_image_size = _check_size("lowlevel_image_size", self.lowlevel_image_size)
+        self.lowlevel_goal_range = _check_range("lowlevel_goal_range", self.lowlevel_goal_range, 0)
+        if self.action_normalization not in ACTION_NORMALIZATIONS:
+            raise ValueError(f"action_normalization must be one of {ACTION_NORMALIZATIONS}, "
+                             f"got {self.action_normalization!r}")
+        if not 0.0 <= self.lowlevel_ema_decay < 1.0:
+            raise ValueError(f"lowlevel_ema_decay must be in [0, 1), got {self.lowlevel_ema_decay}")
+
+    def _post_init_classifier(self) -> None:
+        self.classifier_image_size = _check_size("classifier_image_size", self.classifier_image_size)
+        self.classifier_goal_range = _check_range("classifier_goal_range", self.classifier_goal_range, 1)
+
+    # ------------------------------------------------------------------ offsets each part decodes
+    def strided(self, low_high: tuple[int, int]) -> list[int]:
+        """Every `goal_offset_stride`-th offset of an inclusive (low, high) range."""
+        low, high = low_high
+        return list(range(low, high + 1, self.goal_offset_stride))
+
+    def subgoal_offsets(self) -> list[int]:
+        return [0, self.subgoal_horizon] if self.mode == "susie" else list(range(self.video_frames))
+
+    def lowlevel_offsets(self) -> list[int]:
+        return sorted({0, *self.strided(self.lowlevel_goal_range)}) if self.mode == "susie" else [0, 1]
+
+    def lowlevel_action_offsets(self) -> list[int]:
+        return list(range(self.lowlevel_diffusion_head.chunk_size)) if self.mode == "susie" else [0]
+
+    def classifier_offsets(self) -> list[int]:
+        return [0, *self.strided(self.classifier_goal_range)]
+
+    def part_offsets(self, part: Part) -> list[int]:
+        return {"subgoal": self.subgoal_offsets, "lowlevel": self.lowlevel_offsets,
+                "classifier": self.classifier_offsets}[part]()
+
+    # ------------------------------------------------------------------ what trains
+    @property
+    def trained_parts(self) -> tuple[Part, ...]:
+        """The parts this config trains (a part type trains its own part)."""
+        raise NotImplementedError
+
+    @property
+    def observation_delta_indices(self) -> list[int]:
+        return sorted({offset for part in self.trained_parts for offset in self.part_offsets(part)})
+
+    @property
+    def action_delta_indices(self) -> list[int] | None:
+        return self.lowlevel_action_offsets() if "lowlevel" in self.trained_parts else None
+
+    @property
+    def reward_delta_indices(self) -> None:
+        return None
+
+    def part_lr(self, part: Part) -> float:
+        return getattr(self, f"{part}_lr")
+
+    def part_weight_decay(self, part: Part) -> float:
+        return getattr(self, f"{part}_weight_decay")
+
+    @property
+    def base_lr(self) -> float:
+        """The lr of the first trained part (LeRobot logs the first parameter group's lr)."""
+        return self.part_lr(self.trained_parts[0]) if self.trained_parts else 0.0
+
+    def get_optimizer_preset(self) -> AdamWConfig:
+        """AdamW; each part's parameter group carries its own lr and weight decay (`get_optim_params`)."""
+        return AdamWConfig(lr=self.base_lr, weight_decay=0.0, grad_clip_norm=self.grad_clip_norm)
+
+    def get_scheduler_preset(self) -> CosineDecayWithWarmupSchedulerConfig:
+        """Linear warm-up, then cosine decay to 0; the schedule multiplies every group's own lr."""
+        return CosineDecayWithWarmupSchedulerConfig(num_warmup_steps=self.warmup_steps,
+                                                    num_decay_steps=self.decay_steps, peak_lr=1.0, decay_lr=0.0)
+
+    # ------------------------------------------------------------------ features
+    def validate_features(self) -> None:
+        """Pick the camera (every other input is dropped), resolve image sizes and the action width, and reject
+        inputs the trained parts cannot use, naming what is missing and what to change."""
+        self._select_camera()
+        camera_size = tuple(self.input_features[self.camera_key].shape[1:])
+        for name in ("subgoal_image_size", "lowlevel_image_size", "classifier_image_size"):
+            if hasattr(self, name) and getattr(self, name) is None:
+                setattr(self, name, camera_size)
+        if isinstance(self, SubgoalFields):
+            factor = self.subgoal_unet.downsample_factor
+            h, w = self.subgoal_image_size
+            if h % factor or w % factor:
+                raise ValueError(
+                    f"the subgoal generator works at {h}x{w} ({self.camera_key} is "
+                    f"{camera_size[0]}x{camera_size[1]}), which its U-Net cannot downsample "
+                    f"{len(self.subgoal_unet.channel_mult) - 1} times: H and W must be divisible by "
+                    f"2 ** (len(subgoal_unet.channel_mult) - 1) = {factor}. Set --policy.subgoal_image_size to a "
+                    f"multiple of {factor} (e.g. [{h - h % factor or factor},{w - w % factor or factor}]) or "
+                    "use fewer U-Net levels."
+                )
+        if isinstance(self, LowLevelFields):
+            self._resolve_action()
+
+    def _select_camera(self) -> None:
+        features = self.input_features or {}
+        cameras = [key for key, ft in features.items()
+                   if ft.type is FeatureType.VISUAL and not key.startswith(PER_PIXEL_PREFIXES) and ft.shape[0] == 3]
+        cameras.sort(key=lambda key: not key.startswith(IMAGE_PREFIX))
+        if self.camera_key is None:
+            if not cameras:
+                raise ValueError(
+                    f"{self.type} needs an RGB camera ({IMAGE_PREFIX}<camera>, shape (3, H, W)); the inputs are "
+                    f"{ {k: (ft.type.name, ft.shape) for k, ft in features.items()} }"
+                )
+            self.camera_key = cameras[0]
+        elif self.camera_key not in features:
+            raise ValueError(f"camera_key={self.camera_key!r} is not an input; the RGB cameras are {cameras}")
+        elif self.camera_key not in cameras:
+            raise ValueError(f"camera_key={self.camera_key!r} is not an RGB camera (3, H, W): "
+                             f"{features[self.camera_key]}")
+        self.input_features = {self.camera_key: features[self.camera_key]}
+
+    def _resolve_action(self) -> None:
+        action = (self.output_features or {}).get(ACTION)
+        if action is None:
+            if "lowlevel" in self.trained_parts:
+                raise ValueError(
+                    f"{self.type} trains a low-level policy, which needs the dataset's `action`; this dataset "
+                    "has none (actionless video). Train the subgoal generator (--policy.type=videoglue_subgoal) "
+                    "or the classifier on it, or plug in a low level trained on action data with "
+                    "--policy.lowlevel_path."
+                )
+            if self.action_dim is not None:  # declare what the trained low level outputs
+                self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
+            return
+        if len(action.shape) != 1:
+            raise ValueError(f"action must be a vector, got shape {action.shape}")
+        if self.action_dim is None:
+            self.action_dim = action.shape[0]
+        elif self.action_dim != action.shape[0]:
+            raise ValueError(f"the low level acts in {self.action_dim}-D but the dataset or env has "
+                             f"{action.shape[0]}-D actions")
+
+    def validate_dataset(self, tasks: list[str]) -> None:
+        """Reject a training dataset whose episodes carry no instruction when a trained part reads `task`."""
+        readers = [p for p in self.trained_parts if p in ("subgoal", "classifier")]
+        if readers and not any(task.strip() for task in tasks):
+            raise ValueError(
+                f"{self.type} trains the {' and '.join(readers)}, which read the instruction `task`, but every "
+                "episode of the dataset has an empty task. Use language-labelled episodes (converters: --captions "
+                "for videos, instructions for episodes)."
+            )
+
+
+@PreTrainedConfig.register_subclass("videoglue_subgoal")
+@dataclass
+class VideoGlueSubgoalConfig(SubgoalFields, VideoGlueBaseConfig):
+    """The subgoal generator alone (see `SubgoalFields`); trains on (actionless) language-labelled video."""
+
+    @property
+    def trained_parts(self) -> tuple[Part, ...]:
+        return ("subgoal",)
+
+
+@PreTrainedConfig.register_subclass("videoglue_lowlevel")
+@dataclass
+class VideoGlueLowLevelConfig(LowLevelFields, VideoGlueBaseConfig):
+    """The low level alone (see `LowLevelFields`); trains on episodes with actions (instructions unused). As a
+    policy it acts towards a given goal image, `batch["observation.subgoal"]` (B, 3, H, W) in [0, 1]."""
+
+    @property
+    def trained_parts(self) -> tuple[Part, ...]:
+        return ("lowlevel",)
+
+
+@PreTrainedConfig.register_subclass("videoglue_classifier")
+@dataclass
+class VideoGlueClassifierConfig(ClassifierFields, VideoGlueBaseConfig):
+    """The progress classifier alone (see `ClassifierFields`); trains on language-labelled episodes."""
+
+    @property
+    def trained_parts(self) -> tuple[Part, ...]:
+        return ("classifier",)
+
+
+@PreTrainedConfig.register_subclass("videoglue")
+@dataclass
+class VideoGlueConfig(SubgoalFields, LowLevelFields, ClassifierFields, VideoGlueBaseConfig):
+    """VideoGlue: filtered subgoals for a goal-conditioned low level (GHIL-Glue, Hatch et al. 2024).
+
+    Acting: every `subgoal_interval` steps per env (and at reset) the generator samples `num_candidates` subgoals
+    for every env that needs one in one batched call, the classifier scores them, the argmax goes to the low
+    level; mode 'susie' then predicts a chunk at every step and averages the overlapping chunks, mode 'unipi'
+    turns the chosen video into actions by inverse dynamics between consecutive frames and runs them open loop.
+
+    subgoal_path, lowlevel_path, classifier_path: a part trained elsewhere (local folder or Hub repo of a
+        `videoglue_<part>` checkpoint). Its fields replace this config's fields of that part and its weights are
+        copied in, then the path is cleared (recorded in `part_sources`): the composite's checkpoint holds them.
+    freeze_loaded_parts: parts loaded from a path are not trained (true) or fine-tuned (false).
+    frozen_parts: parts that are not trained (loaded frozen parts are added here); their losses are not computed.
+    num_candidates: K subgoals sampled per decision (GHIL-Glue: 8).
+    filter_subgoals: rank the K candidates with the classifier (true); false = follow one unranked sample (the
+        "-{subgoal filtering}" ablation; only one candidate is generated).
+    subgoal_interval: env steps between high-level decisions; None = `subgoal_horizon` in 'susie' (20) and
+        `video_frames - 1` (the plan's length) in 'unipi'.
+    save_decisions: a folder; every decision writes a PNG of the current frame and the K candidates ranked by
+        score, the chosen one framed (None = off).
+    part_sources: where each embedded part came from (filled in; shown in the model card).
+    """
+
+    subgoal_path: str | None = None
+    lowlevel_path: str | None = None
+    classifier_path: str | None = None
+    freeze_loaded_parts: bool = True
+    frozen_parts: list[str] = field(default_factory=list)
+    num_candidates: int = 8
+    filter_subgoals: bool = True
+    subgoal_interval: int | None = None
+    save_decisions: str | None = None
+    part_sources: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for part in self.frozen_parts:
+            if part not in PARTS:
+                raise ValueError(f"frozen_parts holds {part!r}; parts are {PARTS}")
+        if self.num_candidates < 1:
+            raise ValueError(f"num_candidates must be >= 1, got {self.num_candidates}")
+        if self.subgoal_interval is not None and self.subgoal_interval < 1:
+            raise ValueError(f"subgoal_interval must be >= 1 step, got {self.subgoal_interval}")
+        for part in PARTS:
+            path = self.part_path(part)
+            if path is not None:
+                self._embed_part_fields(part, path)
+        super().__post_init__()
+        if self.mode == "unipi" and self.resolved_subgoal_interval > self.video_frames - 1:
+            raise ValueError(f"subgoal_interval={self.subgoal_interval} is longer than the plan "
+                             f"(video_frames - 1 = {self.video_frames - 1} steps)")
+
+    def part_path(self, part: Part) -> str | None:
+        return getattr(self, f"{part}_path")
+
+    def _embed_part_fields(self, part: Part, path: str) -> None:
+        """Copy the fields of `part` from the checkpoint at `path` (its weights follow in the policy)."""
+        loaded = PreTrainedConfig.from_pretrained(path)
+        expected = PART_TYPES[part]
+        if loaded.type != expected:
+            raise ValueError(f"{part}_path={path!r} holds a {loaded.type!r} checkpoint; expected {expected!r}")
+        for name in ("mode", "text_encoder"):
+            if getattr(loaded, name) != getattr(self, name):
+                raise ValueError(
+                    f"the {part} at {path!r} was trained with {name}={getattr(loaded, name)!r} but this policy uses "
+                    f"{name}={getattr(self, name)!r}; set --policy.{name}={getattr(loaded, name)}"
+                )
+        for f in dataclasses.fields(PART_FIELDS[part]):
+            setattr(self, f.name, getattr(loaded, f.name))
+        if self.freeze_loaded_parts and part not in self.frozen_parts:
+            self.frozen_parts.append(part)
+
+    @property
+    def trained_parts(self) -> tuple[Part, ...]:
+        return tuple(p for p in PARTS if p not in self.frozen_parts)
+
+    @property
+    def resolved_subgoal_interval(self) -> int:
+        if self.subgoal_interval is not None:
+            return self.subgoal_interval
+        return self.subgoal_horizon if self.mode == "susie" else self.video_frames - 1
+
+    @property
+    def candidates_per_decision(self) -> int:
+        """Subgoals generated per decision: K with filtering, 1 without (a random pick of K is one sample)."""
+        return self.num_candidates if self.filter_subgoals else 1

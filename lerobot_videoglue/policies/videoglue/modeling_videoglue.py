@@ -1,0 +1,434 @@
+"""VideoGlue (GHIL-Glue) in LeRobot: the policies of the three trainable parts and the composite that acts.
+
+Training. Every policy's `forward` computes the loss of each part it trains on one batch (the camera at the
+config's `observation_delta_indices`, `task`, `action` for the low level) and logs each part's loss on its own;
+the total is their sum (the parts share no parameters). `update()` steps the EMA copies after every optimiser step.
+
+Acting (`VideoGluePolicy.select_action`, batch (B, ...) of B envs). Each env row has its own step counter; a row
+whose counter hits a multiple of `subgoal_interval` (every row right after `reset()`) gets a new subgoal: the
+generator samples K candidates for all such rows in one batched call, the classifier scores every candidate
+against the row's frame and instruction, and the argmax is kept. Mode 'susie' then predicts a chunk of actions
+towards the subgoal at every step and executes the uniform average of the overlapping chunks; mode 'unipi' turns
+the chosen video into actions by inverse dynamics between consecutive frames (the current frame first) and runs
+them open loop. A batch that carries `observation.subgoal` (B, 3, H, W) in [0, 1] drives the low level with that
+subgoal instead (oracle subgoals; in 'unipi' it is the next frame).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+from lerobot.configs import PreTrainedConfig
+from lerobot.policies.factory import get_policy_class
+from lerobot.policies.pretrained import PreTrainedPolicy
+from lerobot.utils.constants import ACTION
+from torch import Tensor, nn
+
+from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
+    PART_TYPES,
+    PARTS,
+    Part,
+    VideoGlueBaseConfig,
+    VideoGlueClassifierConfig,
+    VideoGlueConfig,
+    VideoGlueLowLevelConfig,
+    VideoGlueSubgoalConfig,
+)
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
+from lerobot_videoglue.policies.videoglue.model_card import videoglue_card_section
+from lerobot_videoglue.policies.videoglue.parts import ClassifierPart, LowLevelPart, SubgoalPart, shared_text_encoder
+from lerobot_videoglue.viz import ranked_candidates_grid, save_image
+
+SUBGOAL_KEY = "observation.subgoal"
+METRIC_WEIGHT = 0.05
+
+
+@dataclass
+class Decision:
+    """One high-level decision for N env rows: the frames (N, 3, H, W), the K candidates (N, K, 3, T, h, w) in
+    [0, 1], their classifier logits (N, K) (None without filtering) and the chosen indices (N,)."""
+
+    rows: Tensor
+    current: Tensor
+    candidates: Tensor
+    scores: Tensor | None
+    chosen: Tensor
+    seconds: float
+
+
+class VideoGluePolicyMixin:
+    """What the four VideoGlue policies share: setup, the training loss of the parts they train, optimiser
+    groups, EMA updates, frozen parts and the model card. Parts live in attributes named like the part."""
+
+    config: VideoGlueBaseConfig
+
+    def _setup(self, dataset_meta: Any) -> None:
+        self.config.validate_features()
+        if dataset_meta is not None:
+            self.config.validate_dataset([str(task) for task in dataset_meta.tasks.index])
+        self.text_encoder = shared_text_encoder(self.config.text_encoder)
+        self._metrics: dict[str, float] = {}
+        self._steps_trained = 0
+
+    def parts(self) -> dict[Part, nn.Module]:
+        return {part: getattr(self, part) for part in PARTS if hasattr(self, part)}
+
+    def frozen(self) -> list[Part]:
+        return [part for part in self.parts() if part not in self.config.trained_parts]
+
+    def _freeze(self) -> None:
+        for part in self.frozen():
+            self.parts()[part].requires_grad_(False).eval()
+
+    def train(self, mode: bool = True) -> nn.Module:
+        """Frozen parts stay in eval mode (no dropout, no condition dropout) while the others train."""
+        nn.Module.train(self, mode)
+        for part in self.frozen():
+            self.parts()[part].eval()
+        return self
+
+    def camera(self, batch: dict[str, Any]) -> Tensor:
+        key = self.config.camera_key
+        if key not in batch:
+            images = [k for k in batch if k.startswith("observation.") and not k.endswith("_is_pad")]
+            raise KeyError(
+                f"the policy reads the camera {key!r}, which this batch lacks (it has {images}). For another "
+                f"camera name pass e.g. --rename_map='{{\"observation.image\": \"{key}\"}}' to lerobot-eval."
+            )
+        return batch[key]
+
+    @staticmethod
+    def texts(batch: dict[str, Any], batch_size: int) -> list[str]:
+        texts = batch.get("task")
+        if texts is None:
+            raise KeyError("the batch has no `task` (one instruction per row); LeRobot's datasets and envs provide it")
+        texts = [texts] * batch_size if isinstance(texts, str) else list(texts)
+        if len(texts) != batch_size:
+            raise ValueError(f"{len(texts)} instructions for {batch_size} rows")
+        return texts
+
+    def forward(self, batch: dict[str, Any], reduction: str = "mean") -> tuple[Tensor, dict[str, float]]:
+        """The summed loss of the trained parts and {<part>_loss, classifier_accuracy, ...} for logging."""
+        if reduction != "mean":
+            raise NotImplementedError("VideoGlue policies compute batch-level losses (no per-sample weighting)")
+        c = self.config
+        if not c.trained_parts:
+            raise RuntimeError(f"every part is frozen (frozen_parts={list(self.frozen())}): nothing to train; "
+                               "set --policy.frozen_parts='[]' or --policy.freeze_loaded_parts=false")
+        key = c.camera_key
+        window = FrameWindow(self.camera(batch), batch.get(f"{key}_is_pad"), c.observation_delta_indices, key)
+        losses, logs = [], {}
+        texts = None
+        if "subgoal" in c.trained_parts or "classifier" in c.trained_parts:
+            texts = self.texts(batch, window.batch_size)
+        if "subgoal" in c.trained_parts:
+            loss, part_logs = self.subgoal.loss(window, texts)
+            losses.append(loss)
+            logs.update(part_logs)
+        if "lowlevel" in c.trained_parts:
+            actions = batch.get(ACTION)
+            if actions is None:
+                raise KeyError("the low level trains on `action`, which this batch lacks")
+            loss, part_logs = self.lowlevel.loss(window, actions, batch.get(f"{ACTION}_is_pad"),
+                                                 c.strided(c.lowlevel_goal_range))
+            losses.append(loss)
+            logs.update(part_logs)
+        if "classifier" in c.trained_parts:
+            loss, part_logs = self.classifier.loss(window, texts, batch.get("episode_index"),
+                                                   c.strided(c.classifier_goal_range))
+            losses.append(loss)
+            logs.update(part_logs)
+        self._record(logs)
+        return torch.stack(losses).sum(), logs
+
+    def _record(self, logs: dict[str, float]) -> None:
+        self._steps_trained += 1
+        for name, value in logs.items():
+            previous = self._metrics.get(name, value)
+            self._metrics[name] = previous + METRIC_WEIGHT * (value - previous)
+
+    def get_optim_params(self) -> list[dict[str, Any]]:
+        """One AdamW group per trained part, with that part's lr and weight decay; EMA copies and frozen parts
+        are left out."""
+        c = self.config
+        groups = [{"params": [p for p in self.parts()[part].training_parameters() if p.requires_grad],
+                   "lr": c.part_lr(part), "weight_decay": c.part_weight_decay(part)} for part in c.trained_parts]
+        if not groups:
+            raise RuntimeError("every part is frozen: nothing to optimise")
+        return groups
+
+    def update(self) -> None:
+        """After every optimiser step: the EMA copies follow the trained weights."""
+        for part in self.config.trained_parts:
+            self.parts()[part].update_ema()
+
+    def generate_model_card(self, dataset_repo_id: str, model_type: str, license: str | None,
+                            tags: list[str] | None, cfg: Any = None, dataset_meta: Any = None) -> Any:
+        tags = sorted({*(tags or []), "videoglue", "ghil-glue", "hierarchical-policy"})
+        card = super().generate_model_card(dataset_repo_id, model_type, license, tags, cfg=cfg,
+                                           dataset_meta=dataset_meta)
+        card.text += videoglue_card_section(self, self.config, dataset_meta, self._metrics, self._steps_trained)
+        return card
+
+
+def _only_parts_message(config: VideoGlueBaseConfig) -> str:
+    part = config.trained_parts[0]
+    return (f"a {config.type} checkpoint holds the {part} part only and does not act; assemble a policy with "
+            f"--policy.type=videoglue --policy.{part}_path=<this checkpoint> (see README, VideoGlue policy)")
+
+
+class VideoGlueSubgoalPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+    """The subgoal generator on its own (`--policy.type=videoglue_subgoal`). `sample_subgoals` draws candidates."""
+
+    config_class = VideoGlueSubgoalConfig
+    name = "videoglue_subgoal"
+
+    def __init__(self, config: VideoGlueSubgoalConfig, dataset_stats: dict | None = None,
+                 dataset_meta: Any = None, **kwargs: Any):
+        super().__init__(config)
+        self._setup(dataset_meta)
+        self.subgoal = SubgoalPart(config, self.text_encoder)
+
+    def sample_subgoals(self, current: Tensor, texts: list[str], num_samples: int) -> Tensor:
+        """(B, K, 3, T, h, w) candidates in [0, 1] for frames (B, 3, H, W) in [0, 1] and B instructions."""
+        return self.subgoal.sample(current, texts, num_samples)
+
+    def reset(self) -> None:
+        """Nothing to reset: the generator keeps no state between calls."""
+
+    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise NotImplementedError(_only_parts_message(self.config))
+
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise NotImplementedError(_only_parts_message(self.config))
+
+
+class VideoGlueClassifierPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+    """The progress classifier on its own (`--policy.type=videoglue_classifier`); `score` ranks subgoals."""
+
+    config_class = VideoGlueClassifierConfig
+    name = "videoglue_classifier"
+
+    def __init__(self, config: VideoGlueClassifierConfig, dataset_stats: dict | None = None,
+                 dataset_meta: Any = None, **kwargs: Any):
+        super().__init__(config)
+        self._setup(dataset_meta)
+        self.classifier = ClassifierPart(config, self.text_encoder)
+
+    def score(self, obs: Tensor, goals: Tensor, texts: list[str]) -> Tensor:
+        """(N,) progress logits of frames (N, 3, H, W) towards goals (N, 3, h, w), both in [0, 1]."""
+        return self.classifier.score(obs, goals, texts)
+
+    def reset(self) -> None:
+        """Nothing to reset: the classifier keeps no state between calls."""
+
+    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise NotImplementedError(_only_parts_message(self.config))
+
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise NotImplementedError(_only_parts_message(self.config))
+
+
+class LowLevelActing:
+    """Turns (frame, goal) into one action per env step with the low level: in 'susie' a chunk per step,
+    uniformly ensembled (or executed open loop), in 'unipi' inverse dynamics towards the goal as the next frame."""
+
+    def __init__(self, config: Any, lowlevel: LowLevelPart):
+        self.config = config
+        self.lowlevel = lowlevel
+        self.ensembler = ChunkEnsembler()
+        self.queue = ChunkQueue()
+
+    def reset(self, rows: Tensor | None = None) -> None:
+        self.ensembler.reset(rows)
+        self.queue.reset(rows)
+
+    def chunk(self, obs: Tensor, goals: Tensor) -> Tensor:
+        if self.config.mode == "susie":
+            return self.lowlevel.act_chunk(obs, goals)
+        return self.lowlevel.act_inverse(obs, goals).unsqueeze(1)
+
+    def step(self, obs: Tensor, goals: Tensor) -> Tensor:
+        """(B, A) actions in env units for frames and goals (B, 3, H, W) in [0, 1]."""
+        if self.config.mode == "unipi":
+            return self.lowlevel.act_inverse(obs, goals)
+        if self.config.temporal_ensembling:
+            return self.ensembler.step(self.lowlevel.act_chunk(obs, goals))
+        rows = self.queue.rows_needing_chunk(obs.shape[0], self.config.lowlevel_diffusion_head.chunk_size,
+                                             obs.device)
+        new = self.lowlevel.act_chunk(obs[rows], goals[rows]) if rows.any() else None
+        return self.queue.step(new, rows)
+
+
+class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+    """The low level on its own (`--policy.type=videoglue_lowlevel`). It acts towards the goal image a caller puts
+    in `batch["observation.subgoal"]` (B, 3, H, W) in [0, 1] (oracle-subgoal experiments)."""
+
+    config_class = VideoGlueLowLevelConfig
+    name = "videoglue_lowlevel"
+
+    def __init__(self, config: VideoGlueLowLevelConfig, dataset_stats: dict | None = None,
+                 dataset_meta: Any = None, **kwargs: Any):
+        super().__init__(config)
+        self._setup(dataset_meta)
+        self.lowlevel = LowLevelPart(config, (dataset_stats or {}).get(ACTION))
+        self.acting = LowLevelActing(config, self.lowlevel)
+
+    def goals(self, batch: dict[str, Tensor]) -> Tensor:
+        if SUBGOAL_KEY not in batch:
+            raise KeyError(f"{self.name} acts towards a given goal image, batch[{SUBGOAL_KEY!r}] (B, 3, H, W) in "
+                           "[0, 1]; to act from instructions, assemble --policy.type=videoglue")
+        return batch[SUBGOAL_KEY]
+
+    def reset(self, rows: Tensor | None = None) -> None:
+        """Forget the ensembled chunks of every row, or of the rows where the (B,) bool mask is True."""
+        self.acting.reset(rows)
+
+    @torch.no_grad()
+    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        return self.acting.step(self.camera(batch), self.goals(batch))
+
+    @torch.no_grad()
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        return self.acting.chunk(self.camera(batch), self.goals(batch))
+
+
+class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+    """VideoGlue: subgoal generator + progress classifier + low level (`--policy.type=videoglue`)."""
+
+    config_class = VideoGlueConfig
+    name = "videoglue"
+
+    def __init__(self, config: VideoGlueConfig, dataset_stats: dict | None = None, dataset_meta: Any = None,
+                 **kwargs: Any):
+        super().__init__(config)
+        self._setup(dataset_meta)
+        self.subgoal = SubgoalPart(config, self.text_encoder)
+        self.lowlevel = LowLevelPart(config, (dataset_stats or {}).get(ACTION))
+        self.classifier = ClassifierPart(config, self.text_encoder)
+        self._load_parts()
+        self._freeze()
+        self.acting = LowLevelActing(config, self.lowlevel)
+        self.last_decision: Decision | None = None
+        self._decisions_saved = 0
+        self.reset()
+
+    def _load_parts(self) -> None:
+        """Copy the weights of the parts named by `*_path` (their fields are already in the config), then clear
+        the paths: from now on the parts live in this policy's checkpoint."""
+        c = self.config
+        for part in PARTS:
+            path = c.part_path(part)
+            if path is None:
+                continue
+            part_config = PreTrainedConfig.from_pretrained(path)
+            part_config.device = c.device
+            loaded = get_policy_class(PART_TYPES[part]).from_pretrained(path, config=part_config)
+            self.parts()[part].load_state_dict(loaded.parts()[part].state_dict())
+            c.part_sources[part] = str(path)
+            setattr(c, f"{part}_path", None)
+            logging.info(f"videoglue: {part} loaded from {path} ({'frozen' if part in c.frozen_parts else 'trained'})")
+
+    # ------------------------------------------------------------------ acting
+    def reset(self, rows: Tensor | None = None) -> None:
+        """Start new episodes: every row (LeRobot's call, once per batch of envs), or the rows where the (B,) bool
+        mask `rows` is True. Their next step makes a new high-level decision."""
+        if rows is None:
+            self._steps: Tensor | None = None
+            self._subgoals: Tensor | None = None
+            self._plans: Tensor | None = None
+        elif self._steps is not None:
+            self._steps[rows.to(self._steps.device)] = 0
+        self.acting.reset(rows)
+
+    def _ensure_state(self, batch_size: int, device: torch.device) -> None:
+        if self._steps is None or self._steps.shape[0] != batch_size:
+            self.reset()
+            self._steps = torch.zeros(batch_size, dtype=torch.long, device=device)
+
+    def _decide(self, current: Tensor, texts: list[str], rows: Tensor) -> Tensor:
+        """K candidates for the N rows in one sampler call, scored in one classifier call; returns the chosen
+        (N, 3, T, h, w) in [0, 1]."""
+        c = self.config
+        start = time.perf_counter()
+        k = c.candidates_per_decision
+        candidates = self.subgoal.sample(current, texts, k)
+        scores = None
+        if c.filter_subgoals and k > 1:
+            last = candidates[:, :, :, -1].flatten(0, 1)
+            scores = self.classifier.score(current.repeat_interleave(k, dim=0), last,
+                                           [t for t in texts for _ in range(k)]).view(-1, k)
+        chosen, index = select_candidates(candidates, scores)
+        self.last_decision = Decision(rows, current, candidates, scores, index, time.perf_counter() - start)
+        if c.save_decisions:
+            self._save_decision(self.last_decision, texts)
+        return chosen
+
+    def _save_decision(self, decision: Decision, texts: list[str]) -> None:
+        last = decision.candidates[:, :, :, -1]
+        current = fit(decision.current, last.shape[-2:])
+        scores = None if decision.scores is None else decision.scores.float().cpu().numpy()
+        labels = [f"env {int(r)}: {t[:40]}" for r, t in zip(decision.rows.tolist(), texts, strict=True)]
+        grid = ranked_candidates_grid(current.float().cpu().numpy(), last.float().cpu().numpy(), scores,
+                                      decision.chosen.tolist(), labels)
+        save_image(Path(self.config.save_decisions) / f"decision_{self._decisions_saved:06d}.png", grid)
+        self._decisions_saved += 1
+
+    def _update_plans(self, obs: Tensor, texts: list[str]) -> None:
+        """New subgoals (susie) or plans (unipi) for the rows whose counter is at a multiple of the interval."""
+        c = self.config
+        due = self._steps % c.resolved_subgoal_interval == 0
+        if not due.any():
+            return
+        rows = due.nonzero().squeeze(1)
+        chosen = self._decide(obs[due], [texts[i] for i in rows.tolist()], rows)
+        if c.mode == "susie":
+            if self._subgoals is None:
+                self._subgoals = torch.zeros(obs.shape[0], *chosen.shape[1:2], *chosen.shape[3:], device=obs.device)
+            self._subgoals[due] = chosen[:, :, 0]
+            return
+        frames = torch.cat([fit(obs[due], chosen.shape[-2:]).unsqueeze(2), chosen], dim=2)
+        n, _, t = frames.shape[:3]
+        before = frames[:, :, :-1].transpose(1, 2).flatten(0, 1)
+        after = frames[:, :, 1:].transpose(1, 2).flatten(0, 1)
+        actions = self.lowlevel.act_inverse(before, after).view(n, t - 1, -1)
+        if self._plans is None:
+            self._plans = torch.zeros(obs.shape[0], *actions.shape[1:], device=obs.device)
+        self._plans[due] = actions
+
+    @torch.no_grad()
+    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        """(B, A) actions in env units for a batch of B env observations (see the module docstring)."""
+        obs = self.camera(batch)
+        self._ensure_state(obs.shape[0], obs.device)
+        if SUBGOAL_KEY in batch:
+            action = self.acting.step(obs, batch[SUBGOAL_KEY])
+        else:
+            self._update_plans(obs, self.texts(batch, obs.shape[0]))
+            if self.config.mode == "susie":
+                action = self.acting.step(obs, self._subgoals)
+            else:
+                step = self._steps % self.config.resolved_subgoal_interval
+                action = self._plans[torch.arange(obs.shape[0], device=obs.device), step]
+        self._steps += 1
+        return action
+
+    @torch.no_grad()
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        """The low level's chunk towards the current subgoals (susie, (B, chunk, A)) or the plan's action for the
+        current step (unipi, (B, 1, A)); makes the decisions that are due, without advancing the step counters."""
+        obs = self.camera(batch)
+        self._ensure_state(obs.shape[0], obs.device)
+        if SUBGOAL_KEY in batch:
+            return self.acting.chunk(obs, batch[SUBGOAL_KEY])
+        self._update_plans(obs, self.texts(batch, obs.shape[0]))
+        if self.config.mode == "susie":
+            return self.acting.chunk(obs, self._subgoals)
+        step = self._steps % self.config.resolved_subgoal_interval
+        return self._plans[torch.arange(obs.shape[0], device=obs.device), step].unsqueeze(1)

@@ -1,0 +1,220 @@
+"""The three parts of VideoGlue as modules: each builds its model from the config's fields of that part, computes
+its training loss on a `FrameWindow`, and exposes what acting needs. Every part policy and the composite hold them
+under the same attribute names (`subgoal`, `lowlevel`, `classifier`), so a part's weights move between their
+checkpoints by state-dict prefix.
+
+Images enter every method in [0, 1] at any size; each part resizes them to its own `*_image_size`.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+import torch
+from torch import Tensor, nn
+
+from lerobot_videoglue.augment import augment_pair
+from lerobot_videoglue.models.action_heads import DiffusionActionHead, InverseDynamicsHead
+from lerobot_videoglue.models.diffusion import EMA
+from lerobot_videoglue.models.progress_classifier import (
+    PAIR_KINDS,
+    POSITIVE,
+    ProgressClassifier,
+    build_classifier_batch,
+    classifier_loss,
+)
+from lerobot_videoglue.models.text import TextEncoder, make_text_encoder
+from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
+
+Logs = dict[str, float]
+
+
+@functools.cache
+def shared_text_encoder(name: str) -> TextEncoder:
+    """One frozen encoder (and its cache of embeddings) per name and process, shared by every part and policy."""
+    return make_text_encoder(name)
+
+
+def index_texts(texts: Sequence[str]) -> Tensor:
+    """(B,) long ids, equal where the strings are equal."""
+    ids: dict[str, int] = {}
+    return torch.tensor([ids.setdefault(t, len(ids)) for t in texts])
+
+
+class SubgoalPart(nn.Module):
+    """The subgoal generator: an image `subgoal_horizon` ahead (susie) or the next `video_frames - 1` frames
+    (unipi), given the current frame and the instruction; sampled with the EMA weights."""
+
+    def __init__(self, config: Any, text_encoder: TextEncoder):
+        super().__init__()
+        if config.subgoal_unet.text_pooling != "none":
+            config.subgoal_unet.cond_dim = text_encoder.dim
+        self.config = config
+        self.generator = VideoGenerator(config.subgoal_unet, config.subgoal_diffusion, text_encoder,
+                                        config.subgoal_cond_range)
+        self.ema = EMA(self.generator.unet, decay=config.subgoal_ema_decay, update_every=1)
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return tuple(self.config.subgoal_image_size)
+
+    def training_parameters(self) -> Iterator[nn.Parameter]:
+        return self.generator.parameters()
+
+    def update_ema(self) -> None:
+        self.ema.update(self.generator.unet)
+
+    def loss(self, window: FrameWindow, texts: Sequence[str]) -> tuple[Tensor, Logs]:
+        c = self.config
+        current = fit(window.at(0), self.image_size)
+        if c.mode == "susie":
+            target = fit(window.at(c.subgoal_horizon), self.image_size).unsqueeze(2)
+        else:
+            future = window.span(range(1, c.video_frames))
+            b, t = future.shape[:2]
+            target = fit(future.flatten(0, 1), self.image_size).unflatten(0, (b, t)).transpose(1, 2)
+        loss = self.generator.loss(current, to_diffusion_space(target), texts)
+        return loss, {"subgoal_loss": loss.item()}
+
+    @torch.no_grad()
+    def sample(self, current: Tensor, texts: Sequence[str], num_samples: int,
+               generator: torch.Generator | None = None) -> Tensor:
+        """K = num_samples candidates per row in one batched sampler call: (B, K, 3, T, h, w) in [0, 1], T = 1
+        (susie) or video_frames - 1 (unipi), at the generator's image size."""
+        c = self.config
+        samples = self.generator.sample(fit(current, self.image_size), texts, num_samples=num_samples,
+                                        sampler=c.subgoal_sampler, steps=c.subgoal_sampling_steps,
+                                        guidance_weight=c.subgoal_guidance_weight, denoiser=self.ema.model,
+                                        generator=generator)
+        return from_diffusion_space(samples).unflatten(0, (current.shape[0], num_samples))
+
+
+class LowLevelPart(nn.Module):
+    """The goal-conditioned low level with its action normalisation: SuSIE's diffusion head over chunks
+    (susie) or inverse dynamics (unipi); acts with the EMA weights.
+
+    action_low, action_high: (A,) buffers, the training actions' per-dimension min and max ('min_max'; saved with
+    the weights) or -1 and 1 ('none'); normalised = 2 (a - low) / (high - low) - 1.
+    """
+
+    def __init__(self, config: Any, action_stats: dict[str, Any] | None = None):
+        super().__init__()
+        if config.action_dim is None:
+            raise ValueError("the low level needs action_dim: train it on a dataset with `action`")
+        self.config = config
+        dim = config.action_dim
+        if config.mode == "susie":
+            self.head: nn.Module = DiffusionActionHead(config.lowlevel_diffusion_head, dim)
+        else:
+            self.head = InverseDynamicsHead(config.lowlevel_inverse_dynamics, dim)
+        self.ema = EMA(self.head, decay=config.lowlevel_ema_decay, update_every=1)
+        low, high = -torch.ones(dim), torch.ones(dim)
+        if config.action_normalization == "min_max" and action_stats is not None:
+            low = torch.as_tensor(action_stats["min"], dtype=torch.float32).reshape(dim)
+            high = torch.as_tensor(action_stats["max"], dtype=torch.float32).reshape(dim)
+        self.register_buffer("action_low", low)
+        self.register_buffer("action_high", high)
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return tuple(self.config.lowlevel_image_size)
+
+    def training_parameters(self) -> Iterator[nn.Parameter]:
+        return self.head.parameters()
+
+    def update_ema(self) -> None:
+        self.ema.update(self.head)
+
+    def normalize(self, actions: Tensor) -> Tensor:
+        span = (self.action_high - self.action_low).clamp(min=1e-8)
+        return (2 * (actions - self.action_low) / span - 1).clamp(-1.0, 1.0)
+
+    def unnormalize(self, actions: Tensor) -> Tensor:
+        return (actions + 1) / 2 * (self.action_high - self.action_low) + self.action_low
+
+    def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
+        c = self.config
+        return augment_pair(fit(obs, self.image_size), fit(goal, self.image_size), c.lowlevel_augment,
+                            desync=c.desync_policy_aug)
+
+    def loss(self, window: FrameWindow, actions: Tensor, action_is_pad: Tensor | None,
+             goal_offsets: Sequence[int]) -> tuple[Tensor, Logs]:
+        """actions: (B, chunk, A) from offset 0 on (susie) or (B, 1, A) (unipi); goal_offsets: the decoded offsets
+        susie draws goals from."""
+        c = self.config
+        if c.mode == "susie":
+            goal, _ = window.random_among(goal_offsets)
+            obs, goal = self.augment(window.at(0), goal)
+            mask = None if action_is_pad is None else ~action_is_pad.bool()
+            loss = self.head.loss(obs, goal, self.normalize(actions), mask)
+        else:
+            obs, nxt = self.augment(window.at(0), window.at(1))
+            loss = self.head.loss(obs, nxt, self.normalize(actions[:, 0]), ~window.padded(1))
+        return loss, {"lowlevel_loss": loss.item()}
+
+    @torch.no_grad()
+    def act_chunk(self, obs: Tensor, goal: Tensor) -> Tensor:
+        """Mode susie: (B, chunk, A) actions in env units towards goal images (B, 3, h, w) in [0, 1]."""
+        obs, goal = fit(obs, self.image_size), fit(goal, self.image_size)
+        return self.unnormalize(self.head.sample(obs, goal, denoiser=self.ema.model))
+
+    @torch.no_grad()
+    def act_inverse(self, obs: Tensor, next_obs: Tensor) -> Tensor:
+        """Mode unipi: (B, A) actions in env units taking frames obs to next_obs (B, 3, h, w) in [0, 1]."""
+        return self.unnormalize(self.ema.model.predict(fit(obs, self.image_size), fit(next_obs, self.image_size)))
+
+
+class ClassifierPart(nn.Module):
+    """The progress classifier f(s, g, l), trained with in-batch negatives."""
+
+    def __init__(self, config: Any, text_encoder: TextEncoder):
+        super().__init__()
+        self.config = config
+        self.text_encoder = text_encoder
+        self.model = ProgressClassifier(config.classifier_model, text_encoder.dim)
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return tuple(self.config.classifier_image_size)
+
+    def training_parameters(self) -> Iterator[nn.Parameter]:
+        return self.model.parameters()
+
+    def update_ema(self) -> None:
+        """The classifier keeps no EMA (GHIL-Glue scores with the trained weights)."""
+
+    def text_vectors(self, texts: Sequence[str], device: torch.device) -> Tensor:
+        return self.text_encoder.encode(list(texts), device=device).pooled
+
+    def loss(self, window: FrameWindow, texts: Sequence[str], episode_ids: Tensor | None,
+             goal_offsets: Sequence[int]) -> tuple[Tensor, Logs]:
+        """Positives (s_t, s_{t+k}, l), k drawn from `goal_offsets`, and in-batch negatives. Rows sampled at an
+        episode's last frame carry no direction (every goal is the frame itself) and are not counted."""
+        c = self.config
+        obs = fit(window.at(0), self.image_size)
+        goal, _ = window.random_among(goal_offsets)
+        goal = fit(goal, self.image_size)
+        episodes = torch.arange(window.batch_size) if episode_ids is None else episode_ids.cpu()
+        batch = build_classifier_batch(obs, goal, index_texts(texts), episodes, c.classifier_negatives)
+        obs, goal = augment_pair(batch.obs, batch.goal, c.classifier_augment, desync=c.desync_classifier_aug)
+        text = self.text_vectors([texts[i] for i in batch.text_index.tolist()], obs.device)
+        logits = self.model(obs, goal, text)
+        weights = (~window.at_episode_end()).float()
+        labels = batch.labels.to(logits.device)
+        loss = classifier_loss(logits, labels, weights)
+        correct = ((logits > 0).float() == labels).float()
+        logs = {"classifier_loss": loss.item(),
+                "classifier_accuracy": float((correct * weights).sum() / weights.sum().clamp(min=1.0))}
+        for kind, name in enumerate(PAIR_KINDS):
+            if kind != POSITIVE:
+                logs[f"classifier_frac_{name}"] = float((batch.kinds == kind).float().mean())
+        return loss, logs
+
+    @torch.no_grad()
+    def score(self, obs: Tensor, goals: Tensor, texts: Sequence[str]) -> Tensor:
+        """(N,) progress logits of obs (N, 3, H, W) towards goals (N, 3, h, w), both in [0, 1], for N strings."""
+        obs, goals = fit(obs, self.image_size), fit(goals, self.image_size)
+        return self.model(obs, goals, self.text_vectors(texts, obs.device))
