@@ -194,6 +194,9 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     warmup_steps, decay_steps: learning-rate schedule, linear warm-up then cosine decay to 0 (GHIL-Glue: 2000
         warm-up steps; LeRobot scales both down when `--steps` is shorter than `decay_steps`).
     grad_clip_norm: clipping of the global gradient norm over all trained parameters (LeRobot clips once per step).
+    training_metrics: filled while training: a running mean (weight 0.05 per step) of every value a step logged
+        (`subgoal_loss`, `lowlevel_loss`, `classifier_loss`, `classifier_accuracy`, ...) and `<part>_steps`; saved
+        with the checkpoint, carried along when a part is plugged into a composite, shown in the model card.
     """
 
     mode: Mode = "susie"
@@ -203,6 +206,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     warmup_steps: int = 2000
     decay_steps: int = 1_000_000
     grad_clip_norm: float = 10.0
+    training_metrics: dict[str, float] = field(default_factory=dict)
 
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
@@ -487,6 +491,7 @@ class VideoGlueConfig(SubgoalFields, LowLevelFields, ClassifierFields, VideoGlue
                 )
         for f in dataclasses.fields(PART_FIELDS[part]):
             setattr(self, f.name, getattr(loaded, f.name))
+        self.training_metrics.update({k: v for k, v in loaded.training_metrics.items() if k.startswith(f"{part}_")})
         if self.freeze_loaded_parts and part not in self.frozen_parts:
             self.frozen_parts.append(part)
 

@@ -69,26 +69,32 @@ def data_text(dataset_meta: Any) -> str:
             f"at {dataset_meta.fps} fps, {len(tasks)} instructions ({shown}).")
 
 
-def metrics_text(metrics: dict[str, float], steps: int) -> str:
+def metrics_text(metrics: dict[str, float]) -> str:
     if not metrics:
-        return "No training step was recorded by this process."
-    rows = [f"Over {steps} training steps; each value is a running mean (weight 0.05 per step) of what the step "
-            "logged.", "", "| metric | value |", "|---|---|"]
-    rows += [f"| {name} | {value:.4f} |" for name, value in sorted(metrics.items())]
+        return "No training step was recorded."
+    intro = ("Running means (weight 0.05 per step) of what the training steps logged; `<part>_steps` counts the "
+             "steps each part trained (in the run that trained it).")
+    rows = [intro, "", "| metric | value |", "|---|---|"]
+    rows += [f"| {name} | {value:.0f} |" if name.endswith("_steps") else f"| {name} | {value:.4f} |"
+             for name, value in sorted(metrics.items())]
     return "\n".join(rows)
 
 
-def videoglue_card_section(policy: nn.Module, config: Any, dataset_meta: Any, metrics: dict[str, float],
-                           steps: int) -> str:
+def eval_command(config: Any) -> str:
+    camera = str(config.camera_key).rsplit(".", 1)[-1]
+    return (f"lerobot-eval --policy.path={config.repo_id or '<this repo>'} --env.type=metaworld_rgbd "
+            f"--env.camera={camera} --eval.n_episodes=25 --eval.batch_size=5")
+
+
+def videoglue_card_section(policy: nn.Module, config: Any, dataset_meta: Any) -> str:
     """Markdown appended to LeRobot's model card."""
     return "\n".join([
         "", "## VideoGlue", "", "### Method", "", method_text(config), "",
         "### Parts", "", parts_table(policy, config), "",
         "### Training data", "", data_text(dataset_meta), "",
-        "### Measured while training", "", metrics_text(metrics, steps), "",
+        "### Measured while training", "", metrics_text(config.training_metrics), "",
         "### Evaluate", "",
         "```bash",
-        f"lerobot-eval --policy.path={config.repo_id or '<this repo>'} --env.type=metaworld_rgbd "
-        f"--env.camera={str(config.camera_key).rsplit('.', 1)[-1]} --eval.n_episodes=25 --eval.batch_size=5",
+        eval_command(config),
         "```", "",
     ])

@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from huggingface_hub import ModelCard, ModelCardData
 from lerobot.configs import PreTrainedConfig
 from lerobot.policies.factory import get_policy_class
 from lerobot.policies.pretrained import PreTrainedPolicy
@@ -45,8 +46,10 @@ from lerobot_videoglue.policies.videoglue.model_card import videoglue_card_secti
 from lerobot_videoglue.policies.videoglue.parts import ClassifierPart, LowLevelPart, SubgoalPart, shared_text_encoder
 from lerobot_videoglue.viz import ranked_candidates_grid, save_image
 
+logger = logging.getLogger(__name__)
+
 SUBGOAL_KEY = "observation.subgoal"
-METRIC_WEIGHT = 0.05
+METRIC_WEIGHT = 0.05  # running-mean weight of the latest training step in config.training_metrics
 
 
 @dataclass
@@ -73,8 +76,6 @@ class VideoGluePolicyMixin:
         if dataset_meta is not None:
             self.config.validate_dataset([str(task) for task in dataset_meta.tasks.index])
         self.text_encoder = shared_text_encoder(self.config.text_encoder)
-        self._metrics: dict[str, float] = {}
-        self._steps_trained = 0
 
     def parts(self) -> dict[Part, nn.Module]:
         return {part: getattr(self, part) for part in PARTS if hasattr(self, part)}
@@ -148,10 +149,13 @@ class VideoGluePolicyMixin:
         return torch.stack(losses).sum(), logs
 
     def _record(self, logs: dict[str, float]) -> None:
-        self._steps_trained += 1
+        """Running means of the logged values and step counts, in `config.training_metrics` (saved)."""
+        metrics = self.config.training_metrics
+        for part in self.config.trained_parts:
+            metrics[f"{part}_steps"] = metrics.get(f"{part}_steps", 0.0) + 1
         for name, value in logs.items():
-            previous = self._metrics.get(name, value)
-            self._metrics[name] = previous + METRIC_WEIGHT * (value - previous)
+            previous = metrics.get(name, value)
+            metrics[name] = previous + METRIC_WEIGHT * (value - previous)
 
     def get_optim_params(self) -> list[dict[str, Any]]:
         """One AdamW group per trained part, with that part's lr and weight decay; EMA copies and frozen parts
@@ -173,8 +177,18 @@ class VideoGluePolicyMixin:
         tags = sorted({*(tags or []), "videoglue", "ghil-glue", "hierarchical-policy"})
         card = super().generate_model_card(dataset_repo_id, model_type, license, tags, cfg=cfg,
                                            dataset_meta=dataset_meta)
-        card.text += videoglue_card_section(self, self.config, dataset_meta, self._metrics, self._steps_trained)
+        card.text += videoglue_card_section(self, self.config, dataset_meta)
         return card
+
+    def write_model_card(self, path: Path, dataset_meta: Any = None) -> Path:
+        """Write a model card without the Hub's metadata validation (offline), for checkpoints not pushed by
+        lerobot-train (videoglue-assemble)."""
+        data = ModelCardData(license=self.config.license or "apache-2.0", library_name="lerobot",
+                             pipeline_tag="robotics", model_name=self.config.type,
+                             tags=["robotics", "lerobot", self.config.type, "videoglue"])
+        body = f"# {self.config.type}\n" + videoglue_card_section(self, self.config, dataset_meta)
+        ModelCard(f"---\n{data.to_yaml()}\n---\n{body}").save(path)
+        return path
 
 
 def _only_parts_message(config: VideoGlueBaseConfig) -> str:
@@ -333,7 +347,8 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
             self.parts()[part].load_state_dict(loaded.parts()[part].state_dict())
             c.part_sources[part] = str(path)
             setattr(c, f"{part}_path", None)
-            logging.info(f"videoglue: {part} loaded from {path} ({'frozen' if part in c.frozen_parts else 'trained'})")
+            state = "frozen" if part in c.frozen_parts else "fine-tuned"
+            logger.info(f"videoglue: the {part} comes from {path} ({state})")
 
     # ------------------------------------------------------------------ acting
     def reset(self, rows: Tensor | None = None) -> None:

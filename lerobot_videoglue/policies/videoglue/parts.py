@@ -186,6 +186,10 @@ class ClassifierPart(nn.Module):
     def update_ema(self) -> None:
         """The classifier keeps no EMA (GHIL-Glue scores with the trained weights)."""
 
+    def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
+        c = self.config
+        return augment_pair(obs, goal, c.classifier_augment, desync=c.desync_classifier_aug)
+
     def text_vectors(self, texts: Sequence[str], device: torch.device) -> Tensor:
         return self.text_encoder.encode(list(texts), device=device).pooled
 
@@ -199,7 +203,7 @@ class ClassifierPart(nn.Module):
         goal = fit(goal, self.image_size)
         episodes = torch.arange(window.batch_size) if episode_ids is None else episode_ids.cpu()
         batch = build_classifier_batch(obs, goal, index_texts(texts), episodes, c.classifier_negatives)
-        obs, goal = augment_pair(batch.obs, batch.goal, c.classifier_augment, desync=c.desync_classifier_aug)
+        obs, goal = self.augment(batch.obs, batch.goal)
         text = self.text_vectors([texts[i] for i in batch.text_index.tolist()], obs.device)
         logits = self.model(obs, goal, text)
         weights = (~window.at_episode_end()).float()

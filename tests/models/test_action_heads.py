@@ -1,0 +1,89 @@
+"""The low-level heads: the diffusion head memorises a fixed batch and samples it back, inverse dynamics fits it,
+padded actions do not count, and the head follows the diffusion core's denoiser protocol."""
+
+import torch
+
+from lerobot_videoglue.models.action_heads import (
+    DiffusionActionHead,
+    DiffusionActionHeadConfig,
+    InverseDynamicsConfig,
+    InverseDynamicsHead,
+    stack_images,
+)
+from lerobot_videoglue.models.resnet import ResNetConfig
+
+SMALL = ResNetConfig(depth=18, in_channels=6, base_width=8, norm_groups=4)
+
+
+def fixed_batch(b: int = 4, chunk: int = 4, dim: int = 3):
+    generator = torch.Generator().manual_seed(0)
+    obs = torch.rand(b, 3, 32, 32, generator=generator)
+    goal = torch.rand(b, 3, 32, 32, generator=generator)
+    actions = torch.rand(b, chunk, dim, generator=generator) * 1.6 - 0.8
+    return obs, goal, actions
+
+
+def test_diffusion_head_overfits_a_fixed_batch_and_samples_it_back():
+    torch.manual_seed(0)
+    obs, goal, actions = fixed_batch()
+    head = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=128, num_blocks=2, dropout=0.0), 3)
+    optimizer = torch.optim.Adam(head.parameters(), lr=1e-3)
+    losses = []
+    for _ in range(300):  # each step sees the batch 4 times (4 noise levels per sample)
+        loss = head.loss(obs.repeat(4, 1, 1, 1), goal.repeat(4, 1, 1, 1), actions.repeat(4, 1, 1))
+        losses.append(loss.item())
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    assert sum(losses[-50:]) < 0.2 * sum(losses[:50])
+    head.eval()
+    samples = head.sample(obs, goal, generator=torch.Generator().manual_seed(1))
+    assert samples.shape == actions.shape and samples.abs().max() <= 1.0
+    assert (samples - actions).abs().mean() < 0.1, (samples - actions).abs().mean()
+
+
+def test_loss_counts_only_the_actions_that_are_not_padding():
+    obs, goal, actions = fixed_batch()
+    head = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1), 3).eval()
+    real = torch.ones(4, 4, dtype=torch.bool)
+    real[:, 2:] = False
+    real[0] = True
+    torch.manual_seed(3)
+    loss = head.loss(obs, goal, actions, real)
+    torch.manual_seed(3)  # the same timesteps and noise, drawn in the same order
+    t = torch.randint(0, head.diffusion.num_timesteps, (4,))
+    noise = torch.randn_like(actions)
+    with torch.no_grad():
+        features = head.encode_condition({"obs": obs, "goal": goal})["features"]
+        error = (head(head.diffusion.q_sample(actions, t, noise), t, features) - noise) ** 2
+    weights = real.unsqueeze(-1).expand_as(error).float()
+    expected = ((error * weights).flatten(1).sum(1) / weights.flatten(1).sum(1)).mean()
+    assert torch.allclose(loss, expected, atol=1e-6)
+
+
+def test_diffusion_head_encodes_images_once_per_sampling_call():
+    obs, goal, _ = fixed_batch(b=2)
+    head = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1), 3).eval()
+    calls = []
+    head.encoder.register_forward_hook(lambda *_: calls.append(1))
+    head.sample(obs, goal)
+    assert len(calls) == 1 and head.config.diffusion.num_train_timesteps == 20
+    stacked = stack_images(obs, goal)
+    assert stacked.shape == (2, 6, 32, 32) and stacked.min() >= -1 and torch.allclose(stacked[:, 3:], goal * 2 - 1)
+
+
+def test_inverse_dynamics_fits_a_fixed_batch():
+    torch.manual_seed(0)
+    obs, nxt, actions = fixed_batch()
+    head = InverseDynamicsHead(InverseDynamicsConfig(encoder=SMALL, hidden_dim=64, num_blocks=1, dropout=0.0), 3)
+    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
+    for _ in range(150):
+        loss = head.loss(obs, nxt, actions[:, 0])
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    head.eval()
+    assert (head.predict(obs, nxt) - actions[:, 0]).abs().max() < 0.05
+    masked = head.loss(obs, nxt, actions[:, 0] + torch.tensor([[0.0], [0.0], [5.0], [5.0]]),
+                       torch.tensor([True, True, False, False]))
+    assert masked < 0.01
