@@ -6,7 +6,6 @@ import torch
 from lerobot_videoglue.models.progress_classifier import (
     POSITIVE,
     REVERSED,
-    WRONG_GOAL,
     WRONG_INSTRUCTION,
     NegativeSamplingConfig,
     ProgressClassifier,
@@ -61,11 +60,13 @@ def test_negatives_differ_from_their_positives():
     assert torch.equal(batch.labels, (kinds == POSITIVE).float())
 
 
-def test_single_instruction_batches_fall_back_to_reversed_negatives():
-    batch = build_classifier_batch(torch.rand(16, 3, 4, 4), torch.rand(16, 3, 4, 4), torch.zeros(16, dtype=torch.long),
-                                   torch.zeros(16, dtype=torch.long), NegativeSamplingConfig())
-    assert (batch.kinds != WRONG_INSTRUCTION).all() and (batch.kinds != WRONG_GOAL).all()
-    assert (batch.kinds == REVERSED).sum() == 8
+def test_negatives_without_a_partner_fall_back_to_reversed():
+    one_task, one_episode = torch.zeros(16, dtype=torch.long), torch.zeros(16, dtype=torch.long)
+    images = torch.rand(16, 3, 4, 4), torch.rand(16, 3, 4, 4)
+    batch = build_classifier_batch(*images, one_task, torch.arange(16), NegativeSamplingConfig())
+    assert torch.bincount(batch.kinds, minlength=4).tolist() == [8, 0, 6, 2]  # wrong instructions become reversed
+    batch = build_classifier_batch(*images, one_task, one_episode, NegativeSamplingConfig())
+    assert torch.bincount(batch.kinds, minlength=4).tolist() == [8, 0, 8, 0]
 
 
 def test_weighted_bce_matches_the_closed_form():

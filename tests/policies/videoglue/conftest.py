@@ -27,8 +27,9 @@ def toy_frame(t: int, episode: int) -> np.ndarray:
 @pytest.fixture(scope="session")
 def toy_dataset(tmp_path_factory) -> tuple[str, Path]:
     """(repo_id, root) of 4 episodes x 30 frames at 10 fps: RGB camera (stored as images), state, action, task."""
-    import lerobot_policy_videoglue  # noqa: F401
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    import lerobot_policy_videoglue  # noqa: F401
 
     root = tmp_path_factory.mktemp("videoglue_data") / "toy"
     features = {

@@ -7,6 +7,8 @@ import torch
 from conftest import CAMERA, SIZE, camera_batch, tiny_config
 
 import lerobot_policy_videoglue  # noqa: F401
+from lerobot_videoglue.models.progress_classifier import build_classifier_batch
+from lerobot_videoglue.policies.videoglue import parts
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     VideoGlueClassifierConfig,
@@ -148,6 +150,7 @@ def test_frame_window_draws_goals_among_the_decoded_offsets():
     frames = torch.arange(5.0).view(1, 5, 1, 1, 1).expand(64, 5, 3, 2, 2)
     pad = torch.zeros(64, 5, dtype=torch.bool)
     pad[:2, 1:] = True
+    pad[2, 4] = True  # only the farthest offset is past the end
     window = FrameWindow(frames, pad, [0, 4, 8, 12, 20])
     goal, offsets = window.random_among([4, 8, 12], torch.Generator().manual_seed(0))
     assert set(offsets.tolist()) == {4, 8, 12}
@@ -193,3 +196,120 @@ def test_validate_features_names_what_is_missing():
     subgoal_only = tiny_config(VideoGlueSubgoalConfig)
     subgoal_only.output_features = {}
     subgoal_only.validate_features()  # actionless video is fine for the generator
+
+
+def window_for(config, batch_size: int = 6) -> FrameWindow:
+    """Frames whose pixels equal their offset / 100, at the config's decoded offsets."""
+    offsets = config.observation_delta_indices
+    frames = torch.tensor(offsets, dtype=torch.float32).view(1, -1, 1, 1, 1) / 100
+    return FrameWindow(frames.expand(batch_size, -1, 3, SIZE, SIZE).clone(), None, offsets)
+
+
+def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
+    config = tiny_config(VideoGlueConfig, desync_policy_aug=False)
+    policy = VideoGluePolicy(config)
+    window = window_for(config)
+    seen = {}
+    monkeypatch.setattr(policy.subgoal.generator, "loss", lambda current, target, texts: seen.update(
+        current=current, target=target) or target.sum() * 0)
+    policy.subgoal.loss(window, ["a"] * 6)
+    assert torch.allclose(seen["current"], torch.zeros(6, 3, 32, 32))
+    assert seen["target"].shape == (6, 3, 1, 32, 32) and torch.allclose(seen["target"], torch.full_like(
+        seen["target"], 0.2 * 2 - 1))  # the frame subgoal_horizon = 20 ahead, in [-1, 1]
+
+    monkeypatch.setattr(policy.lowlevel, "augment", lambda obs, goal: (obs, goal))
+    monkeypatch.setattr(policy.lowlevel.head, "loss", lambda obs, goal, actions, mask: seen.update(
+        goal=goal, actions=actions, mask=mask) or actions.sum() * 0)
+    actions = torch.tensor([[-2.0, 0.0, 2.0, 1.0]]).repeat(6, 4, 1)
+    pad = torch.zeros(6, 4, dtype=torch.bool)
+    pad[:, 3] = True
+    policy.lowlevel.action_low.fill_(-2.0)
+    policy.lowlevel.action_high.fill_(2.0)
+    policy.lowlevel.loss(window, actions, pad, config.strided(config.lowlevel_goal_range))
+    goal_offsets = {round(v * 100) for v in seen["goal"][:, 0, 0, 0].tolist()}
+    assert goal_offsets <= {0, 4, 8, 12, 16, 20, 24}
+    assert torch.equal(seen["actions"][0, 0], torch.tensor([-1.0, 0.0, 1.0, 0.5]))  # min-max to [-1, 1]
+    assert torch.equal(seen["mask"], ~pad)
+    assert torch.allclose(policy.lowlevel.unnormalize(seen["actions"]), actions)
+
+    monkeypatch.setattr(policy.classifier, "augment", lambda obs, goal: (obs, goal))
+    texts = ["open the door", "press the button", "open the door", "press the button", "a", "b"]
+    built = {}
+
+    def build(obs, goal, text_ids, episode_ids, negatives):
+        batch = build_classifier_batch(obs, goal, text_ids, episode_ids, negatives)
+        batch.text_index = torch.tensor([1, 0, 3, 2, 5, 4])
+        built.update(batch=batch, text_ids=text_ids)
+        return batch
+
+    monkeypatch.setattr(parts, "build_classifier_batch", build)
+    policy.classifier.model.register_forward_hook(
+        lambda module, args, out: seen.update(obs=args[0], goal=args[1], text=args[2]))
+    policy.classifier.loss(window, texts, torch.arange(6), config.strided(config.classifier_goal_range))
+    assert built["text_ids"].tolist() == [0, 1, 0, 1, 2, 3]  # equal instructions share an id
+    frames = {round(v * 100) for v in torch.cat([seen["obs"], seen["goal"]])[:, 0, 0, 0].tolist()}
+    assert frames <= {0, 16, 20, 24} and 0 in frames
+    swapped = [texts[i] for i in (1, 0, 3, 2, 5, 4)]
+    assert torch.equal(seen["text"], policy.classifier.text_vectors(swapped, torch.device("cpu")))
+
+
+def test_acting_uses_the_ema_weights_that_follow_training():
+    torch.manual_seed(0)
+    policy = VideoGluePolicy(tiny_config(VideoGlueConfig, num_candidates=2, subgoal_sampling_steps=2))
+    t = len(policy.config.observation_delta_indices)
+    batch = {CAMERA: torch.rand(4, t, 3, SIZE, SIZE), "task": ["a", "b", "a", "b"],
+             "episode_index": torch.arange(4), "action": torch.rand(4, 4, 4) * 2 - 1}
+    optimizer = torch.optim.SGD(policy.get_optim_params(), lr=0.1)
+    policy.train()
+    policy.forward(batch)[0].backward()
+    optimizer.step()
+    policy.update()  # the first EMA update copies the weights
+    for online, ema in ((policy.lowlevel.head, policy.lowlevel.ema.model), (policy.subgoal.generator.unet,
+                                                                         policy.subgoal.ema.model)):
+        assert all(torch.equal(a, b) for a, b in zip(online.parameters(), ema.parameters(), strict=True))
+    policy.eval()
+    obs, goal = camera_batch(2)[CAMERA], camera_batch(2)[CAMERA].flip(-1)
+
+    def act() -> torch.Tensor:
+        torch.manual_seed(0)
+        return torch.cat([policy.lowlevel.act_chunk(obs, goal).flatten(),
+                          policy.subgoal.sample(obs, ["a", "b"], 1).flatten()])
+
+    before = act()
+    with torch.no_grad():
+        for p in [*policy.lowlevel.head.parameters(), *policy.subgoal.generator.unet.parameters()]:
+            p.mul_(0.5)
+    assert torch.equal(act(), before)  # the online weights do not act
+    with torch.no_grad():
+        next(policy.lowlevel.ema.model.score.parameters()).mul_(0.5)
+        next(policy.subgoal.ema.model.out.parameters()).add_(0.1)
+    changed = act()
+    half = policy.lowlevel.act_chunk(obs, goal).numel()
+    assert not torch.equal(changed[:half], before[:half]) and not torch.equal(changed[half:], before[half:])
+
+
+def test_unipi_parts_train_on_the_video_and_consecutive_frames(monkeypatch):
+    config = tiny_config(VideoGlueConfig, mode="unipi", desync_policy_aug=False)
+    policy = VideoGluePolicy(config)
+    window = window_for(config)
+    window.is_pad[:2, 2:] = True  # rows 0 and 1: frame +1 is the last of their episodes
+    window.is_pad[0, 1:] = True  # row 0 is the episode's last frame
+    seen = {}
+    monkeypatch.setattr(policy.subgoal.generator, "loss", lambda current, target, texts: seen.update(
+        target=target) or target.sum() * 0)
+    policy.subgoal.loss(window, ["a"] * 6)
+    assert seen["target"].shape == (6, 3, 5, 32, 32)  # video_frames 6 = the current frame + 5 generated
+    assert torch.allclose(seen["target"][0, 0, :, 0, 0], torch.tensor([1.0, 2, 3, 4, 5]) / 100 * 2 - 1)
+
+    monkeypatch.setattr(policy.lowlevel, "augment", lambda obs, goal: (obs, goal))
+    monkeypatch.setattr(policy.lowlevel.head, "loss", lambda obs, nxt, action, mask: seen.update(
+        obs=obs, nxt=nxt, action=action, mask=mask) or action.sum() * 0)
+    policy.lowlevel.loss(window, torch.zeros(6, 1, 4), None, [])
+    assert torch.allclose(seen["obs"], torch.zeros_like(seen["obs"])) and torch.allclose(seen["nxt"], torch.full_like(
+        seen["nxt"], 0.01))
+    assert seen["action"].shape == (6, 4) and seen["mask"].tolist() == [False] + [True] * 5
+
+    monkeypatch.setattr(parts, "classifier_loss", lambda logits, labels, weights: seen.update(
+        weights=weights) or logits.sum() * 0)
+    policy.classifier.loss(window, ["a", "b"] * 3, torch.arange(6), config.strided(config.classifier_goal_range))
+    assert seen["weights"].tolist() == [0.0] + [1.0] * 5  # a pair at the episode's last frame has no direction

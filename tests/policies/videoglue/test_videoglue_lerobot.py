@@ -59,7 +59,7 @@ def test_tiny_videoglue_trains_with_lerobot_train_and_runs_in_lerobot_eval(mode,
         "--eval.use_async_envs=false", f"--output_dir={evaluation}", f"--policy.save_decisions={tmp_path / 'dec'}"])
     info = json.loads((evaluation / "eval_info.json").read_text())
     assert info["overall"]["n_episodes"] == batch_size
-    assert sorted(p.name for p in (tmp_path / "dec").iterdir())[0] == "decision_000000.png"
+    assert min(p.name for p in (tmp_path / "dec").iterdir()) == "decision_000000.png"
 
 
 def train_one_step(policy, batch_size: int = 4) -> None:
@@ -108,6 +108,7 @@ def test_a_composite_of_separately_trained_parts_loads_without_their_folders(tmp
         for key, value in part_weights.items():
             assert torch.equal(state[key], value), key
     assert torch.equal(state["lowlevel.action_high"], torch.full((4,), 2.0))
+    assert torch.equal(state["lowlevel.action_low"], torch.full((4,), -2.0))
     fresh = VideoGluePolicy(loaded.config)
     assert not torch.equal(fresh.state_dict()["lowlevel.head.score.net.0.weight"],
                            state["lowlevel.head.score.net.0.weight"])
