@@ -191,13 +191,29 @@ class VideoGluePolicyMixin:
         return path
 
 
-def _only_parts_message(config: VideoGlueBaseConfig) -> str:
-    part = config.trained_parts[0]
-    return (f"a {config.type} checkpoint holds the {part} part only and does not act; assemble a policy with "
-            f"--policy.type=videoglue --policy.{part}_path=<this checkpoint> (see README, VideoGlue policy)")
+class PartOnlyMixin:
+    """For the generator and the classifier alone: they keep no acting state and do not act."""
+
+    config: VideoGlueBaseConfig
+
+    def _not_acting(self) -> NotImplementedError:
+        part = self.config.trained_parts[0]
+        return NotImplementedError(
+            f"a {self.config.type} checkpoint holds the {part} only and does not act; assemble a policy with "
+            f"videoglue-assemble or --policy.type=videoglue --policy.{part}_path=<this checkpoint> (README, VideoGlue)"
+        )
+
+    def reset(self) -> None:
+        """Nothing to reset."""
+
+    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise self._not_acting()
+
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
+        raise self._not_acting()
 
 
-class VideoGlueSubgoalPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+class VideoGlueSubgoalPolicy(PartOnlyMixin, VideoGluePolicyMixin, PreTrainedPolicy):
     """The subgoal generator on its own (`--policy.type=videoglue_subgoal`). `sample_subgoals` draws candidates."""
 
     config_class = VideoGlueSubgoalConfig
@@ -213,17 +229,8 @@ class VideoGlueSubgoalPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
         """(B, K, 3, T, h, w) candidates in [0, 1] for frames (B, 3, H, W) in [0, 1] and B instructions."""
         return self.subgoal.sample(current, texts, num_samples)
 
-    def reset(self) -> None:
-        """Nothing to reset: the generator keeps no state between calls."""
 
-    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        raise NotImplementedError(_only_parts_message(self.config))
-
-    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        raise NotImplementedError(_only_parts_message(self.config))
-
-
-class VideoGlueClassifierPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
+class VideoGlueClassifierPolicy(PartOnlyMixin, VideoGluePolicyMixin, PreTrainedPolicy):
     """The progress classifier on its own (`--policy.type=videoglue_classifier`); `score` ranks subgoals."""
 
     config_class = VideoGlueClassifierConfig
@@ -238,15 +245,6 @@ class VideoGlueClassifierPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
     def score(self, obs: Tensor, goals: Tensor, texts: list[str]) -> Tensor:
         """(N,) progress logits of frames (N, 3, H, W) towards goals (N, 3, h, w), both in [0, 1]."""
         return self.classifier.score(obs, goals, texts)
-
-    def reset(self) -> None:
-        """Nothing to reset: the classifier keeps no state between calls."""
-
-    def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        raise NotImplementedError(_only_parts_message(self.config))
-
-    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        raise NotImplementedError(_only_parts_message(self.config))
 
 
 class LowLevelActing:

@@ -44,7 +44,28 @@ def index_texts(texts: Sequence[str]) -> Tensor:
     return torch.tensor([ids.setdefault(t, len(ids)) for t in texts])
 
 
-class SubgoalPart(nn.Module):
+class PartModule(nn.Module):
+    """What every part shares: its config, the image size it works at (`config.<part>_image_size`), the module the
+    optimiser trains (`trained`) and, when it has one, the EMA copy that follows it (`ema`)."""
+
+    part: str
+    config: Any
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return tuple(getattr(self.config, f"{self.part}_image_size"))
+
+    def training_parameters(self) -> Iterator[nn.Parameter]:
+        return self.trained.parameters()
+
+    def update_ema(self) -> None:
+        """After an optimiser step (the classifier keeps no EMA: GHIL-Glue scores with the trained weights)."""
+        ema = getattr(self, "ema", None)
+        if ema is not None:
+            ema.update(self.trained)
+
+
+class SubgoalPart(PartModule):
     """The subgoal generator: an image `subgoal_horizon` ahead (susie) or the next `video_frames - 1` frames
     (unipi), given the current frame and the instruction; sampled with the EMA weights."""
 
@@ -57,15 +78,11 @@ class SubgoalPart(nn.Module):
                                         config.subgoal_cond_range)
         self.ema = EMA(self.generator.unet, decay=config.subgoal_ema_decay, update_every=1)
 
+    part = "subgoal"
+
     @property
-    def image_size(self) -> tuple[int, int]:
-        return tuple(self.config.subgoal_image_size)
-
-    def training_parameters(self) -> Iterator[nn.Parameter]:
-        return self.generator.parameters()
-
-    def update_ema(self) -> None:
-        self.ema.update(self.generator.unet)
+    def trained(self) -> nn.Module:
+        return self.generator.unet
 
     def loss(self, window: FrameWindow, texts: Sequence[str]) -> tuple[Tensor, Logs]:
         c = self.config
@@ -92,7 +109,7 @@ class SubgoalPart(nn.Module):
         return from_diffusion_space(samples).unflatten(0, (current.shape[0], num_samples))
 
 
-class LowLevelPart(nn.Module):
+class LowLevelPart(PartModule):
     """The goal-conditioned low level with its action normalisation: SuSIE's diffusion head over chunks
     (susie) or inverse dynamics (unipi); acts with the EMA weights.
 
@@ -118,15 +135,11 @@ class LowLevelPart(nn.Module):
         self.register_buffer("action_low", low)
         self.register_buffer("action_high", high)
 
+    part = "lowlevel"
+
     @property
-    def image_size(self) -> tuple[int, int]:
-        return tuple(self.config.lowlevel_image_size)
-
-    def training_parameters(self) -> Iterator[nn.Parameter]:
-        return self.head.parameters()
-
-    def update_ema(self) -> None:
-        self.ema.update(self.head)
+    def trained(self) -> nn.Module:
+        return self.head
 
     def normalize(self, actions: Tensor) -> Tensor:
         span = (self.action_high - self.action_low).clamp(min=1e-8)
@@ -167,7 +180,7 @@ class LowLevelPart(nn.Module):
         return self.unnormalize(self.ema.model.predict(fit(obs, self.image_size), fit(next_obs, self.image_size)))
 
 
-class ClassifierPart(nn.Module):
+class ClassifierPart(PartModule):
     """The progress classifier f(s, g, l), trained with in-batch negatives."""
 
     def __init__(self, config: Any, text_encoder: TextEncoder):
@@ -176,15 +189,11 @@ class ClassifierPart(nn.Module):
         self.text_encoder = text_encoder
         self.model = ProgressClassifier(config.classifier_model, text_encoder.dim)
 
+    part = "classifier"
+
     @property
-    def image_size(self) -> tuple[int, int]:
-        return tuple(self.config.classifier_image_size)
-
-    def training_parameters(self) -> Iterator[nn.Parameter]:
-        return self.model.parameters()
-
-    def update_ema(self) -> None:
-        """The classifier keeps no EMA (GHIL-Glue scores with the trained weights)."""
+    def trained(self) -> nn.Module:
+        return self.model
 
     def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
         c = self.config

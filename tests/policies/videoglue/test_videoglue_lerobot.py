@@ -104,6 +104,7 @@ def test_a_composite_of_separately_trained_parts_loads_without_their_folders(tmp
 
     loaded = VideoGluePolicy.from_pretrained(out)
     state = loaded.state_dict()
+    assert not any("text" in key and "encoder" in key for key in state)  # embeddings are cached, never saved
     for name, part_weights in weights.items():
         for key, value in part_weights.items():
             assert torch.equal(state[key], value), key
@@ -123,8 +124,9 @@ def test_a_composite_of_separately_trained_parts_loads_without_their_folders(tmp
     assert not torch.equal(actions(loaded, 5), actions(loaded, 6))
 
 
-def fake_hub(monkeypatch, uploads: dict[str, dict[str, str]]) -> None:
-    """Patch HfApi at class level (every LeRobot call site) and the card's online YAML validation."""
+def fake_hub(monkeypatch, uploads: dict[str, dict[str, str]], repo_dir: Path) -> None:
+    """Patch HfApi at class level (every LeRobot call site) and the card's online YAML validation; uploaded files
+    are copied to repo_dir (the repo as the Hub would hold it) and their text kept in `uploads`, one per commit."""
 
     def create_repo(self, repo_id, **kwargs):
         return SimpleNamespace(repo_id=repo_id)
@@ -133,6 +135,7 @@ def fake_hub(monkeypatch, uploads: dict[str, dict[str, str]]) -> None:
         commit = {p.relative_to(folder_path).as_posix(): p.read_text(errors="replace")[:20000]
                   for p in Path(folder_path).rglob("*") if p.is_file()}
         uploads[f"commit {len(uploads)}"] = commit
+        shutil.copytree(folder_path, repo_dir, dirs_exist_ok=True)
         return SimpleNamespace(repo_url=SimpleNamespace(url=f"https://huggingface.co/{repo_id}"), oid="0")
 
     monkeypatch.setattr(huggingface_hub.HfApi, "create_repo", create_repo)
@@ -140,7 +143,7 @@ def fake_hub(monkeypatch, uploads: dict[str, dict[str, str]]) -> None:
     monkeypatch.setattr(huggingface_hub.repocard.RepoCard, "validate", lambda self, repo_type=None: None)
 
 
-def test_hub_push_sends_weights_processors_and_a_model_card(toy_dataset, monkeypatch):
+def test_hub_push_sends_weights_processors_and_a_model_card(toy_dataset, monkeypatch, tmp_path):
     from lerobot.configs.default import DatasetConfig
     from lerobot.configs.train import TrainPipelineConfig
     from lerobot.datasets.lerobot_dataset import LeRobotDatasetMetadata
@@ -156,7 +159,7 @@ def test_hub_push_sends_weights_processors_and_a_model_card(toy_dataset, monkeyp
     train_one_step(policy)
     preprocessor, postprocessor = make_pre_post_processors(config, dataset_stats=meta.stats)
     uploads: dict[str, dict[str, str]] = {}
-    fake_hub(monkeypatch, uploads)
+    fake_hub(monkeypatch, uploads, tmp_path / "hub")
     train_config = TrainPipelineConfig(dataset=DatasetConfig(repo_id=repo_id, root=str(root)), policy=config,
                                        steps=1)
     policy.push_model_to_hub(train_config, dataset_meta=meta)
@@ -173,3 +176,12 @@ def test_hub_push_sends_weights_processors_and_a_model_card(toy_dataset, monkeyp
     pushed = json.loads(first["config.json"])
     assert pushed["type"] == "videoglue" and pushed["training_metrics"]["lowlevel_steps"] == 1
     assert tiny_config_fields("susie")["num_candidates"] == pushed["num_candidates"]
+
+    downloaded = VideoGluePolicy.from_pretrained(tmp_path / "hub")
+    policy.eval()
+    for acting in (policy, downloaded):
+        acting.reset()
+    torch.manual_seed(7)
+    before = torch.stack([policy.select_action(camera_batch(2)) for _ in range(2)])
+    torch.manual_seed(7)
+    assert torch.equal(torch.stack([downloaded.select_action(camera_batch(2)) for _ in range(2)]), before)
