@@ -313,3 +313,19 @@ def test_unipi_parts_train_on_the_video_and_consecutive_frames(monkeypatch):
         weights=weights) or logits.sum() * 0)
     policy.classifier.loss(window, ["a", "b"] * 3, torch.arange(6), config.strided(config.classifier_goal_range))
     assert seen["weights"].tolist() == [0.0] + [1.0] * 5  # a pair at the episode's last frame has no direction
+
+
+def test_ranked_candidates_grid_orders_by_score_and_frames_the_chosen():
+    import numpy as np
+
+    from lerobot_videoglue.viz import CHOSEN_COLOUR, ranked_candidates_grid
+
+    shades = np.linspace(0.1, 0.9, 3)
+    candidates = np.stack([np.full((3, 3, 8, 8), s) for s in shades])[None, :, 0]  # (1, K=3, 3, 8, 8)
+    grid = ranked_candidates_grid(np.zeros((1, 3, 8, 8)), candidates, np.array([[0.0, 2.0, 1.0]]), [1], min_tile=96)
+    tile, pad = 96, 2
+    tiles = [grid[pad + 40:pad + 56, pad + c * (tile + pad) + 40: pad + c * (tile + pad) + 56] for c in range(4)]
+    assert [int(t.mean()) for t in tiles[1:]] == [round(shades[k] * 255) for k in (1, 2, 0)]  # best score first
+    chosen_left_edge = grid[pad + 50, pad + 1 * (tile + pad)]
+    assert tuple(chosen_left_edge) == CHOSEN_COLOUR
+    assert tuple(grid[pad + 50, pad + 2 * (tile + pad)]) != CHOSEN_COLOUR
