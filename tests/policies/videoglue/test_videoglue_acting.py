@@ -4,7 +4,7 @@ name what is wrong with the inputs."""
 
 import pytest
 import torch
-from conftest import CAMERA, SIZE, camera_batch, tiny_config
+from videoglue_fixtures import CAMERA, SIZE, camera_batch, tiny_config
 
 import lerobot_policy_videoglue  # noqa: F401
 from lerobot_videoglue.models.progress_classifier import build_classifier_batch

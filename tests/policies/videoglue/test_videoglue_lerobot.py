@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import huggingface_hub
 import pytest
 import torch
-from conftest import REPO, camera_batch, tiny_config, tiny_config_fields
+from videoglue_fixtures import REPO, camera_batch, tiny_config, tiny_config_fields
 
 import lerobot_policy_videoglue  # noqa: F401
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
