@@ -12,14 +12,22 @@ guided-diffusion U-Net with dims=3:
 - conditioning (text tokens pooled by a Perceiver, or one sentence vector) is projected and added to the
   timestep embedding; dropped per sample with probability `cond_drop_prob` in training, for classifier-free
   guidance.
-GroupNorm normalises each group jointly over (T, H, W), as guided-diffusion does on 5-D tensors.
+The GroupNorms of the residual blocks and of the output normalise each group jointly over (T, H, W), as
+guided-diffusion does on 5-D tensors. AVDC's attention block folds the frames into the batch before its GroupNorm,
+so there each frame is normalised on its own: `attention_norm='frame'` (the AVDC preset's choice) does the same,
+`'joint'` normalises the attention input over (T, H, W) like the residual blocks.
+
+The other reference conventions are config choices too, so that AVDC's released checkpoints load exactly
+(`lerobot_videoglue.policies.avdc.reference_checkpoint`): the legacy QKV channel order of guided-diffusion's
+attention (`qkv_order`), imagen-pytorch's Perceiver (`perceiver_layout`, `perceiver_scale`, `perceiver_mask`) and
+the unconditional branch as zeroed text run through the text pooling (`uncond_embedding='zero_text'`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import torch
 import torch.nn.functional as F
@@ -27,9 +35,12 @@ from einops import rearrange, repeat
 from torch import Tensor, nn
 from torch.utils.checkpoint import checkpoint
 
-from lerobot_videoglue.models.text import PerceiverResampler
+from lerobot_videoglue.models.text import PerceiverLayout, PerceiverResampler
 
 TextPooling = Literal["perceiver", "vector", "none"]
+AttentionNorm = Literal["joint", "frame"]
+QKVOrder = Literal["qkv", "legacy"]
+UncondEmbedding = Literal["zero", "zero_text"]
 
 
 @dataclass
@@ -49,6 +60,10 @@ class VideoUNetConfig:
     head_channels: channels per attention head (AVDC: 32); ignored when `num_heads` is set.
     num_heads: fixed number of heads at every attention layer, or None to use channels // head_channels.
     temporal_attention: add self-attention over time after each spatial attention (AVDC: off).
+    attention_norm: how the spatial attention normalises its input: 'frame' normalises each frame on its own
+        (AVDC), 'joint' over all frames (T, H, W) together, like the residual blocks.
+    qkv_order: channel order of the attention's fused q/k/v projection: 'qkv' = [q of all heads, k ..., v ...],
+        'legacy' = per head [q, k, v] (guided-diffusion's QKVAttentionLegacy, in AVDC's checkpoints).
     dropout: dropout probability inside residual blocks (AVDC: 0).
     norm_groups: GroupNorm groups; every level's channel count must be divisible by it (AVDC: 32).
     text_pooling: 'perceiver' takes tokens (B, L, cond_dim) + mask; 'vector' takes one (B, cond_dim) vector;
@@ -57,7 +72,13 @@ class VideoUNetConfig:
     perceiver_dim, perceiver_depth, perceiver_latents, perceiver_mean_latents, perceiver_heads,
         perceiver_dim_head, perceiver_max_seq_len: the Perceiver resampler (AVDC: dim = text width, depth 2,
         64 latents, 4 mean-pooled latents, 8 heads of 64, 512 positions). perceiver_dim None means cond_dim.
+    perceiver_layout: 'videoglue' or 'imagen' (imagen-pytorch's norms and mean pooling, as in AVDC's checkpoints;
+        see `PerceiverResampler`). perceiver_scale: its attention temperature (imagen: 8).
+    perceiver_mask: the Perceiver ignores padding tokens (True) or attends to every token (AVDC: no mask).
     cond_drop_prob: probability of dropping the text conditioning per sample in training, for CFG (0.1).
+    uncond_embedding: what a dropped row adds to the timestep embedding: 'zero' (nothing) or 'zero_text' (the
+        pooling of all-zero text: AVDC zeroes the CLIP tokens and still runs them through its Perceiver, whose
+        position embeddings then give a learned unconditional embedding).
     gradient_checkpointing: recompute block activations in the backward pass (training only).
     """
 
@@ -72,6 +93,8 @@ class VideoUNetConfig:
     head_channels: int = 32
     num_heads: int | None = None
     temporal_attention: bool = False
+    attention_norm: AttentionNorm = "joint"
+    qkv_order: QKVOrder = "qkv"
     dropout: float = 0.0
     norm_groups: int = 32
     text_pooling: TextPooling = "perceiver"
@@ -83,7 +106,11 @@ class VideoUNetConfig:
     perceiver_heads: int = 8
     perceiver_dim_head: int = 64
     perceiver_max_seq_len: int = 512
+    perceiver_layout: PerceiverLayout = "videoglue"
+    perceiver_scale: float = 16.0
+    perceiver_mask: bool = True
     cond_drop_prob: float = 0.1
+    uncond_embedding: UncondEmbedding = "zero"
     gradient_checkpointing: bool = False
 
     def __post_init__(self) -> None:
@@ -114,8 +141,17 @@ class VideoUNetConfig:
                     f"{channels} channels cannot be split into {heads} attention heads; change head_channels "
                     f"({self.head_channels}) or num_heads ({self.num_heads})"
                 )
-        if self.text_pooling not in ("perceiver", "vector", "none"):
-            raise ValueError(f"text_pooling must be 'perceiver', 'vector' or 'none', got {self.text_pooling!r}")
+        for name, kind in (
+            ("text_pooling", TextPooling),
+            ("attention_norm", AttentionNorm),
+            ("qkv_order", QKVOrder),
+            ("perceiver_layout", PerceiverLayout),
+            ("uncond_embedding", UncondEmbedding),
+        ):
+            if getattr(self, name) not in get_args(kind):
+                raise ValueError(f"{name} must be one of {get_args(kind)}, got {getattr(self, name)!r}")
+        if self.perceiver_scale <= 0:
+            raise ValueError(f"perceiver_scale must be > 0, got {self.perceiver_scale}")
         if not 0.0 <= self.cond_drop_prob < 1.0:
             raise ValueError(f"cond_drop_prob must be in [0, 1), got {self.cond_drop_prob}")
         if not 0.0 <= self.dropout < 1.0:
@@ -131,7 +167,8 @@ class VideoUNetConfig:
     @classmethod
     def avdc_metaworld(cls, num_frames: int = 7, cond_dim: int = 384, **overrides: object) -> VideoUNetConfig:
         """AVDC's Meta-World U-Net (UnetMW): 128 channels, mult (1,2,3,4,5), 2 blocks, attention at 8 and 16,
-        heads of 32 channels, for 128x128 frames. AVDC fed CLIP (cond_dim 512); our default text is MiniLM (384)."""
+        heads of 32 channels, each frame normalised on its own in attention, for 128x128 frames. AVDC fed CLIP
+        (cond_dim 512); our default text is MiniLM (384)."""
         settings: dict[str, object] = {
             "num_frames": num_frames,
             "base_channels": 128,
@@ -139,6 +176,7 @@ class VideoUNetConfig:
             "num_res_blocks": 2,
             "attention_resolutions": (8, 16),
             "head_channels": 32,
+            "attention_norm": "frame",
             "cond_dim": cond_dim,
         }
         settings.update(overrides)
@@ -250,28 +288,48 @@ class ResBlock(nn.Module):
         return self.skip(x) + self.out_layers(h)
 
 
+# einops patterns splitting the fused projection (N, L, 3C) into q, k, v (3, N, heads, L, d) for each `qkv_order`.
+QKV_PATTERNS: dict[str, str] = {
+    "qkv": "n l (three heads d) -> three n heads l d",
+    "legacy": "n l (heads three d) -> three n heads l d",
+}
+
+
 class _SelfAttention(nn.Module):
     """Multi-head self-attention over token sequences (N, L, C) -> (N, L, C), after a GroupNorm of the feature map;
-    the output projection is zero-initialised, so a residual block built on it starts as the identity."""
+    the output projection is zero-initialised, so a residual block built on it starts as the identity.
+    `qkv_order` names the channel layout of the fused q/k/v projection (see `VideoUNetConfig`)."""
 
-    def __init__(self, channels: int, heads: int, groups: int):
+    def __init__(self, channels: int, heads: int, groups: int, qkv_order: QKVOrder = "qkv"):
         super().__init__()
         self.heads = heads
+        self.qkv_pattern = QKV_PATTERNS[qkv_order]
         self.norm = nn.GroupNorm(groups, channels)
         self.qkv = nn.Linear(channels, 3 * channels)
         self.proj = zero_init(nn.Linear(channels, channels))
 
     def attend(self, tokens: Tensor) -> Tensor:
-        q, k, v = rearrange(self.qkv(tokens), "n l (three heads d) -> three n heads l d", three=3, heads=self.heads)
+        q, k, v = rearrange(self.qkv(tokens), self.qkv_pattern, three=3, heads=self.heads)
         return self.proj(rearrange(F.scaled_dot_product_attention(q, k, v), "n heads l d -> n l (heads d)"))
 
 
 class SpatialAttention(_SelfAttention):
-    """Residual multi-head self-attention over the H*W pixels of each frame; (B, C, T, H, W) -> same shape."""
+    """Residual multi-head self-attention over the H*W pixels of each frame; (B, C, T, H, W) -> same shape.
+    `per_frame_norm` normalises each frame's input on its own (AVDC), otherwise jointly over (T, H, W)."""
+
+    def __init__(
+        self, channels: int, heads: int, groups: int, qkv_order: QKVOrder = "qkv", per_frame_norm: bool = False
+    ):
+        super().__init__(channels, heads, groups, qkv_order)
+        self.per_frame_norm = per_frame_norm
 
     def forward(self, x: Tensor) -> Tensor:
         b, _, t, h, w = x.shape
-        out = self.attend(rearrange(self.norm(x), "b c t h w -> (b t) (h w) c"))
+        if self.per_frame_norm:
+            normed = rearrange(self.norm(rearrange(x, "b c t h w -> (b t) c h w")), "n c h w -> n (h w) c")
+        else:
+            normed = rearrange(self.norm(x), "b c t h w -> (b t) (h w) c")
+        out = self.attend(normed)
         return x + rearrange(out, "(b t) (h w) c -> b c t h w", b=b, t=t, h=h, w=w)
 
 
@@ -320,9 +378,11 @@ class EmbedSequential(nn.ModuleList):
 
 
 class ConditionEmbedding(nn.Module):
-    """Text conditioning -> (B, E) vector added to the timestep embedding (the U-Net zeroes it on dropped rows).
+    """Text conditioning -> (B, E) vector added to the timestep embedding (replaced on dropped rows, see
+    `VideoUNetConfig.uncond_embedding`).
 
-    'perceiver': tokens (B, L, cond_dim), mask (B, L) -> Perceiver latents -> Linear -> mean over latents.
+    'perceiver': tokens (B, L, cond_dim), mask (B, L) -> Perceiver latents -> Linear -> mean over latents
+        (the mask is ignored when `perceiver_mask` is False).
     'vector':    (B, cond_dim) -> Linear.
     """
 
@@ -330,6 +390,7 @@ class ConditionEmbedding(nn.Module):
         super().__init__()
         self.mode = config.text_pooling
         self.cond_dim = config.cond_dim
+        self.use_mask = config.perceiver_mask
         self.perceiver: PerceiverResampler | None = None
         if self.mode == "perceiver":
             dim = config.perceiver_dim or config.cond_dim
@@ -342,6 +403,8 @@ class ConditionEmbedding(nn.Module):
                 heads=config.perceiver_heads,
                 dim_head=config.perceiver_dim_head,
                 max_seq_len=config.perceiver_max_seq_len,
+                layout=config.perceiver_layout,
+                scale=config.perceiver_scale,
             )
             self.proj = nn.Linear(dim, emb_dim)
         else:
@@ -354,7 +417,7 @@ class ConditionEmbedding(nn.Module):
                     f"text_pooling='perceiver' expects text tokens (B, L, cond_dim={self.cond_dim}), "
                     f"got {tuple(text.shape)}"
                 )
-            return self.proj(self.perceiver(text, mask)).mean(dim=1)
+            return self.proj(self.perceiver(text, mask if self.use_mask else None)).mean(dim=1)
         if text.ndim != 2 or text.shape[-1] != self.cond_dim:
             raise ValueError(
                 f"text_pooling='vector' expects one text vector (B, cond_dim={self.cond_dim}), got {tuple(text.shape)}"
@@ -374,6 +437,8 @@ class VideoUNet(nn.Module):
         drop_cond: (B,) bool, True = drop the text condition for that row (the unconditional branch of CFG).
             None: in training mode each row is dropped with probability cond_drop_prob; in eval mode none are.
         cond_emb: (B, 4 * base_channels) the text's embedding from `encode_condition`, instead of `text`.
+        uncond_emb: (B, 4 * base_channels) the embedding of a dropped row, from `encode_condition` (needed with
+            `cond_emb` when uncond_embedding='zero_text' and rows are dropped).
     Returns (B, out_channels, T, H, W).
 
     The model runs in the dtype of its weights (fp32, bf16 autocast, or weights and inputs cast to bf16).
@@ -391,9 +456,11 @@ class VideoUNet(nn.Module):
         self.cond_embed = ConditionEmbedding(c, emb_dim) if c.text_pooling != "none" else None
 
         def attention(channels: int) -> list[nn.Module]:
-            layers: list[nn.Module] = [SpatialAttention(channels, c.heads_for(channels), c.norm_groups)]
+            heads = c.heads_for(channels)
+            per_frame = c.attention_norm == "frame"
+            layers: list[nn.Module] = [SpatialAttention(channels, heads, c.norm_groups, c.qkv_order, per_frame)]
             if c.temporal_attention and temporal:
-                layers.append(TemporalAttention(channels, c.heads_for(channels), c.norm_groups))
+                layers.append(TemporalAttention(channels, heads, c.norm_groups, c.qkv_order))
             return layers
 
         def res_block(cin: int, cout: int) -> ResBlock:
@@ -440,13 +507,31 @@ class VideoUNet(nn.Module):
 
     def encode_condition(self, model_kwargs: dict[str, Any]) -> dict[str, Any]:
         """Sampling hook of the diffusion core: `text` (and `text_mask`) -> their (B, 4 * base_channels) embedding
-        `cond_emb`, the same at every denoising step and for every candidate, so the sampler computes it once per
-        call on the B input rows instead of once per step on B * K rows. Other entries pass through."""
+        `cond_emb` (and, for uncond_embedding='zero_text', the unconditional `uncond_emb`), the same at every
+        denoising step and for every candidate, so the sampler computes it once per call on the B input rows
+        instead of once per step on B * K rows. Other entries pass through."""
         if self.cond_embed is None or model_kwargs.get("text") is None:
             return model_kwargs
         kwargs = dict(model_kwargs)
         text, mask = kwargs.pop("text"), kwargs.pop("text_mask", None)
-        return {**kwargs, "cond_emb": self.cond_embed(text, mask)}
+        kwargs["cond_emb"] = self.cond_embed(text, mask)
+        if self.config.uncond_embedding == "zero_text":
+            kwargs["uncond_emb"] = self.cond_embed(torch.zeros_like(text), mask)
+        return kwargs
+
+    def _unconditional(
+        self, drop: Tensor, text: Tensor | None, mask: Tensor | None, uncond_emb: Tensor | None, cond_emb: Tensor
+    ) -> Tensor:
+        """(B, E) embedding of the dropped rows: zeros, or the pooling of zeroed text (uncond_embedding)."""
+        if self.config.uncond_embedding == "zero" or not bool(drop.any()):
+            return torch.zeros_like(cond_emb)
+        if uncond_emb is not None:
+            if uncond_emb.shape != cond_emb.shape:
+                raise ValueError(f"uncond_emb must be {tuple(cond_emb.shape)}, got {tuple(uncond_emb.shape)}")
+            return uncond_emb
+        if text is None:
+            raise ValueError("uncond_embedding='zero_text' with `cond_emb` needs `uncond_emb` (see encode_condition)")
+        return self.cond_embed(torch.zeros_like(text), mask)
 
     def _run(self, block: EmbedSequential, h: Tensor, emb: Tensor) -> Tensor:
         if self.config.gradient_checkpointing and self.training and torch.is_grad_enabled():
@@ -462,6 +547,7 @@ class VideoUNet(nn.Module):
         text_mask: Tensor | None = None,
         drop_cond: Tensor | None = None,
         cond_emb: Tensor | None = None,
+        uncond_emb: Tensor | None = None,
     ) -> Tensor:
         c = self.config
         if x.ndim != 5 or x.shape[1] != c.in_channels:
@@ -503,7 +589,10 @@ class VideoUNet(nn.Module):
                     if self.training
                     else torch.zeros(b, dtype=torch.bool, device=x.device)
                 )
-            emb = emb + torch.where(rearrange(drop_cond, "b -> b 1"), torch.zeros_like(cond_emb), cond_emb)
+            emb = emb + torch.where(
+                rearrange(drop_cond, "b -> b 1"), self._unconditional(drop_cond, text, text_mask, uncond_emb, cond_emb),
+                cond_emb,
+            )
 
         h = torch.cat([x, repeat(cond_frame, "b c h w -> b c t h w", t=frames)], dim=1)
         skips = []

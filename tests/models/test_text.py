@@ -9,6 +9,7 @@ from torch import nn
 from lerobot_videoglue.models.text import (
     CLIPTextEncoder,
     HashedWordTextEncoder,
+    LazyTextEncoder,
     MiniLMTextEncoder,
     PerceiverResampler,
     make_text_encoder,
@@ -79,6 +80,38 @@ def test_perceiver_pools_to_fixed_latents_and_ignores_padding() -> None:
     assert not torch.allclose(out[0], out[1])
 
 
+def test_perceiver_without_a_mask_attends_to_every_token() -> None:
+    torch.manual_seed(0)
+    perceiver = PerceiverResampler(input_dim=12, dim=16, depth=1, num_latents=4, num_mean_latents=1, heads=2,
+                                   dim_head=8)
+    tokens = torch.randn(1, 5, 12)
+    altered = tokens.clone()
+    altered[0, 3:] = torch.randn(2, 12) * 10
+    assert not torch.allclose(perceiver(altered), perceiver(tokens), atol=1e-4)
+    mask = torch.tensor([[True, True, True, False, False]])
+    assert torch.allclose(perceiver(altered, mask), perceiver(tokens, mask), atol=1e-6)
+
+
+def test_imagen_layout_pools_the_mean_without_positions_and_has_its_norms() -> None:
+    def build(layout: str) -> PerceiverResampler:
+        torch.manual_seed(0)
+        return PerceiverResampler(input_dim=8, dim=8, depth=0, num_latents=2, num_mean_latents=2, heads=1,
+                                  dim_head=8, layout=layout)
+
+    tokens = torch.randn(1, 3, 8)
+    for layout, depends_on_positions in (("imagen", False), ("videoglue", True)):
+        perceiver = build(layout)
+        before = perceiver(tokens)
+        with torch.no_grad():
+            perceiver.pos_emb.weight.add_(torch.randn_like(perceiver.pos_emb.weight))
+        assert torch.allclose(perceiver(tokens), before, atol=1e-6) != depends_on_positions
+    keys = set(PerceiverResampler(input_dim=8, dim=8, depth=1, heads=1, dim_head=8, layout="imagen").state_dict())
+    assert {"mean_to_latents.0.weight", "layers.0.1.0.weight", "layers.0.1.3.weight", "layers.0.1.4.weight"} <= keys
+    assert not any(k.startswith("norm_out") or k.endswith(("mean_to_latents.0.bias", "1.0.bias")) for k in keys)
+    with pytest.raises(ValueError, match="layout"):
+        PerceiverResampler(input_dim=8, dim=8, layout="lucid")
+
+
 @pytest.fixture(scope="module")
 def minilm() -> MiniLMTextEncoder:
     return MiniLMTextEncoder()
@@ -108,3 +141,12 @@ def test_minilm_similarity_follows_meaning_and_is_cached(minilm: MiniLMTextEncod
     assert torch.equal(minilm.encode(["open door"]).pooled[0], out.pooled[1])
     assert minilm.cache_size == size
     assert set(_Holder(minilm).state_dict()) == {"head.weight", "head.bias"}
+
+
+def test_lazy_encoder_builds_on_first_use_and_checks_the_width() -> None:
+    lazy = LazyTextEncoder("hashed", 16, dim=16)
+    assert lazy._encoder is None and lazy.dim == 16
+    expected = HashedWordTextEncoder(dim=16).encode(["open the door"]).pooled
+    assert torch.equal(lazy.encode(["open the door"]).pooled, expected)
+    with pytest.raises(ValueError, match="gives 8-d embeddings, the model expects 16"):
+        LazyTextEncoder("hashed", 16, dim=8).encode(["x"])

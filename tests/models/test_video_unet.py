@@ -5,6 +5,7 @@ import torch
 
 from lerobot_videoglue.models.video_unet import (
     FactorizedConv3d,
+    SpatialAttention,
     TemporalAttention,
     VideoUNet,
     VideoUNetConfig,
@@ -185,3 +186,63 @@ def test_optional_temporal_attention_starts_as_identity_and_mixes_frames_once_ch
         later[:, :, 2] += 1.0
         assert not torch.allclose(layer(later)[:, :, 0], out[:, :, 0], atol=1e-4)
     assert model(**_inputs(1, 3, size=8)).shape == (1, 3, 3, 8, 8)
+
+
+@pytest.mark.parametrize("norm", ["frame", "joint"])
+def test_per_frame_attention_norm_ignores_the_other_frames_statistics(norm: str) -> None:
+    torch.manual_seed(0)
+    layer = SpatialAttention(32, heads=2, groups=8, per_frame_norm=norm == "frame").eval()
+    _randomize(layer)
+    x = torch.randn(2, 32, 3, 4, 4)
+    shifted = x.clone()
+    shifted[:, :, 1:] = shifted[:, :, 1:] * 5.0 + 3.0  # other frames: new mean and scale
+    with torch.no_grad():
+        same = torch.allclose(layer(shifted)[:, :, 0], layer(x)[:, :, 0], atol=1e-5)
+        # Frame 0 attended on its own: the attention of a one-frame clip.
+        alone = torch.allclose(layer(x[:, :, :1])[:, :, 0], layer(x)[:, :, 0], atol=1e-5)
+    assert same == alone == (norm == "frame")
+
+
+def test_avdc_preset_normalises_attention_per_frame() -> None:
+    assert VideoUNetConfig.avdc_metaworld().attention_norm == "frame"
+    assert VideoUNetConfig().attention_norm == "joint"
+    with pytest.raises(ValueError, match="attention_norm"):
+        VideoUNetConfig(attention_norm="time")
+
+
+def test_legacy_qkv_order_splits_q_k_v_inside_each_head() -> None:
+    torch.manual_seed(0)
+    channels, heads, length = 8, 2, 5
+    layer = SpatialAttention(channels, heads=heads, groups=1, qkv_order="legacy")
+    _randomize(layer)
+    tokens = torch.randn(3, length, channels)
+    # guided-diffusion's QKVAttentionLegacy: the 3C channels are (heads, [q, k, v], head_dim).
+    qkv = layer.qkv(tokens).reshape(3, length, heads, 3, channels // heads)
+    q, k, v = (qkv[:, :, :, i].transpose(1, 2) for i in range(3))  # (N, heads, L, d)
+    weights = torch.softmax(q @ k.transpose(-1, -2) / (channels // heads) ** 0.5, dim=-1)
+    expected = layer.proj((weights @ v).transpose(1, 2).reshape(3, length, channels))
+    with torch.no_grad():
+        assert torch.allclose(layer.attend(tokens), expected, atol=1e-5)
+        default_order = SpatialAttention(channels, heads=heads, groups=1)
+        default_order.load_state_dict(layer.state_dict())
+        assert not torch.allclose(default_order.attend(tokens), expected, atol=1e-3)
+
+
+def test_zero_text_unconditional_branch_is_the_pooling_of_zeroed_text() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=2, uncond_embedding="zero_text")).eval()
+    _randomize(model)
+    inputs = _inputs(2, 2, size=8)
+    zeroed = dict(inputs, text=torch.zeros_like(inputs["text"]))
+    drop = torch.tensor([True, False])
+    with torch.no_grad():
+        dropped = model(**inputs, drop_cond=drop)
+        assert torch.allclose(dropped[0], model(**zeroed)[0], atol=1e-6)
+        assert torch.allclose(dropped[1], model(**inputs)[1], atol=1e-6)
+        encoded = model.encode_condition(inputs)
+        assert torch.allclose(model(**encoded, drop_cond=drop), dropped, atol=1e-6)
+        # The other convention adds nothing for a dropped row, which differs from pooling zeroed text.
+        plain = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
+        plain.load_state_dict(model.state_dict())
+        assert not torch.allclose(plain(**inputs, drop_cond=drop)[0], dropped[0], atol=1e-4)
+    with pytest.raises(ValueError, match="uncond_emb"):
+        model(**{k: v for k, v in encoded.items() if k != "uncond_emb"}, drop_cond=drop)
