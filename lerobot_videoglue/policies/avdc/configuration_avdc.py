@@ -1,0 +1,267 @@
+"""`--policy.type=avdc`: AVDC (Ko et al., "Learning to Act from Actionless Videos through Dense Correspondences").
+
+A text-conditioned video diffusion model, trained on actionless videos, imagines the next frames of the task from
+the current one; optical flow between the imagined frames, the current depth, the object mask and the camera matrix
+give the object's rigid motion, whose 3-D path a grasp/push controller follows, replanning when the arm stalls.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import statistics
+from dataclasses import dataclass, field
+from typing import Any, Literal, get_args
+
+from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
+from lerobot.optim.optimizers import AdamConfig
+from lerobot.utils.constants import ACTION
+
+from lerobot_videoglue.envs.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
+from lerobot_videoglue.models.diffusion import DiffusionConfig
+from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
+from lerobot_videoglue.models.video_generator import CondRange
+from lerobot_videoglue.models.video_unet import VideoUNetConfig
+from lerobot_videoglue.policies import delta_timestamps
+
+log = logging.getLogger(__name__)
+delta_timestamps.install()  # AVDCConfig.delta_timestamps decides which frames of which keys are decoded
+
+Variant = Literal["video", "flow", "inverse_dynamics"]
+PadFrames = Literal["hold", "mask"]
+VIDEO_CHANNELS = 3
+FLOW_CHANNELS = 2
+TEXT_WIDTHS: dict[str, int] = {"minilm": MINILM_DIM, "clip": CLIP_DIM}
+
+
+@PreTrainedConfig.register_subclass("avdc")
+@dataclass
+class AVDCConfig(PreTrainedConfig):
+    """AVDC's hyperparameters; paper values (Ko et al. 2024, Meta-World, appendix C) are the defaults.
+
+    Inputs. Training reads the videos of every camera of the dataset (`observation.images.<cam>`; each camera's clip
+    is a separate sample, as AVDC trained one model on three cameras) and `task`; it never reads `action` (except
+    the inverse-dynamics head of the ID variant). Acting reads, for `camera`, the image, `observation.depth.<cam>`
+    (metres), `observation.object_mask.<cam>`, `observation.camera_matrix.<cam>` and the hand position
+    `observation.state[:3]` (metres), which `--env.type=metaworld_rgbd` provides. Nothing is normalised.
+
+    Fields:
+        camera: the camera the policy acts with; None = the dataset's only camera (with several: the first, sorted).
+            `input_features` declares only this camera's image, so LeRobot's feature check passes on an env that has
+            this camera (its depth and masks count as images there).
+        resolution: (H, W) pixels of the video model (paper, Meta-World: 128 x 128). Frames are resized to it.
+        center_crop: (H, W) centre crop taken from every frame (and, when acting, from depth, mask and camera
+            matrix) before resizing; None = none. AVDC's Meta-World model saw the centre 128 x 128 of 320 x 240
+            renders: render 240 x 240 and crop 128 x 128 to show a released checkpoint the same view.
+        num_frames: frames of a clip, the current one included (paper: 8, i.e. 7 generated).
+        frame_stride: dataset frames between consecutive clip frames; None = derived from the training dataset's
+            episode lengths (median length - 1 spread over the clip, so a clip from an episode's start spans it to
+            the end). AVDC sampled 8 frames evenly from a random start to the episode's end; see the README.
+        pad_frames: clip frames past the episode's end are copies of its last frame (LeRobot's padding, flagged by
+            `<key>_is_pad`): 'hold' trains on them (the robot stays at the goal, as AVDC's iTHOR model was trained),
+            'mask' leaves them out of the loss.
+        variant: 'video' (AVDC: imagine RGB frames, flow between them), 'flow' (AVDC (Flow): the U-Net generates
+            the flow fields directly, trained on flow the flow backend computes from the dataset's frames) or
+            'inverse_dynamics' (AVDC (ID): a head (frame t, frame t + stride) -> action, trained on the dataset's
+            actions, acts on the imagined video instead of the correspondence pipeline).
+        unet: the denoiser (paper: 128 channels, mult (1, 2, 3, 4, 5), 2 blocks, attention at 8 and 16, heads of 32,
+            each frame normalised on its own in attention). `num_frames`, `in_channels` and `cond_dim` are set
+            from `num_frames`, `variant` and `text_encoder`.
+        diffusion: 100 steps, cosine schedule, v-prediction, min-SNR 5 (paper).
+        text_encoder: 'minilm' (default, offline), 'clip' (AVDC: openai/clip-vit-base-patch32; needs the Hub or a
+            local copy) or 'hashed' (tests). text_model: the CLIP model id or path (None: the default).
+        prompt_map: instruction -> text the model was trained on (AVDC's Meta-World model knows 'door open', not
+            LeRobot's 'Open a door with a revolving joint'); instructions not in it are used as they are.
+        cond_range: the current frame fed in [0, 1] ('unit', AVDC) or [-1, 1] ('symmetric').
+        flow_scale: pixels per unit of the flow variant's diffusion targets (the reference divides flow by 128).
+        flow_backend, flow_options: optical flow (`correspondence.flow.make_flow_estimator`): 'dis' (default),
+            'farneback', 'raft' (needs flow_options {"weights": PATH}); flow_options are passed to the backend.
+        fit_solver: rigid-fit preset (`correspondence.rigid.SOLVER_PRESETS`); num_points: object points (500).
+        grasp_mode: 'grasp', 'push', or None to decide from the first plan (vertical motion > 0.1 m: grasp).
+        lr, betas, grad_clip_norm: Adam 1e-4, (0.9, 0.99), gradient norm clipped at 1.0 (paper).
+        ema_decay, ema_update_every: EMA of the U-Net, 0.999 every 10 steps (paper); sampling uses the EMA weights.
+        sampling_steps: denoising steps when acting; the training steps (100, the paper's Meta-World runs) mean
+            ancestral DDPM, fewer mean DDIM (the paper's 10-step DDIM reached 37.5 % instead of 43.1 %).
+        guidance: classifier-free guidance weight (0 = off, the paper's Meta-World runs).
+        replan: replan when the hand moved < 1 mm on 15 steps (paper); False gives AVDC (No Replan).
+        max_replans: plans after the first (paper: 5).
+        action_dim: the action the policy outputs (Meta-World: dx, dy, dz, gripper), declared when the dataset has
+            no action.
+        save_plans: directory; every plan made while acting writes its pictures there (imagined video as GIF,
+            flow, tracked points, projected subgoals) and a line of timings to plans.jsonl.
+        id_hidden_dim: width of the inverse-dynamics head's MLP (ID variant).
+    Training batch size (paper: 16) and steps (60k) are the train config's (`configs/policy/avdc_metaworld.json`).
+    """
+
+    camera: str | None = None
+    resolution: tuple[int, int] = (128, 128)
+    center_crop: tuple[int, int] | None = None
+    num_frames: int = 8
+    frame_stride: int | None = None
+    pad_frames: PadFrames = "hold"
+    variant: Variant = "video"
+    unet: VideoUNetConfig = field(default_factory=VideoUNetConfig.avdc_metaworld)
+    diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+    text_encoder: TextEncoderName = "minilm"
+    text_model: str | None = None
+    prompt_map: dict[str, str] = field(default_factory=dict)
+    cond_range: CondRange = "unit"
+    flow_scale: float = 128.0
+    flow_backend: str = "dis"
+    flow_options: dict[str, Any] = field(default_factory=dict)
+    fit_solver: str = "prior"
+    num_points: int = 500
+    grasp_mode: str | None = None
+    lr: float = 1e-4
+    betas: tuple[float, float] = (0.9, 0.99)
+    grad_clip_norm: float = 1.0
+    ema_decay: float = 0.999
+    ema_update_every: int = 10
+    sampling_steps: int = 100
+    guidance: float = 0.0
+    replan: bool = True
+    max_replans: int = 5
+    action_dim: int = 4
+    save_plans: str | None = None
+    id_hidden_dim: int = 256
+
+    normalization_mapping: dict[str, NormalizationMode] = field(
+        default_factory=lambda: {
+            "VISUAL": NormalizationMode.IDENTITY,
+            "STATE": NormalizationMode.IDENTITY,
+            "ACTION": NormalizationMode.IDENTITY,
+        }
+    )
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.resolution = tuple(self.resolution)
+        self.betas = tuple(self.betas)
+        if self.center_crop is not None:
+            self.center_crop = tuple(self.center_crop)
+        for name, kind in (("variant", Variant), ("pad_frames", PadFrames), ("text_encoder", TextEncoderName)):
+            if getattr(self, name) not in get_args(kind):
+                raise ValueError(f"`policy.{name}` must be one of {get_args(kind)}, got {getattr(self, name)!r}")
+        if self.num_frames < 2:
+            raise ValueError(f"`policy.num_frames` counts the current frame and the imagined ones: >= 2, got {self.num_frames}")
+        if self.frame_stride is not None and self.frame_stride < 1:
+            raise ValueError(f"`policy.frame_stride` must be >= 1 (or None to derive it), got {self.frame_stride}")
+        # The U-Net's shape follows from the policy's fields.
+        self.unet.num_frames = self.num_frames - 1
+        self.unet.in_channels = FLOW_CHANNELS if self.variant == "flow" else VIDEO_CHANNELS
+        self.unet.cond_channels = VIDEO_CHANNELS
+        self.unet.out_channels = None
+        if self.text_encoder in TEXT_WIDTHS and self.text_model is None:
+            self.unet.cond_dim = TEXT_WIDTHS[self.text_encoder]
+        self.unet.__post_init__()
+        factor = self.unet.downsample_factor
+        if len(self.resolution) != 2 or any(s < 1 or s % factor for s in self.resolution):
+            raise ValueError(
+                f"`policy.resolution` {self.resolution} must be (H, W) with both divisible by the U-Net's "
+                f"downsampling 2 ** (len(unet.channel_mult) - 1) = {factor}"
+            )
+        if not 1 <= self.sampling_steps <= self.diffusion.num_train_timesteps:
+            raise ValueError(
+                f"`policy.sampling_steps` must be in [1, diffusion.num_train_timesteps="
+                f"{self.diffusion.num_train_timesteps}], got {self.sampling_steps}"
+            )
+        if self.guidance < 0:
+            raise ValueError(f"`policy.guidance` must be >= 0 (0 = no guidance), got {self.guidance}")
+        if self.max_replans < 0:
+            raise ValueError(f"`policy.max_replans` must be >= 0, got {self.max_replans}")
+        if self.flow_scale <= 0:
+            raise ValueError(f"`policy.flow_scale` must be positive (pixels), got {self.flow_scale}")
+        if self.grasp_mode not in (None, "grasp", "push"):
+            raise ValueError(f"`policy.grasp_mode` must be 'grasp', 'push' or None, got {self.grasp_mode!r}")
+
+    # ---- what the dataset must give -------------------------------------------------------------------------
+
+    @property
+    def sampler(self) -> str:
+        """'ddpm' when acting runs every training step, 'ddim' below (the reference's rule)."""
+        return "ddpm" if self.sampling_steps == self.diffusion.num_train_timesteps else "ddim"
+
+    @property
+    def clip_offsets(self) -> list[int]:
+        """Frame offsets of a clip: the current frame and `num_frames - 1` more, `frame_stride` apart."""
+        if self.frame_stride is None:
+            raise ValueError("`policy.frame_stride` is not set yet: it is derived from the training dataset")
+        return [k * self.frame_stride for k in range(self.num_frames)]
+
+    @property
+    def observation_delta_indices(self) -> list[int] | None:
+        """Used by LeRobot only when the plugin's per-key hook (`delta_timestamps`) is not installed."""
+        return self.clip_offsets if self.frame_stride is not None else None
+
+    @property
+    def action_delta_indices(self) -> list[int] | None:
+        return [0] if self.variant == "inverse_dynamics" else None
+
+    @property
+    def reward_delta_indices(self) -> None:
+        return None
+
+    def delta_timestamps(self, ds_meta: Any) -> dict[str, list[float]] | None:
+        """Per-key delta timestamps for LeRobot's dataset (see `policies.delta_timestamps`): the clip offsets for
+        every camera video, nothing for depth, masks and state (decoded at the current frame only, never used),
+        and the current action for the ID variant. Derives `frame_stride` from the episode lengths when unset."""
+        if self.frame_stride is None:
+            self.frame_stride = stride_for_episodes(episode_lengths(ds_meta), self.num_frames)
+            log.info("avdc: frame_stride derived from the dataset's episode lengths: %d", self.frame_stride)
+        out = {key: [o / ds_meta.fps for o in self.clip_offsets] for key in image_keys(ds_meta.features)}
+        if self.variant == "inverse_dynamics" and ACTION in ds_meta.features:
+            out[ACTION] = [0.0]
+        return out or None
+
+    def validate_features(self) -> None:
+        """Pick the acting camera, keep only its image in `input_features`, declare the action output."""
+        keys = image_keys(self.input_features)
+        if not keys:
+            raise ValueError(
+                "avdc needs a camera: no `observation.images.<camera>` feature among the inputs "
+                f"{sorted(self.input_features)}. Train on a dataset with a camera video (videoglue-convert-videos, "
+                "videoglue-metaworld-demos) or rename the dataset's camera key."
+            )
+        if self.camera is None:
+            self.camera = camera_of_image_key(keys[0])
+            if len(keys) > 1:
+                log.info("avdc: cameras %s; acting with %s (set --policy.camera to choose)", keys, self.camera)
+        image_key = camera_keys(self.camera).image
+        feature = self.input_features.get(image_key) or self.input_features[keys[0]]
+        if feature.shape[0] != VIDEO_CHANNELS:
+            raise ValueError(f"avdc needs RGB frames: {image_key} has shape {feature.shape}")
+        self.input_features = {image_key: PolicyFeature(FeatureType.VISUAL, tuple(feature.shape))}
+        action = self.output_features.get(ACTION) if self.output_features else None
+        if action is None:
+            if self.variant == "inverse_dynamics":
+                raise ValueError(
+                    "the inverse-dynamics variant trains its head on actions, but the dataset has no `action`; "
+                    "train it on action-labelled episodes (e.g. videoglue-metaworld-demos)"
+                )
+            self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
+        elif tuple(action.shape) != (self.action_dim,):
+            raise ValueError(f"avdc outputs {self.action_dim}-D actions (`policy.action_dim`), the data has {action.shape}")
+
+    def get_optimizer_preset(self) -> AdamConfig:
+        return AdamConfig(lr=self.lr, betas=self.betas, weight_decay=0.0, grad_clip_norm=self.grad_clip_norm)
+
+    def get_scheduler_preset(self) -> None:
+        return None
+
+
+def image_keys(features: dict) -> list[str]:
+    """The camera image keys `observation.images.<cam>` of a feature dict, sorted (depth and masks excluded)."""
+    return sorted(k for k in features if k.startswith(IMAGE_PREFIX) and not k.endswith("_is_pad"))
+
+
+def episode_lengths(ds_meta: Any) -> list[int]:
+    """Frames per episode of a LeRobot dataset's metadata."""
+    episodes = ds_meta.episodes
+    return [int(b) - int(a) for a, b in zip(episodes["dataset_from_index"], episodes["dataset_to_index"], strict=True)]
+
+
+def stride_for_episodes(lengths: list[int], num_frames: int) -> int:
+    """The frame stride that spreads a clip of `num_frames` over a median episode: ceil((median - 1) / (T - 1))."""
+    if not lengths:
+        raise ValueError("cannot derive `policy.frame_stride`: the dataset has no episodes")
+    return max(1, math.ceil((statistics.median(lengths) - 1) / (num_frames - 1)))

@@ -1,0 +1,304 @@
+"""The `avdc` policy: LeRobot glue around AVDC's method.
+
+`AVDCModel` holds the method's learned parts: the video (or flow) generator, its EMA and, for the ID variant, the
+inverse-dynamics head. `AVDCPolicy` feeds it LeRobot batches: in training, clips of `num_frames` frames of every
+camera (the diffusion loss; never `action`, except for the ID head); when acting, one batched sampler call for every
+env that needs a plan, then the correspondence pipeline (`lerobot_videoglue.correspondence`: flow, object motion,
+3-D subgoals) and one grasp/push controller per env, which asks for a replan when the hand stalls.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from einops import rearrange
+from lerobot.policies.pretrained import PreTrainedPolicy
+from lerobot.utils.constants import OBS_STATE
+from torch import Tensor, nn
+
+from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
+from lerobot_videoglue.correspondence.flow import FlowEstimator, make_flow_estimator
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.rigid import solver_options
+from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.models.diffusion import EMA
+from lerobot_videoglue.models.text import LazyTextEncoder
+from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
+from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig, image_keys
+from lerobot_videoglue.policies.avdc.frames import (
+    center_crop,
+    crop_box,
+    crop_camera_matrix,
+    to_resolution,
+    to_uint8_video,
+)
+
+log = logging.getLogger(__name__)
+
+
+class AVDCModel(nn.Module):
+    """The learned parts: `generator` (U-Net + diffusion + frozen text encoder), `ema` (the U-Net's EMA copy, used
+    for sampling)."""
+
+    def __init__(self, config: AVDCConfig):
+        super().__init__()
+        self.config = config
+        text_options: dict[str, Any] = {}
+        if config.text_encoder == "hashed":
+            text_options["dim"] = config.unet.cond_dim
+        elif config.text_encoder == "clip" and config.text_model is not None:
+            text_options["model_name"] = config.text_model
+        text = LazyTextEncoder(config.text_encoder, config.unet.cond_dim, **text_options)
+        self.generator = VideoGenerator(config.unet, config.diffusion, text, config.cond_range)
+        self.ema = EMA(self.generator.unet, decay=config.ema_decay, update_every=config.ema_update_every)
+
+    def prompts(self, tasks: list[str]) -> list[str]:
+        """The texts the model is conditioned on: each instruction, or its `prompt_map` replacement."""
+        return [self.config.prompt_map.get(t, t) for t in tasks]
+
+    def loss(self, current: Tensor, target: Tensor, tasks: list[str], mask: Tensor | None = None) -> Tensor:
+        """Diffusion loss. current (N, 3, h, w) in [0, 1]; target (N, C, T-1, h, w) in diffusion space."""
+        return self.generator.loss(current, target, self.prompts(tasks), mask=mask)
+
+    @torch.no_grad()
+    def imagine(self, current: Tensor, tasks: list[str]) -> Tensor:
+        """The EMA model's future for N rows in one sampler call: video (N, 3, T-1, h, w) in [0, 1], or for the
+        flow variant flows (N, 2, T-1, h, w) in pixels of the model's resolution."""
+        c = self.config
+        out = self.generator.sample(
+            current, self.prompts(tasks), sampler=c.sampler, steps=c.sampling_steps,
+            guidance_weight=c.guidance or None, denoiser=self.ema.model,
+        )
+        return out * c.flow_scale if c.variant == "flow" else from_diffusion_space(out)
+
+
+@dataclass
+class _EnvState:
+    """What one env of the batch carries between steps: its controller and how many plans it asked for."""
+
+    controller: AVDCController | None = None
+    plans: int = 0
+    failed_plans: int = 0
+
+
+@dataclass
+class _Observation:
+    """One env's observation for planning, cropped like the frames: image (3, H, W) in [0, 1], depth (H, W) metres,
+    mask (H, W) bool, camera matrix (3, 4) of that image, hand (3,) metres."""
+
+    image: Tensor
+    depth: np.ndarray
+    mask: np.ndarray
+    camera_matrix: np.ndarray
+    hand: np.ndarray
+    task: str
+
+
+@dataclass
+class _PlanLog:
+    """Timings (seconds) and outcome of plans, written to `save_plans`/plans.jsonl."""
+
+    directory: Path | None
+    count: int = 0
+    records: list[dict[str, Any]] = field(default_factory=list)
+
+    def add(self, record: dict[str, Any]) -> int:
+        self.count += 1
+        record = {"plan": self.count, **record}
+        self.records.append(record)
+        if self.directory is not None:
+            self.directory.mkdir(parents=True, exist_ok=True)
+            with (self.directory / "plans.jsonl").open("a") as f:
+                f.write(json.dumps(record) + "\n")
+        return self.count
+
+
+class AVDCPolicy(PreTrainedPolicy):
+    """AVDC in LeRobot's factory (`--policy.type=avdc`); see `AVDCConfig` for what it reads and its fields."""
+
+    config_class = AVDCConfig
+    name = "avdc"
+
+    def __init__(self, config: AVDCConfig, dataset_stats: Any = None, dataset_meta: Any = None, **kwargs: Any):
+        super().__init__(config)
+        config.validate_features()
+        self.config = config
+        self.model = AVDCModel(config)
+        self._flow: FlowEstimator | None = None
+        self.plan_log = _PlanLog(Path(config.save_plans) if config.save_plans else None)
+        self._envs: list[_EnvState] = []
+
+    # ---- training ---------------------------------------------------------------------------------------
+
+    def get_optim_params(self) -> list[nn.Parameter]:
+        """The trainable parameters (the EMA copy is frozen and updated in `update`)."""
+        return [p for p in self.parameters() if p.requires_grad]
+
+    def update(self) -> None:
+        """Called by lerobot-train after every optimiser step: advance the EMA."""
+        self.model.ema.update(self.model.generator.unet)
+
+    @property
+    def flow(self) -> FlowEstimator:
+        if self._flow is None:
+            self._flow = make_flow_estimator(self.config.flow_backend, **self.config.flow_options)
+        return self._flow
+
+    def clips(self, batch: dict[str, Any]) -> tuple[Tensor, Tensor, list[str]]:
+        """Every camera's clip as its own sample: frames (N, T, 3, h, w) in [0, 1] at the model's resolution,
+        is_pad (N, T) bool, and the N instructions."""
+        c = self.config
+        keys = [k for k in image_keys(batch) if isinstance(batch[k], Tensor) and batch[k].ndim == 5]
+        if not keys:
+            raise ValueError(
+                "avdc's forward needs clips (B, T, 3, H, W) of a camera: train it with lerobot-train, which reads "
+                f"the frames its config asks for; the batch has {sorted(k for k in batch if k.startswith('obs'))}"
+            )
+        frames = torch.cat([batch[k] for k in keys])
+        if frames.shape[1] != c.num_frames:
+            raise ValueError(f"clips have {frames.shape[1]} frames, `policy.num_frames` is {c.num_frames}")
+        is_pad = torch.cat([
+            batch.get(f"{k}_is_pad", torch.zeros(frames.shape[:2], dtype=torch.bool)) for k in keys
+        ]).to(frames.device)
+        tasks = list(batch["task"]) * len(keys)
+        return to_resolution(frames, c.center_crop, c.resolution), is_pad, tasks
+
+    def flow_targets(self, frames: Tensor) -> Tensor:
+        """Flow between consecutive frames (N, T, 3, h, w) by the flow backend -> (N, 2, T-1, h, w) pixels."""
+        flows = [torch.from_numpy(self.flow(to_uint8_video(clip))) for clip in frames]
+        return rearrange(torch.stack(flows), "n t h w c -> n c t h w").to(frames.device)
+
+    def forward(self, batch: dict[str, Any]) -> tuple[Tensor, dict[str, float]]:
+        """The diffusion loss on every camera's clip (the video, or for the flow variant the flows computed from
+        the frames, scaled by 1 / `flow_scale`). `action` is never read."""
+        frames, is_pad, tasks = self.clips(batch)
+        current = frames[:, 0]
+        if self.config.variant == "flow":
+            target = self.flow_targets(frames) / self.config.flow_scale
+        else:
+            target = to_diffusion_space(rearrange(frames[:, 1:], "n t c h w -> n c t h w"))
+        mask = None
+        if self.config.pad_frames == "mask":
+            mask = rearrange((~is_pad[:, 1:]).float(), "n t -> n 1 t 1 1")
+        loss = self.model.loss(current, target, tasks, mask)
+        return loss, {f"{self.config.variant}_loss": loss.item(), "padded_frames": is_pad[:, 1:].float().mean().item()}
+
+    # ---- acting -------------------------------------------------------------------------------------------
+
+    def reset(self) -> None:
+        """Forget every env's plan and controller (LeRobot calls this before each batch of rollouts)."""
+        self._envs = []
+
+    def predict_action_chunk(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
+        """One step of every env's controller as a chunk of length 1: (B, 1, action_dim)."""
+        return self.select_action(batch)[:, None]
+
+    @torch.no_grad()
+    def select_action(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
+        """(B, action_dim) actions: each env's controller follows its plan; envs without one (the first step) or
+        whose controller asks for a replan get a new plan from one batched sampler call."""
+        observations = self._observations(batch)
+        if len(self._envs) != len(observations):
+            self._envs = [_EnvState() for _ in observations]
+        actions: list[np.ndarray | None] = [None] * len(observations)
+        need: list[int] = []
+        for i, (env, obs) in enumerate(zip(self._envs, observations, strict=True)):
+            if env.controller is None:
+                if env.plans < self._plan_budget:
+                    need.append(i)
+                else:  # every plan failed (the object was never found): hold still
+                    actions[i] = np.zeros(self.config.action_dim, np.float32)
+                continue
+            out = env.controller.step(obs.hand)
+            if out.replan_due:
+                need.append(i)
+            else:
+                actions[i] = out.action
+        if need:
+            for i, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
+                actions[i] = self._take_plan(self._envs[i], plan, observations[i].hand)
+        return torch.from_numpy(np.stack(actions)).to(batch[self._image_key].device)
+
+    @property
+    def _plan_budget(self) -> int:
+        """Plans an env may ask for: the first and `max_replans` more (only the first without replanning)."""
+        return 1 + (self.config.max_replans if self.config.replan else 0)
+
+    @property
+    def _image_key(self) -> str:
+        return camera_keys(self.config.camera).image
+
+    def _observations(self, batch: dict[str, Any]) -> list[_Observation]:
+        """Per-env observations from a LeRobot batch; a missing key raises a KeyError naming it."""
+        keys = camera_keys(self.config.camera)
+        wanted = [keys.image, *keys.geometry, OBS_STATE]
+        missing = [k for k in wanted if k not in batch]
+        if missing:
+            raise KeyError(
+                f"avdc acts from {wanted} but the observation lacks {missing}. Evaluate on an env that provides "
+                f"them for camera {self.config.camera!r} (--env.type=metaworld_rgbd --env.camera={self.config.camera}),"
+                " or map the env's keys with --rename_map."
+            )
+        image = batch[keys.image]
+        top, left, _, _ = crop_box(image.shape[-2], image.shape[-1], self.config.center_crop)
+        images = center_crop(image, self.config.center_crop)
+        depth = center_crop(batch[keys.depth], self.config.center_crop).float().cpu().numpy()
+        mask = center_crop(batch[keys.object_mask], self.config.center_crop).float().cpu().numpy() > 0.5
+        matrices = batch[keys.camera_matrix].double().cpu().numpy()
+        hands = batch[OBS_STATE][:, :3].double().cpu().numpy()
+        tasks = list(batch.get("task") or [""] * image.shape[0])
+        return [
+            _Observation(images[i], depth[i].reshape(depth.shape[-2:]), mask[i].reshape(mask.shape[-2:]),
+                         crop_camera_matrix(matrices[i], top, left), hands[i], tasks[i])
+            for i in range(image.shape[0])
+        ]
+
+    def _plan(self, observations: list[_Observation], rows: list[int]) -> list[ObjectPlan | None]:
+        """New plans for the given envs: one batched sampler call, then the correspondence pipeline per env.
+        A plan that cannot be made (no object pixels in the mask) is None."""
+        c = self.config
+        current = to_resolution(torch.stack([o.image for o in observations]), None, c.resolution)
+        start = time.perf_counter()
+        future = self.model.imagine(current, [o.task for o in observations])
+        sample_s = (time.perf_counter() - start) / len(observations)
+        plans: list[ObjectPlan | None] = []
+        for obs, row, now, imagined in zip(observations, rows, current, future, strict=True):
+            seed = int(torch.randint(0, 2**31 - 1, ()))
+            frames = to_uint8_video(now[None]) if c.variant == "flow" else to_uint8_video(
+                torch.cat([now[None], rearrange(imagined, "c t h w -> t c h w")]))
+            flow = rearrange(imagined, "c t h w -> t h w c").cpu().numpy() if c.variant == "flow" else self.flow
+            record: dict[str, Any] = {"row": row, "task": obs.task, "sample_s": round(sample_s, 4)}
+            try:
+                plan = plan_object_motion(frames, obs.depth, obs.mask, obs.camera_matrix, flow,
+                                          num_points=c.num_points, fit=solver_options(c.fit_solver), rng=seed)
+            except ValueError as err:  # the object is not visible: no points to track
+                plans.append(None)
+                self.plan_log.add({**record, "failed": str(err)})
+                continue
+            plans.append(plan)
+            timing = plan.timing.as_dict()
+            self.plan_log.add({**record, **timing, "plan_total_s": round(sample_s + timing["total_s"], 4),
+                               "lost_at": plan.lost_at, "displacement_m": round(plan.displacement_m, 4)})
+        return plans
+
+    def _take_plan(self, env: _EnvState, plan: ObjectPlan | None, hand: np.ndarray) -> np.ndarray:
+        """Give an env its new plan and return this step's action; an env that never got a plan holds still."""
+        c = self.config
+        env.plans += 1
+        if plan is None:
+            env.failed_plans += 1
+        if env.controller is None:
+            if plan is None:
+                return np.zeros(c.action_dim, np.float32)
+            thresholds = ControllerThresholds(max_replans=self._plan_budget - env.plans)
+            env.controller = AVDCController(thresholds, mode=c.grasp_mode)
+            env.controller.set_plan(plan)
+            return env.controller.step(hand).action
+        return env.controller.replan(plan, hand).action
