@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import logging
 import time
+from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -134,6 +135,7 @@ class AVDCPolicy(PreTrainedPolicy):
         self._flow: FlowEstimator | None = None
         self.plan_log = _PlanLog(Path(config.save_plans) if config.save_plans else None)
         self._envs: list[_EnvState] = []
+        self._recent_losses: deque[float] = deque(maxlen=100)  # for the model card
 
     # ---- training ---------------------------------------------------------------------------------------
 
@@ -188,7 +190,16 @@ class AVDCPolicy(PreTrainedPolicy):
         if self.config.pad_frames == "mask":
             mask = rearrange((~is_pad[:, 1:]).float(), "n t -> n 1 t 1 1")
         loss = self.model.loss(current, target, tasks, mask)
+        self._recent_losses.append(loss.item())
         return loss, {f"{self.config.variant}_loss": loss.item(), "padded_frames": is_pad[:, 1:].float().mean().item()}
+
+    def generate_model_card(self, dataset_repo_id: str, model_type: str, license: str | None,
+                            tags: list[str] | None, cfg: Any = None, dataset_meta: Any = None) -> Any:
+        """LeRobot's model card plus what AVDC is, what it was trained on and the training numbers measured."""
+        card = super().generate_model_card(dataset_repo_id, model_type, license, tags, cfg=cfg,
+                                           dataset_meta=dataset_meta)
+        card.text += model_card_section(self, dataset_repo_id, cfg, dataset_meta)
+        return card
 
     # ---- acting -------------------------------------------------------------------------------------------
 
@@ -302,3 +313,55 @@ class AVDCPolicy(PreTrainedPolicy):
             env.controller.set_plan(plan)
             return env.controller.step(hand).action
         return env.controller.replan(plan, hand).action
+
+
+VARIANT_NAMES = {
+    "video": "AVDC: imagined video, then optical flow between its frames",
+    "flow": "AVDC (Flow): the flow fields are generated directly",
+    "inverse_dynamics": "AVDC (ID): an inverse-dynamics head acts on the imagined video",
+}
+CARD_TEMPLATE = """
+## AVDC
+
+Actions from Video Dense Correspondences (Ko et al., ICLR 2024, arXiv:2310.08576), in LeRobot through the
+`lerobot_policy_videoglue` plugin: a text-conditioned video diffusion model trained on actionless videos imagines
+the task from the current frame; optical flow between the imagined frames, the current depth and the object mask
+give the object's rigid motion, and a grasp/push controller follows its 3-D path, replanning when the arm stalls.
+
+- Variant: {variant}.
+- Data: {data}; {actions}.
+- Video model: {frames} frames ({imagined} imagined) at {height}x{width}, frame stride {stride}, {params:.2f} M
+  parameters, text encoder `{text}`, {steps} diffusion steps ({schedule} schedule, {objective}-prediction).
+- Acting: {sampler}-{sampling_steps}, flow `{flow}`, rigid fit `{fit}`, {replanning}.
+{measured}
+Evaluate:
+```bash
+lerobot-eval --policy.path=<this repo> --env.type=metaworld_rgbd --env.image_size={height} --env.camera={camera}
+```
+"""
+
+
+def model_card_section(policy: AVDCPolicy, dataset_repo_id: str, cfg: Any, dataset_meta: Any) -> str:
+    """Markdown describing the method, the data, the configuration and the measured training loss."""
+    c = policy.config
+    data = f"`{dataset_repo_id}`"
+    if dataset_meta is not None:
+        data += f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at {dataset_meta.fps} fps)"
+    measured = []
+    if cfg is not None:
+        measured.append(f"- Training: {cfg.steps} steps, batch size {cfg.batch_size}.")
+    if policy._recent_losses:
+        recent = list(policy._recent_losses)
+        measured.append(f"- Measured: final training loss {sum(recent) / len(recent):.4f} (mean of the last "
+                        f"{len(recent)} steps).")
+    return CARD_TEMPLATE.format(
+        variant=VARIANT_NAMES[c.variant], data=data,
+        actions="its actions train the ID head" if c.variant == "inverse_dynamics" else "trained without actions",
+        frames=c.num_frames, imagined=c.num_frames - 1, height=c.resolution[0], width=c.resolution[1],
+        stride=c.frame_stride, params=sum(p.numel() for p in policy.model.generator.parameters()) / 1e6,
+        text=c.text_encoder, steps=c.diffusion.num_train_timesteps, schedule=c.diffusion.schedule,
+        objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,
+        flow=c.flow_backend, fit=c.fit_solver,
+        replanning=f"replanning up to {c.max_replans} times" if c.replan else "no replanning",
+        measured="\n".join(measured) + ("\n" if measured else ""), camera=c.camera,
+    )

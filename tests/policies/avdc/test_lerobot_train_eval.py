@@ -1,0 +1,104 @@
+"""`avdc` through LeRobot's own scripts: lerobot-train on an actionless dataset (with the Hub push mocked), the
+Flow variant, then lerobot-eval of the checkpoint on metaworld_rgbd."""
+
+import json
+import shutil
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import huggingface_hub
+import pytest
+from huggingface_hub.repocard import RepoCard
+
+REPO = Path(__file__).resolve().parents[3]
+TINY = REPO / "configs" / "policy" / "avdc_tiny.json"
+# The tiny CPU config, smaller still for a test: a few-second run of LeRobot's real training loop.
+FAST = ["--steps=2", "--batch_size=2", "--num_workers=0", "--save_freq=2", "--log_freq=1",
+        "--policy.text_encoder=hashed", "--policy.resolution=[32,32]"]
+
+
+def run_script(monkeypatch: pytest.MonkeyPatch, module: str, args: list[str]) -> None:
+    """Run a LeRobot console script's `main()` in this process with `args` as its command line."""
+    import importlib
+
+    monkeypatch.setattr(sys, "argv", [module, *args])
+    importlib.import_module(f"lerobot.scripts.{module}").main()
+
+
+@pytest.fixture
+def hub_uploads(monkeypatch: pytest.MonkeyPatch) -> list[dict]:
+    """HfApi's repo creation and uploads replaced by a recorder (the reference's recipe: patch the class)."""
+    uploads: list[dict] = []
+
+    def create_repo(self, repo_id, **kwargs):
+        return SimpleNamespace(repo_id=repo_id)
+
+    def upload_folder(self, repo_id, folder_path, allow_patterns=None, **kwargs):
+        files = {p.relative_to(folder_path).as_posix(): p.read_bytes() for p in Path(folder_path).rglob("*")
+                 if p.is_file()}
+        uploads.append({"repo_id": repo_id, "files": files, "allow_patterns": allow_patterns})
+        return SimpleNamespace(repo_url=SimpleNamespace(url=f"https://huggingface.co/{repo_id}"), oid="0")
+
+    monkeypatch.setattr(huggingface_hub.HfApi, "create_repo", create_repo)
+    monkeypatch.setattr(huggingface_hub.HfApi, "upload_folder", upload_folder)
+    monkeypatch.setattr(RepoCard, "validate", lambda self, repo_type=None: None)
+    return uploads
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory, actionless_dataset) -> dict:
+    """Shared state of the module's runs (the first test trains, the last evaluates its checkpoint)."""
+    return {"out": tmp_path_factory.mktemp("train") / "out"}
+
+
+def test_lerobot_train_on_actionless_data_checkpoints_and_pushes(monkeypatch, hub_uploads, actionless_dataset,
+                                                                  trained):
+    out = trained["out"]
+    run_script(monkeypatch, "lerobot_train", [
+        f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
+        f"--output_dir={out}", *FAST, "--policy.push_to_hub=true", "--policy.repo_id=user/avdc-tiny",
+    ])
+    model = out / "checkpoints" / "last" / "pretrained_model"
+    config = json.loads((model / "config.json").read_text())
+    # No action in the data: the policy declared its own 4-D output, and derived the stride from the episodes.
+    assert config["output_features"] == {"action": {"type": "ACTION", "shape": [4]}}
+    assert config["input_features"] == {"observation.images.corner2": {"type": "VISUAL", "shape": [3, 64, 64]}}
+    assert config["frame_stride"] == 4  # ceil((24 - 1) / 7)
+    assert config["unet"]["attention_norm"] == "frame"
+    assert [u["repo_id"] for u in hub_uploads] == ["user/avdc-tiny"] * 3
+    assert set(hub_uploads[0]["files"]) == {"README.md", "config.json", "model.safetensors", "train_config.json"}
+    assert set(hub_uploads[1]["files"]) == {"policy_preprocessor.json",
+                                           "policy_preprocessor_step_3_normalizer_processor.safetensors"}
+    assert set(hub_uploads[2]["files"]) == {"policy_postprocessor.json",
+                                           "policy_postprocessor_step_0_unnormalizer_processor.safetensors"}
+    card = hub_uploads[0]["files"]["README.md"].decode()
+    assert "Actions from Video Dense Correspondences" in card and "local/clips" in card
+    assert "frame stride 4" in card and "final training loss" in card
+
+
+def test_flow_variant_trains_on_flow_from_the_dataset_frames(monkeypatch, actionless_dataset, tmp_path):
+    out = tmp_path / "flow"
+    run_script(monkeypatch, "lerobot_train", [
+        f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
+        f"--output_dir={out}", *FAST, "--policy.variant=flow",
+    ])
+    config = json.loads((out / "checkpoints" / "last" / "pretrained_model" / "config.json").read_text())
+    assert config["variant"] == "flow" and config["unet"]["in_channels"] == 2
+
+
+def test_lerobot_eval_runs_the_trained_checkpoint_on_metaworld_rgbd(monkeypatch, trained, tmp_path):
+    model = trained["out"] / "checkpoints" / "last" / "pretrained_model"
+    if not model.exists():
+        pytest.skip("needs the checkpoint of test_lerobot_train_on_actionless_data_checkpoints_and_pushes")
+    plans = tmp_path / "plans"
+    run_script(monkeypatch, "lerobot_eval", [
+        f"--policy.path={model}", "--env.type=metaworld_rgbd", "--env.image_size=64", "--env.task=button-press-v3",
+        "--env.episode_length=6", "--eval.n_episodes=1", "--eval.batch_size=1", "--policy.sampling_steps=2",
+        f"--policy.save_plans={plans}", f"--output_dir={tmp_path / 'eval'}",
+    ])
+    info = json.loads((tmp_path / "eval" / "eval_info.json").read_text())
+    assert info["overall"]["n_episodes"] == 1
+    records = [json.loads(line) for line in (plans / "plans.jsonl").read_text().splitlines()]
+    assert records and records[0]["task"] == "Press a button" and records[0]["sample_s"] > 0
+    shutil.rmtree(trained["out"])
