@@ -1,0 +1,193 @@
+"""AVDC policy behaviour without LeRobot's scripts: what training reads, the per-env planning and replanning when
+acting, errors that name the missing key, save/load, and the per-key delta timestamps."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import torch
+from conftest import CAMERA, SIZE, clip_frames
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.datasets import factory
+from lerobot.policies.act.configuration_act import ACTConfig
+
+from lerobot_videoglue.camera import projection_matrix
+from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.models.video_unet import VideoUNetConfig
+from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig, stride_for_episodes
+from lerobot_videoglue.policies.avdc.modeling_avdc import AVDCPolicy
+
+KEYS = camera_keys(CAMERA)
+
+
+def tiny_config(**overrides) -> AVDCConfig:
+    settings = {
+        "device": "cpu", "text_encoder": "hashed", "resolution": (32, 32), "frame_stride": 4, "sampling_steps": 2,
+        "unet": VideoUNetConfig.tiny(attention_norm="frame"),
+        "input_features": {KEYS.image: PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE))},
+    }
+    return AVDCConfig(**(settings | overrides))
+
+
+class ActionlessBatch(dict):
+    """A training batch that fails the test if anything reads its `action`."""
+
+    def __getitem__(self, key):
+        if key == "action":
+            raise AssertionError("forward read batch['action']")
+        return super().__getitem__(key)
+
+    def get(self, key, default=None):
+        if key == "action":
+            raise AssertionError("forward read batch['action']")
+        return super().get(key, default)
+
+
+def training_batch(pad_from: int = 8) -> ActionlessBatch:
+    """Two clips of 8 frames (stride 4 of the sliding square), frames from `pad_from` on flagged as padding."""
+    clips = np.stack([clip_frames(32, seed)[::4] for seed in (0, 1)])
+    is_pad = torch.zeros(2, 8, dtype=torch.bool)
+    is_pad[:, pad_from:] = True
+    return ActionlessBatch({
+        KEYS.image: torch.from_numpy(clips).permute(0, 1, 4, 2, 3).float() / 255.0,
+        f"{KEYS.image}_is_pad": is_pad, "task": ["Press a button", "Press a button"], "action": None,
+    })
+
+
+def observation(batch_size: int = 2, hands: np.ndarray | None = None, mask: bool = True) -> dict:
+    """What metaworld_rgbd gives the policy: a camera 1.2 m above a flat table looking down, the square as the
+    object."""
+    proj = projection_matrix(np.array([0.0, 0.0, 1.2]), np.eye(3), 45.0, SIZE, SIZE)
+    object_mask = torch.zeros(batch_size, 1, SIZE, SIZE)
+    if mask:
+        object_mask[:, :, 20:36, 8:24] = 1.0
+    image = torch.from_numpy(clip_frames(1, 0)[0]).permute(2, 0, 1).float() / 255.0
+    hands = np.zeros((batch_size, 3)) if hands is None else hands
+    return {
+        KEYS.image: image.expand(batch_size, -1, -1, -1).clone(),
+        KEYS.depth: torch.full((batch_size, 1, SIZE, SIZE), 1.2),
+        KEYS.object_mask: object_mask,
+        KEYS.camera_matrix: torch.from_numpy(proj).float().expand(batch_size, -1, -1).clone(),
+        STATE_KEY: torch.cat([torch.from_numpy(hands).float(), torch.zeros(batch_size, 1)], dim=1),
+        "task": ["Press a button"] * batch_size,
+    }
+
+
+def record_imagine_calls(policy: AVDCPolicy) -> list[int]:
+    """Count the rows of every sampler call the policy makes."""
+    calls: list[int] = []
+    imagine = policy.model.imagine
+
+    def counting(current, tasks):
+        calls.append(len(tasks))
+        return imagine(current, tasks)
+
+    policy.model.imagine = counting
+    return calls
+
+
+def test_forward_trains_on_clips_without_reading_the_action() -> None:
+    policy = AVDCPolicy(tiny_config())
+    loss, info = policy.forward(training_batch())
+    loss.backward()
+    assert torch.isfinite(loss) and info["video_loss"] == pytest.approx(loss.item())
+    assert all(p.grad is not None for p in policy.model.generator.unet.parameters())
+
+
+@pytest.mark.parametrize(("pad_frames", "changes"), [("mask", False), ("hold", True)])
+def test_padded_frames_count_only_when_held(pad_frames: str, changes: bool) -> None:
+    policy = AVDCPolicy(tiny_config(pad_frames=pad_frames))
+    batch = training_batch(pad_from=5)
+    torch.manual_seed(1)
+    first, _ = policy.forward(batch)
+    altered = training_batch(pad_from=5)
+    altered[KEYS.image][:, 5:] = torch.rand_like(altered[KEYS.image][:, 5:])
+    torch.manual_seed(1)
+    second, _ = policy.forward(altered)
+    assert (abs(first.item() - second.item()) > 1e-6) == changes
+
+
+def test_flow_targets_are_the_frames_motion_in_model_pixels() -> None:
+    policy = AVDCPolicy(tiny_config(variant="flow"))
+    frames, _, _ = policy.clips(training_batch())
+    flows = policy.flow_targets(frames)  # (N, 2, 7, 32, 32), pixels at 32x32
+    assert flows.shape == (2, 2, 7, 32, 32)
+    # The square moves 4 pixels (one stride) per clip frame at 64x64: 2 pixels right at 32x32.
+    inside = flows[0, :, 0, 12:16, 6:10].reshape(2, -1).median(dim=1).values
+    assert inside[0].item() == pytest.approx(2.0, abs=0.3) and abs(inside[1].item()) < 0.3
+
+
+def test_missing_depth_mask_or_camera_matrix_names_the_key() -> None:
+    policy = AVDCPolicy(tiny_config())
+    for key in KEYS.geometry:
+        obs = observation()
+        del obs[key]
+        with pytest.raises(KeyError, match=key.replace(".", r"\.")):
+            policy.select_action(obs)
+
+
+def test_features_are_checked_and_the_action_is_declared() -> None:
+    config = tiny_config()
+    AVDCPolicy(config)
+    assert config.output_features["action"].shape == (4,) and config.camera == CAMERA
+    with pytest.raises(ValueError, match="avdc needs a camera"):
+        AVDCPolicy(tiny_config(input_features={STATE_KEY: PolicyFeature(FeatureType.STATE, (4,))}))
+    with pytest.raises(ValueError, match="divisible"):
+        tiny_config(resolution=(30, 32))
+
+
+def test_every_env_gets_a_plan_in_one_sampler_call_and_replans_on_its_own() -> None:
+    policy = AVDCPolicy(tiny_config())
+    calls = record_imagine_calls(policy)
+    hands = np.zeros((2, 3))
+    for step in range(20):
+        hands[1] = [0.01 * step, 0.0, 0.0]  # env 1 moves, env 0 is stuck
+        actions = policy.select_action(observation(hands=hands.copy()))
+        assert actions.shape == (2, 4) and actions.abs().max() <= 1.0
+    # Both envs planned together first; env 0 stalled for 15 steps and replanned alone.
+    assert calls == [2, 1]
+    assert [r["row"] for r in policy.plan_log.records] == [0, 1, 0]
+
+
+def test_without_replanning_an_env_keeps_its_first_plan() -> None:
+    policy = AVDCPolicy(tiny_config(replan=False))
+    calls = record_imagine_calls(policy)
+    for _ in range(20):
+        policy.select_action(observation(batch_size=1))
+    assert calls == [1]
+
+
+def test_an_env_that_never_sees_its_object_holds_still_within_its_plan_budget() -> None:
+    policy = AVDCPolicy(tiny_config(max_replans=2))
+    calls = record_imagine_calls(policy)
+    for _ in range(5):
+        actions = policy.select_action(observation(batch_size=1, mask=False))
+        assert torch.equal(actions, torch.zeros(1, 4))
+    assert calls == [1, 1, 1] and all("failed" in r for r in policy.plan_log.records)
+
+
+def test_saved_and_loaded_policy_gives_the_same_actions(tmp_path) -> None:
+    policy = AVDCPolicy(tiny_config())
+    policy.save_pretrained(tmp_path)
+    loaded = AVDCPolicy.from_pretrained(tmp_path)
+    actions = []
+    for p in (policy.eval(), loaded):
+        torch.manual_seed(3)
+        actions.append(torch.stack([p.select_action(observation(batch_size=1)) for _ in range(3)]))
+    assert torch.equal(actions[0], actions[1]) and actions[0].abs().sum() > 0
+
+
+def test_delta_timestamps_ask_for_the_camera_clips_only_and_derive_the_stride() -> None:
+    features = {KEYS.image: {}, "observation.images.corner3": {}, KEYS.depth: {}, KEYS.object_mask: {},
+                STATE_KEY: {}, "action": {}}
+    meta = SimpleNamespace(features=features, fps=80,
+                           episodes={"dataset_from_index": [0, 100, 180], "dataset_to_index": [100, 180, 330]})
+    config = tiny_config(frame_stride=None)
+    timestamps = factory.resolve_delta_timestamps(config, meta)  # LeRobot's name, routed to the config's hook
+    assert config.frame_stride == stride_for_episodes([100, 80, 150], 8) == 15  # ceil((median 100 - 1) / 7)
+    offsets = [k * 15 / 80 for k in range(8)]
+    assert timestamps == {KEYS.image: offsets, "observation.images.corner3": offsets}
+    assert tiny_config(variant="inverse_dynamics", frame_stride=15).delta_timestamps(meta)["action"] == [0.0]
+    # Other policies keep LeRobot's behaviour: every observation key gets the same list.
+    act = factory.resolve_delta_timestamps(ACTConfig(chunk_size=2, n_action_steps=2), meta)
+    assert set(act) == {"action"}
