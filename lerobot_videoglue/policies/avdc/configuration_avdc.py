@@ -77,7 +77,10 @@ class AVDCConfig(PreTrainedConfig):
         flow_backend, flow_options: optical flow (`correspondence.flow.make_flow_estimator`): 'dis' (default),
             'farneback', 'raft' (needs flow_options {"weights": PATH}); flow_options are passed to the backend.
         fit_solver: rigid-fit preset (`correspondence.rigid.SOLVER_PRESETS`); num_points: object points (500).
-        grasp_mode: 'grasp', 'push', or None to decide from the first plan (vertical motion > 0.1 m: grasp).
+        max_color_change: drop a tracked point whose colour changes by more than this (RGB distance; the gripper
+            covers it); None: no check (the reference).
+        grasp_mode: 'grasp', 'push', None to decide from the first plan (vertical motion > 0.1 m: grasp, the paper),
+            or 'table' for the reference's per-task table (Meta-World instructions only).
         lr, betas, grad_clip_norm: Adam 1e-4, (0.9, 0.99), gradient norm clipped at 1.0 (paper).
         ema_decay, ema_update_every: EMA of the U-Net, 0.999 every 10 steps (paper); sampling uses the EMA weights.
         sampling_steps: denoising steps when acting; the training steps (100, the paper's Meta-World runs) mean
@@ -111,6 +114,7 @@ class AVDCConfig(PreTrainedConfig):
     flow_options: dict[str, Any] = field(default_factory=dict)
     fit_solver: str = "prior"
     num_points: int = 500
+    max_color_change: float | None = None
     grasp_mode: str | None = None
     lr: float = 1e-4
     betas: tuple[float, float] = (0.9, 0.99)
@@ -171,8 +175,8 @@ class AVDCConfig(PreTrainedConfig):
             raise ValueError(f"`policy.max_replans` must be >= 0, got {self.max_replans}")
         if self.flow_scale <= 0:
             raise ValueError(f"`policy.flow_scale` must be positive (pixels), got {self.flow_scale}")
-        if self.grasp_mode not in (None, "grasp", "push"):
-            raise ValueError(f"`policy.grasp_mode` must be 'grasp', 'push' or None, got {self.grasp_mode!r}")
+        if self.grasp_mode not in (None, "grasp", "push", "table"):
+            raise ValueError(f"`policy.grasp_mode` must be 'grasp', 'push', 'table' or None, got {self.grasp_mode!r}")
 
     # ---- what the dataset must give -------------------------------------------------------------------------
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 import torch
 from einops import rearrange
@@ -29,6 +30,7 @@ from lerobot_videoglue.correspondence.flow import FlowEstimator, make_flow_estim
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
 from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, task_descriptions
 from lerobot_videoglue.models.diffusion import EMA
 from lerobot_videoglue.models.text import LazyTextEncoder
 from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
@@ -40,6 +42,7 @@ from lerobot_videoglue.policies.avdc.frames import (
     to_resolution,
     to_uint8_video,
 )
+from lerobot_videoglue.viz import draw_plan, flow_to_color, image_grid, plan_frames, save_animation, save_image
 
 log = logging.getLogger(__name__)
 
@@ -234,7 +237,7 @@ class AVDCPolicy(PreTrainedPolicy):
                 actions[i] = out.action
         if need:
             for i, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
-                actions[i] = self._take_plan(self._envs[i], plan, observations[i].hand)
+                actions[i] = self._take_plan(self._envs[i], plan, observations[i])
         return torch.from_numpy(np.stack(actions)).to(batch[self._image_key].device)
 
     @property
@@ -288,18 +291,30 @@ class AVDCPolicy(PreTrainedPolicy):
             record: dict[str, Any] = {"row": row, "task": obs.task, "sample_s": round(sample_s, 4)}
             try:
                 plan = plan_object_motion(frames, obs.depth, obs.mask, obs.camera_matrix, flow,
-                                          num_points=c.num_points, fit=solver_options(c.fit_solver), rng=seed)
+                                          num_points=c.num_points, fit=solver_options(c.fit_solver), rng=seed,
+                                          max_color_change=c.max_color_change)
             except ValueError as err:  # the object is not visible: no points to track
                 plans.append(None)
                 self.plan_log.add({**record, "failed": str(err)})
                 continue
             plans.append(plan)
             timing = plan.timing.as_dict()
-            self.plan_log.add({**record, **timing, "plan_total_s": round(sample_s + timing["total_s"], 4),
-                               "lost_at": plan.lost_at, "displacement_m": round(plan.displacement_m, 4)})
+            index = self.plan_log.add({**record, **timing, "plan_total_s": round(sample_s + timing["total_s"], 4),
+                                       "lost_at": plan.lost_at, "displacement_m": round(plan.displacement_m, 4)})
+            if self.plan_log.directory is not None:
+                save_plan_pictures(self.plan_log.directory / f"plan_{index:04d}_env{row}", frames, plan)
         return plans
 
-    def _take_plan(self, env: _EnvState, plan: ObjectPlan | None, hand: np.ndarray) -> np.ndarray:
+    def _mode(self, task: str) -> str | None:
+        """The controller's grasp/push mode for an instruction (None: decided from the first plan)."""
+        if self.config.grasp_mode != "table":
+            return self.config.grasp_mode
+        names = {text: name for name, text in task_descriptions().items()}
+        if names.get(task) not in AVDC_MODES:
+            raise ValueError(f"`policy.grasp_mode='table'` knows the AVDC Meta-World tasks only, not {task!r}")
+        return AVDC_MODES[names[task]]
+
+    def _take_plan(self, env: _EnvState, plan: ObjectPlan | None, obs: _Observation) -> np.ndarray:
         """Give an env its new plan and return this step's action; an env that never got a plan holds still."""
         c = self.config
         env.plans += 1
@@ -309,10 +324,27 @@ class AVDCPolicy(PreTrainedPolicy):
             if plan is None:
                 return np.zeros(c.action_dim, np.float32)
             thresholds = ControllerThresholds(max_replans=self._plan_budget - env.plans)
-            env.controller = AVDCController(thresholds, mode=c.grasp_mode)
+            env.controller = AVDCController(thresholds, mode=self._mode(obs.task))
             env.controller.set_plan(plan)
-            return env.controller.step(hand).action
-        return env.controller.replan(plan, hand).action
+            return env.controller.step(obs.hand).action
+        return env.controller.replan(plan, obs.hand).action
+
+
+def save_plan_pictures(stem: Path, frames: np.ndarray, plan: ObjectPlan) -> None:
+    """A plan's pictures: `<stem>.gif`, the video with the tracked points and the subgoal of each frame beside the
+    flow out of it, and `<stem>.png`, rows of the imagined frames, the flows (colour) and the plan (tracks and the
+    projected 3-D subgoals) on the current frame. frames: (T, h, w, 3) uint8 (only the current frame for the flow
+    variant, whose video is its flows)."""
+    video = frames if len(frames) == plan.num_frames else np.repeat(frames[:1], plan.num_frames, axis=0)
+    save_animation(stem.with_suffix(".gif"), plan_frames(video, plan))
+    overview = draw_plan(video[0], plan)
+    size = (overview.shape[1], overview.shape[0])
+    flows = plan.flows if plan.flows is not None else np.zeros((plan.num_frames - 1, *frames.shape[1:3], 2))
+    top = float(np.linalg.norm(flows, axis=-1).max())
+    rows = [[cv2.resize(f, size, interpolation=cv2.INTER_NEAREST) for f in video],
+            [cv2.resize(flow_to_color(f, top), size, interpolation=cv2.INTER_NEAREST) for f in flows],
+            [overview]]
+    save_image(stem.with_suffix(".png"), image_grid(rows, ["video", "flow", "plan"]))
 
 
 VARIANT_NAMES = {
