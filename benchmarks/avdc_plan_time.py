@@ -128,6 +128,7 @@ def run_config(name: str, device: str, full_ddpm: bool) -> dict[str, Any]:
     from lerobot_videoglue.models.video_unet import count_parameters
 
     settings = tiny_config() if name == "tiny" else {}
+    print(f"[{name} on {device}] building the policy and the oracle scene", flush=True)
     policy = make_policy(settings, device)
     size = policy.config.resolution[0]
     scene = oracle_scene(size)
@@ -144,12 +145,15 @@ def run_config(name: str, device: str, full_ddpm: bool) -> dict[str, Any]:
     else:
         row["ddpm100_s"] = statistics.median(time_sampling(policy, scene, 100, repeats=1 if cpu_paper else 2))
         row["ddpm100_extrapolated"] = False
+    print(f"[{name} on {device}] DDIM-10 {row['ddim10_s']:.2f} s, DDPM-100 {row['ddpm100_s']:.1f} s; flow and fits",
+          flush=True)
     plan = time_plan(policy, scene, repeats=3)
     row.update({f"plan_{k}": v for k, v in plan.items()})
     row["total_ddim10_s"] = row["ddim10_s"] + plan["total_s"]
     row["total_ddpm100_s"] = row["ddpm100_s"] + plan["total_s"]
     batch = 8 if name == "tiny" else (16 if device == "cuda" else 2)
     row["train_batch"] = batch
+    print(f"[{name} on {device}] training steps at batch {batch}", flush=True)
     row["train_samples_per_s"] = time_training(policy, batch, steps=3 if name == "tiny" or device == "cuda" else 1)
     del policy
     if device == "cuda":
@@ -161,7 +165,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--configs", default="tiny,paper")
     parser.add_argument("--full-ddpm", action="store_true", help="run the paper config's DDPM-100 on the CPU too")
-    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--threads", type=int, default=1, help="torch threads (on a shared CPU one thread is several "
+                        "times faster than two: OpenMP threads spin-wait under contention)")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/avdc_plan_time.json"))
     args = parser.parse_args()
     import torch

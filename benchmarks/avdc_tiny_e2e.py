@@ -127,6 +127,8 @@ def main() -> None:
     os.environ.setdefault("MUJOCO_GL", "egl")
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("SVT_LOG", "1")
+    # One thread per process: on a shared 2-core machine two OpenMP threads spin-wait and run ~10x slower.
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
     args.work.mkdir(parents=True, exist_ok=True)
     load_start, t0 = os.getloadavg(), time.perf_counter()
     videos = make_dataset(args.work, args.episodes)

@@ -92,7 +92,10 @@ class AVDCConfig(PreTrainedConfig):
             no action.
         save_plans: directory; every plan made while acting writes its pictures there (imagined video as GIF,
             flow, tracked points, projected subgoals) and a line of timings to plans.jsonl.
-        id_hidden_dim: width of the inverse-dynamics head's MLP (ID variant).
+        id_encoder_depth, id_encoder_width, id_hidden_dim: the ID variant's head, VideoGlue's `InverseDynamicsHead`
+            (`models/action_heads.py`): a ResNet-18/34 of that base width over (frame t || frame t + stride), then an
+            MLP-ResNet of that width. When acting, the head steers toward imagined frame k for `frame_stride` steps
+            (the frames' spacing), then k + 1; a used-up video is replanned while replans remain.
     Training batch size (paper: 16) and steps (60k) are the train config's (`configs/policy/avdc_metaworld.json`).
     """
 
@@ -127,6 +130,8 @@ class AVDCConfig(PreTrainedConfig):
     max_replans: int = 5
     action_dim: int = 4
     save_plans: str | None = None
+    id_encoder_depth: int = 18
+    id_encoder_width: int = 64
     id_hidden_dim: int = 256
 
     normalization_mapping: dict[str, NormalizationMode] = field(

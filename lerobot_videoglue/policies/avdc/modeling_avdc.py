@@ -34,7 +34,7 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, task_descriptions
 from lerobot_videoglue.models.diffusion import EMA
 from lerobot_videoglue.models.text import LazyTextEncoder
 from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
-from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig, image_keys
+from lerobot_videoglue.policies.avdc.configuration_avdc import VIDEO_CHANNELS, AVDCConfig, image_keys
 from lerobot_videoglue.policies.avdc.frames import (
     center_crop,
     crop_box,
@@ -49,7 +49,7 @@ log = logging.getLogger(__name__)
 
 class AVDCModel(nn.Module):
     """The learned parts: `generator` (U-Net + diffusion + frozen text encoder), `ema` (the U-Net's EMA copy, used
-    for sampling)."""
+    for sampling) and, for the ID variant, `inverse_dynamics` (frame t, frame t + stride) -> action."""
 
     def __init__(self, config: AVDCConfig):
         super().__init__()
@@ -62,6 +62,9 @@ class AVDCModel(nn.Module):
         text = LazyTextEncoder(config.text_encoder, config.unet.cond_dim, **text_options)
         self.generator = VideoGenerator(config.unet, config.diffusion, text, config.cond_range)
         self.ema = EMA(self.generator.unet, decay=config.ema_decay, update_every=config.ema_update_every)
+        self.inverse_dynamics: nn.Module | None = None
+        if config.variant == "inverse_dynamics":
+            self.inverse_dynamics = inverse_dynamics_head(config)
 
     def prompts(self, tasks: list[str]) -> list[str]:
         """The texts the model is conditioned on: each instruction, or its `prompt_map` replacement."""
@@ -83,13 +86,34 @@ class AVDCModel(nn.Module):
         return out * c.flow_scale if c.variant == "flow" else from_diffusion_space(out)
 
 
+def inverse_dynamics_head(config: AVDCConfig) -> nn.Module:
+    """The ID variant's head: VideoGlue's `InverseDynamicsHead` (the project's one inverse-dynamics model)."""
+    try:
+        from lerobot_videoglue.models.action_heads import InverseDynamicsConfig, InverseDynamicsHead
+    except ImportError as err:
+        raise ImportError(
+            "the inverse-dynamics variant uses the VideoGlue policy's InverseDynamicsHead "
+            "(lerobot_videoglue/models/action_heads.py), which this installation lacks"
+        ) from err
+    from lerobot_videoglue.models.resnet import ResNetConfig
+
+    encoder = ResNetConfig(depth=config.id_encoder_depth, in_channels=2 * VIDEO_CHANNELS,
+                           base_width=config.id_encoder_width)
+    return InverseDynamicsHead(InverseDynamicsConfig(encoder=encoder, hidden_dim=config.id_hidden_dim),
+                               config.action_dim)
+
+
 @dataclass
 class _EnvState:
-    """What one env of the batch carries between steps: its controller and how many plans it asked for."""
+    """What one env of the batch carries between steps: its controller and how many plans it asked for; for the
+    ID variant its imagined video (T-1, 3, h, w), the frame it steers toward and the steps spent on it."""
 
     controller: AVDCController | None = None
     plans: int = 0
     failed_plans: int = 0
+    video: Tensor | None = None
+    frame: int = 0
+    steps_on_frame: int = 0
 
 
 @dataclass
@@ -193,8 +217,15 @@ class AVDCPolicy(PreTrainedPolicy):
         if self.config.pad_frames == "mask":
             mask = rearrange((~is_pad[:, 1:]).float(), "n t -> n 1 t 1 1")
         loss = self.model.loss(current, target, tasks, mask)
+        info = {f"{self.config.variant}_loss": loss.item(), "padded_frames": is_pad[:, 1:].float().mean().item()}
+        if self.model.inverse_dynamics is not None:
+            # (frame t, frame t + stride) -> the action at t, for every camera's clip; padded goals left out.
+            action = batch["action"][:, 0].repeat(frames.shape[0] // batch["action"].shape[0], 1)
+            id_loss = self.model.inverse_dynamics.loss(current, frames[:, 1], action, mask=~is_pad[:, 1])
+            info["inverse_dynamics_loss"] = id_loss.item()
+            loss = loss + id_loss
         self._recent_losses.append(loss.item())
-        return loss, {f"{self.config.variant}_loss": loss.item(), "padded_frames": is_pad[:, 1:].float().mean().item()}
+        return loss, info
 
     def generate_model_card(self, dataset_repo_id: str, model_type: str, license: str | None,
                             tags: list[str] | None, cfg: Any = None, dataset_meta: Any = None) -> Any:
@@ -218,6 +249,8 @@ class AVDCPolicy(PreTrainedPolicy):
     def select_action(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
         """(B, action_dim) actions: each env's controller follows its plan; envs without one (the first step) or
         whose controller asks for a replan get a new plan from one batched sampler call."""
+        if self.config.variant == "inverse_dynamics":
+            return self._select_action_inverse_dynamics(batch)
         observations = self._observations(batch)
         if len(self._envs) != len(observations):
             self._envs = [_EnvState() for _ in observations]
@@ -239,6 +272,39 @@ class AVDCPolicy(PreTrainedPolicy):
             for i, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
                 actions[i] = self._take_plan(self._envs[i], plan, observations[i])
         return torch.from_numpy(np.stack(actions)).to(batch[self._image_key].device)
+
+    def _select_action_inverse_dynamics(self, batch: dict[str, Any]) -> Tensor:
+        """AVDC (ID): the head steers each env toward its imagined frame k, `frame_stride` steps per frame; envs
+        without a video, or whose video is used up while replans remain, get one from one batched sampler call."""
+        c = self.config
+        key = self._image_key
+        if key not in batch:
+            raise KeyError(f"the inverse-dynamics variant acts from {key}, which the observation lacks")
+        current = to_resolution(center_crop(batch[key], c.center_crop), None, c.resolution)
+        tasks = list(batch.get("task") or [""] * current.shape[0])
+        if len(self._envs) != current.shape[0]:
+            self._envs = [_EnvState() for _ in range(current.shape[0])]
+        frames = c.num_frames - 1
+        need = [i for i, env in enumerate(self._envs)
+                if (env.video is None or env.frame >= frames) and env.plans < self._plan_budget]
+        if need:
+            start = time.perf_counter()
+            videos = self.model.imagine(current[need], [tasks[i] for i in need])
+            sample_s = (time.perf_counter() - start) / len(need)
+            for i, video in zip(need, videos, strict=True):
+                env = self._envs[i]
+                env.video = rearrange(video, "c t h w -> t c h w")
+                env.frame = env.steps_on_frame = 0
+                env.plans += 1
+                self.plan_log.add({"row": i, "task": tasks[i], "sample_s": round(sample_s, 4),
+                                   "plan_total_s": round(sample_s, 4)})
+        goals = torch.stack([env.video[min(env.frame, frames - 1)] for env in self._envs])
+        actions = self.model.inverse_dynamics.predict(current, goals)
+        for env in self._envs:
+            env.steps_on_frame += 1
+            if env.steps_on_frame >= c.frame_stride:
+                env.frame, env.steps_on_frame = env.frame + 1, 0
+        return actions
 
     @property
     def _plan_budget(self) -> int:

@@ -102,3 +102,20 @@ def test_lerobot_eval_runs_the_trained_checkpoint_on_metaworld_rgbd(monkeypatch,
     records = [json.loads(line) for line in (plans / "plans.jsonl").read_text().splitlines()]
     assert records and records[0]["task"] == "Press a button" and records[0]["sample_s"] > 0
     shutil.rmtree(trained["out"])
+
+
+def test_id_variant_trains_its_head_on_the_episodes_actions(monkeypatch, action_dataset, actionless_dataset, tmp_path):
+    pytest.importorskip("lerobot_videoglue.models.action_heads", reason="the ID head is VideoGlue's (branch vg)")
+    out = tmp_path / "id"
+    small_head = ["--policy.variant=inverse_dynamics", "--policy.id_encoder_width=8", "--policy.id_hidden_dim=16"]
+    run_script(monkeypatch, "lerobot_train", [
+        f"--config_path={TINY}", "--dataset.repo_id=local/episodes", f"--dataset.root={action_dataset}",
+        f"--output_dir={out}", *FAST, *small_head,
+    ])
+    config = json.loads((out / "checkpoints" / "last" / "pretrained_model" / "config.json").read_text())
+    assert config["variant"] == "inverse_dynamics" and config["output_features"]["action"]["shape"] == [4]
+    with pytest.raises(ValueError, match="the dataset has no `action`"):
+        run_script(monkeypatch, "lerobot_train", [
+            f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
+            f"--output_dir={tmp_path / 'refused'}", *FAST, *small_head,
+        ])

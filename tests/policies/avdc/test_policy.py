@@ -191,3 +191,26 @@ def test_delta_timestamps_ask_for_the_camera_clips_only_and_derive_the_stride() 
     # Other policies keep LeRobot's behaviour: every observation key gets the same list.
     act = factory.resolve_delta_timestamps(ACTConfig(chunk_size=2, n_action_steps=2), meta)
     assert set(act) == {"action"}
+
+
+def test_id_variant_steers_to_each_imagined_frame_for_a_stride_then_replans() -> None:
+    pytest.importorskip("lerobot_videoglue.models.action_heads", reason="the ID head is VideoGlue's (branch vg)")
+    policy = AVDCPolicy(tiny_config(variant="inverse_dynamics", frame_stride=2, max_replans=1, id_encoder_width=8,
+                                    id_hidden_dim=16,
+                                    output_features={"action": PolicyFeature(FeatureType.ACTION, (4,))}))
+    calls = record_imagine_calls(policy)
+    goals = []
+    predict = policy.model.inverse_dynamics.predict
+
+    def recording(obs, goal):
+        goals.append(policy._envs[0].frame)
+        return predict(obs, goal)
+
+    policy.model.inverse_dynamics.predict = recording
+    only_the_image = {KEYS.image: observation(batch_size=1)[KEYS.image], "task": ["Press a button"]}
+    for _ in range(30):
+        actions = policy.select_action(only_the_image)
+        assert actions.shape == (1, 4) and actions.abs().max() <= 1.0
+    # 7 imagined frames, 2 steps each; the used-up video is replanned once (max_replans=1), then the last frame holds.
+    assert calls == [1, 1]
+    assert goals[:16] == [0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 0, 0]
