@@ -206,7 +206,7 @@ class AVDCPolicy(PreTrainedPolicy):
 
     def forward(self, batch: dict[str, Any]) -> tuple[Tensor, dict[str, float]]:
         """The diffusion loss on every camera's clip (the video, or for the flow variant the flows computed from
-        the frames, scaled by 1 / `flow_scale`). `action` is never read."""
+        the frames, scaled by 1 / `flow_scale`). Only the ID variant's head reads `action`."""
         frames, is_pad, tasks = self.clips(batch)
         current = frames[:, 0]
         if self.config.variant == "flow":
