@@ -7,7 +7,7 @@ until success + 10 steps or 500 steps; 8 frames are kept as AVDC's video model w
 of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success within 500 steps.
 
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
-        [--flow dis|dis-medium|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
+        [--flow dis|dis-tuned|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
         [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0] [--compare PATH]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
@@ -31,6 +31,10 @@ import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.common import write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
@@ -41,9 +45,9 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse
 
 CAMERAS = ("corner", "corner2", "corner3")
 EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
-FLOWS = ("dis", "dis-medium", "farneback", "true")
+FLOWS = ("dis", "dis-tuned", "farneback", "true")
 # DIS tuned for small, fast objects (the prototype's settings): small patches, dense, down to full resolution.
-TUNED_DIS = {"preset": "medium", "patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
+TUNED_DIS = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
@@ -54,20 +58,22 @@ class OracleSettings:
 
     image_size: int = 128  # the env's render size: depth, mask, camera matrix
     video_size: int | None = None  # the oracle frames resized to this (a video model's size); None: image_size
-    flow: str = "dis"  # "dis" (tuned), "dis-medium", "farneback", "true"
+    flow: str = "dis"  # "dis" (medium preset), "dis-tuned", "farneback", "true" (the simulator's)
     upsample: float = 4.0  # flow computed on frames resized by this factor
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
     max_color_change: float | None = None
+    carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
+    consistency_px: float | None = 1.0  # forward-backward flow check (None: off)
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
-    thresholds: ControllerThresholds = field(default_factory=ControllerThresholds)
+    thresholds: ControllerThresholds = field(default_factory=ControllerThresholds.tuned)
 
     def flow_estimator(self) -> Any:
         if self.flow == "dis":
-            return make_flow_estimator("dis", upsample=self.upsample, **{k: v for k, v in TUNED_DIS.items()})
-        if self.flow == "dis-medium":
             return make_flow_estimator("dis", preset="medium", upsample=self.upsample)
+        if self.flow == "dis-tuned":
+            return make_flow_estimator("dis", preset="medium", upsample=self.upsample, **TUNED_DIS)
         if self.flow == "farneback":
             return make_flow_estimator("farneback", upsample=self.upsample)
         return None
@@ -95,7 +101,8 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
         plan = plan_object_motion(
             frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
-            max_color_change=settings.max_color_change,
+            max_color_change=settings.max_color_change, carry_hidden=settings.carry_hidden,
+            consistency_px=settings.consistency_px,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -262,7 +269,7 @@ def summarize(episodes: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def print_table(summary: dict[str, Any], cameras: list[str]) -> None:
+def print_summary(summary: dict[str, Any], cameras: list[str]) -> None:
     width = max(len(t) for t in summary["table"]) + 1
     print(f"{'task':<{width}}" + "".join(f"{c:>9}" for c in cameras) + f"{'mean':>9}")
     for task, row in summary["table"].items():
@@ -306,8 +313,11 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--mode-from-plan", action="store_true", help="grasp/push from the first plan's dz rule")
     parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.grasp_shift_m)
     parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
-    parser.add_argument("--push-backoff-3d", action="store_true")
+    parser.add_argument("--backoff", choices=("3d", "xy"), default="3d",
+                        help="push approach against the motion's 3-D direction, or its xy direction (the reference)")
     parser.add_argument("--max-color-change", type=float, default=None)
+    parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
+    parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
@@ -317,8 +327,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
-        thresholds=ControllerThresholds(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
-                                        push_backoff_3d=args.push_backoff_3d),
+        carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
+        thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
+                                              push_backoff_3d=args.backoff == "3d"),
     )
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds
@@ -328,15 +339,11 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     summary = summarize(episodes)
     result = {
         "settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds),
-        "workers": args.workers, "cpu_count": os.cpu_count(), "load_average_start": load_start,
-        "load_average_end": os.getloadavg(), "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
+        "workers": args.workers, "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
         "episodes": episodes,
     }
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.json.with_name(f".{args.json.name}.tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    os.replace(tmp, args.json)
-    print_table(summary, cameras)
+    write_result(args.json, result, load_start)
+    print_summary(summary, cameras)
     if args.compare is not None:
         differ = compare(episodes, args.compare)
         print(f"compared with {args.compare}: {len(episodes) - len(differ)}/{len(episodes)} episodes identical")

@@ -63,20 +63,36 @@ def test_points_whose_flow_disagrees_are_dropped_for_good():
     flows, depth, mask, motions = scene()
     flows[2, :, :64] += 6.0  # the left half of the object "moves" 6 px more in step 2
     plan = plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, mask, CAMERA, flows, rng=0)
-    left = plan.tracks[0, :, 0] < 63
-    assert np.isnan(plan.tracks[3:, left, 0]).all() and not np.isnan(plan.tracks[-1, ~left & (plan.tracks[0, :, 0] > 65), 0]).any()
+    left, right = plan.tracks[0, :, 0] < 63, plan.tracks[0, :, 0] > 65
+    assert np.isnan(plan.tracks[3:, left, 0]).all() and not np.isnan(plan.tracks[-1, right, 0]).any()
     np.testing.assert_allclose(plan.subgoals[-1], chain(plan.grasp_point, motions), atol=1e-3)
 
 
-def test_points_that_change_colour_are_dropped_as_covered():
-    flows, depth, mask, _ = scene()
+def test_covered_points_are_dropped_or_ride_along_with_the_object():
+    flows, depth, mask, motions = scene()
     frames = np.full((8, 128, 128, 3), 200, np.uint8)
     frames[4:, :, :64] = 20  # from frame 4 on, something dark covers the left half
-    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
-    left = plan.tracks[0, :, 0] < 60
-    assert not np.isnan(plan.tracks[3, left, 0]).any() and np.isnan(plan.tracks[4:, left, 0]).all()
+    dropped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    left = dropped.tracks[0, :, 0] < 60
+    assert not np.isnan(dropped.tracks[3, left, 0]).any() and np.isnan(dropped.tracks[4:, left, 0]).all()
+    carried = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0,
+                                 carry_hidden=True)
+    assert not np.isnan(carried.tracks[-1, :, 0]).any()  # hidden, not lost: they follow the fitted motion
+    np.testing.assert_allclose(carried.subgoals[-1], chain(carried.grasp_point, motions), atol=1e-4)
     unchecked = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
     assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
+
+
+def test_a_step_with_the_object_hidden_repeats_the_previous_motion():
+    flows, depth, mask, _ = scene()
+    frames = np.full((8, 128, 128, 3), 200, np.uint8)
+    frames[3] = 20  # frame 3 shows nothing of the object
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0, carry_hidden=True)
+    assert plan.lost_at == 2 and plan.fits[2] is None and plan.fits[3] is not None
+    np.testing.assert_allclose(plan.motions[2], plan.motions[1])
+    stopped = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, max_color_change=60.0)
+    assert stopped.lost_at == 2 and all(f is None for f in stopped.fits[2:])
+    np.testing.assert_allclose(stopped.motions[2:], np.tile(np.eye(4), (5, 1, 1)))
 
 
 def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():
