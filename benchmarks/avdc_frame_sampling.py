@@ -13,12 +13,11 @@ state, one camera), reading what AVDC needs: the policy's per-key delta timestam
 against LeRobot's default (the same 8 offsets for every `observation.*` key: depth video decoded 8 times too).
 Both run in alternation in one process.
 
-    python benchmarks/avdc_frame_sampling.py [--episodes 3] [--samples 120] [--workers 0]
+    PYTHONPATH=. python benchmarks/avdc_frame_sampling.py [--episodes 3] [--samples 120] [--workers 0]
         [--out benchmarks/results/avdc_frame_sampling.json]
 """
 
 import argparse
-import json
 import os
 import statistics
 import tempfile
@@ -26,6 +25,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from benchmarks.common import write_result
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -130,7 +131,7 @@ def main() -> None:
         "derived_stride": stride, "sampling": sampling,
         "dataloader_samples_per_s": {k: {"median": statistics.median(v), "runs": v} for k, v in rates.items()},
         "decoded_keys": {"per_key": sorted(per_key), "every_key": sorted(every_key)},
-        "workers": args.workers, "cpu_count": os.cpu_count(), "load_start": load_start, "load_end": os.getloadavg(),
+        "workers": args.workers,
     }
     print(f"episodes {len(lengths)}, lengths {min(lengths)}-{max(lengths)} (median {statistics.median(lengths)}), "
           f"derived stride {stride}")
@@ -142,8 +143,7 @@ def main() -> None:
         print(f"dataloader {name:<9}: {statistics.median(v):6.1f} samples/s (runs {[round(x, 1) for x in v]})")
     print(f"speed-up of per-key reading: {statistics.median(rates['per_key']) / statistics.median(rates['every_key']):.2f}x"
           f"; load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2))
+    write_result(args.out, result, load_start)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ AVDC's 8 frames, at the model's resolution), since their cost depends on what th
 the policy's forward + backward + Adam step on clips of the model's size. Rows for a GPU are added when one is
 present (the paper reports 10.6 s per video, 0.28 s per flow pair, 1.31 s per action regression on an RTX 3080 Ti).
 
-    python benchmarks/avdc_plan_time.py [--configs tiny,paper] [--full-ddpm] [--out benchmarks/results/avdc_plan_time.json]
+    PYTHONPATH=. python benchmarks/avdc_plan_time.py [--configs tiny,paper] [--full-ddpm] [--out benchmarks/results/avdc_plan_time.json]
 
 Without `--full-ddpm`, the paper config's DDPM-100 time on a CPU is its measured DDIM-10 time per denoising step
 times 100 (both samplers run one U-Net forward per step); the JSON says which rows are extrapolated.
@@ -22,6 +22,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from benchmarks.common import write_result
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -186,11 +188,8 @@ def main() -> None:
               f"{r['plan_total_s']:>7.3f} {r['total_ddim10_s']:>10.2f} {r['total_ddpm100_s']:>11.1f} "
               f"{r['train_samples_per_s']:>12.2f}")
     print("* extrapolated: DDIM-10 seconds per step x 100")
-    result = {"rows": rows, "cpu_count": os.cpu_count(), "threads": args.threads, "load_start": load_start,
-              "load_end": os.getloadavg(), "task": TASK}
     print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2))
+    write_result(args.out, {"rows": rows, "threads": args.threads, "task": TASK}, load_start)
 
 
 if __name__ == "__main__":

@@ -8,12 +8,13 @@
 4. `lerobot-eval --env.type=metaworld_rgbd --env.image_size=64` on `--seeds` seeds (0..N-1) per task, every plan's
    timings and pictures saved (`--policy.save_plans`).
 5. beside it, `benchmarks/avdc_oracle.py` on the same tasks, camera, seeds and image size: the same pipeline driven
-   by the true future frames (the ceiling for any video model), with the same flow settings and grasp/push table.
+   by the true future frames (the ceiling for any video model), with the same flow settings, grasp/push table and
+   controller (`ControllerThresholds.tuned()`).
 
 Prints the success table and the mean seconds per plan, writes benchmarks/results/avdc_tiny_e2e.json and the first
 plan's pictures (avdc_tiny_e2e_plan.png / .gif) beside it.
 
-    nice -n 10 python benchmarks/avdc_tiny_e2e.py --minutes 30 [--episodes 10] [--seeds 25] [--work outputs/avdc_e2e]
+    PYTHONPATH=. nice -n 10 python benchmarks/avdc_tiny_e2e.py --minutes 30 [--episodes 10] [--seeds 25] [--work outputs/avdc_e2e]
 """
 
 import argparse
@@ -28,7 +29,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from avdc_oracle import TUNED_DIS  # the flow settings the oracle run uses, so both sides track alike
+from benchmarks.avdc_oracle import TUNED_DIS  # the oracle run's flow settings, so both sides track alike
+from benchmarks.common import write_result
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -82,7 +84,7 @@ def train(work: Path, videos: Path, minutes: float, save_freq: int) -> dict[str,
     if not (checkpoint / "pretrained_model" / "model.safetensors").exists():
         raise RuntimeError(f"no checkpoint after {minutes} minutes; see {work / 'train.log'}")
     step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
-    return {"steps": step, "wall_s": seconds, "model": checkpoint.resolve() / "pretrained_model"}
+    return {"steps": step, "wall_s": seconds, "model": (checkpoint / "pretrained_model").resolve()}
 
 
 def evaluate(work: Path, model: Path, seeds: int, batch: int) -> dict[str, Any]:
@@ -94,7 +96,8 @@ def evaluate(work: Path, model: Path, seeds: int, batch: int) -> dict[str, Any]:
     run([str(BIN / "lerobot-eval"), f"--policy.path={model}", "--env.type=metaworld_rgbd", f"--env.image_size={SIZE}",
          f"--env.camera={CAMERA}", f"--env.task={','.join(TASKS)}", f"--eval.n_episodes={seeds}",
          f"--eval.batch_size={batch}", "--seed=0", f"--output_dir={out}", f"--policy.save_plans={plans}",
-         f"--policy.flow_options={flow}", "--policy.grasp_mode=table"], work / "eval.log")
+         f"--policy.flow_options={flow}", "--policy.grasp_mode=table", "--policy.tuned_controller=true"],
+        work / "eval.log")
     info = json.loads((out / "eval_info.json").read_text())
     success = {e["task_group"]: 100.0 * statistics.mean(e["metrics"]["successes"]) for e in info["per_task"]}
     records = [json.loads(line) for line in (plans / "plans.jsonl").read_text().splitlines()]
@@ -145,8 +148,7 @@ def main() -> None:
         "seeds": args.seeds, "minutes": args.minutes, "train_steps": trained["steps"],
         "train_wall_s": round(trained["wall_s"], 1), **evaluated,
         "oracle_success": truth["per_task"] if truth else None, "pictures": pictures,
-        "total_wall_s": round(time.perf_counter() - t0, 1), "cpu_count": os.cpu_count(), "load_start": load_start,
-        "load_end": os.getloadavg(),
+        "total_wall_s": round(time.perf_counter() - t0, 1), "model": str(trained["model"]),
     }
     print(f"trained {trained['steps']} steps in {trained['wall_s'] / 60:.1f} min; {evaluated['plans']} plans "
           f"({evaluated['failed_plans']} without the object in view)")
@@ -157,8 +159,7 @@ def main() -> None:
     print(f"mean seconds per plan: {evaluated['mean_plan_timing_s']}")
     print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
           f"{result['total_wall_s'] / 60:.1f} min in all")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2, default=str))
+    write_result(args.out, result, load_start)
 
 
 if __name__ == "__main__":

@@ -81,6 +81,8 @@ class AVDCConfig(PreTrainedConfig):
             covers it); None: no check (the reference).
         grasp_mode: 'grasp', 'push', None to decide from the first plan (vertical motion > 0.1 m: grasp, the paper),
             or 'table' for the reference's per-task table (Meta-World instructions only).
+        tuned_controller: the controller values the oracle run chose where they differ from the reference
+            (`ControllerThresholds.tuned()`); False keeps the reference's.
         lr, betas, grad_clip_norm: Adam 1e-4, (0.9, 0.99), gradient norm clipped at 1.0 (paper).
         ema_decay, ema_update_every: EMA of the U-Net, 0.999 every 10 steps (paper); sampling uses the EMA weights.
         sampling_steps: denoising steps when acting; the training steps (100, the paper's Meta-World runs) mean
@@ -119,6 +121,7 @@ class AVDCConfig(PreTrainedConfig):
     num_points: int = 500
     max_color_change: float | None = None
     grasp_mode: str | None = None
+    tuned_controller: bool = False
     lr: float = 1e-4
     betas: tuple[float, float] = (0.9, 0.99)
     grad_clip_norm: float = 1.0

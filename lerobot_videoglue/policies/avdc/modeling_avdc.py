@@ -389,7 +389,8 @@ class AVDCPolicy(PreTrainedPolicy):
         if env.controller is None:
             if plan is None:
                 return np.zeros(c.action_dim, np.float32)
-            thresholds = ControllerThresholds(max_replans=self._plan_budget - env.plans)
+            budget = {"max_replans": self._plan_budget - env.plans}
+            thresholds = ControllerThresholds.tuned(**budget) if c.tuned_controller else ControllerThresholds(**budget)
             env.controller = AVDCController(thresholds, mode=self._mode(obs.task))
             env.controller.set_plan(plan)
             return env.controller.step(obs.hand).action

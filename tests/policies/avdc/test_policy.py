@@ -214,3 +214,11 @@ def test_id_variant_steers_to_each_imagined_frame_for_a_stride_then_replans() ->
     # 7 imagined frames, 2 steps each; the used-up video is replanned once (max_replans=1), then the last frame holds.
     assert calls == [1, 1]
     assert goals[:16] == [0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 0, 0]
+
+
+@pytest.mark.parametrize("tuned", [False, True])
+def test_controller_takes_the_reference_or_the_oracle_tuned_thresholds(tuned: bool) -> None:
+    policy = AVDCPolicy(tiny_config(tuned_controller=tuned, max_replans=3))
+    policy.select_action(observation(batch_size=1))
+    thresholds = policy._envs[0].controller.thresholds
+    assert thresholds.push_backoff_3d == tuned and thresholds.max_replans == 3
