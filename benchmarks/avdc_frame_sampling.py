@@ -138,10 +138,12 @@ def main() -> None:
     print(f"{'stride':>6} {'ends on last':>13} {'|p-q| frames':>13} {'|p-q| / left':>13} {'padded':>8} {'span':>6}")
     for row in sampling:
         print(f"{row['stride']:>6} {row['ends_on_last_frame']:>12.0%} {row['mean_index_error_frames']:>13.1f} "
-              f"{row['mean_index_error_of_remaining']:>12.0%} {row['padded_frames']:>7.0%} {row['span_vs_paper']:>6.2f}")
+              f"{row['mean_index_error_of_remaining']:>12.0%} {row['padded_frames']:>7.0%} "
+              f"{row['span_vs_paper']:>6.2f}")
     for name, v in rates.items():
         print(f"dataloader {name:<9}: {statistics.median(v):6.1f} samples/s (runs {[round(x, 1) for x in v]})")
-    print(f"speed-up of per-key reading: {statistics.median(rates['per_key']) / statistics.median(rates['every_key']):.2f}x"
+    speedup = statistics.median(rates["per_key"]) / statistics.median(rates["every_key"])
+    print(f"speed-up of per-key reading: {speedup:.2f}x"
           f"; load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     write_result(args.out, result, load_start)
 

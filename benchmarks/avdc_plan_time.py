@@ -7,7 +7,8 @@ AVDC's 8 frames, at the model's resolution), since their cost depends on what th
 the policy's forward + backward + Adam step on clips of the model's size. Rows for a GPU are added when one is
 present (the paper reports 10.6 s per video, 0.28 s per flow pair, 1.31 s per action regression on an RTX 3080 Ti).
 
-    PYTHONPATH=. python benchmarks/avdc_plan_time.py [--configs tiny,paper] [--full-ddpm] [--out benchmarks/results/avdc_plan_time.json]
+    PYTHONPATH=. python benchmarks/avdc_plan_time.py [--configs tiny,paper] [--full-ddpm]
+        [--out benchmarks/results/avdc_plan_time.json]
 
 Without `--full-ddpm`, the paper config's DDPM-100 time on a CPU is its measured DDIM-10 time per denoising step
 times 100 (both samplers run one U-Net forward per step); the JSON says which rows are extrapolated.

@@ -14,7 +14,8 @@
 Prints the success table and the mean seconds per plan, writes benchmarks/results/avdc_tiny_e2e.json and the first
 plan's pictures (avdc_tiny_e2e_plan.png / .gif) beside it.
 
-    PYTHONPATH=. nice -n 10 python benchmarks/avdc_tiny_e2e.py --minutes 30 [--episodes 10] [--seeds 25] [--work outputs/avdc_e2e]
+    PYTHONPATH=. nice -n 10 python benchmarks/avdc_tiny_e2e.py --minutes 30 [--episodes 10] [--seeds 25]
+        [--work outputs/avdc_e2e]
 """
 
 import argparse

@@ -2,7 +2,8 @@
 with classifier-free guidance and K candidates per conditioning input, and an EMA of the weights.
 
 Conventions (VDM, discrete time t = 0..N-1 with N = `num_train_timesteps`):
-    alpha_t = sqrt(abar_t), sigma_t = sqrt(1 - abar_t), x_t = alpha_t * x0 + sigma_t * eps, SNR_t = alpha_t^2 / sigma_t^2
+    alpha_t = sqrt(abar_t), sigma_t = sqrt(1 - abar_t), x_t = alpha_t * x0 + sigma_t * eps,
+    SNR_t = alpha_t^2 / sigma_t^2
     v = alpha_t * eps - sigma_t * x0, so x0 = alpha_t * x_t - sigma_t * v and eps = sigma_t * x_t + alpha_t * v.
 Data x0 is expected in [-1, 1] (predicted x0 is clipped there by default).
 

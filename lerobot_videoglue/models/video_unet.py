@@ -561,7 +561,8 @@ class VideoUNet(nn.Module):
             )
         if cond_frame.shape != (b, c.cond_channels, height, width):
             raise ValueError(
-                f"cond_frame must be (B, cond_channels={c.cond_channels}, H, W) = {(b, c.cond_channels, height, width)}, "
+                f"cond_frame must be (B, cond_channels={c.cond_channels}, H, W) = "
+                f"{(b, c.cond_channels, height, width)}, "
                 f"got {tuple(cond_frame.shape)}"
             )
         if t.shape != (b,):

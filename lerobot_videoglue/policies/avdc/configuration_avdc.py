@@ -155,7 +155,9 @@ class AVDCConfig(PreTrainedConfig):
             if getattr(self, name) not in get_args(kind):
                 raise ValueError(f"`policy.{name}` must be one of {get_args(kind)}, got {getattr(self, name)!r}")
         if self.num_frames < 2:
-            raise ValueError(f"`policy.num_frames` counts the current frame and the imagined ones: >= 2, got {self.num_frames}")
+            raise ValueError(
+                f"`policy.num_frames` counts the current frame and the imagined ones: >= 2, got {self.num_frames}"
+            )
         if self.frame_stride is not None and self.frame_stride < 1:
             raise ValueError(f"`policy.frame_stride` must be >= 1 (or None to derive it), got {self.frame_stride}")
         # The U-Net's shape follows from the policy's fields.
@@ -252,7 +254,9 @@ class AVDCConfig(PreTrainedConfig):
                 )
             self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
         elif tuple(action.shape) != (self.action_dim,):
-            raise ValueError(f"avdc outputs {self.action_dim}-D actions (`policy.action_dim`), the data has {action.shape}")
+            raise ValueError(
+                f"avdc outputs {self.action_dim}-D actions (`policy.action_dim`), the data has {action.shape}"
+            )
 
     def get_optimizer_preset(self) -> AdamConfig:
         return AdamConfig(lr=self.lr, betas=self.betas, weight_decay=0.0, grad_clip_norm=self.grad_clip_norm)

@@ -445,7 +445,8 @@ def model_card_section(policy: AVDCPolicy, dataset_repo_id: str, cfg: Any, datas
     c = policy.config
     data = f"`{dataset_repo_id}`"
     if dataset_meta is not None:
-        data += f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at {dataset_meta.fps} fps)"
+        data += (f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at "
+                 f"{dataset_meta.fps} fps)")
     measured = []
     if cfg is not None:
         measured.append(f"- Training: {cfg.steps} steps, batch size {cfg.batch_size}.")

@@ -9,9 +9,12 @@ from lerobot.processor import PolicyAction, PolicyProcessorPipeline, make_defaul
 
 from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig
 
+Preprocessor = PolicyProcessorPipeline[dict[str, Any], dict[str, Any]]
+Postprocessor = PolicyProcessorPipeline[PolicyAction, PolicyAction]
+
 
 def make_avdc_pre_post_processors(
     config: AVDCConfig, dataset_stats: dict[str, dict[str, torch.Tensor]] | None = None
-) -> tuple[PolicyProcessorPipeline[dict[str, Any], dict[str, Any]], PolicyProcessorPipeline[PolicyAction, PolicyAction]]:
+) -> tuple[Preprocessor, Postprocessor]:
     """The default pre/post processors, with LeRobot's four step names (what `lerobot-eval` overrides)."""
     return make_default_pre_post_processors(config, dataset_stats)

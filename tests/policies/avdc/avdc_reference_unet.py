@@ -185,7 +185,8 @@ def _res(state: dict, prefix: str, x: Tensor, emb: Tensor) -> Tensor:
     h = h + F.linear(F.silu(emb), state[f"{prefix}.emb_layers.1.weight"],
                      state[f"{prefix}.emb_layers.1.bias"])[:, :, None, None, None]
     h = _conv(state, f"{prefix}.out_layers.3", F.silu(_group_norm(state, f"{prefix}.out_layers.0", h)))
-    skip = _conv(state, f"{prefix}.skip_connection", x) if f"{prefix}.skip_connection.spatial_conv.weight" in state else x
+    has_skip_conv = f"{prefix}.skip_connection.spatial_conv.weight" in state
+    skip = _conv(state, f"{prefix}.skip_connection", x) if has_skip_conv else x
     return skip + h
 
 
@@ -193,7 +194,8 @@ def _attention(state: dict, prefix: str, x: Tensor) -> Tensor:
     """AVDC's AttentionBlock: frames into the batch, GroupNorm, 1x1 conv to qkv, QKVAttentionLegacy, 1x1 conv."""
     b, c, f, hh, ww = x.shape
     flat = rearrange(x, "b c f x y -> (b f) c (x y)")
-    qkv = F.conv1d(_group_norm(state, f"{prefix}.norm", flat), state[f"{prefix}.qkv.weight"], state[f"{prefix}.qkv.bias"])
+    qkv = F.conv1d(_group_norm(state, f"{prefix}.norm", flat), state[f"{prefix}.qkv.weight"],
+                   state[f"{prefix}.qkv.bias"])
     heads = c // HEAD_CHANNELS
     n, width, length = qkv.shape
     ch = width // (3 * heads)
@@ -216,9 +218,9 @@ def _perceiver(state: dict, arch: Arch, tokens: Tensor) -> Tensor:
     p = "task_attnpool.0"
     b, n, d = tokens.shape
     x = tokens + state[f"{p}.pos_emb.weight"][:n]
-    mean_latents = F.linear(_bias_free_layer_norm(tokens.mean(dim=1), state[f"{p}.to_latents_from_mean_pooled_seq.0.g"]),
-                            state[f"{p}.to_latents_from_mean_pooled_seq.1.weight"],
-                            state[f"{p}.to_latents_from_mean_pooled_seq.1.bias"])
+    pool = f"{p}.to_latents_from_mean_pooled_seq"
+    mean_latents = F.linear(_bias_free_layer_norm(tokens.mean(dim=1), state[f"{pool}.0.g"]), state[f"{pool}.1.weight"],
+                            state[f"{pool}.1.bias"])
     latents = torch.cat([mean_latents.reshape(b, arch.num_mean_latents, d), state[f"{p}.latents"].expand(b, -1, -1)], 1)
     for i in range(arch.depth):
         a = f"{p}.layers.{i}.0"

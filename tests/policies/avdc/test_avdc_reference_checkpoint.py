@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 import torch
-from reference_unet import Arch, reference_forward, reference_state_dict
+from avdc_reference_unet import Arch, reference_forward, reference_state_dict
 
 from dataset_tools.import_avdc import main
 from lerobot_videoglue.models.video_unet import VideoUNet, count_parameters
@@ -65,7 +65,8 @@ def test_imported_unet_computes_the_reference_forward_and_its_unconditional_bran
                                          drop_cond=torch.ones(2, dtype=torch.bool))
         reference = reference_forward(ema, ARCH, x["x"], x["t"], x["cond_frame"], x["tokens"] * 0)
         assert (dropped - reference).abs().max() < 1e-4 * reference.abs().max()
-    assert torch.equal(load_reference_weights(tmp_path / "model-24.pt", "online")["out.0.weight"], online["out.0.weight"])
+    online_weights = load_reference_weights(tmp_path / "model-24.pt", "online")
+    assert torch.equal(online_weights["out.0.weight"], online["out.0.weight"])
 
 
 @pytest.mark.parametrize(("name", "arch", "frames", "params"), [
@@ -105,7 +106,8 @@ def test_console_script_writes_a_checkpoint_and_refuses_an_existing_folder(tmp_p
     args = ["--checkpoint", str(tmp_path / "model-24.pt"), "--out", str(tmp_path / "out"), "--frames", str(FRAMES),
             "--size", str(SIZE), str(SIZE), "--text-model", "local/clip-64"]
     main(args)
-    assert (tmp_path / "out" / "model.safetensors").exists() and (tmp_path / "out" / "policy_preprocessor.json").exists()
+    assert (tmp_path / "out" / "model.safetensors").exists()
+    assert (tmp_path / "out" / "policy_preprocessor.json").exists()
     with pytest.raises(SystemExit):
         main(args)
     assert "exists" in capsys.readouterr().err

@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 import torch
-from conftest import CAMERA, SIZE, clip_frames
+from avdc_data import CAMERA, SIZE, clip_frames
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.datasets import factory
 from lerobot.policies.act.configuration_act import ACTConfig
