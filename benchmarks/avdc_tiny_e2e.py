@@ -1,6 +1,7 @@
 """The whole AVDC method at CPU scale with generated video, through LeRobot's own scripts.
 
-1. `videoglue-metaworld-demos`: scripted demos of button-press-v3 and door-open-v3 (corner2, 64 x 64).
+1. `videoglue-metaworld-demos`: scripted demos of button-press-v3 and door-open-v3 (corner2, 64 x 64), from env
+   seeds 100 on (the evaluation's seeds are unseen).
 2. `lerobot-edit-dataset remove_feature`: actions, depth, masks, camera matrices, state, rewards dropped: what is
    left is an actionless video dataset (camera video and instruction).
 3. `lerobot-train --config_path=configs/policy/avdc_tiny.json` for `--minutes` of wall time (stopped then; the last
@@ -38,6 +39,7 @@ BIN = Path(sys.executable).parent
 TASKS = ("button-press-v3", "door-open-v3")
 CAMERA = "corner2"
 SIZE = 64
+DEMO_SEED = 100  # demos from env seeds 100, 101, ...: the evaluation's seeds 0..24 are unseen initial states
 DROPPED = ["action", "next.reward", "next.success", "observation.state", f"observation.depth.{CAMERA}",
            f"observation.object_mask.{CAMERA}", f"observation.camera_matrix.{CAMERA}"]
 
@@ -56,7 +58,8 @@ def make_dataset(work: Path, episodes: int) -> Path:
     demos, videos = work / "demos", work / "videos"
     if not demos.exists():
         run([str(BIN / "videoglue-metaworld-demos"), "--tasks", ",".join(TASKS), "--episodes", str(episodes),
-             "--cameras", CAMERA, "--image-size", str(SIZE), "--root", str(demos), "--repo-id", "local/avdc_e2e"],
+             "--cameras", CAMERA, "--image-size", str(SIZE), "--seed", str(DEMO_SEED), "--root", str(demos),
+             "--repo-id", "local/avdc_e2e"],
             work / "demos.log")
     if not videos.exists():
         run([str(BIN / "lerobot-edit-dataset"), "--repo_id", "local/avdc_e2e", "--root", str(demos),
