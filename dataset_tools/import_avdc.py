@@ -1,5 +1,7 @@
-"""`videoglue-import-avdc`: AVDC's released video model (`model-<N>.pt` of flow-diffusion/AVDC) -> an `avdc`
-LeRobot checkpoint that `lerobot-eval --policy.path=<out>` runs (and `lerobot-train --policy.path=<out>` fine-tunes).
+"""`videoglue-import-avdc`: AVDC's released video model (flow-diffusion/AVDC model-<N>.pt) -> an avdc checkpoint.
+
+The checkpoint is what `lerobot-eval --policy.path=<out>` runs (and `lerobot-train --policy.path=<out>` fine-tunes).
+LeRobot is imported after the arguments are parsed, so `--help` answers at once.
 """
 
 import argparse
@@ -11,14 +13,12 @@ log = logging.getLogger("videoglue-import-avdc")
 
 
 def main(argv: list[str] | None = None) -> None:
-    from lerobot_videoglue.policies.avdc.reference_checkpoint import PRESETS, import_checkpoint
-
     parser = argparse.ArgumentParser(prog="videoglue-import-avdc", description=__doc__.splitlines()[0])
     parser.add_argument("--checkpoint", type=Path, required=True, help="AVDC's model-<N>.pt (Trainer checkpoint or "
                         "a U-Net state dict)")
     parser.add_argument("--out", type=Path, required=True, help="folder of the LeRobot checkpoint to write")
-    parser.add_argument("--preset", choices=sorted(PRESETS), help="which released model (default: recognised "
-                        "from the weights)")
+    parser.add_argument("--preset", help="which released model: metaworld, metaworld_flow, ithor or bridge "
+                        "(default: recognised from the weights)")
     parser.add_argument("--frames", type=int, help="clip length with the current frame, for other architectures")
     parser.add_argument("--size", type=int, nargs=2, metavar=("H", "W"), help="model frame size, for other "
                         "architectures")
@@ -29,6 +29,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    from lerobot_videoglue.policies.avdc.reference_checkpoint import import_checkpoint
+
     try:
         out = import_checkpoint(args.checkpoint, args.out, preset=args.preset, num_frames=args.frames,
                                 resolution=tuple(args.size) if args.size else None, camera=args.camera,
