@@ -12,11 +12,14 @@
    by the true future frames (the ceiling for any video model), with the same flow settings, grasp/push table and
    controller (`ControllerThresholds.tuned()`).
 
-Prints the success table and the mean seconds per plan, writes benchmarks/results/avdc_tiny_e2e.json and the first
-plan's pictures (avdc_tiny_e2e_plan.png / .gif) beside it.
+Prints the success table and the mean seconds per plan, writes benchmarks/results/avdc_tiny_e2e.json (or
+avdc_tiny_e2e_<variant>.json) and the first plan's pictures (.._plan.png / .gif) beside it.
 
     PYTHONPATH=. nice -n 10 python benchmarks/avdc_tiny_e2e.py --minutes 30 [--episodes 10] [--seeds 25]
-        [--work outputs/avdc_e2e]
+        [--work outputs/avdc_e2e] [--variant full|no_replan|flow] [--model CHECKPOINT] [--skip-oracle]
+
+`--variant no_replan` evaluates with `--policy.replan=false`, `flow` trains AVDC (Flow) (`--policy.variant=flow`);
+`--model` evaluates an existing checkpoint instead of training one (e.g. the full run's for no_replan).
 """
 
 import argparse
@@ -40,6 +43,12 @@ TASKS = ("button-press-v3", "door-open-v3")
 CAMERA = "corner2"
 SIZE = 64
 DEMO_SEED = 100  # demos from env seeds 100, 101, ...: the evaluation's seeds 0..24 are unseen initial states
+# What each variant changes: (lerobot-train options, lerobot-eval options).
+VARIANTS: dict[str, tuple[list[str], list[str]]] = {
+    "full": ([], []),
+    "no_replan": ([], ["--policy.replan=false"]),
+    "flow": (["--policy.variant=flow"], []),
+}
 DROPPED = ["action", "next.reward", "next.success", "observation.state", f"observation.depth.{CAMERA}",
            f"observation.object_mask.{CAMERA}", f"observation.camera_matrix.{CAMERA}"]
 
@@ -68,15 +77,15 @@ def make_dataset(work: Path, episodes: int) -> Path:
     return videos
 
 
-def train(work: Path, videos: Path, minutes: float, save_freq: int) -> dict[str, Any]:
+def train(work: Path, videos: Path, minutes: float, save_freq: int, variant: str) -> dict[str, Any]:
     """lerobot-train for `minutes`, then stopped (step 3). Returns the steps of the last checkpoint and the time."""
-    out = work / "train"
+    out = work / f"train_{variant}"
     shutil.rmtree(out, ignore_errors=True)
     cmd = [str(BIN / "lerobot-train"), f"--config_path={REPO / 'configs/policy/avdc_tiny.json'}",
            "--dataset.repo_id=local/avdc_e2e_videos", f"--dataset.root={videos}", f"--output_dir={out}",
-           "--steps=1000000", f"--save_freq={save_freq}", "--log_freq=25"]
+           "--steps=1000000", f"--save_freq={save_freq}", "--log_freq=25", *VARIANTS[variant][0]]
     start = time.perf_counter()
-    with (work / "train.log").open("w") as log:
+    with (work / f"train_{variant}.log").open("w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
         try:
             proc.wait(timeout=minutes * 60)
@@ -86,22 +95,22 @@ def train(work: Path, videos: Path, minutes: float, save_freq: int) -> dict[str,
     seconds = time.perf_counter() - start
     checkpoint = out / "checkpoints" / "last"
     if not (checkpoint / "pretrained_model" / "model.safetensors").exists():
-        raise RuntimeError(f"no checkpoint after {minutes} minutes; see {work / 'train.log'}")
+        raise RuntimeError(f"no checkpoint after {minutes} minutes; see {work / f'train_{variant}.log'}")
     step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
     return {"steps": step, "wall_s": seconds, "model": (checkpoint / "pretrained_model").resolve()}
 
 
-def evaluate(work: Path, model: Path, seeds: int, batch: int) -> dict[str, Any]:
+def evaluate(work: Path, model: Path, seeds: int, batch: int, variant: str) -> dict[str, Any]:
     """lerobot-eval of the checkpoint on every task (step 4); success per task and the plans' timings."""
-    out, plans = work / "eval", work / "plans"
+    out, plans = work / f"eval_{variant}", work / f"plans_{variant}"
     shutil.rmtree(out, ignore_errors=True)
     shutil.rmtree(plans, ignore_errors=True)
     flow = json.dumps({**TUNED_DIS, "upsample": 4.0})
     run([str(BIN / "lerobot-eval"), f"--policy.path={model}", "--env.type=metaworld_rgbd", f"--env.image_size={SIZE}",
          f"--env.camera={CAMERA}", f"--env.task={','.join(TASKS)}", f"--eval.n_episodes={seeds}",
          f"--eval.batch_size={batch}", "--seed=0", f"--output_dir={out}", f"--policy.save_plans={plans}",
-         f"--policy.flow_options={flow}", "--policy.grasp_mode=table", "--policy.tuned_controller=true"],
-        work / "eval.log")
+         f"--policy.flow_options={flow}", "--policy.grasp_mode=table", "--policy.tuned_controller=true",
+         *VARIANTS[variant][1]], work / f"eval_{variant}.log")
     info = json.loads((out / "eval_info.json").read_text())
     success = {e["task_group"]: 100.0 * statistics.mean(e["metrics"]["successes"]) for e in info["per_task"]}
     records = [json.loads(line) for line in (plans / "plans.jsonl").read_text().splitlines()]
@@ -122,15 +131,21 @@ def oracle(work: Path, seeds: int) -> dict[str, Any]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--minutes", type=float, required=True, help="training wall time")
+    parser.add_argument("--minutes", type=float, help="training wall time (required unless --model)")
+    parser.add_argument("--variant", choices=sorted(VARIANTS), default="full")
+    parser.add_argument("--model", type=Path, help="evaluate this checkpoint instead of training one")
     parser.add_argument("--episodes", type=int, default=10, help="demos per task")
     parser.add_argument("--seeds", type=int, default=25, help="evaluation seeds per task (0..N-1)")
     parser.add_argument("--eval-batch", type=int, default=5, help="envs stepped together in lerobot-eval")
     parser.add_argument("--save-freq", type=int, default=50)
     parser.add_argument("--skip-oracle", action="store_true")
     parser.add_argument("--work", type=Path, default=Path("outputs/avdc_e2e"))
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/avdc_tiny_e2e.json"))
+    parser.add_argument("--out", type=Path, help="default: benchmarks/results/avdc_tiny_e2e[_<variant>].json")
     args = parser.parse_args()
+    if args.model is None and args.minutes is None:
+        parser.error("give --minutes (train) or --model (evaluate a checkpoint)")
+    suffix = "" if args.variant == "full" else f"_{args.variant}"
+    args.out = args.out or Path(f"benchmarks/results/avdc_tiny_e2e{suffix}.json")
     os.environ.setdefault("MUJOCO_GL", "egl")
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("SVT_LOG", "1")
@@ -139,16 +154,20 @@ def main() -> None:
     args.work.mkdir(parents=True, exist_ok=True)
     load_start, t0 = os.getloadavg(), time.perf_counter()
     videos = make_dataset(args.work, args.episodes)
-    trained = train(args.work, videos, args.minutes, args.save_freq)
-    evaluated = evaluate(args.work, trained["model"], args.seeds, args.eval_batch)
+    if args.model is None:
+        trained = train(args.work, videos, args.minutes, args.save_freq, args.variant)
+    else:
+        step = json.loads((args.model.parent / "training_state" / "training_step.json").read_text())["step"]
+        trained = {"steps": step, "wall_s": 0.0, "model": args.model.resolve()}
+    evaluated = evaluate(args.work, trained["model"], args.seeds, args.eval_batch, args.variant)
     truth = None if args.skip_oracle else oracle(args.work, args.seeds)
     pictures = []
     for picture in evaluated.pop("pictures"):
-        target = args.out.parent / f"avdc_tiny_e2e_plan{picture.suffix}"
+        target = args.out.parent / f"{args.out.stem}_plan{picture.suffix}"
         shutil.copyfile(picture, target)
         pictures.append(str(target))
     result = {
-        "tasks": list(TASKS), "camera": CAMERA, "image_size": SIZE, "episodes_per_task": args.episodes,
+        "variant": args.variant, "tasks": list(TASKS), "camera": CAMERA, "image_size": SIZE, "episodes_per_task": args.episodes,
         "seeds": args.seeds, "minutes": args.minutes, "train_steps": trained["steps"],
         "train_wall_s": round(trained["wall_s"], 1), **evaluated,
         "oracle_success": truth["per_task"] if truth else None, "pictures": pictures,
