@@ -89,9 +89,13 @@ def train(work: Path, videos: Path, minutes: float, save_freq: int, variant: str
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
         try:
             proc.wait(timeout=minutes * 60)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGINT)
-            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:  # time is up: stop it (lerobot-train does not stop on SIGINT)
+            os.killpg(proc.pid, signal.SIGTERM)
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
     seconds = time.perf_counter() - start
     checkpoint = out / "checkpoints" / "last"
     if not (checkpoint / "pretrained_model" / "model.safetensors").exists():
@@ -131,7 +135,8 @@ def oracle(work: Path, seeds: int) -> dict[str, Any]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--minutes", type=float, help="training wall time (required unless --model)")
+    parser.add_argument("--minutes", type=float, help="training wall time (required unless --model; with --model, "
+                        "the minutes that checkpoint trained, for the record)")
     parser.add_argument("--variant", choices=sorted(VARIANTS), default="full")
     parser.add_argument("--model", type=Path, help="evaluate this checkpoint instead of training one")
     parser.add_argument("--episodes", type=int, default=10, help="demos per task")
@@ -158,7 +163,7 @@ def main() -> None:
         trained = train(args.work, videos, args.minutes, args.save_freq, args.variant)
     else:
         step = json.loads((args.model.parent / "training_state" / "training_step.json").read_text())["step"]
-        trained = {"steps": step, "wall_s": 0.0, "model": args.model.resolve()}
+        trained = {"steps": step, "wall_s": 60.0 * (args.minutes or 0.0), "model": args.model.resolve()}
     evaluated = evaluate(args.work, trained["model"], args.seeds, args.eval_batch, args.variant)
     truth = None if args.skip_oracle else oracle(args.work, args.seeds)
     pictures = []
