@@ -36,7 +36,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 
 from benchmarks.common import write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
-from lerobot_videoglue.correspondence.flow import make_flow_estimator, resize_flow
+from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
@@ -46,8 +46,6 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse
 CAMERAS = ("corner", "corner2", "corner3")
 EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
 FLOWS = ("dis", "dis-tuned", "farneback", "true")
-# DIS tuned for small, fast objects (the prototype's settings): small patches, dense, down to full resolution.
-TUNED_DIS = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
@@ -73,7 +71,7 @@ class OracleSettings:
         if self.flow == "dis":
             return make_flow_estimator("dis", preset="medium", upsample=self.upsample)
         if self.flow == "dis-tuned":
-            return make_flow_estimator("dis", preset="medium", upsample=self.upsample, **TUNED_DIS)
+            return make_flow_estimator("dis", preset="medium", upsample=self.upsample, **DIS_SMALL_OBJECTS)
         if self.flow == "farneback":
             return make_flow_estimator("farneback", upsample=self.upsample)
         return None

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import pairwise
 from pathlib import Path
-from typing import Literal, Protocol, get_args, runtime_checkable
+from typing import Any, Literal, Protocol, get_args, runtime_checkable
 
 import cv2
 import numpy as np
@@ -33,6 +33,11 @@ _DIS_PRESETS = {
     "fast": cv2.DISOPTICAL_FLOW_PRESET_FAST,
     "medium": cv2.DISOPTICAL_FLOW_PRESET_MEDIUM,
 }
+# DIS tuned for small, fast objects (the oracle run's choice, benchmarks/avdc_oracle.py "dis-tuned"): small dense
+# patches, refined down to full resolution; the AVDC policy's default flow, on frames upsampled 4x.
+DIS_SMALL_OBJECTS: dict[str, int] = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0,
+                                     "gradient_descent_iterations": 50}
+AVDC_FLOW_OPTIONS: dict[str, Any] = {"preset": "medium", "upsample": 4.0, **DIS_SMALL_OBJECTS}
 
 
 @runtime_checkable
