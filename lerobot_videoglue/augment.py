@@ -110,13 +110,13 @@ def rgb_to_hsv(rgb: Tensor) -> Tensor:
 
 
 def hsv_to_rgb(hsv: Tensor) -> Tensor:
-    """(B, 3, H, W) HSV in [0, 1] -> RGB in [0, 1] (the six-sector formula)."""
+    """(B, 3, H, W) HSV -> RGB in [0, 1] (the six-sector formula); hue in turns, read modulo 1, S and V in [0, 1]."""
     h, s, v = hsv.unbind(dim=1)
-    h6 = (h % 1.0) * 6
+    h6 = h * 6
     sector = h6.floor()
     f = h6 - sector
     p, q, t = v * (1 - s), v * (1 - s * f), v * (1 - s * (1 - f))
-    sector = sector.long() % 6
+    sector = sector.long() % 6  # hue modulo one turn
     candidates = torch.stack(
         [
             torch.stack([v, t, p], dim=1),
@@ -142,7 +142,7 @@ def apply_augment(images: Tensor, params: AugmentParams) -> Tensor:
     zeros = torch.zeros_like(p.w)
     # Output coordinate u in [-1, 1] samples the input at w * u + (2 cx - 1) (normalised, align_corners=False).
     theta = torch.stack(
-        [torch.stack([p.w, zeros, 2 * p.cx - 1], dim=-1), torch.stack([zeros, p.h, 2 * p.cy - 1], dim=-1)], dim=1
+        [torch.stack([p.w, zeros, 2 * p.cx - 1], dim=1), torch.stack([zeros, p.h, 2 * p.cy - 1], dim=1)], dim=1
     )
     grid = F.affine_grid(theta, list(images.shape), align_corners=False)
     x = F.grid_sample(images, grid, mode="bilinear", padding_mode="border", align_corners=False)
@@ -150,9 +150,10 @@ def apply_augment(images: Tensor, params: AugmentParams) -> Tensor:
     mean = x.mean(dim=(2, 3), keepdim=True)
     x = ((x - mean) * p.contrast.view(b, 1, 1, 1) + mean).clamp(0, 1)
     hsv = rgb_to_hsv(x)
-    hue = (hsv[:, 0] + p.hue.view(b, 1, 1)) % 1.0
+    hue = hsv[:, 0] + p.hue.view(b, 1, 1)  # hsv_to_rgb reads hue modulo one turn
     sat = (hsv[:, 1] * p.saturation.view(b, 1, 1)).clamp(0, 1)
-    return hsv_to_rgb(torch.stack([hue, sat, hsv[:, 2]], dim=1)).clamp(0, 1)
+    # With S and V in [0, 1], HSV -> RGB stays in [0, 1]: no clamp needed.
+    return hsv_to_rgb(torch.stack([hue, sat, hsv[:, 2]], dim=1))
 
 
 def augment_images(

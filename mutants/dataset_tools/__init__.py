@@ -1,0 +1,1 @@
+"""Console tools that write LeRobotDataset v3: Meta-World demos, actionless videos, language-labelled episodes."""

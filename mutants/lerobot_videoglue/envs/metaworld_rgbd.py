@@ -1,0 +1,232 @@
+"""Meta-World v3 as a gymnasium env with RGB, metric depth, the task object's mask and the camera matrix.
+
+Observation (for every camera `<cam>` of the env):
+    pixels[<cam>]          (H, W, 3) uint8 RGB, upright.
+    depth.<cam>            (H, W) float32, planar depth in metres (background is MuJoCo's far plane).
+    object_mask.<cam>      (H, W) uint8, 1 on the task object's geoms (MuJoCo segmentation, chosen by body name).
+    camera_matrix.<cam>    (3, 4) float32 world-to-pixel projection, consistent with the upright image.
+    agent_pos              (4,) float32 hand xyz (metres) and gripper opening.
+LeRobot's `preprocess_observation` turns these into `observation.images.<cam>`, `observation.depth.<cam>`,
+`observation.object_mask.<cam>`, `observation.camera_matrix.<cam>` and `observation.state`.
+
+The Meta-World env is built lazily on first `reset`, inside the worker process of an AsyncVectorEnv, so each
+worker owns its own GL context.
+"""
+
+import os
+from collections.abc import Sequence
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from lerobot_videoglue.camera import projection_matrix
+from lerobot_videoglue.envs.keys import camera_keys, env_key
+from lerobot_videoglue.envs.metaworld_tasks import (
+    OBJECT_BODIES,
+    UPSIDE_DOWN_CAMERAS,
+    parse_cameras,
+    parse_tasks,
+    task_descriptions,
+)
+
+# Offscreen rendering without a display: EGL unless the user chose a backend (read when mujoco is first imported).
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+META_WORLD_FPS = 80  # frame_skip 5 x timestep 2.5 ms
+MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps
+
+
+class MetaWorldRGBDEnv(gym.Env):
+    """One Meta-World v3 task rendered from one or more cameras with depth and object masks.
+
+    Args:
+        task: a v3 task name, e.g. "door-open-v3".
+        cameras: camera names (a list or a comma string); the first one is what `render()` returns.
+        image_size: square image side in pixels.
+        episode_length: steps before truncation (at most 500, Meta-World's limit).
+        fast_render: no shadows, no multisampling, no reflections (about 10x faster on a CPU renderer).
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": META_WORLD_FPS}
+
+    def __init__(
+        self,
+        task: str = "door-open-v3",
+        cameras: Sequence[str] | str = ("corner2",),
+        image_size: int = 128,
+        episode_length: int = MAX_PATH_LENGTH,
+        fast_render: bool = True,
+        render_mode: str = "rgb_array",
+    ) -> None:
+        super().__init__()
+        (self.task,) = parse_tasks(task)
+        self.cameras = parse_cameras(cameras if isinstance(cameras, str) else ",".join(cameras), "cameras")
+        if not 16 <= image_size <= 1024:
+            raise ValueError(f"`image_size` must be in [16, 1024] pixels, got {image_size}")
+        if not 1 <= episode_length <= MAX_PATH_LENGTH:
+            raise ValueError(f"`episode_length` must be in [1, {MAX_PATH_LENGTH}] (Meta-World's limit), got {episode_length}")
+        self.task_description = task_descriptions()[self.task]
+        self.image_size = image_size
+        self.fast_render = fast_render
+        self.render_mode = render_mode
+        self._max_episode_steps = episode_length
+        self._sim = None
+        self._renderer = None
+        self._object_geoms: np.ndarray | None = None
+        self._raw_obs: np.ndarray | None = None
+        self._last_frame: np.ndarray | None = None
+        self._steps = 0
+
+        h = w = image_size
+        spaces_by_key: dict[str, spaces.Space] = {
+            "pixels": spaces.Dict({c: spaces.Box(0, 255, (h, w, 3), np.uint8) for c in self.cameras}),
+            "agent_pos": spaces.Box(-np.inf, np.inf, (4,), np.float32),
+        }
+        for cam in self.cameras:
+            keys = camera_keys(cam)
+            spaces_by_key[env_key(keys.depth)] = spaces.Box(0.0, np.inf, (h, w), np.float32)
+            spaces_by_key[env_key(keys.object_mask)] = spaces.Box(0, 1, (h, w), np.uint8)
+            spaces_by_key[env_key(keys.camera_matrix)] = spaces.Box(-np.inf, np.inf, (3, 4), np.float32)
+        self.observation_space = spaces.Dict(spaces_by_key)
+        self.action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
+
+    # -- simulator ------------------------------------------------------------------------------------------
+    def _ensure_sim(self) -> None:
+        if self._sim is not None:
+            return
+        import metaworld
+        import mujoco
+
+        benchmark = metaworld.MT1(self.task, seed=42)
+        sim = benchmark.train_classes[self.task](render_mode="rgb_array")
+        sim.set_task(benchmark.train_tasks[0])
+        sim._freeze_rand_vec = False  # a new object placement at every reset ...
+        sim.seeded_rand_vec = True  # ... drawn from the seed given to reset
+        if self.fast_render:
+            sim.model.vis.quality.shadowsize = 0
+            sim.model.vis.quality.offsamples = 0
+        self._sim = sim
+        self._renderer = mujoco.Renderer(sim.model, self.image_size, self.image_size)
+        self._object_geoms = object_geom_ids(sim.model, OBJECT_BODIES[self.task])
+
+    @property
+    def sim(self) -> Any:
+        """The underlying Meta-World env (built on first access)."""
+        self._ensure_sim()
+        return self._sim
+
+    @property
+    def raw_observation(self) -> np.ndarray:
+        """The last 39-D Meta-World state vector (what the scripted expert policies read)."""
+        if self._raw_obs is None:
+            raise RuntimeError("call reset() before reading raw_observation")
+        return self._raw_obs
+
+    def object_position(self) -> np.ndarray:
+        """(3,) world position of the task object in metres, as Meta-World reports it."""
+        return np.asarray(self.sim._get_pos_objects()[:3], dtype=np.float64)
+
+    # -- rendering ------------------------------------------------------------------------------------------
+    def render_camera(self, camera: str) -> dict[str, np.ndarray]:
+        """RGB (H, W, 3) uint8, depth (H, W) float32 metres, mask (H, W) uint8 and camera matrix (3, 4) float32."""
+        import mujoco
+
+        self._ensure_sim()
+        r, model, data = self._renderer, self._sim.model, self._sim.data
+        r.update_scene(data, camera=camera)
+        if self.fast_render:
+            r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+        rgb = r.render()
+        r.enable_depth_rendering()
+        depth = r.render()
+        r.disable_depth_rendering()
+        r.enable_segmentation_rendering()
+        seg = r.render()
+        r.disable_segmentation_rendering()
+        mask = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & np.isin(seg[..., 0], self._object_geoms)
+
+        cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+        flip = camera in UPSIDE_DOWN_CAMERAS
+        proj = projection_matrix(
+            data.cam_xpos[cam_id], data.cam_xmat[cam_id], float(model.cam_fovy[cam_id]),
+            self.image_size, self.image_size, rotate_180=flip,
+        )
+        images = {"rgb": rgb, "depth": depth.astype(np.float32), "mask": mask.astype(np.uint8)}
+        if flip:
+            images = {k: np.ascontiguousarray(np.flip(v, (0, 1))) for k, v in images.items()}
+        return {**images, "camera_matrix": proj.astype(np.float32)}
+
+    def _observation(self) -> dict[str, Any]:
+        obs: dict[str, Any] = {"pixels": {}, "agent_pos": self._raw_obs[:4].astype(np.float32)}
+        for cam in self.cameras:
+            views, keys = self.render_camera(cam), camera_keys(cam)
+            obs["pixels"][cam] = views["rgb"]
+            obs[env_key(keys.depth)] = views["depth"]
+            obs[env_key(keys.object_mask)] = views["mask"]
+            obs[env_key(keys.camera_matrix)] = views["camera_matrix"]
+        self._last_frame = obs["pixels"][self.cameras[0]]
+        return obs
+
+    def render(self) -> np.ndarray:
+        """The first camera's last RGB frame (H, W, 3) uint8."""
+        if self._last_frame is None:
+            self._ensure_sim()
+            return self.render_camera(self.cameras[0])["rgb"]
+        return self._last_frame
+
+    # -- gym API --------------------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[dict[str, Any], dict[str, Any]]:
+        super().reset(seed=seed)
+        self._ensure_sim()
+        if seed is not None:
+            self._sim.seed(seed)
+        self._raw_obs, _ = self._sim.reset()
+        self._steps = 0
+        return self._observation(), {"is_success": False}
+
+    def step(self, action: np.ndarray) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
+        if self._raw_obs is None:
+            raise RuntimeError("call reset() before step()")
+        action = np.asarray(action, dtype=np.float32)
+        if action.shape != (4,):
+            raise ValueError(f"action must have shape (4,) (dx, dy, dz, gripper), got {action.shape}")
+        self._raw_obs, reward, _, _, sim_info = self._sim.step(np.clip(action, -1.0, 1.0))
+        self._steps += 1
+        success = bool(sim_info.get("success", 0.0))
+        truncated = self._steps >= self._max_episode_steps and not success
+        info = {"is_success": success, "task": self.task}
+        return self._observation(), float(reward), success, truncated, info
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        if self._sim is not None:
+            self._sim.close()
+            self._sim = None
+
+
+def object_geom_ids(model: Any, body_names: Sequence[str]) -> np.ndarray:
+    """Ids of every geom in the subtrees of the named bodies.
+
+    Raises:
+        ValueError: if a body name is not in the model (names the body and lists the model's bodies).
+    """
+    import mujoco
+
+    roots = []
+    for name in body_names:
+        body_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
+        if body_id < 0:
+            names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) for i in range(model.nbody)]
+            raise ValueError(f"object body {name!r} is not in the Meta-World model; bodies: {names}")
+        roots.append(body_id)
+    in_subtree = np.zeros(model.nbody, dtype=bool)
+    for body in range(model.nbody):
+        b = body
+        while b > 0 and b not in roots:
+            b = model.body_parentid[b]
+        in_subtree[body] = b in roots
+    return np.flatnonzero(in_subtree[model.geom_bodyid])

@@ -1,0 +1,109 @@
+"""Meta-World v3 task catalogue: names, language instructions and the bodies that make up each task's object.
+
+Kept free of `metaworld` and `mujoco` imports so configs can validate task names cheaply at plugin discovery.
+The instructions are LeRobot's own (`lerobot/envs/metaworld_config.json`), so policies trained here and on
+LeRobot's Meta-World datasets see the same strings.
+"""
+
+import json
+from functools import cache
+from importlib.resources import files
+
+# The body whose subtree of geoms is "the object" of each task: the thing the robot must move. Selected by
+# name (MuJoCo ids differ between model versions; AVDC's numeric ids are from the v2 fork and do not apply).
+OBJECT_BODIES: dict[str, tuple[str, ...]] = {
+    "assembly-v3": ("RoundNut",),
+    "basketball-v3": ("bsktball",),
+    "bin-picking-v3": ("obj",),
+    "box-close-v3": ("boxbodytop",),
+    "button-press-topdown-v3": ("button",),
+    "button-press-topdown-wall-v3": ("button",),
+    "button-press-v3": ("button",),
+    "button-press-wall-v3": ("button",),
+    "coffee-button-v3": ("cmbutton",),
+    "coffee-pull-v3": ("obj",),
+    "coffee-push-v3": ("obj",),
+    "dial-turn-v3": ("dial",),
+    "disassemble-v3": ("RoundNut",),
+    "door-close-v3": ("door_link",),
+    "door-lock-v3": ("lock_link",),
+    "door-open-v3": ("door_link",),
+    "door-unlock-v3": ("lock_link",),
+    "hand-insert-v3": ("obj",),
+    "drawer-close-v3": ("drawer_link",),
+    "drawer-open-v3": ("drawer_link",),
+    "faucet-open-v3": ("faucet_link2",),
+    "faucet-close-v3": ("faucet_link2",),
+    "hammer-v3": ("hammerbody",),
+    "handle-press-side-v3": ("handle_link",),
+    "handle-press-v3": ("handle_link",),
+    "handle-pull-side-v3": ("handle_link",),
+    "handle-pull-v3": ("handle_link",),
+    "lever-pull-v3": ("lever_link1",),
+    "pick-place-wall-v3": ("obj",),
+    "pick-out-of-hole-v3": ("obj",),
+    "pick-place-v3": ("obj",),
+    "plate-slide-v3": ("puck_channel",),
+    "plate-slide-side-v3": ("puck_channel",),
+    "plate-slide-back-v3": ("puck_channel",),
+    "plate-slide-back-side-v3": ("puck_channel",),
+    "peg-insert-side-v3": ("peg",),
+    "peg-unplug-side-v3": ("plug1",),
+    "soccer-v3": ("soccer_ball",),
+    "stick-push-v3": ("stick",),
+    "stick-pull-v3": ("stick",),
+    "push-v3": ("obj",),
+    "push-wall-v3": ("obj",),
+    "push-back-v3": ("obj",),
+    "reach-v3": ("obj",),
+    "reach-wall-v3": ("obj",),
+    "shelf-place-v3": ("obj",),
+    "sweep-into-v3": ("obj",),
+    "sweep-v3": ("obj",),
+    "window-open-v3": ("windowb_a",),
+    "window-close-v3": ("windowb_a",),
+}
+
+# Cameras of the Meta-World model, and those whose xyaxes make them render upside-down (rotated 180 degrees).
+CAMERAS: tuple[str, ...] = ("corner", "corner2", "corner3", "topview", "behindGripper", "gripperPOV")
+UPSIDE_DOWN_CAMERAS: frozenset[str] = frozenset({"corner", "corner2", "corner3"})
+
+
+@cache
+def task_descriptions() -> dict[str, str]:
+    """Task name -> natural-language instruction, e.g. 'door-open-v3' -> 'Open a door with a revolving joint'."""
+    text = files("lerobot.envs").joinpath("metaworld_config.json").read_text()
+    return dict(json.loads(text)["TASK_DESCRIPTIONS"])
+
+
+def task_names() -> list[str]:
+    """All 50 Meta-World v3 task names, sorted."""
+    return sorted(task_descriptions())
+
+
+def parse_tasks(spec: str, field_name: str = "task") -> list[str]:
+    """Split a comma list of v3 task names and check each one.
+
+    Raises:
+        ValueError: naming the field, the unknown task(s) and listing the valid names.
+    """
+    tasks = [t.strip().removeprefix("metaworld-") for t in spec.split(",") if t.strip()]
+    if not tasks:
+        raise ValueError(f"`{field_name}` is empty; give one Meta-World v3 task or a comma list, e.g. door-open-v3")
+    unknown = [t for t in tasks if t not in task_descriptions()]
+    if unknown:
+        raise ValueError(
+            f"`{field_name}`: unknown Meta-World task(s) {unknown}. Valid v3 names: {', '.join(task_names())}"
+        )
+    return tasks
+
+
+def parse_cameras(spec: str, field_name: str = "camera") -> list[str]:
+    """Split a comma list of camera names and check each one against the Meta-World model's cameras."""
+    cameras = [c.strip() for c in spec.split(",") if c.strip()]
+    unknown = [c for c in cameras if c not in CAMERAS]
+    if not cameras or unknown:
+        raise ValueError(f"`{field_name}`: unknown camera(s) {unknown or [spec]}. Valid: {', '.join(CAMERAS)}")
+    if len(set(cameras)) != len(cameras):
+        raise ValueError(f"`{field_name}`: camera listed twice in {spec!r}")
+    return cameras

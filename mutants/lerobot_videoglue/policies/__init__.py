@@ -1,0 +1,1 @@
+"""LeRobot policies of this plugin: `videoglue` (with its trainable parts) and `avdc`."""

@@ -1,0 +1,1 @@
+"""AVDC: actions from video dense correspondences."""

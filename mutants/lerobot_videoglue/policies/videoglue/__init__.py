@@ -1,0 +1,1 @@
+"""VideoGlue (GHIL-Glue): filtered subgoals for a goal-conditioned low-level policy."""

@@ -1,0 +1,145 @@
+"""Tiny converter inputs with the real file layouts: rendered videos, Bridge / CALVIN / AVDC trees, npz / HDF5.
+
+Frame t of every fake is a flat colour chosen by `colour(t, seed)`, distinct between frames, so a lossy codec
+keeps each frame recognisable: `frame_ids` maps decoded frames back to t.
+"""
+
+import pickle
+from pathlib import Path
+
+import av
+import cv2
+import h5py
+import numpy as np
+
+CODECS = {".mp4": ("mpeg4", "yuv420p"), ".webm": ("libvpx", "yuv420p"), ".avi": ("mjpeg", "yuvj420p"),
+          ".mov": ("libx264", "yuv420p"), ".gif": ("gif", "rgb8")}
+
+
+def colour(t: int, seed: int = 0) -> np.ndarray:
+    """The RGB colour (uint8, shape (3,)) of frame t: 12 well separated levels per channel."""
+    index = t + 7 * seed
+    return np.array([20 + 18 * (index % 12), 20 + 18 * ((index // 12) % 12), 200 - 12 * (index % 7)], np.uint8)
+
+
+def frames(count: int, height: int = 16, width: int = 16, seed: int = 0) -> np.ndarray:
+    """(count, height, width, 3) uint8 flat-colour frames."""
+    return np.stack([np.broadcast_to(colour(t, seed), (height, width, 3)) for t in range(count)]).copy()
+
+
+def frame_ids(decoded: np.ndarray, count: int, seed: int = 0) -> list[int]:
+    """For every decoded frame (T, H, W, 3) or (T, 3, H, W) in [0, 255], the t whose colour it has."""
+    if decoded.shape[1] == 3 and decoded.shape[-1] != 3:
+        decoded = decoded.transpose(0, 2, 3, 1)
+    means = decoded.reshape(len(decoded), -1, 3).mean(axis=1)
+    palette = np.stack([colour(t, seed) for t in range(count)]).astype(np.float64)
+    return [int(np.argmin(np.abs(palette - m).sum(axis=1))) for m in means]
+
+
+def write_video(path: Path, images: np.ndarray, fps: int = 10) -> Path:
+    """Encode (T, H, W, 3) uint8 frames with PyAV in the container its suffix names."""
+    codec, pix_fmt = CODECS[path.suffix]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with av.open(str(path), "w") as container:
+        stream = container.add_stream(codec, rate=fps)
+        stream.height, stream.width, stream.pix_fmt = images.shape[1], images.shape[2], pix_fmt
+        for image in images:
+            container.mux(stream.encode(av.VideoFrame.from_ndarray(np.ascontiguousarray(image), format="rgb24")))
+        container.mux(stream.encode())
+    return path
+
+
+def truncate(path: Path, keep: float = 0.5) -> Path:
+    """Cut a file to its first `keep` fraction of bytes (a download that stopped)."""
+    data = path.read_bytes()
+    path.write_bytes(data[: int(len(data) * keep)])
+    return path
+
+
+def _write_pickle(path: Path, payload: object) -> None:
+    path.write_bytes(pickle.dumps(payload))
+
+
+def write_images(folder: Path, images: np.ndarray, name: str) -> None:
+    """Write frames as image files; `name` is a format string such as "im_{}.jpg" or "{}.png"."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for t, image in enumerate(images):
+        cv2.imwrite(str(folder / name.format(t)), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+
+
+def bridge_trajectory(root: Path, date: str, group: int, traj: int, n: int, *, cameras: int = 1,
+                      instruction: str | None = "put the spoon in the pot", actions: int | None = None,
+                      seed: int = 0, size: tuple[int, int] = (32, 32)) -> Path:
+    """A Bridge V2 raw trajectory with n images per camera, state (n, 7), n - 1 actions (or `actions`)."""
+    folder = root / "toykitchen1" / "put_spoon" / date / "raw" / f"traj_group{group}" / f"traj{traj}"
+    for camera in range(cameras):
+        write_images(folder / f"images{camera}", frames(n, *size, seed=seed + camera), "im_{}.jpg")
+    state = np.arange(n * 7, dtype=np.float64).reshape(n, 7) + 1000 * seed
+    _write_pickle(folder / "obs_dict.pkl", {"state": state[:, :6], "full_state": state, "time_stamp": np.arange(n)})
+    count = n - 1 if actions is None else actions
+    _write_pickle(folder / "policy_out.pkl",
+                  [{"actions": np.full(7, t + 100 * seed, np.float64), "new_robot_transform": None}
+                   for t in range(count)])
+    if instruction is not None:
+        (folder / "lang.txt").write_text(f"{instruction}\nconfidence: 1\n")
+    return folder
+
+
+def calvin_split(root: Path, n: int, annotations: list[tuple[int, int, str]], *, sequences: list[tuple[int, int]],
+                 start: int = 1000) -> Path:
+    """A CALVIN split folder: frames `start`..`start + n - 1` (static camera 32 x 32, gripper 16 x 32, depth
+    32 x 32 and 16 x 16 in metres, robot_obs = the frame id), the given (start, end, text) annotations."""
+    root.mkdir(parents=True, exist_ok=True)
+    rgb = frames(n, 32, 32)
+    gripper = frames(n, 16, 32, seed=3)
+    for t in range(n):
+        np.savez(root / f"episode_{start + t:07d}.npz", rgb_static=rgb[t], rgb_gripper=gripper[t],
+                 depth_static=np.full((32, 32), 0.5 + 0.05 * t, np.float32),
+                 depth_gripper=np.full((16, 16), 0.1 + 0.05 * t, np.float32),
+                 actions=np.full(7, t, np.float64), rel_actions=np.full(7, t / 100, np.float64),
+                 robot_obs=np.full(15, start + t, np.float64), scene_obs=np.zeros(24))
+    np.save(root / "ep_start_end_ids.npy", np.array(sequences))
+    (root / "lang_annotations").mkdir(exist_ok=True)
+    np.save(root / "lang_annotations" / "auto_lang_ann.npy", {
+        "language": {"ann": [a[2] for a in annotations], "task": [a[2].replace(" ", "_") for a in annotations],
+                     "emb": np.zeros((len(annotations), 1, 384))},
+        "info": {"episodes": [], "indx": [(a[0], a[1]) for a in annotations]}}, allow_pickle=True)
+    return root
+
+
+def avdc_tree(root: Path, tasks: dict[str, list[int]], *, cameras: tuple[str, ...] = ("corner", "corner2"),
+              actions: str | None = "list") -> Path:
+    """`<root>/<task>/<camera>/<episode>/<frame>.png`; `tasks` maps a task folder to its episodes' frame counts.
+
+    actions: "list" (one `action.pkl` per task and camera), "episode" (one per episode folder) or None.
+    """
+    for task, lengths in tasks.items():
+        for camera in cameras:
+            per_episode = []
+            for episode, n in enumerate(lengths):
+                write_images(root / task / camera / str(episode), frames(n, 32, 32, seed=episode), "{}.png")
+                acts = np.stack([np.full(4, t + 100 * episode, np.float64) for t in range(n - 1)])
+                per_episode.append(acts)
+                if actions == "episode":
+                    _write_pickle(root / task / camera / str(episode) / "action.pkl", acts)
+            if actions == "list":
+                _write_pickle(root / task / camera / "action.pkl", per_episode)
+    return root
+
+
+def generic_episode(path: Path, n: int, *, task: str = "open the drawer", actions: int | None = None,
+                    seed: int = 0) -> Path:
+    """One npz or HDF5 episode: rgb (n, 32, 32, 3), depth (n, 16, 16) metres, state (n, 3), actions (n or
+    `actions`, 2); the task in `language` (an npz array, or an HDF5 root attribute)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    arrays = {"rgb": frames(n, 32, 32, seed=seed), "depth": np.full((n, 16, 16), 1.0, np.float32),
+              "state": np.arange(n * 3, dtype=np.float32).reshape(n, 3),
+              "actions": np.ones((n if actions is None else actions, 2), np.float32)}
+    if path.suffix == ".npz":
+        np.savez(path, language=np.array(task), **arrays)
+    else:
+        with h5py.File(path, "w") as h5:
+            for key, value in arrays.items():
+                h5.create_dataset(f"obs/{key}" if key != "actions" else key, data=value)
+            h5.attrs["language"] = task
+    return path

@@ -1,0 +1,87 @@
+"""Captions from CSV / JSON / JSONL manifests, sidecar files and Something-Something v2 labels, with problems."""
+
+import json
+
+import pytest
+
+from dataset_tools.captions import list_clips
+from dataset_tools.clips import Clip
+from dataset_tools.errors import ConversionError
+from dataset_tools.loading import Skipped
+
+
+def touch_videos(folder, *names):
+    for name in names:
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        (folder / name).write_bytes(b"")
+    return folder
+
+
+def captions_of(entries):
+    return {e.source_id: e.caption for e in entries if isinstance(e, Clip)}
+
+
+@pytest.mark.parametrize("kind", ["csv", "json", "json-list", "jsonl"])
+def test_manifests_map_paths_or_ids_to_exact_captions(tmp_path, kind):
+    videos = touch_videos(tmp_path / "clips", "a.mp4", "sub/b10.webm", "sub/b2.webm")
+    rows = [("a.mp4", 'pick "the" cup, then place it'), ("sub/b10.webm", "push é"), ("b2", "pull")]
+    manifest = tmp_path / f"captions.{kind.split('-')[0]}"
+    if kind == "csv":
+        lines = ["path,caption"] + ['{},"{}"'.format(p, c.replace('"', '""')) for p, c in rows]
+        manifest.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    elif kind == "json":
+        manifest.write_text(json.dumps(dict(rows)), encoding="utf-8")
+    elif kind == "json-list":
+        manifest.write_text(json.dumps([{"path": p, "caption": c} for p, c in rows]), encoding="utf-8")
+    else:
+        manifest.write_text("\n".join(json.dumps({"id": p, "caption": c}) for p, c in rows), encoding="utf-8")
+    entries = list_clips(videos, manifest)
+    assert [e.source_id for e in entries] == ["a.mp4", "sub/b2.webm", "sub/b10.webm"]  # natural order
+    assert captions_of(entries) == {"a.mp4": 'pick "the" cup, then place it', "sub/b10.webm": "push é",
+                                    "sub/b2.webm": "pull"}
+
+
+def test_a_video_without_caption_and_a_caption_without_video_are_problems(tmp_path):
+    videos = touch_videos(tmp_path / "clips", "a.mp4", "b.mp4")
+    manifest = tmp_path / "captions.csv"
+    manifest.write_text("path,caption\na.mp4,lift\nghost.mp4,fly\n")
+    problems = {e.source_id: e.reason for e in list_clips(videos, manifest) if isinstance(e, Skipped)}
+    assert "no caption" in problems["b.mp4"] and "captions.csv" in problems["b.mp4"]
+    assert "no such video" in problems["ghost.mp4"]
+
+
+def test_sidecar_text_files_caption_their_video(tmp_path):
+    videos = touch_videos(tmp_path / "clips", "a.mp4", "b.gif", "c.avi")
+    (videos / "a.txt").write_text("open the door\n")
+    (videos / "b.txt").write_text("   \n")
+    entries = {e.source_id: e for e in list_clips(videos)}
+    assert entries["a.mp4"].caption == "open the door"
+    assert entries["b.gif"].reason == "empty caption" and "c.txt is missing" in entries["c.avi"].reason
+
+
+def test_ssv2_labels_caption_by_label_or_template_and_filter_templates(tmp_path):
+    videos = touch_videos(tmp_path / "20bn-something-something-v2", "1.webm", "2.webm", "3.webm")
+    labels = tmp_path / "labels"
+    labels.mkdir()
+    (labels / "labels.json").write_text(json.dumps({"Pushing [something] from left to right": "0"}))
+    (labels / "test.json").write_text(json.dumps([{"id": "3"}]))
+    (labels / "train.json").write_text(json.dumps([
+        {"id": "1", "label": "pushing a pen from left to right", "template": "Pushing [something] from left to right",
+         "placeholders": ["a pen"]},
+        {"id": "2", "label": "putting a cup on a box", "template": "Putting [something] on [something]"},
+        {"id": "9", "label": "moving a box", "template": "Moving [something]"}]))
+    by_label = list_clips(videos, labels)
+    assert captions_of(by_label) == {"1.webm": "pushing a pen from left to right", "2.webm": "putting a cup on a box"}
+    assert [e.source_id for e in by_label if isinstance(e, Skipped)] == ["9.webm"]  # listed, video missing
+    by_template = list_clips(videos, labels, caption_by="template", templates=["putting something on something"])
+    assert captions_of(by_template) == {"2.webm": "Putting something on something"}
+
+
+def test_unreadable_captions_stop_before_anything_is_converted(tmp_path):
+    videos = touch_videos(tmp_path / "clips", "a.mp4")
+    bad = tmp_path / "captions.csv"
+    bad.write_text("file,text_wrong\na.mp4,x\n")
+    with pytest.raises(ConversionError, match="captions.csv: row 1"):
+        list_clips(videos, bad)
+    with pytest.raises(ConversionError, match="no such captions"):
+        list_clips(videos, tmp_path / "missing.json")

@@ -1,0 +1,135 @@
+"""Meta-World demos -> LeRobotDataset v3: round trip with delta indices, instructions, nothing half-written."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+from dataset_tools import expert_rollouts
+from dataset_tools.expert_rollouts import record_episode
+from dataset_tools.metaworld_demos import generate_demos, main
+from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
+
+TASK, CAMERAS, SIZE, OFFSETS = "button-press-v3", ["corner2", "corner3"], 64, [0, 4, 8]
+
+
+def load(root: Path, offsets: list[int] | None = OFFSETS) -> LeRobotDataset:
+    meta = LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav").meta
+    keys = [k for k in meta.features if k.startswith("observation.")]
+    delta = {k: [o / meta.fps for o in offsets] for k in keys} if offsets else None
+    return LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav", delta_timestamps=delta,
+                          depth_output_unit="m")
+
+
+@pytest.fixture(scope="module")
+def demo_root(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("demos") / "mw"
+    report = generate_demos([TASK], 2, root, CAMERAS, SIZE, repo_id="local/mw", steps_after_success=2)
+    assert report.episodes == {TASK: 2} and report.frames > 0
+    return root
+
+
+def test_dataset_round_trips_with_delta_indices_and_matches_the_env(demo_root):
+    ds = load(demo_root)
+    assert ds.num_episodes == 2
+    env = MetaWorldRGBDEnv(TASK, cameras=CAMERAS, image_size=SIZE)
+    try:
+        frames, solved = record_episode(env, seed=1, steps_after_success=2)
+    finally:
+        env.close()
+    assert solved
+    ep = ds.meta.episodes[1]
+    start, length = ep["dataset_from_index"], ep["dataset_to_index"] - ep["dataset_from_index"]
+    assert length == len(frames)
+    for t in (0, length // 2):
+        item = ds[start + t]
+        for i, offset in enumerate(OFFSETS):
+            want = frames[min(t + offset, length - 1)]
+            assert bool(item["observation.state_is_pad"][i]) == (t + offset >= length)
+            for cam in CAMERAS:
+                rgb = item[f"observation.images.{cam}"][i].permute(1, 2, 0).numpy()
+                assert np.abs(rgb - want[f"observation.images.{cam}"] / 255.0).mean() < 0.03  # AV1 is lossy
+                depth = item[f"observation.depth.{cam}"][i, 0].numpy()
+                near = want[f"observation.depth.{cam}"][..., 0] < 5.0
+                np.testing.assert_allclose(depth[near], want[f"observation.depth.{cam}"][..., 0][near], rtol=5e-3)
+                mask = item[f"observation.object_mask.{cam}"][i, 0].numpy()
+                np.testing.assert_array_equal(mask, want[f"observation.object_mask.{cam}"][..., 0])
+                np.testing.assert_allclose(item[f"observation.camera_matrix.{cam}"][i].numpy(),
+                                           want[f"observation.camera_matrix.{cam}"], rtol=1e-6)
+            torch.testing.assert_close(item["observation.state"][i], torch.from_numpy(want["observation.state"]))
+        torch.testing.assert_close(item["action"], torch.from_numpy(frames[t]["action"]))
+
+
+def test_tasks_are_the_meta_world_instructions_and_episodes_succeed(demo_root):
+    ds = load(demo_root, offsets=None)
+    assert list(ds.meta.tasks.index) == [task_descriptions()[TASK]]
+    assert ds[0]["task"] == "Press a button"
+    for ep in range(ds.num_episodes):
+        last = ds.meta.episodes[ep]["dataset_to_index"] - 1
+        assert bool(ds[last]["next.success"])
+    assert ds.meta.total_frames == sum(e["length"] for e in ds.meta.episodes)
+
+
+def test_existing_root_is_refused_without_overwrite(demo_root):
+    with pytest.raises(SystemExit):
+        main(["--tasks", TASK, "--episodes", "1", "--root", str(demo_root), "--image-size", str(SIZE)])
+    with pytest.raises(FileExistsError, match="--overwrite"):
+        generate_demos([TASK], 1, demo_root, ["corner2"], SIZE)
+
+
+def test_bad_task_name_is_a_usage_error(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        main(["--tasks", "buton-press-v3", "--episodes", "1", "--root", str(tmp_path / "x")])
+    assert "buton-press-v3" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
+
+
+def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path, monkeypatch):
+    root = tmp_path / "mw"
+    calls = {"n": 0}
+    real = expert_rollouts.record_episode
+
+    def crash_on_second(env, seed, steps_after_success):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return real(env, seed, steps_after_success)
+
+    monkeypatch.setattr(expert_rollouts, "record_episode", crash_on_second)
+    with pytest.raises(KeyboardInterrupt):
+        generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0)
+    assert not root.exists()
+    monkeypatch.setattr(expert_rollouts, "record_episode", real)
+    generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0, resume=True)
+    resumed = load(root, offsets=None)
+    assert resumed.num_episodes == 2
+    fresh_root = tmp_path / "fresh"
+    generate_demos(["reach-v3"], 2, fresh_root, ["corner2"], 32, steps_after_success=0)
+    fresh = load(fresh_root, offsets=None)
+    assert [e["length"] for e in resumed.meta.episodes] == [e["length"] for e in fresh.meta.episodes]
+    for i in (0, resumed.meta.total_frames - 1):
+        torch.testing.assert_close(resumed[i]["action"], fresh[i]["action"])
+
+
+def test_push_to_hub_uploads_the_dataset_at_root_under_the_hub_id(demo_root, monkeypatch):
+    from dataset_tools.writer import push_to_hub
+
+    pushed = []
+    monkeypatch.setattr(LeRobotDataset, "push_to_hub", lambda self, **kw: pushed.append((self.repo_id, self.root)))
+    push_to_hub(demo_root, "someone/mw-demos")
+    assert pushed == [("someone/mw-demos", demo_root)]
+
+
+def test_worker_processes_write_the_same_dataset_as_one_process(tmp_path):
+    kwargs = {"cameras": ["corner2"], "image_size": 32, "steps_after_success": 0}
+    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "one", **kwargs)
+    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "two", workers=2, **kwargs)
+    one, two = load(tmp_path / "one", offsets=None), load(tmp_path / "two", offsets=None)
+    assert [e["length"] for e in one.meta.episodes] == [e["length"] for e in two.meta.episodes]
+    assert list(one.meta.tasks.index) == list(two.meta.tasks.index)
+    for i in range(0, one.meta.total_frames, 17):
+        torch.testing.assert_close(one[i]["action"], two[i]["action"])
+        torch.testing.assert_close(one[i]["observation.state"], two[i]["observation.state"])

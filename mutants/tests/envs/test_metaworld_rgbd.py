@@ -1,0 +1,126 @@
+"""The metaworld_rgbd env: geometry of camera matrices, depth and masks, orientation, config errors."""
+
+import numpy as np
+import pytest
+
+from lerobot_videoglue.camera import backproject, project
+from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+
+CORNERS = ("corner", "corner2", "corner3")
+
+
+@pytest.fixture(scope="module")
+def push_env():
+    env = MetaWorldRGBDEnv("push-v3", cameras=CORNERS, image_size=128)
+    obs, _ = env.reset(seed=3)
+    yield env, obs
+    env.close()
+
+
+def distance_to_mask(mask: np.ndarray, uv: np.ndarray) -> float:
+    ys, xs = np.nonzero(mask)
+    assert len(xs) > 0, "object mask is empty"
+    return float(np.min(np.hypot(xs - uv[0], ys - uv[1])))
+
+
+@pytest.mark.parametrize("task", ["push-v3", "assembly-v3", "drawer-open-v3", "door-open-v3", "faucet-open-v3"])
+def test_true_object_position_projects_into_object_mask(task):
+    env = MetaWorldRGBDEnv(task, cameras=("corner2", "corner3"), image_size=128)
+    try:
+        obs, _ = env.reset(seed=0)
+        for cam in env.cameras:
+            uv, depth = project(obs[f"camera_matrix.{cam}"].astype(np.float64), env.object_position())
+            assert depth[0] > 0.1
+            assert distance_to_mask(obs[f"object_mask.{cam}"], uv[0]) < 1.0, (task, cam, uv)
+    finally:
+        env.close()
+
+
+def test_depth_pixel_backprojects_and_reprojects_to_the_same_pixel(push_env):
+    _, obs = push_env
+    rng = np.random.default_rng(0)
+    for cam in CORNERS:
+        proj = obs[f"camera_matrix.{cam}"].astype(np.float64)
+        pixels = rng.uniform(0, 127, size=(50, 2))
+        depth = obs[f"depth.{cam}"][pixels[:, 1].round().astype(int), pixels[:, 0].round().astype(int)]
+        uv, z = project(proj, backproject(proj, pixels, depth))
+        assert np.abs(uv - pixels).max() < 0.5
+        np.testing.assert_allclose(z, depth, rtol=1e-4)
+
+
+def test_depth_at_the_object_pixel_lifts_to_the_object(push_env):
+    env, obs = push_env
+    for cam in CORNERS:
+        proj = obs[f"camera_matrix.{cam}"].astype(np.float64)
+        uv, _ = project(proj, env.object_position())
+        u, v = np.round(uv[0]).astype(int)
+        lifted = backproject(proj, uv, obs[f"depth.{cam}"][v, u])[0]
+        assert np.linalg.norm(lifted - env.object_position()) < 0.05, cam  # the puck's radius is ~2 cm
+
+
+def test_image_depth_and_mask_share_one_upright_orientation(push_env):
+    env, obs = push_env
+    for cam in CORNERS:
+        rgb = obs["pixels"][cam].astype(np.float64).mean(-1)
+        depth = np.clip(obs[f"depth.{cam}"], 0, 3.0)
+        # Upright: the table is below the horizon, so the bottom rows are nearer than the top rows.
+        assert np.median(depth[-32:]) < np.median(depth[:32]), cam
+        # Depth edges coincide with colour edges in the same orientation, not in the rotated one.
+        edges_rgb = np.hypot(*np.gradient(rgb))
+        edges_depth = np.hypot(*np.gradient(depth))
+        same = np.corrcoef(edges_rgb.ravel(), edges_depth.ravel())[0, 1]
+        rotated = np.corrcoef(edges_rgb.ravel(), np.rot90(edges_depth, 2).ravel())[0, 1]
+        assert same > rotated + 0.1, (cam, same, rotated)
+        # The mask covers the object where depth says it is: near the projected object depth.
+        proj = obs[f"camera_matrix.{cam}"].astype(np.float64)
+        _, object_depth = project(proj, env.object_position())
+        mask = obs[f"object_mask.{cam}"].astype(bool)
+        assert np.abs(np.median(obs[f"depth.{cam}"][mask]) - object_depth[0]) < 0.05, cam
+
+
+def test_step_reports_success_and_keeps_shapes(push_env):
+    env, _ = push_env
+    obs, _, terminated, truncated, info = env.step(np.zeros(4, np.float32))
+    assert set(info) >= {"is_success"} and not terminated and not truncated
+    assert obs["pixels"]["corner"].shape == (128, 128, 3) and obs["pixels"]["corner"].dtype == np.uint8
+    assert obs["depth.corner"].shape == (128, 128) and obs["depth.corner"].dtype == np.float32
+    assert obs["camera_matrix.corner"].shape == (3, 4)
+    assert obs["agent_pos"].shape == (4,)
+    assert env.task_description == "Push the puck to a goal"
+
+
+def test_unknown_task_error_lists_valid_names():
+    with pytest.raises(ValueError, match="door-open-v3.*") as err:
+        MetaWorldRGBDEnv("door-opne-v3")
+    assert "door-opne-v3" in str(err.value) and "window-close-v3" in str(err.value)
+
+
+def test_unknown_camera_is_refused():
+    with pytest.raises(ValueError, match="corner4"):
+        MetaWorldRGBDEnv("push-v3", cameras="corner4")
+
+
+def test_expert_reaches_success_which_terminates_the_episode():
+    from lerobot_videoglue.envs.metaworld_experts import expert_policy
+
+    env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=200)
+    try:
+        env.reset(seed=0)
+        policy = expert_policy(env.task)
+        for _ in range(200):
+            _, _, terminated, truncated, info = env.step(policy.get_action(env.raw_observation))
+            if terminated or truncated:
+                break
+        assert terminated and info["is_success"] and not truncated
+    finally:
+        env.close()
+
+
+def test_episode_length_truncates_without_success():
+    env = MetaWorldRGBDEnv("button-press-v3", cameras="corner2", image_size=32, episode_length=3)
+    try:
+        env.reset(seed=0)
+        flags = [env.step(np.zeros(4, np.float32))[2:4] for _ in range(3)]
+        assert flags == [(False, False), (False, False), (False, True)]
+    finally:
+        env.close()

@@ -1,0 +1,254 @@
+"""Diffusion core: schedules, objectives and min-SNR weights, samplers with CFG and K candidates, EMA, and a tiny
+video U-Net that overfits a fixed batch and is reproduced by DDIM-10 sampling."""
+
+import math
+
+import pytest
+import torch
+from torch import Tensor, nn
+
+from lerobot_videoglue.models.diffusion import EMA, DiffusionConfig, GaussianDiffusion, make_betas
+from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig
+
+
+class Oracle(nn.Module):
+    """Knows the clean sample and answers the objective exactly for any x_t."""
+
+    def __init__(self, diffusion: GaussianDiffusion, x0: Tensor):
+        super().__init__()
+        self.diffusion, self.x0 = diffusion, x0
+
+    def forward(self, x_t: Tensor, t: Tensor, drop_cond: Tensor | None = None) -> Tensor:
+        alpha, sigma = (v.view(-1, *[1] * (x_t.ndim - 1)) for v in self.diffusion._alpha_sigma(t))
+        x0 = self.x0.repeat_interleave(x_t.shape[0] // self.x0.shape[0], dim=0)
+        eps = (x_t - alpha * x0) / sigma
+        return {"v": alpha * eps - sigma * x0, "eps": eps, "x0": x0}[self.diffusion.config.objective]
+
+
+class CallCounter(nn.Module):
+    def __init__(self, model: nn.Module):
+        super().__init__()
+        self.model, self.rows = model, []
+
+    def forward(self, x_t: Tensor, t: Tensor, **kwargs: Tensor) -> Tensor:
+        self.rows.append(x_t.shape[0])
+        return self.model(x_t, t, **kwargs)
+
+
+@pytest.mark.parametrize("schedule", ["cosine", "linear", "scaled_linear"])
+def test_schedules_decrease_from_clean_to_noise(schedule: str) -> None:
+    betas = make_betas(schedule, 100)
+    abar = torch.cumprod(1 - betas, dim=0)
+    assert betas.dtype == torch.float64 and ((betas > 0) & (betas <= 0.999)).all()
+    assert (abar[1:] < abar[:-1]).all() and abar[0] > 0.99 and abar[-1] < 0.05
+
+
+@pytest.mark.parametrize("objective", ["v", "eps", "x0"])
+@pytest.mark.parametrize("sampler,eta", [("ddim", 0.0), ("ddim", 1.0), ("ddpm", 0.0)])
+def test_samplers_return_the_data_under_an_exact_denoiser(objective: str, sampler: str, eta: float) -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(objective=objective, num_train_timesteps=20))
+    x0 = torch.rand(2, 3, 2, 4, 4) * 1.8 - 0.9
+    out = diffusion.sample(Oracle(diffusion, x0), x0.shape, sampler=sampler, steps=5, eta=eta, num_samples=2)
+    assert torch.allclose(out, x0.repeat_interleave(2, dim=0), atol=1e-4)
+
+
+def test_min_snr_weighting_is_the_same_x0_error_weight_for_every_objective() -> None:
+    """Each objective's weight turns its squared error into min(SNR, 5) * |x0_hat - x0|^2."""
+    torch.manual_seed(0)
+    x0, noise, delta = torch.randn(6, 3, 1, 4, 4), torch.randn(6, 3, 1, 4, 4), torch.randn(6, 3, 1, 4, 4) * 0.1
+    t = torch.tensor([0, 5, 20, 50, 80, 99])
+    losses = {}
+    for objective in ("v", "eps", "x0"):
+        diffusion = GaussianDiffusion(DiffusionConfig(objective=objective))
+        oracle = Oracle(diffusion, x0 + delta)
+        losses[objective] = diffusion.training_loss(oracle, x0, t=t, noise=noise)
+    expected = (diffusion.snr[t].clamp(max=5) * delta.square().flatten(1).mean(dim=1)).mean()
+    for objective, loss in losses.items():
+        assert torch.allclose(loss, expected, rtol=1e-3), objective
+
+
+def test_loss_mask_ignores_the_masked_out_elements() -> None:
+    diffusion = GaussianDiffusion()
+    x0 = torch.randn(2, 3, 4, 4, 4)
+    wrong_in_late_frames = x0.clone()
+    wrong_in_late_frames[:, :, 2:] += 1.0
+    mask = torch.zeros(2, 1, 4, 1, 1)
+    mask[:, :, :2] = 1
+    oracle = Oracle(diffusion, wrong_in_late_frames)
+    assert diffusion.training_loss(oracle, x0, mask=mask) < 1e-8
+    assert diffusion.training_loss(oracle, x0) > 1e-3
+
+
+def test_ddpm_runs_every_step_and_ddim_its_steps_with_cfg_batched_in_one_call() -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=30))
+    x0 = torch.zeros(2, 3, 1, 4, 4)
+    ddpm = CallCounter(Oracle(diffusion, x0))
+    diffusion.sample(ddpm, x0.shape, sampler="ddpm", num_samples=4)
+    assert ddpm.rows == [8] * 30
+    ddim = CallCounter(Oracle(diffusion, x0))
+    diffusion.sample(ddim, x0.shape, steps=10, num_samples=4, guidance_weight=2.0)
+    assert ddim.rows == [16] * 10
+    assert diffusion.ddim_timesteps(3) == [(29, 19), (19, 9), (9, -1)]
+
+
+def _randomized_unet(frames: int = 2) -> VideoUNet:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=frames, text_pooling="vector", cond_dim=8)).eval()
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in model.parameters():
+            p.add_(torch.randn(p.shape, generator=g) * 0.05)
+    return model
+
+
+def test_k_samples_give_b_times_k_distinct_rows_equal_to_sequential_calls() -> None:
+    model, diffusion = _randomized_unet(), GaussianDiffusion()
+    b, k = 2, 3
+    kwargs = {"cond_frame": torch.rand(b, 3, 8, 8) * 2 - 1, "text": torch.randn(b, 8)}
+    noise = torch.randn(b * k, 3, 2, 8, 8, generator=torch.Generator().manual_seed(5))
+    batched = diffusion.sample(model, (b, 3, 2, 8, 8), kwargs, steps=4, num_samples=k, noise=noise)
+    assert batched.shape == (b * k, 3, 2, 8, 8)
+    rows = batched.flatten(1)
+    assert torch.cdist(rows, rows)[~torch.eye(b * k, dtype=torch.bool)].min() > 1e-2
+    for row in range(b * k):
+        single = {key: v[row // k : row // k + 1] for key, v in kwargs.items()}
+        alone = diffusion.sample(model, (1, 3, 2, 8, 8), single, steps=4, noise=noise[row : row + 1])
+        assert torch.allclose(alone[0], batched[row], atol=1e-4)
+
+
+def test_the_text_condition_is_encoded_once_per_sampling_call_with_the_same_result() -> None:
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=1)).eval()
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in model.parameters():
+            p.add_(torch.randn(p.shape, generator=g) * 0.05)
+    calls = []
+    model.cond_embed.perceiver.register_forward_hook(lambda module, args, out: calls.append(out.shape[0]))
+    diffusion, b, k = GaussianDiffusion(), 2, 3
+    kwargs = {
+        "cond_frame": torch.rand(b, 3, 8, 8) * 2 - 1,
+        "text": torch.randn(b, 5, 32),
+        "text_mask": torch.tensor([[True] * 5, [True] * 3 + [False] * 2]),
+    }
+    noise = torch.randn(b * k, 3, 1, 8, 8, generator=torch.Generator().manual_seed(5))
+    args = {"steps": 4, "num_samples": k, "noise": noise, "guidance_weight": 1.5}
+    encoded_once = diffusion.sample(model, (b, 3, 1, 8, 8), kwargs, **args)
+    assert calls == [b]
+    every_step = diffusion.sample(CallCounter(model), (b, 3, 1, 8, 8), kwargs, **args)  # hides encode_condition
+    assert calls == [b] + [2 * b * k] * 4
+    assert torch.allclose(encoded_once, every_step, atol=1e-5)
+
+
+def test_sampling_is_reproducible_under_a_generator() -> None:
+    model, diffusion = _randomized_unet(1), GaussianDiffusion()
+    kwargs = {"cond_frame": torch.zeros(1, 3, 8, 8), "text": torch.ones(1, 8)}
+    draw = [
+        diffusion.sample(
+            model, (1, 3, 1, 8, 8), kwargs, eta=1.0, num_samples=2, generator=torch.Generator().manual_seed(s)
+        )
+        for s in (1, 1, 2)
+    ]
+    assert torch.equal(draw[0], draw[1]) and not torch.allclose(draw[0], draw[2])
+
+
+def _video_batch() -> tuple[Tensor, dict[str, Tensor]]:
+    """Two distinct 2-frame 8x8 RGB clips in [-0.8, 0.8], each with its own current frame and text vector."""
+    xs = torch.linspace(-1, 1, 8)
+    yy, xx = torch.meshgrid(xs, xs, indexing="ij")
+    clips = []
+    for b in range(2):
+        frames = []
+        for k in range(2):
+            phase = 0.5 * k + 2 * b
+            frames.append(
+                torch.stack([torch.sin(3 * xx + phase), torch.cos(3 * yy - phase), torch.sin(2 * (xx + yy) + phase)])
+            )
+        clips.append(torch.stack(frames, dim=1) * 0.8)
+    g = torch.Generator().manual_seed(0)
+    cond = {"cond_frame": torch.rand(2, 3, 8, 8, generator=g) * 2 - 1, "text": torch.randn(2, 8, generator=g)}
+    return torch.stack(clips), cond
+
+
+def _fixed_eval_loss(model: nn.Module, diffusion: GaussianDiffusion, x0: Tensor, cond: dict[str, Tensor]) -> float:
+    """Loss on a fixed grid of 10 noise levels with fixed noise, in eval mode (no condition dropout)."""
+    t = torch.arange(0, 100, 10).repeat_interleave(x0.shape[0])
+    reps = t.shape[0] // x0.shape[0]
+    noise = torch.randn((t.shape[0], *x0.shape[1:]), generator=torch.Generator().manual_seed(1))
+    tiled = {k: v.repeat(reps, *[1] * (v.ndim - 1)) for k, v in cond.items()}
+    model.eval()
+    with torch.no_grad():
+        loss = diffusion.training_loss(model, x0.repeat(reps, 1, 1, 1, 1), tiled, t=t, noise=noise).item()
+    model.train()
+    return loss
+
+
+@pytest.fixture(scope="module")
+def overfitted() -> dict[str, object]:
+    torch.manual_seed(0)
+    config = VideoUNetConfig.tiny(
+        num_frames=2, text_pooling="vector", cond_dim=8, channel_mult=(1, 2), attention_resolutions=(2,)
+    )
+    model, diffusion = VideoUNet(config), GaussianDiffusion()
+    x0, cond = _video_batch()
+    before = _fixed_eval_loss(model, diffusion, x0, cond)
+    steps, reps = 300, 4
+    batch = x0.repeat(reps, 1, 1, 1, 1)
+    batch_cond = {k: v.repeat(reps, *[1] * (v.ndim - 1)) for k, v in cond.items()}
+    optimizer = torch.optim.Adam(model.parameters(), lr=3e-3, foreach=True)
+    schedule = torch.optim.lr_scheduler.OneCycleLR(optimizer, max_lr=3e-3, total_steps=steps, pct_start=0.1)
+    for _ in range(steps):
+        loss = diffusion.training_loss(model, batch, batch_cond)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        schedule.step()
+    after = _fixed_eval_loss(model, diffusion, x0, cond)
+    return {"model": model.eval(), "diffusion": diffusion, "x0": x0, "cond": cond, "before": before, "after": after}
+
+
+def test_tiny_unet_overfits_a_fixed_batch(overfitted: dict) -> None:
+    assert overfitted["after"] < overfitted["before"] / 10
+
+
+def test_ddim10_from_the_overfitted_unet_reproduces_the_training_target(overfitted: dict) -> None:
+    x0, diffusion = overfitted["x0"], overfitted["diffusion"]
+    samples = diffusion.sample(
+        overfitted["model"], x0.shape, overfitted["cond"], steps=10, generator=torch.Generator().manual_seed(3)
+    )
+    assert (samples - x0).square().mean() < 0.02
+    assert (samples[[1, 0]] - x0).square().mean() > 0.2
+
+
+def test_cfg_weight_zero_equals_the_conditional_pass(overfitted: dict) -> None:
+    x0, diffusion, model = overfitted["x0"], overfitted["diffusion"], overfitted["model"]
+    noise = torch.randn((4, *x0.shape[1:]), generator=torch.Generator().manual_seed(4))
+    run = {
+        "model": model,
+        "shape": x0.shape,
+        "model_kwargs": overfitted["cond"],
+        "steps": 10,
+        "num_samples": 2,
+        "noise": noise,
+    }
+    conditional = diffusion.sample(**run)
+    assert torch.allclose(diffusion.sample(**run, guidance_weight=0.0), conditional, atol=1e-5)
+    assert not torch.allclose(diffusion.sample(**run, guidance_weight=3.0), conditional, atol=1e-3)
+
+
+def test_ema_warms_up_then_averages_every_n_steps() -> None:
+    online = nn.Linear(2, 2)
+    ema = EMA(online, decay=0.9, update_every=2)
+    with torch.no_grad():
+        online.weight.fill_(1.0)
+    ema.update(online)
+    assert not torch.equal(ema.model.weight, online.weight)
+    ema.update(online)
+    assert torch.equal(ema.model.weight, online.weight)
+    with torch.no_grad():
+        online.weight.fill_(3.0)
+    ema.update(online)
+    ema.update(online)
+    decay = min(0.9, 1 - 2 ** (-2 / 3))
+    assert torch.allclose(ema.model.weight, torch.full((2, 2), 1 + (1 - decay) * 2))
+    assert math.isclose(ema.current_decay(), min(0.9, 1 - 3 ** (-2 / 3)))
+    assert not ema.model.weight.requires_grad and not ema.train().model.training
+    assert {"model.weight", "model.bias", "step", "num_updates"} == set(ema.state_dict())

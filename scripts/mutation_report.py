@@ -1,0 +1,141 @@
+"""Mutation testing of the maths (`make mutation`): runs mutmut over the files listed in pyproject's [tool.mutmut],
+then reports the kill rate per file and checks every surviving mutant against the committed list of equivalent
+mutants (tests/mutation/equivalent_mutants.toml: mutants no behaviour can tell apart from the original, each with
+its reason). Survivors that are not listed are printed with their diff; the exit status is 1 if any file stays
+below the goal without every survivor explained.
+
+    python scripts/mutation_report.py [--skip-run] [--max-children N] [--goal 0.9] [--json PATH]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+EQUIVALENTS = ROOT / "tests" / "mutation" / "equivalent_mutants.toml"
+# Files whose report covers only some functions (mutmut mutates whole files): file -> function-name regex.
+SCOPES = {"lerobot_videoglue/models/text.py": r"^(masked_mean|PerceiverAttention\..*|PerceiverResampler\..*)$"}
+STATUS = {1: "killed", 3: "killed", 0: "survived", 36: "timeout", 24: "timeout", -24: "timeout", 152: "timeout",
+          255: "timeout", 33: "no tests", 5: "no tests", 34: "skipped", 37: "killed"}
+
+
+@dataclass
+class FileReport:
+    """Mutant counts of one source file; `unexplained` holds (mutant key, diff) of survivors not listed."""
+
+    path: str
+    total: int = 0
+    killed: int = 0
+    equivalent: int = 0
+    unexplained: list[tuple[str, str]] = field(default_factory=list)
+    other: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def kill_rate(self) -> float:
+        return self.killed / self.total if self.total else 1.0
+
+    @property
+    def explained_rate(self) -> float:
+        return (self.killed + self.equivalent) / self.total if self.total else 1.0
+
+
+def function_of(key: str) -> str:
+    """Mutant key -> 'function' or 'Class.method': `pkg.mod.x_name__mutmut_3`, `pkg.mod.xǁClsǁmeth__mutmut_3`."""
+    name = key.rsplit(".", 1)[1].rsplit("__mutmut_", 1)[0]
+    if name.startswith("xǁ"):
+        _, cls, method = name.split("ǁ")
+        return f"{cls}.{method}"
+    return name.removeprefix("x_")
+
+
+def diff_lines(diff: str) -> tuple[str, str]:
+    """The removed and the added source line of a one-line mutant diff, stripped."""
+    removed = [line[1:].strip() for line in diff.splitlines() if line.startswith("-") and not line.startswith("---")]
+    added = [line[1:].strip() for line in diff.splitlines() if line.startswith("+") and not line.startswith("+++")]
+    return " / ".join(removed), " / ".join(added)
+
+
+def show(key: str) -> str:
+    out = subprocess.run([sys.executable, "-m", "mutmut", "show", key], cwd=ROOT, capture_output=True, text=True)
+    return out.stdout
+
+
+def load_equivalents() -> list[dict[str, str]]:
+    return tomllib.loads(EQUIVALENTS.read_text())["equivalent"] if EQUIVALENTS.exists() else []
+
+
+def is_listed(path: str, function: str, diff: str, equivalents: list[dict[str, str]]) -> bool:
+    original, mutant = diff_lines(diff)
+    return any(e["file"] == path and e["function"] == function and e["original"] == original
+               and e["mutant"] == mutant for e in equivalents)
+
+
+def report(paths: list[str]) -> list[FileReport]:
+    equivalents = load_equivalents()
+    reports = []
+    for path in paths:
+        meta = ROOT / "mutants" / f"{path}.meta"
+        if not meta.exists():
+            raise FileNotFoundError(f"{meta} is missing: run mutmut (without --skip-run) first")
+        codes = json.loads(meta.read_text())["exit_code_by_key"]
+        scope = re.compile(SCOPES[path]) if path in SCOPES else None
+        rep = FileReport(path)
+        for key, code in sorted(codes.items()):
+            function = function_of(key)
+            if scope is not None and not scope.match(function):
+                continue
+            rep.total += 1
+            status = STATUS.get(code, "suspicious")
+            if status == "killed":
+                rep.killed += 1
+            elif status == "survived":
+                diff = show(key)
+                if is_listed(path, function, diff, equivalents):
+                    rep.equivalent += 1
+                else:
+                    rep.unexplained.append((key, diff))
+            else:
+                rep.other[status] = rep.other.get(status, 0) + 1
+        reports.append(rep)
+    return reports
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--skip-run", action="store_true", help="report on the last run only")
+    parser.add_argument("--max-children", type=int, default=1, help="parallel mutant runs (cores)")
+    parser.add_argument("--goal", type=float, default=0.9, help="kill rate every file must reach or explain")
+    parser.add_argument("--json", type=Path, default=ROOT / "tests" / "mutation" / "results.json")
+    args = parser.parse_args(argv)
+    paths = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mutmut"]["only_mutate"]
+    if not args.skip_run:
+        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children)], cwd=ROOT,
+                       check=False, stdout=subprocess.DEVNULL)
+    reports = report(paths)
+    print(f"{'file':<48} {'mutants':>7} {'killed':>7} {'equiv.':>7} {'other':>6} {'unexpl.':>7} {'kill %':>7}")
+    for r in reports:
+        print(f"{r.path:<48} {r.total:>7} {r.killed:>7} {r.equivalent:>7} {sum(r.other.values()):>6} "
+              f"{len(r.unexplained):>7} {100 * r.kill_rate:>6.1f}%")
+    for r in reports:
+        for key, diff in r.unexplained:
+            print(f"\nunexplained survivor {key} ({function_of(key)}):\n{diff.strip()}")
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps([{"file": r.path, "mutants": r.total, "killed": r.killed,
+                                      "equivalent": r.equivalent, "other": r.other,
+                                      "unexplained": [k for k, _ in r.unexplained],
+                                      "kill_rate": round(r.kill_rate, 4)} for r in reports], indent=2) + "\n")
+    failing = [r.path for r in reports if r.kill_rate < args.goal and r.unexplained]
+    if failing:
+        print(f"\nbelow {args.goal:.0%} with unexplained survivors: {', '.join(failing)}")
+    return 1 if failing else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
