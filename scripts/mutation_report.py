@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import shutil
 import subprocess
 import sys
 import tomllib
@@ -22,8 +23,10 @@ ROOT = Path(__file__).resolve().parent.parent
 EQUIVALENTS = ROOT / "tests" / "mutation" / "equivalent_mutants.toml"
 # Files whose report covers only some functions (mutmut mutates whole files): file -> function-name regex.
 SCOPES = {"lerobot_videoglue/models/text.py": r"^(masked_mean|PerceiverAttention\..*|PerceiverResampler\..*)$"}
+# mutmut's exit codes; a mutant that makes the tests run past their time limit (a loop that never ends, a sampler
+# that runs 1000 steps instead of 10) is caught, so timeouts count as killed (and are counted on their own too).
 STATUS = {1: "killed", 3: "killed", 0: "survived", 36: "timeout", 24: "timeout", -24: "timeout", 152: "timeout",
-          255: "timeout", 33: "no tests", 5: "no tests", 34: "skipped", 37: "killed"}
+          255: "timeout", 33: "no tests", 5: "no tests", 34: "skipped"}
 
 
 @dataclass
@@ -33,6 +36,7 @@ class FileReport:
     path: str
     total: int = 0
     killed: int = 0
+    timeouts: int = 0
     equivalent: int = 0
     unexplained: list[tuple[str, str]] = field(default_factory=list)
     other: dict[str, int] = field(default_factory=dict)
@@ -93,8 +97,9 @@ def report(paths: list[str]) -> list[FileReport]:
                 continue
             rep.total += 1
             status = STATUS.get(code, "suspicious")
-            if status == "killed":
+            if status in ("killed", "timeout"):
                 rep.killed += 1
+                rep.timeouts += status == "timeout"
             elif status == "survived":
                 diff = show(key)
                 if is_listed(path, function, diff, equivalents):
@@ -116,6 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     paths = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mutmut"]["only_mutate"]
     if not args.skip_run:
+        # A fresh copy: mutmut does not notice that a file joined `only_mutate` after an earlier run.
+        shutil.rmtree(ROOT / "mutants", ignore_errors=True)
         subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children)], cwd=ROOT,
                        check=False, stdout=subprocess.DEVNULL)
     reports = report(paths)
@@ -128,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"\nunexplained survivor {key} ({function_of(key)}):\n{diff.strip()}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps([{"file": r.path, "mutants": r.total, "killed": r.killed,
-                                      "equivalent": r.equivalent, "other": r.other,
+                                      "of_which_timeouts": r.timeouts, "equivalent": r.equivalent, "other": r.other,
                                       "unexplained": [k for k, _ in r.unexplained],
                                       "kill_rate": round(r.kill_rate, 4)} for r in reports], indent=2) + "\n")
     failing = [r.path for r in reports if r.kill_rate < args.goal and r.unexplained]

@@ -65,12 +65,11 @@ def make_betas(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)

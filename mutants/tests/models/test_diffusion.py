@@ -2,6 +2,7 @@
 video U-Net that overfits a fixed batch and is reproduced by DDIM-10 sampling."""
 
 import math
+import re
 
 import pytest
 import torch
@@ -252,3 +253,154 @@ def test_ema_warms_up_then_averages_every_n_steps() -> None:
     assert math.isclose(ema.current_decay(), min(0.9, 1 - 3 ** (-2 / 3)))
     assert not ema.model.weight.requires_grad and not ema.train().model.training
     assert {"model.weight", "model.bias", "step", "num_updates"} == set(ema.state_dict())
+
+
+# -- the maths, pinned against closed forms and diffusers' schedulers (an independent, well-kept implementation) --
+
+diffusers = pytest.importorskip("diffusers")
+PREDICTION_TYPE = {"eps": "epsilon", "v": "v_prediction", "x0": "sample"}
+BETA_SCHEDULE = {"cosine": "squaredcos_cap_v2", "linear": "linear", "scaled_linear": "scaled_linear"}
+
+
+class Smooth(nn.Module):
+    """A fixed, non-trivial denoiser: its output depends on x_t and t, so every sampler step matters."""
+
+    def forward(self, x_t: Tensor, t: Tensor, drop_cond: Tensor | None = None) -> Tensor:
+        return 0.7 * torch.tanh(x_t) + 0.01 * t.float().view(-1, *[1] * (x_t.ndim - 1))
+
+
+@pytest.mark.parametrize("schedule", ["cosine", "linear", "scaled_linear"])
+def test_betas_match_diffusers_at_1000_steps_and_scale_with_n(schedule: str) -> None:
+    reference = diffusers.DDPMScheduler(num_train_timesteps=1000, beta_schedule=BETA_SCHEDULE[schedule],
+                                        beta_start=0.00085 if schedule == "scaled_linear" else 1e-4,
+                                        beta_end=0.012 if schedule == "scaled_linear" else 0.02).betas
+    assert torch.allclose(make_betas(schedule, 1000).float(), reference, atol=1e-7, rtol=1e-5)
+    if schedule == "cosine":
+        steps = torch.arange(101, dtype=torch.float64) / 100
+        abar = torch.cos((steps + 0.008) / 1.008 * math.pi / 2) ** 2
+        assert torch.allclose(make_betas("cosine", 100), (1 - abar[1:] / abar[:-1]).clamp(max=0.999))
+    else:
+        low, high = (0.00085, 0.012) if schedule == "scaled_linear" else (1e-4, 0.02)
+        betas = make_betas(schedule, 100)
+        assert math.isclose(betas[0], 10 * low, rel_tol=1e-9) and math.isclose(betas[-1], 10 * high, rel_tol=1e-9)
+
+
+def test_ddpm_posterior_variance_matches_closed_form() -> None:
+    """beta~_t = beta_t (1 - abar_{t-1}) / (1 - abar_t), and the posterior mean coefficients of DDPM's eq. 7."""
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=50))
+    betas = make_betas("cosine", 50)
+    abar = torch.cumprod(1 - betas, dim=0)
+    prev = torch.cat([torch.ones(1, dtype=torch.float64), abar[:-1]])
+    assert torch.allclose(diffusion.posterior_var.double(), betas * (1 - prev) / (1 - abar), rtol=1e-5)
+    assert torch.allclose(diffusion.posterior_c0.double(), betas * prev.sqrt() / (1 - abar), rtol=1e-5)
+    assert torch.allclose(diffusion.posterior_ct.double(), (1 - betas).sqrt() * (1 - prev) / (1 - abar), rtol=1e-5)
+    reference = diffusers.DDPMScheduler(num_train_timesteps=50, beta_schedule="squaredcos_cap_v2")
+    assert torch.allclose(diffusion.posterior_var[1:], torch.stack([reference._get_variance(t) for t in range(1, 50)]),
+                          rtol=1e-4)
+    assert diffusion.posterior_var[0] == 0
+
+
+@pytest.mark.parametrize("objective", ["eps", "v", "x0"])
+def test_ddpm_sampling_matches_diffusers_step_by_step(objective: str) -> None:
+    n, shape = 20, (2, 3, 1, 4, 4)
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=n, objective=objective))
+    ours = diffusion.sample(Smooth(), shape, sampler="ddpm", generator=torch.Generator().manual_seed(0))
+    scheduler = diffusers.DDPMScheduler(num_train_timesteps=n, beta_schedule="squaredcos_cap_v2",
+                                        prediction_type=PREDICTION_TYPE[objective], clip_sample=True)
+    scheduler.set_timesteps(n)
+    g = torch.Generator().manual_seed(0)
+    x = torch.randn(shape, generator=g)
+    for t in scheduler.timesteps:
+        x = scheduler.step(Smooth()(x, torch.full((2,), int(t))), t, x, generator=g).prev_sample
+    assert torch.allclose(ours, x, atol=1e-4)
+
+
+@pytest.mark.parametrize("objective", ["eps", "v"])
+@pytest.mark.parametrize("eta", [0.0, 0.6])
+@pytest.mark.parametrize("clip", [True, False])
+def test_ddim_sampling_matches_diffusers_step_by_step(objective: str, eta: float, clip: bool) -> None:
+    """Our grid linspace(-1, N-1, S+1) is diffusers' 'trailing' spacing with the final step to abar = 1."""
+    n, steps, shape = 40, 8, (2, 3, 1, 4, 4)
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=n, objective=objective, clip_sample=clip))
+    ours = diffusion.sample(Smooth(), shape, steps=steps, eta=eta, generator=torch.Generator().manual_seed(1))
+    scheduler = diffusers.DDIMScheduler(num_train_timesteps=n, beta_schedule="squaredcos_cap_v2",
+                                        prediction_type=PREDICTION_TYPE[objective], clip_sample=clip,
+                                        set_alpha_to_one=True, timestep_spacing="trailing")
+    scheduler.set_timesteps(steps)
+    assert [t for t, _ in diffusion.ddim_timesteps(steps)] == scheduler.timesteps.tolist()
+    g = torch.Generator().manual_seed(1)
+    x = torch.randn(shape, generator=g)
+    for t in scheduler.timesteps:
+        out = Smooth()(x, torch.full((2,), int(t)))
+        x = scheduler.step(out, t, x, eta=eta, use_clipped_model_output=True, generator=g).prev_sample
+    assert torch.allclose(ours, x, atol=1e-4)
+
+
+def test_ddim_with_eta_one_matches_ddpm_variance() -> None:
+    """DDIM's sigma at eta = 1 over every step is the DDPM posterior's: the two samplers draw the same path."""
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=25))
+    shape = (2, 3, 1, 4, 4)
+    ddpm = diffusion.sample(Smooth(), shape, sampler="ddpm", generator=torch.Generator().manual_seed(2))
+    ddim = diffusion.sample(Smooth(), shape, steps=25, eta=1.0, generator=torch.Generator().manual_seed(2))
+    assert torch.allclose(ddim, ddpm, atol=1e-4)
+    ddim_half = diffusion.sample(Smooth(), shape, steps=25, eta=0.5, generator=torch.Generator().manual_seed(2))
+    assert (ddim_half - ddpm).abs().max() > 1e-2
+
+
+def test_guidance_combines_the_two_passes_as_one_plus_w_cond_minus_w_uncond() -> None:
+    class TwoAnswers(nn.Module):
+        def forward(self, x_t: Tensor, t: Tensor, drop_cond: Tensor | None = None) -> Tensor:
+            return torch.where(drop_cond.view(-1, 1, 1, 1, 1), torch.full_like(x_t, -0.2), torch.full_like(x_t, 0.3))
+
+    diffusion = GaussianDiffusion(DiffusionConfig(objective="x0", clip_sample=False))
+    x_t, t = torch.zeros(2, 3, 1, 2, 2), torch.full((2,), 40)
+    x0, eps = diffusion.predict_x0_eps(TwoAnswers(), x_t, t, {}, guidance_weight=2.0)
+    assert torch.allclose(x0, torch.full_like(x0, 3 * 0.3 - 2 * -0.2))
+    alpha, sigma = diffusion.alpha[40], diffusion.sigma[40]
+    assert torch.allclose(eps, (x_t - alpha * x0) / sigma)
+
+
+@pytest.mark.parametrize("objective", ["eps", "v", "x0"])
+def test_training_target_is_the_objectives_closed_form(objective: str) -> None:
+    """With the model answering the target exactly the loss is 0; the target is eps, v = alpha eps - sigma x0, or x0."""
+    diffusion = GaussianDiffusion(DiffusionConfig(objective=objective, min_snr_gamma=None))
+    g = torch.Generator().manual_seed(3)
+    x0, noise, t = torch.randn(3, 2, 1, 4, 4, generator=g), torch.randn(3, 2, 1, 4, 4, generator=g), torch.tensor([0, 30, 99])
+    alpha, sigma = (v.view(-1, 1, 1, 1, 1) for v in (diffusion.alpha[t], diffusion.sigma[t]))
+    target = {"eps": noise, "v": alpha * noise - sigma * x0, "x0": x0}[objective]
+
+    class Answer(nn.Module):
+        def forward(self, x_t: Tensor, t_in: Tensor) -> Tensor:
+            assert torch.allclose(x_t, alpha * x0 + sigma * noise)
+            return target + 0.5
+
+    loss = diffusion.training_loss(Answer(), x0, t=t, noise=noise)
+    assert torch.isclose(loss, torch.tensor(0.25))
+
+
+def test_clean_timestep_minus_one_is_the_data_itself() -> None:
+    diffusion = GaussianDiffusion()
+    x0, noise = torch.randn(2, 3), torch.randn(2, 3)
+    assert torch.equal(diffusion.q_sample(x0, torch.tensor([-1, -1]), noise), x0)
+    mixed = diffusion.q_sample(x0, torch.tensor([-1, 99]), noise)
+    assert torch.equal(mixed[0], x0[0]) and not torch.allclose(mixed[1], x0[1])
+
+
+def test_config_and_sampler_arguments_are_checked() -> None:
+    for kwargs, message in [({"num_train_timesteps": 0}, "num_train_timesteps must be >= 1, got 0"),
+                            ({"schedule": "cos"}, "schedule must be 'cosine'"),
+                            ({"objective": "score"}, "objective must be 'v', 'eps' or 'x0', got 'score'"),
+                            ({"min_snr_gamma": 0.0}, "min_snr_gamma must be > 0 or None, got 0.0"),
+                            ({"clip_sample_range": 0.0}, "clip_sample_range must be > 0, got 0.0")]:
+        with pytest.raises(ValueError, match=re.escape(message)):
+            DiffusionConfig(**kwargs)
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=10))
+    model = Smooth()
+    with pytest.raises(ValueError, match=re.escape("steps must be in [1, num_train_timesteps=10], got 11")):
+        diffusion.sample(model, (1, 2), steps=11)
+    with pytest.raises(ValueError, match="num_samples must be >= 1, got 0"):
+        diffusion.sample(model, (1, 2), num_samples=0)
+    with pytest.raises(ValueError, match="sampler must be 'ddpm' or 'ddim', got 'plms'"):
+        diffusion.sample(model, (1, 2), sampler="plms")
+    with pytest.raises(ValueError, match=re.escape("noise must be (B*K, ...) = (2, 2), got (1, 2)")):
+        diffusion.sample(model, (1, 2), num_samples=2, noise=torch.zeros(1, 2))
