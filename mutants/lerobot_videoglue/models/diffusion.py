@@ -437,12 +437,11 @@ def make_betas(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -456,12 +455,11 @@ def x_make_betas__mutmut_orig(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -475,12 +473,11 @@ def x_make_betas__mutmut_1(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = None
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -494,12 +491,11 @@ def x_make_betas__mutmut_2(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule != "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -513,12 +509,11 @@ def x_make_betas__mutmut_3(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "XXcosineXX":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -532,12 +527,11 @@ def x_make_betas__mutmut_4(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "COSINE":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -551,12 +545,11 @@ def x_make_betas__mutmut_5(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = None
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -570,12 +563,11 @@ def x_make_betas__mutmut_6(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 1.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -589,12 +581,11 @@ def x_make_betas__mutmut_7(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = None
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -608,12 +599,11 @@ def x_make_betas__mutmut_8(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) * n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -627,12 +617,11 @@ def x_make_betas__mutmut_9(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(None, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -646,12 +635,11 @@ def x_make_betas__mutmut_10(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=None) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -665,12 +653,11 @@ def x_make_betas__mutmut_11(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -684,12 +671,11 @@ def x_make_betas__mutmut_12(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, ) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -703,12 +689,11 @@ def x_make_betas__mutmut_13(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n - 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -722,12 +707,11 @@ def x_make_betas__mutmut_14(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 2, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -741,12 +725,11 @@ def x_make_betas__mutmut_15(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = None
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = None
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -760,12 +743,11 @@ def x_make_betas__mutmut_16(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) * 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) * 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -779,12 +761,11 @@ def x_make_betas__mutmut_17(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos(None) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos(None) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -798,12 +779,11 @@ def x_make_betas__mutmut_18(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi * 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi * 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -817,12 +797,11 @@ def x_make_betas__mutmut_19(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) / math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) / math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -836,12 +815,11 @@ def x_make_betas__mutmut_20(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) * (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) * (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -855,12 +833,11 @@ def x_make_betas__mutmut_21(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps - s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps - s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -874,12 +851,11 @@ def x_make_betas__mutmut_22(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 - s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 - s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -893,12 +869,11 @@ def x_make_betas__mutmut_23(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (2 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (2 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -912,12 +887,11 @@ def x_make_betas__mutmut_24(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 3) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 3) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -931,12 +905,11 @@ def x_make_betas__mutmut_25(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 3
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 3
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -950,12 +923,11 @@ def x_make_betas__mutmut_26(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = None
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=None)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -969,12 +941,11 @@ def x_make_betas__mutmut_27(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar * abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 + f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -988,12 +959,11 @@ def x_make_betas__mutmut_28(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[1]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (2 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1007,12 +977,11 @@ def x_make_betas__mutmut_29(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=None)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] * f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1026,12 +995,11 @@ def x_make_betas__mutmut_30(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 + abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[2:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1045,12 +1013,11 @@ def x_make_betas__mutmut_31(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (2 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:+1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1064,12 +1031,11 @@ def x_make_betas__mutmut_32(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] * abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-2]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1083,12 +1049,11 @@ def x_make_betas__mutmut_33(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[2:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=1.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1102,13 +1067,12 @@ def x_make_betas__mutmut_34(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:+1]).clamp(max=0.999)
-    if schedule == "linear":
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule != "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
@@ -1121,13 +1085,12 @@ def x_make_betas__mutmut_35(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-2]).clamp(max=0.999)
-    if schedule == "linear":
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule == "XXlinearXX":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
@@ -1140,13 +1103,12 @@ def x_make_betas__mutmut_36(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=1.999)
-    if schedule == "linear":
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule == "LINEAR":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
@@ -1159,14 +1121,13 @@ def x_make_betas__mutmut_37(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule != "linear":
-        scale = 1000 / n
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule == "linear":
+        scale = None
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
@@ -1178,14 +1139,13 @@ def x_make_betas__mutmut_38(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule == "XXlinearXX":
-        scale = 1000 / n
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule == "linear":
+        scale = 1000 * n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
@@ -1197,14 +1157,13 @@ def x_make_betas__mutmut_39(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule == "LINEAR":
-        scale = 1000 / n
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
+    if schedule == "linear":
+        scale = 1001 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
@@ -1216,15 +1175,14 @@ def x_make_betas__mutmut_40(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
-        scale = None
-        return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
+        scale = 1000 / n
+        return torch.linspace(None, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1235,15 +1193,14 @@ def x_make_betas__mutmut_41(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
-        scale = 1000 * n
-        return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
+        scale = 1000 / n
+        return torch.linspace(scale * 1e-4, None, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1254,15 +1211,14 @@ def x_make_betas__mutmut_42(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
-        scale = 1001 / n
-        return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
+        scale = 1000 / n
+        return torch.linspace(scale * 1e-4, scale * 0.02, None, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1273,15 +1229,14 @@ def x_make_betas__mutmut_43(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(None, scale * 0.02, n, dtype=torch.float64)
+        return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=None)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1292,15 +1247,14 @@ def x_make_betas__mutmut_44(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, None, n, dtype=torch.float64)
+        return torch.linspace(scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1311,15 +1265,14 @@ def x_make_betas__mutmut_45(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale * 0.02, None, dtype=torch.float64)
+        return torch.linspace(scale * 1e-4, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1330,15 +1283,14 @@ def x_make_betas__mutmut_46(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=None)
+        return torch.linspace(scale * 1e-4, scale * 0.02, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1349,15 +1301,14 @@ def x_make_betas__mutmut_47(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 0.02, n, dtype=torch.float64)
+        return torch.linspace(scale * 1e-4, scale * 0.02, n, )
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1368,15 +1319,14 @@ def x_make_betas__mutmut_48(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, n, dtype=torch.float64)
+        return torch.linspace(scale / 1e-4, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1387,15 +1337,14 @@ def x_make_betas__mutmut_49(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale * 0.02, dtype=torch.float64)
+        return torch.linspace(scale * 1.0001, scale * 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1406,15 +1355,14 @@ def x_make_betas__mutmut_50(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale * 0.02, n, )
+        return torch.linspace(scale * 1e-4, scale / 0.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1425,15 +1373,14 @@ def x_make_betas__mutmut_51(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
-        return torch.linspace(scale / 1e-4, scale * 0.02, n, dtype=torch.float64)
+        return torch.linspace(scale * 1e-4, scale * 1.02, n, dtype=torch.float64)
     if schedule == "scaled_linear":
         scale = 1000 / n
         return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
@@ -1444,69 +1391,11 @@ def x_make_betas__mutmut_52(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule == "linear":
-        scale = 1000 / n
-        return torch.linspace(scale * 1.0001, scale * 0.02, n, dtype=torch.float64)
-    if schedule == "scaled_linear":
-        scale = 1000 / n
-        return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
-    raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
-
-
-def x_make_betas__mutmut_53(schedule: Schedule, num_timesteps: int) -> Tensor:
-    """(N,) float64 betas of a named schedule."""
-    n = num_timesteps
-    if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
-        s = 0.008
-        steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule == "linear":
-        scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale / 0.02, n, dtype=torch.float64)
-    if schedule == "scaled_linear":
-        scale = 1000 / n
-        return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
-    raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
-
-
-def x_make_betas__mutmut_54(schedule: Schedule, num_timesteps: int) -> Tensor:
-    """(N,) float64 betas of a named schedule."""
-    n = num_timesteps
-    if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
-        s = 0.008
-        steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
-    if schedule == "linear":
-        scale = 1000 / n
-        return torch.linspace(scale * 1e-4, scale * 1.02, n, dtype=torch.float64)
-    if schedule == "scaled_linear":
-        scale = 1000 / n
-        return torch.linspace((scale * 0.00085) ** 0.5, (scale * 0.012) ** 0.5, n, dtype=torch.float64) ** 2
-    raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
-
-
-def x_make_betas__mutmut_55(schedule: Schedule, num_timesteps: int) -> Tensor:
-    """(N,) float64 betas of a named schedule."""
-    n = num_timesteps
-    if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
-        s = 0.008
-        steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1516,16 +1405,15 @@ def x_make_betas__mutmut_55(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_56(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_53(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1535,16 +1423,15 @@ def x_make_betas__mutmut_56(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_57(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_54(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1554,16 +1441,15 @@ def x_make_betas__mutmut_57(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_58(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_55(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1573,16 +1459,15 @@ def x_make_betas__mutmut_58(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_59(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_56(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1592,16 +1477,15 @@ def x_make_betas__mutmut_59(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_60(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_57(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1611,16 +1495,15 @@ def x_make_betas__mutmut_60(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_61(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_58(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1630,16 +1513,15 @@ def x_make_betas__mutmut_61(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_62(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_59(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1649,16 +1531,15 @@ def x_make_betas__mutmut_62(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_63(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_60(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1668,16 +1549,15 @@ def x_make_betas__mutmut_63(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_64(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_61(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1687,16 +1567,15 @@ def x_make_betas__mutmut_64(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_65(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_62(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1706,16 +1585,15 @@ def x_make_betas__mutmut_65(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_66(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_63(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1725,16 +1603,15 @@ def x_make_betas__mutmut_66(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_67(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_64(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1744,16 +1621,15 @@ def x_make_betas__mutmut_67(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_68(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_65(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1763,16 +1639,15 @@ def x_make_betas__mutmut_68(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_69(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_66(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1782,16 +1657,15 @@ def x_make_betas__mutmut_69(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_70(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_67(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1801,16 +1675,15 @@ def x_make_betas__mutmut_70(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_71(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_68(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1820,16 +1693,15 @@ def x_make_betas__mutmut_71(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_72(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_69(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1839,16 +1711,15 @@ def x_make_betas__mutmut_72(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_73(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_70(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1858,16 +1729,15 @@ def x_make_betas__mutmut_73(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_74(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_71(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1877,16 +1747,15 @@ def x_make_betas__mutmut_74(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_75(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_72(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1896,16 +1765,15 @@ def x_make_betas__mutmut_75(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_76(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_73(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1915,16 +1783,15 @@ def x_make_betas__mutmut_76(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_77(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_74(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1934,16 +1801,15 @@ def x_make_betas__mutmut_77(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_78(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_75(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -1953,16 +1819,15 @@ def x_make_betas__mutmut_78(schedule: Schedule, num_timesteps: int) -> Tensor:
     raise ValueError(f"schedule must be 'cosine', 'linear' or 'scaled_linear', got {schedule!r}")
 
 
-def x_make_betas__mutmut_79(schedule: Schedule, num_timesteps: int) -> Tensor:
+def x_make_betas__mutmut_76(schedule: Schedule, num_timesteps: int) -> Tensor:
     """(N,) float64 betas of a named schedule."""
     n = num_timesteps
     if schedule == "cosine":
-        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - abar(t + 1) / abar(t)
+        # abar(t) = f(t) / f(0), f(t) = cos^2(((t / N) + s) / (1 + s) * pi / 2); beta_t = 1 - f(t + 1) / f(t)
         s = 0.008
         steps = torch.arange(n + 1, dtype=torch.float64) / n
-        abar = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
-        abar = abar / abar[0]
-        return (1 - abar[1:] / abar[:-1]).clamp(max=0.999)
+        f = torch.cos((steps + s) / (1 + s) * math.pi / 2) ** 2
+        return (1 - f[1:] / f[:-1]).clamp(max=0.999)
     if schedule == "linear":
         scale = 1000 / n
         return torch.linspace(scale * 1e-4, scale * 0.02, n, dtype=torch.float64)
@@ -2048,9 +1913,6 @@ mutants_x_make_betas__mutmut['x_make_betas__mutmut_73'] = x_make_betas__mutmut_7
 mutants_x_make_betas__mutmut['x_make_betas__mutmut_74'] = x_make_betas__mutmut_74 # type: ignore # mutmut generated
 mutants_x_make_betas__mutmut['x_make_betas__mutmut_75'] = x_make_betas__mutmut_75 # type: ignore # mutmut generated
 mutants_x_make_betas__mutmut['x_make_betas__mutmut_76'] = x_make_betas__mutmut_76 # type: ignore # mutmut generated
-mutants_x_make_betas__mutmut['x_make_betas__mutmut_77'] = x_make_betas__mutmut_77 # type: ignore # mutmut generated
-mutants_x_make_betas__mutmut['x_make_betas__mutmut_78'] = x_make_betas__mutmut_78 # type: ignore # mutmut generated
-mutants_x_make_betas__mutmut['x_make_betas__mutmut_79'] = x_make_betas__mutmut_79 # type: ignore # mutmut generated
 mutants_x__expand__mutmut: MutantDict = {}  # type: ignore
 
 

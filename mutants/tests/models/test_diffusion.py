@@ -206,10 +206,12 @@ def overfitted() -> dict[str, object]:
     return {"model": model.eval(), "diffusion": diffusion, "x0": x0, "cond": cond, "before": before, "after": after}
 
 
+@pytest.mark.slow
 def test_tiny_unet_overfits_a_fixed_batch(overfitted: dict) -> None:
     assert overfitted["after"] < overfitted["before"] / 10
 
 
+@pytest.mark.slow
 def test_ddim10_from_the_overfitted_unet_reproduces_the_training_target(overfitted: dict) -> None:
     x0, diffusion = overfitted["x0"], overfitted["diffusion"]
     samples = diffusion.sample(
@@ -219,6 +221,7 @@ def test_ddim10_from_the_overfitted_unet_reproduces_the_training_target(overfitt
     assert (samples[[1, 0]] - x0).square().mean() > 0.2
 
 
+@pytest.mark.slow
 def test_cfg_weight_zero_equals_the_conditional_pass(overfitted: dict) -> None:
     x0, diffusion, model = overfitted["x0"], overfitted["diffusion"], overfitted["model"]
     noise = torch.randn((4, *x0.shape[1:]), generator=torch.Generator().manual_seed(4))
@@ -404,3 +407,83 @@ def test_config_and_sampler_arguments_are_checked() -> None:
         diffusion.sample(model, (1, 2), sampler="plms")
     with pytest.raises(ValueError, match=re.escape("noise must be (B*K, ...) = (2, 2), got (1, 2)")):
         diffusion.sample(model, (1, 2), num_samples=2, noise=torch.zeros(1, 2))
+
+
+def test_q_sample_is_alpha_x0_plus_sigma_noise_and_the_schedule_buffers_are_not_saved() -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=30))
+    g = torch.Generator().manual_seed(4)
+    x0, noise, t = torch.randn(3, 2, 5, generator=g), torch.randn(3, 2, 5, generator=g), torch.tensor([0, 11, 29])
+    abar = torch.cumprod(1 - make_betas("cosine", 30), dim=0)[t].float().view(-1, 1, 1)
+    assert torch.allclose(diffusion.q_sample(x0, t, noise), abar.sqrt() * x0 + (1 - abar).sqrt() * noise, atol=1e-6)
+    assert torch.equal(diffusion.betas, make_betas("cosine", 30).float())
+    assert diffusion.state_dict() == {}
+
+
+def test_per_sample_masked_error_is_averaged_over_that_samples_own_mask() -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(objective="x0", min_snr_gamma=None))
+    x0 = torch.zeros(2, 4)
+
+    class Offset(nn.Module):
+        def forward(self, x_t: Tensor, t: Tensor) -> Tensor:
+            return torch.tensor([[1.0, 1.0, 3.0, 3.0], [2.0, 2.0, 2.0, 2.0]])
+
+    mask = torch.tensor([[1.0, 1.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0]])
+    loss = diffusion.training_loss(Offset(), x0, mask=mask, t=torch.tensor([5, 5]))
+    assert torch.isclose(loss, torch.tensor(((1 + 1 + 9) / 3 + 4 / 1) / 2))
+
+
+def test_training_draws_every_timestep_including_zero() -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=4))
+    seen: list[Tensor] = []
+
+    class Record(nn.Module):
+        def forward(self, x_t: Tensor, t: Tensor) -> Tensor:
+            seen.append(t)
+            return x_t
+
+    torch.manual_seed(0)
+    diffusion.training_loss(Record(), torch.zeros(256, 1))
+    assert set(torch.cat(seen).tolist()) == {0, 1, 2, 3}
+
+
+def test_non_tensor_conditioning_passes_through_sampling_unchanged() -> None:
+    class Scaled(nn.Module):
+        def forward(self, x_t: Tensor, t: Tensor, scale: float, drop_cond: Tensor | None = None) -> Tensor:
+            return scale * torch.tanh(x_t)
+
+    diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=10))
+    out = diffusion.sample(Scaled(), (2, 3), {"scale": 0.5}, steps=2, num_samples=2, guidance_weight=1.0)
+    assert out.shape == (4, 3)
+
+
+def test_clip_sample_argument_overrides_the_config() -> None:
+    diffusion = GaussianDiffusion(DiffusionConfig(objective="x0", clip_sample=True))
+    far = torch.full((1, 2), 3.0)
+    oracle = Oracle(diffusion, far)
+    x_t, t = diffusion.q_sample(far, torch.tensor([50]), torch.zeros(1, 2)), torch.tensor([50])
+    clipped, _ = diffusion.predict_x0_eps(oracle, x_t, t, {})
+    free, _ = diffusion.predict_x0_eps(oracle, x_t, t, {}, clip_sample=False)
+    assert torch.equal(clipped, torch.ones(1, 2)) and torch.allclose(free, far)
+    limited = GaussianDiffusion(DiffusionConfig(objective="x0", clip_sample_range=2.0))
+    assert torch.equal(limited.predict_x0_eps(Oracle(limited, far), x_t, t, {})[0], torch.full((1, 2), 2.0))
+
+
+def test_boundary_values_of_the_configs_are_accepted() -> None:
+    for schedule in ("cosine", "linear", "scaled_linear"):
+        DiffusionConfig(num_train_timesteps=1, schedule=schedule)
+    assert GaussianDiffusion(DiffusionConfig(num_train_timesteps=10)).ddim_timesteps(1) == [(9, -1)]
+    with pytest.raises(ValueError, match=re.escape("schedule must be 'cosine', 'linear' or 'scaled_linear', got 'x'")):
+        make_betas("x", 10)
+    EMA(nn.Linear(1, 1), decay=0.0, update_every=1)
+    for kwargs, message in [({"decay": 1.0}, "EMA decay must be in [0, 1), got 1.0"),
+                            ({"decay": -0.1}, "EMA decay must be in [0, 1), got -0.1"),
+                            ({"update_every": 0}, "EMA update_every must be >= 1, got 0")]:
+        with pytest.raises(ValueError, match=re.escape(message)):
+            EMA(nn.Linear(1, 1), **kwargs)
+
+
+def test_ema_defaults_are_avdcs_and_its_counters_are_integers() -> None:
+    ema = EMA(nn.Linear(1, 1))
+    assert (ema.decay, ema.update_every, ema.update_after_step) == (0.999, 10, 0)
+    assert ema.step.dtype == ema.num_updates.dtype == torch.long
+    assert ema.train().training and not ema.model.training

@@ -1,5 +1,7 @@
 """ResNet encoders: output sizes, FiLM starts as the identity, coordinate and stacked input channels."""
 
+import re
+
 import pytest
 import torch
 
@@ -56,3 +58,87 @@ def test_wrong_inputs_name_the_field() -> None:
         ResNetConfig(depth=50)
     with pytest.raises(ValueError, match="norm_groups"):
         ResNetConfig(base_width=6, norm_groups=4)
+    with pytest.raises(ValueError, match=re.escape("cond must be (B, film_dim) = (1, 4), got (1, 3)")):
+        net(torch.rand(1, 3, 32, 32), torch.randn(1, 3))
+    with pytest.raises(ValueError, match="has no FiLM"):
+        ResNet(ResNetConfig(depth=18, base_width=8))(torch.rand(1, 3, 32, 32), torch.randn(1, 4))
+    for kwargs, message in [({"in_channels": 0}, "in_channels must be >= 1, got 0"),
+                            ({"film_dim": 0}, "film_dim must be >= 1 or None, got 0")]:
+        with pytest.raises(ValueError, match=re.escape(message)):
+            ResNetConfig(**kwargs)
+
+
+# -- pinned against torchvision's ResNet (an independent implementation of the same network) ----------------------
+
+
+def _torchvision_twin(net: ResNet) -> torch.nn.Module:
+    """torchvision's resnet18/34 rebuilt with our choices (GroupNorm(4), SiLU, the stem's input channels, no head)
+    and our weights copied in, key by key."""
+    import torchvision
+
+    c = net.config
+    builder = {18: torchvision.models.resnet18, 34: torchvision.models.resnet34}[c.depth]
+    twin = builder(weights=None, norm_layer=lambda channels: torch.nn.GroupNorm(c.norm_groups, channels))
+    twin.conv1 = torch.nn.Conv2d(net.stem[0].in_channels, 64, 7, stride=2, padding=3, bias=False)
+    for module in twin.modules():
+        for name, child in module.named_children():
+            if isinstance(child, torch.nn.ReLU):
+                setattr(module, name, torch.nn.SiLU())
+    twin.fc = torch.nn.Identity()
+    ours = iter(net.blocks)
+    for layer in (twin.layer1, twin.layer2, twin.layer3, twin.layer4):
+        for block in layer:
+            mine = next(ours)
+            block.conv1.load_state_dict(mine.conv1.state_dict())
+            block.bn1.load_state_dict(mine.norm1.state_dict())
+            block.conv2.load_state_dict(mine.conv2.state_dict())
+            block.bn2.load_state_dict(mine.norm2.state_dict())
+            if block.downsample is not None:
+                block.downsample[0].load_state_dict(mine.shortcut[0].state_dict())
+                block.downsample[1].load_state_dict(mine.shortcut[1].state_dict())
+            else:
+                assert isinstance(mine.shortcut, torch.nn.Identity)
+    twin.conv1.load_state_dict(net.stem[0].state_dict())
+    twin.bn1.load_state_dict(net.stem[1].state_dict())
+    return twin.eval()
+
+
+@pytest.mark.parametrize("depth", [18, 34])
+def test_features_equal_torchvisions_resnet_with_the_same_weights_and_norms(depth: int) -> None:
+    torch.manual_seed(0)
+    net = ResNet(ResNetConfig(depth=depth)).eval()
+    with torch.no_grad():
+        for module in net.modules():
+            if isinstance(module, torch.nn.GroupNorm):
+                module.weight.uniform_(0.5, 1.5)
+                module.bias.uniform_(-0.2, 0.2)
+    x = torch.rand(2, 3, 64, 48) * 2 - 1
+    twin = _torchvision_twin(net)
+    with torch.no_grad():
+        assert torch.allclose(net(x), twin(torch.cat([x, coordinate_channels(x)], dim=1)), atol=1e-4)
+
+
+def test_film_is_one_plus_gamma_times_x_plus_beta_after_every_block() -> None:
+    from lerobot_videoglue.models.resnet import FiLM
+
+    film = FiLM(cond_dim=2, channels=3)
+    with torch.no_grad():
+        film.proj.weight.copy_(torch.tensor([[1.0, 0.0], [0.0, 1.0], [1.0, 1.0], [2.0, 0.0], [0.0, -1.0], [0.5, 0.5]]))
+        film.proj.bias.copy_(torch.tensor([0.0, 0.0, 0.0, 0.1, 0.2, 0.3]))
+    x, cond = torch.rand(2, 3, 4, 4), torch.tensor([[1.0, 2.0], [-1.0, 0.5]])
+    gamma = cond @ film.proj.weight[:3].T + film.proj.bias[:3]
+    beta = cond @ film.proj.weight[3:].T + film.proj.bias[3:]
+    expected = x * (1 + gamma[:, :, None, None]) + beta[:, :, None, None]
+    assert torch.allclose(film(x, cond), expected, atol=1e-6)
+    net = ResNet(ResNetConfig(depth=18, base_width=8, film_dim=2))
+    calls = []
+    for layer in net.films:
+        layer.register_forward_hook(lambda module, args, out: calls.append(args[0].shape[1]))
+    net(torch.rand(1, 3, 32, 32), torch.randn(1, 2))
+    assert calls == [8, 8, 16, 16, 32, 32, 64, 64]
+
+
+def test_out_dim_and_stage_strides() -> None:
+    net = ResNet(ResNetConfig(depth=34, base_width=16, coord_channels=False))
+    assert net.out_dim == 128 and ResNetConfig().out_dim == 512
+    assert net.forward_features(torch.rand(1, 3, 64, 96)).shape == (1, 128, 2, 3)
