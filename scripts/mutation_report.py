@@ -67,7 +67,8 @@ def diff_lines(diff: str) -> tuple[str, str]:
 
 
 def show(key: str) -> str:
-    out = subprocess.run([sys.executable, "-m", "mutmut", "show", key], cwd=ROOT, capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-m", "mutmut", "show", key], cwd=ROOT, capture_output=True, text=True,
+                         check=True)
     return out.stdout
 
 
