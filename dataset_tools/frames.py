@@ -34,9 +34,8 @@ def fit(image: np.ndarray, size: tuple[int, int], mode: ResizeMode = "crop", *, 
     if mode == "squash":
         return _resize(image, (height, width), depth)
     scale = max(height / h, width / w) if mode == "crop" else min(height / h, width / w)
+    # crop: scale >= height / h and >= width / w, so the rounded size covers the target.
     new_h, new_w = max(1, round(h * scale)), max(1, round(w * scale))
-    if mode == "crop":
-        new_h, new_w = max(new_h, height), max(new_w, width)
     scaled = _resize(image, (new_h, new_w), depth)
     if mode == "crop":
         top, left = (new_h - height) // 2, (new_w - width) // 2

@@ -119,13 +119,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-children", type=int, default=1, help="parallel mutant runs (cores)")
     parser.add_argument("--goal", type=float, default=0.9, help="kill rate every file must reach or explain")
     parser.add_argument("--json", type=Path, default=ROOT / "tests" / "mutation" / "results.json")
+    parser.add_argument("--files", nargs="+", default=None, help="only these files of [tool.mutmut] only_mutate")
     args = parser.parse_args(argv)
     paths = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mutmut"]["only_mutate"]
+    if args.files:
+        unknown = sorted(set(args.files) - set(paths))
+        if unknown:
+            parser.error(f"--files {unknown} are not in pyproject's [tool.mutmut] only_mutate: {paths}")
+        paths = args.files
     if not args.skip_run:
         # A fresh copy: mutmut does not notice that a file joined `only_mutate` after an earlier run.
         shutil.rmtree(ROOT / "mutants", ignore_errors=True)
-        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children)], cwd=ROOT,
-                       check=False, stdout=subprocess.DEVNULL)
+        names = [path.removesuffix(".py").replace("/", ".") + ".*" for path in paths] if args.files else []
+        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children), *names],
+                       cwd=ROOT, check=False, stdout=subprocess.DEVNULL)
     reports = report(paths)
     print(f"{'file':<48} {'mutants':>7} {'killed':>7} {'equiv.':>7} {'other':>6} {'unexpl.':>7} {'kill %':>7}")
     for r in reports:

@@ -4,22 +4,27 @@
   `caption` column; JSON as `{path_or_id: caption}` or a list of such rows; JSONL with one row per line. Every
   video under the folder needs a caption, and every manifest row a video.
 - Sidecar: `clip.mp4` is captioned by the text of `clip.txt` beside it.
-- Something-Something v2: `labels/*.json` lists of `{"id", "label", "template", ...}`, videos `<id>.webm`. The clips
-  are the labelled entries (the unlabelled test split is left out); caption by `label` ("putting a pen on a box")
-  or by `template` with the brackets removed ("Putting something on something"), optionally keeping only chosen
-  templates.
+- Something-Something v2 as released: a `labels/` folder (or one of its files) with `labels.json` (template ->
+  class index as a string, `{"Putting something on something": "101"}`), `train.json` and `validation.json` (lists
+  of `{"id": "78687", "label": "holding potato next to a bottle", "template": "Holding [something] next to
+  [something]", "placeholders": [...]}`, ids as strings) and `test.json` (`[{"id": "1420"}]`: ids only). Videos are
+  `<id>.webm`. Labelled entries become clips, captioned by `label` or by `template` with the brackets removed
+  ("Putting something on something"), optionally keeping only chosen templates (checked against `labels.json`);
+  test ids are unlabelled and listed as filtered.
 
 `list_clips` returns the clips sorted by `natural_key` of their source id, mixed with a `Skipped` entry for every
 problem (no caption, empty caption, no such video) so that `--shard` slices problems like clips.
 """
 
 import csv
+import difflib
 import io
 import json
 import re
 from collections.abc import Iterable
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from dataset_tools.clips import Clip
 from dataset_tools.errors import ConversionError, SourceError, reading
@@ -28,6 +33,7 @@ from dataset_tools.sharding import natural_key
 from dataset_tools.video_io import VIDEO_EXTENSIONS
 
 CaptionBy = Literal["label", "template"]
+CAPTION_BY_CHOICES: tuple[str, ...] = get_args(CaptionBy)
 _KEY_COLUMNS = ("path", "id", "video")
 _CAPTION_COLUMNS = ("caption", "text", "label")
 
@@ -133,52 +139,106 @@ def _clip(relative: str, video: Path, caption: str) -> Clip | Skipped:
 
 
 # -- Something-Something v2 ---------------------------------------------------------------------------------------
+_SSV2_FILES = ("labels.json ({template: class index}), train.json / validation.json ([{id, label, template, "
+               "placeholders}]) or test.json ([{id}])")
+
+
+@dataclass
+class _Ssv2Labels:
+    """The content of an SSv2 labels folder: labelled entries, unlabelled (test) ids, and the template index."""
+
+    labelled: list[dict[str, Any]] = field(default_factory=list)
+    unlabelled: list[str] = field(default_factory=list)
+    templates: set[str] = field(default_factory=set)
+
+
 def _is_ssv2(captions: Path) -> bool:
     if captions.is_dir():
         return True
     if captions.suffix.lower() != ".json":
         return False
+    return _ssv2_kind(_load_json(captions)) is not None
+
+
+def _load_json(path: Path) -> Any:
     try:
-        with reading(captions):
-            loaded = json.loads(captions.read_text(encoding="utf-8"))
+        with reading(path):
+            return json.loads(path.read_text(encoding="utf-8"))
     except SourceError as exc:
         raise ConversionError(str(exc)) from exc
-    return isinstance(loaded, list) and bool(loaded) and isinstance(loaded[0], dict) and "template" in loaded[0]
 
 
-def _ssv2_entries(labels: Path) -> list[dict[str, Any]]:
-    """The labelled entries of every `*.json` list under an SSv2 `labels` folder (or of one such file)."""
+def _ssv2_kind(loaded: Any) -> Literal["index", "labelled", "unlabelled"] | None:
+    """Which SSv2 labels file `loaded` is: the template index, a labelled split, the test split, or none."""
+    if isinstance(loaded, dict) and loaded and all(isinstance(v, str) and v.isdigit() for v in loaded.values()):
+        return "index"
+    if not (isinstance(loaded, list) and loaded and all(isinstance(e, dict) and "id" in e for e in loaded)):
+        return None
+    if all("template" in e for e in loaded):
+        return "labelled"
+    return "unlabelled" if all(set(e) == {"id"} for e in loaded) else None
+
+
+def _ssv2_labels(labels: Path) -> _Ssv2Labels:
+    """Read every `*.json` of an SSv2 `labels` folder (or one such file).
+
+    Raises:
+        ConversionError: a file that is none of SSv2's label files, only the template index, or no entries.
+    """
     files = sorted(labels.glob("*.json")) if labels.is_dir() else [labels]
-    entries = []
+    found = _Ssv2Labels()
     for file in files:
-        try:
-            with reading(file):
-                loaded = json.loads(file.read_text(encoding="utf-8"))
-        except SourceError as exc:
-            raise ConversionError(str(exc)) from exc
-        if isinstance(loaded, list):
-            entries += [e for e in loaded if isinstance(e, dict) and "id" in e and "template" in e]
-    if not entries:
-        raise ConversionError(f"{labels}: no Something-Something v2 entries with id, label and template")
-    return entries
+        loaded = _load_json(file)
+        kind = _ssv2_kind(loaded)
+        if kind is None:
+            raise ConversionError(f"{file}: not a Something-Something v2 labels file; expected {_SSV2_FILES}")
+        if kind == "index":
+            found.templates |= {_normalise_template(t) for t in loaded}
+        elif kind == "labelled":
+            found.labelled += loaded
+        else:
+            found.unlabelled += [str(e["id"]) for e in loaded]
+    if not found.labelled and not found.unlabelled:
+        what = "only the template index (template -> class number), no clips" if found.templates else "no files"
+        raise ConversionError(f"{labels}: {what}; pass the labels folder or train.json / validation.json")
+    return found
 
 
-def _ssv2_clips(videos: Path, labels: Path, caption_by: CaptionBy, templates: set[str]) -> list[Clip | Skipped]:
+def _ssv2_clips(videos: Path, labels_path: Path, caption_by: CaptionBy, templates: set[str]) -> list[Clip | Skipped]:
+    labels = _ssv2_labels(labels_path)
+    _check_templates(templates, labels, labels_path)
     entries: list[Clip | Skipped] = []
-    for entry in _ssv2_entries(labels):
+    for entry in labels.labelled:
         template = str(entry["template"])
         if templates and _normalise_template(template) not in templates:
             continue
         video_id = str(entry["id"])
-        video = next((videos / f"{video_id}{ext}" for ext in VIDEO_EXTENSIONS
-                      if (videos / f"{video_id}{ext}").is_file()), None)
-        if video is None:
-            entries.append(Skipped(f"{video_id}.webm", str(videos / f"{video_id}.webm"),
-                                   f"listed in {labels} but the video is missing"))
+        video = _ssv2_video(videos, video_id)
+        if not video.is_file():
+            entries.append(Skipped(video.name, str(video), f"listed in {labels_path} but the video is missing"))
             continue
         caption = _strip_brackets(template) if caption_by == "template" else str(entry.get("label", ""))
         entries.append(_clip(video.name, video, caption))
+    for video_id in labels.unlabelled:
+        video = _ssv2_video(videos, video_id)
+        entries.append(Skipped(video.name, str(video), "unlabelled (test split: an id without label or template)",
+                               filtered=True))
     return entries
+
+
+def _ssv2_video(videos: Path, video_id: str) -> Path:
+    """The video file of an SSv2 id (`<id>.webm` as released, or another video extension)."""
+    found = (videos / f"{video_id}{ext}" for ext in VIDEO_EXTENSIONS)
+    return next((path for path in found if path.is_file()), videos / f"{video_id}.webm")
+
+
+def _check_templates(templates: set[str], labels: _Ssv2Labels, labels_path: Path) -> None:
+    """Every chosen template must exist (in labels.json, or else in the labelled entries)."""
+    known = labels.templates or {_normalise_template(str(e["template"])) for e in labels.labelled}
+    for template in sorted(templates - known):
+        close = difflib.get_close_matches(template, sorted(known), n=3)
+        raise ConversionError(f"--template {template!r} is not a template of {labels_path}"
+                              + (f"; close ones: {close}" if close else ""))
 
 
 def _strip_brackets(template: str) -> str:

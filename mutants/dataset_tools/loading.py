@@ -12,7 +12,7 @@ from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, Literal
+from typing import Any
 
 import av
 
@@ -40,7 +40,6 @@ class Skipped:
 
 
 Reader = Callable[[Source], Episode]
-OnError = Literal["fail", "skip"]
 
 
 def load_conformed(read: Reader, features: dict[str, dict[str, Any]], resize_mode: ResizeMode,

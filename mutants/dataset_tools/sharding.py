@@ -16,11 +16,14 @@ def natural_key(text: str) -> tuple[tuple[int, int | str], ...]:
 
 
 def parse_shard(spec: str) -> tuple[int, int]:
-    """Parse "I/N" (0 <= I < N) into (I, N); raises ValueError with the expected form otherwise."""
+    """Parse "I/N" into (I, N) with I in [0, N); raises ValueError saying what is expected otherwise."""
     match = re.fullmatch(r"\s*(\d+)\s*/\s*(\d+)\s*", spec)
-    if not match or not 0 <= int(match[1]) < int(match[2]):
-        raise ValueError(f"--shard {spec!r}: expected I/N with 0 <= I < N, e.g. 0/4 for the first of four")
-    return int(match[1]), int(match[2])
+    if not match:
+        raise ValueError(f"--shard {spec!r}: expected I/N, e.g. 0/4 for the first of four shards")
+    index, count = int(match[1]), int(match[2])
+    if not 0 <= index < count:
+        raise ValueError(f"--shard {spec}: I must be in [0, {count})" if count else f"--shard {spec}: N must be >= 1")
+    return index, count
 
 
 def select_shard[T](items: Sequence[T], shard: tuple[int, int] | None) -> list[T]:

@@ -11,6 +11,7 @@ import json
 import logging
 import os
 import shutil
+import threading
 from collections.abc import Iterable
 from pathlib import Path
 from types import TracebackType
@@ -19,8 +20,27 @@ from typing import Any, Self
 from lerobot.configs.video import DepthEncoderConfig
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
 log = logging.getLogger(__name__)
+_stop_requested = threading.Event()
+
+
+def request_stop(signum: int | None = None, frame: object = None) -> None:
+    """Ask every `StagedDataset` of this process to stop before its next episode, as after an interrupt: the episodes
+    written so far stay resumable. Safe to use as a signal handler (it only sets a flag; an exception raised by the
+    handler could land inside the encoder and leave the dataset unfinishable)."""
+    _stop_requested.set()
+
+
+def clear_stop_request() -> None:
+    _stop_requested.clear()
+
+
+def stop_requested() -> bool:
+    """Whether `request_stop` was called since the last `clear_stop_request`."""
+    return _stop_requested.is_set()
 
 
 def read_sources(dataset_root: Path) -> list[str]:
@@ -29,10 +49,30 @@ def read_sources(dataset_root: Path) -> list[str]:
     return list(json.loads(path.read_text())["episodes"]) if path.exists() else []
 
 
-def _write_json_atomic(path: Path, payload: Any) -> None:
+def write_json_atomic(path: Path, payload: Any) -> None:
+    """Write `payload` as JSON to `path` through a temporary file, so `path` is never half-written."""
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_text(json.dumps(payload, indent=1))
     os.replace(tmp, path)
+
+
+def staging_path(root: Path) -> Path:
+    """Where a dataset for `root` is built before it is moved into place: `<parent>/.<name>.partial`."""
+    root = Path(root).resolve()
+    return root.parent / f".{root.name}.partial"
+
+
+def move_into_place(staging: Path, root: Path) -> None:
+    """Replace `root` (if any) by the complete dataset at `staging`, dropping LeRobot's empty frame folder."""
+    old = root.parent / f".{root.name}.old"
+    if root.exists():
+        os.replace(root, old)
+    os.replace(staging, root)
+    images = root / "images"  # LeRobot's frame staging area, empty once every episode is encoded
+    if images.is_dir() and not any(p.is_file() for p in images.rglob("*")):
+        shutil.rmtree(images)
+    if old.exists():
+        shutil.rmtree(old)
 
 
 class StagedDataset:
@@ -64,14 +104,14 @@ class StagedDataset:
         **create_kwargs: Any,
     ) -> None:
         self.root = Path(root).resolve()
-        self.staging = self.root.parent / f".{self.root.name}.partial"
+        self.staging = staging_path(self.root)
         self.repo_id, self.fps, self.features = repo_id, fps, features
         self.overwrite, self.resume, self.create_kwargs = overwrite, resume, create_kwargs
         # LeRobot's lossless depth encoder, minus x265's per-file banner on stderr.
         self.create_kwargs.setdefault(
             "depth_encoder", DepthEncoderConfig(extra_options={"x265-params": "lossless=1:log-level=error"})
         )
-        self.create_kwargs.setdefault("video_backend", "pyav")  # torchcodec cannot load without system FFmpeg
+        self.create_kwargs.setdefault("video_backend", VIDEO_BACKEND)
         # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is faster here. Its queue
         # must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).
         self.create_kwargs.setdefault("streaming_encoding", True)
@@ -118,34 +158,26 @@ class StagedDataset:
         if self.dataset.has_pending_frames():
             self.dataset.clear_episode_buffer()
         self.dataset.finalize()
+        if exc_type is not None and not self.sources:
+            shutil.rmtree(self.staging)  # nothing to resume
+            return
         if exc_type is not None:
             log.error("stopped; %d complete episodes kept at %s (rerun with --resume to continue)",
                       len(self.sources), self.staging)
             return
-        self._move_into_place()
+        move_into_place(self.staging, self.root)
+        log.info("wrote %s (%d episodes)", self.root, len(self.sources))
 
     def _resume_kwargs(self) -> dict[str, Any]:
         """The create_kwargs that `LeRobotDataset.resume` also takes (writer settings such as streaming_encoding)."""
         accepted = inspect.signature(LeRobotDataset.resume).parameters
         return {key: value for key, value in self.create_kwargs.items() if key in accepted}
 
-    def _move_into_place(self) -> None:
-        old = self.root.parent / f".{self.root.name}.old"
-        if self.root.exists():
-            os.replace(self.root, old)
-        os.replace(self.staging, self.root)
-        images = self.root / "images"  # LeRobot's frame staging area, empty once every episode is encoded
-        if images.is_dir() and not any(p.is_file() for p in images.rglob("*")):
-            shutil.rmtree(images)
-        if old.exists():
-            shutil.rmtree(old)
-        log.info("wrote %s (%d episodes)", self.root, len(self.sources))
-
     # -- writing ------------------------------------------------------------------------------------------------
     def write_json(self, relative_path: str | Path, payload: Any) -> Path:
         """Write a JSON side file into the staged dataset (it moves to `root` with it); returns its final path."""
         assert self.dataset is not None, "use StagedDataset inside a `with` block"
-        _write_json_atomic(self.staging / relative_path, payload)
+        write_json_atomic(self.staging / relative_path, payload)
         return self.root / relative_path
 
     def has(self, source_id: str) -> bool:
@@ -158,6 +190,8 @@ class StagedDataset:
         If `frames` raises part-way, the partial episode is discarded and the exception propagates.
         """
         assert self.dataset is not None, "use StagedDataset inside a `with` block"
+        if _stop_requested.is_set():
+            raise KeyboardInterrupt(f"stop requested before episode {source_id!r}")
         if self.has(source_id):
             raise ValueError(f"episode source {source_id!r} is already in the dataset")
         count = 0
@@ -174,5 +208,5 @@ class StagedDataset:
         self.dataset.save_episode()
         self.sources.append(source_id)
         self._source_set.add(source_id)
-        _write_json_atomic(self.staging / SOURCES_FILE, {"episodes": self.sources})
+        write_json_atomic(self.staging / SOURCES_FILE, {"episodes": self.sources})
         return count

@@ -11,7 +11,6 @@ import copy
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -20,11 +19,12 @@ from tqdm import tqdm
 
 from dataset_tools.episode import lerobot_frames
 from dataset_tools.errors import ConversionError
-from dataset_tools.frames import ResizeMode
-from dataset_tools.loading import OnError, Reader, Skipped, Source, iter_loaded
+from dataset_tools.loading import Reader, Skipped, Source, iter_loaded
+from dataset_tools.options import OnError, OutputOptions
 from dataset_tools.staging import StagedDataset
+from dataset_tools.summary import SKIPPED_FILE, ConversionSummary
+from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 
-SKIPPED_FILE = Path("meta") / "videoglue_skipped.json"
 _AUTOMATIC = ("timestamp", "frame_index", "episode_index", "index", "task_index")
 # Smallest (height, width) pixels LeRobot's encoders take. Measured: SVT-AV1 (colour) kills the whole process with a
 # floating point exception below 25 px of width and refuses under 4 px of height; x265 (depth) refuses 8 px.
@@ -32,66 +32,32 @@ MIN_COLOUR_SIZE, MIN_DEPTH_SIZE = (8, 32), (16, 16)
 log = logging.getLogger(__name__)
 
 
-@dataclass
-class ConversionSummary:
-    """What one run did. `episodes` and `frames` count what this run wrote; `seconds` is its wall time."""
-
-    root: Path
-    episodes: int = 0
-    frames: int = 0
-    already_present: int = 0
-    skipped: list[Skipped] = field(default_factory=list)
-    filtered: list[Skipped] = field(default_factory=list)
-    seconds: float = 0.0
-    report: Path | None = None
-
-    @property
-    def frames_per_s(self) -> float:
-        return self.frames / self.seconds if self.seconds > 0 else 0.0
-
-    def line(self, name: str) -> str:
-        """One closing line: episodes, frames, skipped, filtered, seconds, frames/s, destination."""
-        present = f" ({self.already_present} already there)" if self.already_present else ""
-        report = f" (see {self.report})" if self.report is not None and (self.skipped or self.filtered) else ""
-        return (f"{name}: {self.episodes} episodes{present}, {self.frames} frames, {len(self.skipped)} skipped, "
-                f"{len(self.filtered)} filtered{report}, {self.seconds:.1f} s, {self.frames_per_s:.1f} frames/s "
-                f"-> {self.root}")
-
-
 def write_dataset(
     sources: Sequence[Source],
     read: Reader,
     features: dict[str, dict[str, Any]],
     fps: int,
-    root: str | Path,
-    repo_id: str,
+    out: OutputOptions,
     *,
     problems: Sequence[Skipped] = (),
-    resize_mode: ResizeMode = "crop",
-    on_error: OnError = "fail",
-    resume: bool = False,
-    overwrite: bool = False,
-    workers: int = 0,
     desc: str = "convert",
     robot_type: str | None = None,
     started: float | None = None,
+    notes: Sequence[str] = (),
 ) -> ConversionSummary:
     """Convert `sources` with `read` into the dataset at `root`; see the module docstring.
 
     Args:
         sources: inputs in dataset order (already sliced to this shard).
-        read: picklable function Source -> Episode (run in worker processes when `workers` > 0).
+        read: picklable function Source -> Episode (run in `out.workers` reader processes when > 0).
         features: LeRobot features of every episode (from `episode.features_of` on a probed episode).
         fps: frames per second of the dataset.
+        out: destination, resize mode, error policy, resume/overwrite and reader processes.
         problems: bad inputs found while listing (e.g. a video without a caption), handled like read errors.
-        resize_mode: how images of another size are fitted to the features' size.
-        on_error: "fail" (default: raise `ConversionError`, nothing moved into place) or "skip".
-        resume: continue an interrupted run (or append to a finished dataset) without duplicating episodes.
-        overwrite: replace an existing dataset at `root` once the new one is complete.
-        workers: reader processes (0: read in this process).
         desc: name shown on the progress bar and in the summary.
         robot_type: stored in the dataset's info.
         started: `time.perf_counter()` when the caller began (listing, probing), for the summary's seconds.
+        notes: how the input was read (e.g. "cameras as episodes"), shown in the summary line.
 
     Raises:
         ConversionError: bad input with on_error="fail", resumed options that differ from the staged dataset's,
@@ -99,35 +65,35 @@ def write_dataset(
     """
     start = time.perf_counter() if started is None else started
     _check_video_sizes(features)
-    summary = ConversionSummary(Path(root).resolve())
+    summary = ConversionSummary(out.root.resolve(), notes=list(notes))
     bad = [problem for problem in problems if not problem.filtered]
-    if bad and on_error == "fail":
+    if bad and out.on_error == "fail":
         listed = "\n".join(f"  {p.path}: {p.reason}" for p in bad[:20])
         more = f"\n  ... and {len(bad) - 20} more" if len(bad) > 20 else ""
         raise ConversionError(f"{len(bad)} bad inputs, nothing written (pass --on-error skip to leave them out):\n"
                               f"{listed}{more}")
     for problem in problems:
-        _handle(problem, summary, on_error)
-    with StagedDataset(root, repo_id, fps, copy.deepcopy(features), overwrite=overwrite, resume=resume,
-                       robot_type=robot_type) as out:
-        _check_same_dataset(out, features, fps)
-        todo = [source for source in sources if not out.has(source.source_id)]
+        _handle(problem, summary, out.on_error)
+    with StagedDataset(out.root, out.repo_id, fps, copy.deepcopy(features), overwrite=out.overwrite,
+                       resume=out.resume, robot_type=robot_type) as staged:
+        _check_same_dataset(staged, features, fps)
+        todo = [source for source in sources if not staged.has(source.source_id)]
         summary.already_present = len(sources) - len(todo)
         log.info("%d inputs to convert (%d already in the dataset, %d problems found while listing) with %d reader "
-                 "processes", len(todo), summary.already_present, len(problems), workers)
+                 "processes", len(todo), summary.already_present, len(problems), out.workers)
         with tqdm(total=len(todo), desc=desc, unit="episode") as bar:
-            for _, result in iter_loaded(todo, read, features, resize_mode, workers):
+            for _, result in iter_loaded(todo, read, features, out.resize_mode, out.workers):
                 if isinstance(result, Skipped):
-                    _handle(result, summary, on_error)
+                    _handle(result, summary, out.on_error)
                 else:
-                    summary.frames += out.add_episode(result.source_id, lerobot_frames(result))
+                    summary.frames += staged.add_episode(result.source_id, lerobot_frames(result))
                     summary.episodes += 1
                 bar.update()
                 bar.set_postfix(frames=summary.frames, skipped=len(summary.skipped), refresh=False)
-        if not out.sources:
+        if not staged.sources:
             raise ConversionError(f"no episode to write to {summary.root}: {len(sources)} inputs, "
                                   f"{len(summary.skipped)} skipped, {len(summary.filtered)} filtered")
-        summary.report = out.write_json(SKIPPED_FILE, {
+        summary.report = staged.write_json(SKIPPED_FILE, {
             "skipped": [vars(s) for s in summary.skipped], "filtered": [vars(s) for s in summary.filtered]})
     summary.seconds = time.perf_counter() - start
     return summary
@@ -135,7 +101,7 @@ def write_dataset(
 
 def push_to_hub(root: str | Path, repo_id: str) -> None:
     """Upload the finished dataset at `root` to the Hugging Face Hub as `repo_id` (tagged v3.0 by LeRobot)."""
-    LeRobotDataset(repo_id, root=root, video_backend="pyav").push_to_hub()
+    LeRobotDataset(repo_id, root=root, video_backend=VIDEO_BACKEND).push_to_hub()
 
 
 def _check_video_sizes(features: dict[str, dict[str, Any]]) -> None:
@@ -162,15 +128,15 @@ def _handle(skipped: Skipped, summary: ConversionSummary, on_error: OnError) -> 
     summary.skipped.append(skipped)
 
 
-def _check_same_dataset(out: StagedDataset, features: dict[str, dict[str, Any]], fps: int) -> None:
+def _check_same_dataset(staged: StagedDataset, features: dict[str, dict[str, Any]], fps: int) -> None:
     """A resumed or appended dataset must have the features and fps this run would write."""
-    assert out.dataset is not None
-    meta = out.dataset.meta
+    assert staged.dataset is not None
+    meta = staged.dataset.meta
     have = {key: (ft["dtype"], tuple(ft["shape"])) for key, ft in meta.features.items() if key not in _AUTOMATIC}
     want = {key: (ft["dtype"], tuple(ft["shape"])) for key, ft in features.items()}
     if have != want or meta.fps != fps:
         raise ConversionError(
-            f"{out.staging if out.staging.exists() else out.root} was written with other options: it has "
+            f"{staged.staging if staged.staging.exists() else staged.root} was written with other options: it has "
             f"fps {meta.fps} and features {have}, this run would write fps {fps} and features {want}; "
             f"rerun with the original options, or without --resume (and with --overwrite) to start again")
 

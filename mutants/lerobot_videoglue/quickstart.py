@@ -46,15 +46,16 @@ def main(argv: list[str] | None = None) -> None:
 
     from dataset_tools.cli import setup_console_output
     from dataset_tools.metaworld_demos import generate_demos
+    from dataset_tools.options import OutputOptions
     from lerobot_videoglue.envs.metaworld_tasks import parse_tasks
     from lerobot_videoglue.viz import save_image
 
     setup_console_output()
     root = args.out / "metaworld"
-    report = generate_demos(parse_tasks(args.tasks, "--tasks"), args.episodes, root, [args.camera],
-                            args.image_size, repo_id="local/metaworld", overwrite=root.exists())
+    out = OutputOptions(root, "local/metaworld", size=(args.image_size, args.image_size), overwrite=root.exists())
+    report = generate_demos(parse_tasks(args.tasks, "--tasks"), args.episodes, out, cameras=[args.camera])
     log.info("demos: %d frames in %.1f s (%.1f frames/s), dropped seeds %s", report.frames, report.seconds,
-             report.frames_per_second, report.dropped)
+             report.frames_per_s, report.dropped)
     sheet = save_image(args.out / "contact_sheet.png", contact_sheet_from_dataset(root, args.camera))
     log.info("dataset: %s | contact sheet: %s", root, sheet)
 

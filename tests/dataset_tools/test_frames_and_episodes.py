@@ -39,6 +39,12 @@ def test_pad_scales_to_fit_and_centres_on_zeros() -> None:
     assert np.array_equal(out[5:15], cv2.resize(image, (20, 10), interpolation=cv2.INTER_AREA))
     sliver = fit(_pattern(1, 100), (10, 10), "pad")
     assert sliver.shape == (10, 10, 3) and sliver[4].any() and not np.delete(sliver, 4, axis=0).any()
+    upright = fit(_pattern(100, 1), (10, 10), "pad")
+    assert upright[:, 4].any() and not np.delete(upright, 4, axis=1).any()
+    tall = _pattern(80, 40)
+    out = fit(tall, (20, 20), "pad")
+    assert not out[:, :5].any() and not out[:, 15:].any()
+    assert np.array_equal(out[:, 5:15], cv2.resize(tall, (10, 20), interpolation=cv2.INTER_AREA))
 
 
 def test_squash_resizes_each_axis_and_interpolation_follows_the_direction() -> None:
@@ -47,6 +53,10 @@ def test_squash_resizes_each_axis_and_interpolation_follows_the_direction() -> N
     assert np.array_equal(fit(image, (24, 60), "squash"),
                           cv2.resize(image, (60, 24), interpolation=cv2.INTER_LINEAR))
     assert np.array_equal(fit(image, (24, 20), "squash"), cv2.resize(image, (20, 24), interpolation=cv2.INTER_AREA))
+    for size in ((12, 60), (24, 30)):  # enlarging one axis and keeping the other: linear
+        assert np.array_equal(fit(image, size, "squash"),
+                              cv2.resize(image, size[::-1], interpolation=cv2.INTER_LINEAR))
+    assert np.array_equal(fit(image, (6, 6)), fit(image, (6, 6), "crop"))
 
 
 def test_depth_uses_nearest_neighbour_and_keeps_its_shape() -> None:
@@ -67,10 +77,17 @@ def test_same_size_is_returned_unchanged_and_stacks_fit_every_frame() -> None:
     stacked = fit_stack(frames, (8, 8), "pad")
     assert stacked.shape == (2, 8, 8, 3)
     assert all(np.array_equal(stacked[i], fit(frames[i], (8, 8), "pad")) for i in range(2))
+    depth = np.stack([np.where(_pattern(16, 32, None) > 128, 2.0, 0.5)] * 2).astype(np.float32)
+    assert set(np.unique(fit_stack(depth, (8, 8), "crop", depth=True))) <= {0.5, 2.0}
 
 
 def _episode(**arrays: np.ndarray) -> Episode:
     return Episode("ep0", "/data/ep0.npz", "open the drawer", arrays)
+
+
+def _whole(message: str) -> str:
+    """A pattern matching exactly `message` (the error names the file first)."""
+    return "^" + re.escape(message) + "$"
 
 
 def test_one_action_per_transition_drops_the_last_frame() -> None:
@@ -83,13 +100,14 @@ def test_one_action_per_transition_drops_the_last_frame() -> None:
     assert len(same["observation.state"]) == 5
     with pytest.raises(SourceError, match=re.escape("/data/ep0: 5 frames but 3 actions (expected 4: one per")):
         drop_last_frame_for_actions({"s": np.zeros((5, 1))}, np.ones((3, 2)), "/data/ep0")
-    with pytest.raises(SourceError, match=re.escape("different frame counts {'a': 5, 'b': 4}")):
+    with pytest.raises(SourceError, match=_whole("/data/ep0: streams have different frame counts {'a': 5, 'b': 4}")):
         drop_last_frame_for_actions({"a": np.zeros((5, 1)), "b": np.zeros((4, 1))}, np.ones((4, 2)), "/data/ep0")
 
 
 def test_features_of_an_episode() -> None:
     features = features_of(_episode(**{IMAGE: np.zeros((3, 6, 8, 3), np.uint8), DEPTH: np.zeros((3, 6, 8, 1)),
                                        "observation.state": np.zeros((3, 7)), "next.reward": np.zeros(3)}))
+    assert set(features) == {IMAGE, DEPTH, "observation.state", "next.reward"}
     assert features[IMAGE]["dtype"] == "video" and features[IMAGE]["shape"] == (6, 8, 3)
     assert features[DEPTH]["shape"] == (6, 8, 1) and features[DEPTH]["info"]["is_depth_map"]
     assert features["observation.state"] == {"dtype": "float32", "shape": (7,), "names": None}
@@ -101,16 +119,25 @@ def test_conform_resizes_converts_and_scales_each_stream() -> None:
                 "next.reward": {"shape": (1,)}}
     colour = np.full((2, 8, 8, 3), 0.5, np.float32)
     colour[1] = 1.0
+    colour[0, 0, 0] = 0.0
     millimetres = np.full((2, 8, 8), 1250, np.uint16)
     episode = _episode(**{IMAGE: colour, DEPTH: millimetres, "observation.state": np.ones((2, 2), np.float64),
                           "next.reward": np.array([0.0, 1.0])})
     out = conform(episode, features, "squash")
     assert out.arrays[IMAGE].dtype == np.uint8 and out.arrays[IMAGE].shape == (2, 4, 4, 3)
-    assert set(np.unique(out.arrays[IMAGE][0])) == {128} and set(np.unique(out.arrays[IMAGE][1])) == {255}
+    assert set(np.unique(out.arrays[IMAGE][1])) == {255} and out.arrays[IMAGE][0, -1, -1, 0] == 128
     assert out.arrays[DEPTH].shape == (2, 4, 4, 1) and np.allclose(out.arrays[DEPTH], 1.25)
     metres = conform(_episode(**{**episode.arrays, DEPTH: np.full((2, 8, 8, 1), 2.0, np.float64)}), features, "crop")
     assert np.allclose(metres.arrays[DEPTH], 2.0)
     assert out.arrays["observation.state"].dtype == np.float32 and out.arrays["next.reward"].shape == (2, 1)
+    wide = {IMAGE: {"shape": (4, 4, 3)}, DEPTH: {"shape": (4, 4, 1)}}
+    ramp = np.broadcast_to(np.linspace(0, 1, 16, dtype=np.float32), (2, 8, 16)).copy()
+    steps = np.where(ramp > 0.5, 3.0, 1.0).astype(np.float32)
+    for mode in ("crop", "pad"):
+        done = conform(_episode(**{IMAGE: np.repeat(ramp[..., None], 3, axis=-1), DEPTH: steps}), wide, mode)
+        assert np.array_equal(done.arrays[IMAGE][0], fit(np.round(ramp[0, ..., None].repeat(3, -1) * 255)
+                                                         .astype(np.uint8), (4, 4), mode))
+        assert np.array_equal(done.arrays[DEPTH][0, ..., 0], fit(steps[0], (4, 4), mode, depth=True))
     assert (out.source_id, out.path, out.task) == ("ep0", "/data/ep0.npz", "open the drawer")
     frames = list(lerobot_frames(out))
     assert len(frames) == 2 and frames[1]["task"] == "open the drawer" and frames[1]["next.reward"][0] == 1.0
@@ -118,41 +145,58 @@ def test_conform_resizes_converts_and_scales_each_stream() -> None:
 
 @pytest.mark.parametrize(("arrays", "message"), [
     ({"observation.state": np.zeros((3, 2)), "action": np.zeros((3, 2))},
-     "/data/ep0.npz: streams differ from the dataset's: missing ['next.reward'], unexpected ['action']"),
+     "streams differ from the dataset's: missing ['next.reward'], unexpected ['action']"),
+    ({"observation.state": np.zeros((3, 2))}, "streams differ from the dataset's: missing ['next.reward'], unexpected []"),
     ({"observation.state": np.zeros((3, 2)), "next.reward": np.zeros((2, 1))},
-     "different frame counts {'observation.state': 3, 'next.reward': 2}"),
-    ({"observation.state": np.zeros((0, 2)), "next.reward": np.zeros((0, 1))}, "/data/ep0.npz: zero frames"),
+     "streams have different frame counts {'observation.state': 3, 'next.reward': 2}"),
+    ({"observation.state": np.zeros((0, 2)), "next.reward": np.zeros((0, 1))}, "zero frames"),
     ({"observation.state": np.zeros((3, 5)), "next.reward": np.zeros((3, 1))},
      "observation.state has shape (5,) per frame, the dataset has (2,)"),
+    ({"observation.state": np.zeros(3), "next.reward": np.zeros((3, 1))},
+     "observation.state has shape () per frame, the dataset has (2,)"),
     ({"observation.state": np.array([["a", "b"]] * 3), "next.reward": np.zeros((3, 1))},
      "observation.state has non-numeric dtype <U1"),
 ])
 def test_conform_names_the_file_and_what_is_wrong(arrays: dict, message: str) -> None:
     features = {"observation.state": {"shape": (2,)}, "next.reward": {"shape": (1,)}}
-    with pytest.raises(SourceError, match=re.escape(message)):
+    with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: {message}")):
         conform(_episode(**arrays), features, "crop")
 
 
 def test_conform_rejects_bad_images_depth_and_non_finite_values_and_filters_single_frames() -> None:
     image_features = {IMAGE: {"shape": (4, 4, 3)}}
-    bad_images = [(np.zeros((2, 4, 4), np.uint8), "has shape (2, 4, 4), expected (T, H, W, 3) colour frames"),
-                  (np.full((2, 4, 4, 3), 1.5, np.float32), "is float but outside [0, 1]"),
-                  (np.full((2, 4, 4, 3), -0.1, np.float32), "is float but outside [0, 1]"),
-                  (np.zeros((2, 4, 4, 3), np.int32), "has dtype int32; colour frames must be uint8 or floats")]
+    colour_rule = "store colour as uint8 or floats in [0, 1]"
+    bad_images = [(np.zeros((2, 4, 3), np.uint8), "has shape (2, 4, 3), expected (T, H, W, 3) colour frames"),
+                  (np.zeros((2, 4, 4, 4), np.uint8), "has shape (2, 4, 4, 4), expected (T, H, W, 3) colour frames"),
+                  (np.full((2, 4, 4, 3), 1.5, np.float32), f"is float but outside [0, 1]; {colour_rule}"),
+                  (np.full((2, 4, 4, 3), -0.1, np.float32), f"is float but outside [0, 1]; {colour_rule}"),
+                  (np.full((2, 4, 4, 3), np.nan, np.float32), "NaN or infinite values in ~ at frames [0, 1]"),
+                  (np.zeros((2, 4, 4, 3), np.int32), "has dtype int32; colour frames must be uint8 or floats in [0, 1]")]
     for image, message in bad_images:
-        with pytest.raises(SourceError, match=re.escape(message)):
+        message = message.replace("~", IMAGE) if "~" in message else f"{IMAGE} {message}"
+        with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: {message}")):
             conform(_episode(**{IMAGE: image}), image_features, "crop")
-    with pytest.raises(SourceError, match=re.escape("has shape (2, 4, 4, 2), expected (T, H, W) or (T, H, W, 1)")):
-        conform(_episode(**{DEPTH: np.zeros((2, 4, 4, 2))}), {DEPTH: {"shape": (4, 4, 1)}}, "crop")
-    state = np.zeros((14, 2))
-    state[[1, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13], 0] = np.nan
-    with pytest.raises(SourceError, match=re.escape("NaN or infinite values in s at frames [1, 3, 4, 5, 6, 7, 8, 9, "
-                                                    "10, 11] and 2 more")):
-        conform(_episode(s=state), {"s": {"shape": (2,)}}, "crop")
-    state[:] = 0.0
+    depth_features = {DEPTH: {"shape": (4, 4, 1)}}
+    with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: {DEPTH} has shape (2, 4, 4, 2), expected (T, H, W) "
+                                                 "or (T, H, W, 1) metres")):
+        conform(_episode(**{DEPTH: np.zeros((2, 4, 4, 2))}), depth_features, "crop")
+    with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: NaN or infinite values in {DEPTH} at frames [1]")):
+        conform(_episode(**{DEPTH: np.stack([np.zeros((4, 4)), np.full((4, 4), np.inf)])}), depth_features, "crop")
+    for count, tail in ((10, ""), (11, " and 1 more"), (14, " and 4 more")):
+        state = np.zeros((15, 2))
+        state[1:1 + count, 0] = np.nan
+        listed = list(range(1, 1 + min(count, 10)))
+        with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: NaN or infinite values in s at frames "
+                                                     f"{listed}{tail}")):
+            conform(_episode(s=state), {"s": {"shape": (2,)}}, "crop")
+    state = np.zeros((4, 2))
     state[2, 1] = np.inf
-    with pytest.raises(SourceError, match=re.escape("at frames [2]")):
+    with pytest.raises(SourceError, match=_whole("/data/ep0.npz: NaN or infinite values in s at frames [2]")):
         conform(_episode(s=state), {"s": {"shape": (2,)}}, "crop")
-    with pytest.raises(Filtered, match="a single frame"):
+    with pytest.raises(SourceError, match=_whole("/data/ep0.npz: s has non-numeric dtype object")):
+        conform(_episode(s=np.array([[None, None]] * 2)), {"s": {"shape": (2,)}}, "crop")
+    single = "/data/ep0.npz: a single frame: LeRobot 0.6.1 cannot finalize a dataset that mixes one-frame episodes " \
+             "with longer ones (their image stats have another shape)"
+    with pytest.raises(Filtered, match=_whole(single)):
         conform(_episode(s=np.zeros((1, 2))), {"s": {"shape": (2,)}}, "crop")
     assert conform(_episode(s=np.array([[True, False]] * 2)), {"s": {"shape": (2,)}}, "crop").arrays["s"].sum() == 2

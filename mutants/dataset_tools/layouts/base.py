@@ -1,13 +1,22 @@
 """Options and listing types shared by the layout readers."""
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from dataset_tools.loading import Reader, Skipped, Source
 
 Unlabelled = Literal["keep", "drop"]
+StateKey = Literal["full_state", "state"]
+CalvinAction = Literal["rel_actions", "actions"]
+CalvinCaption = Literal["ann", "task"]
+CamerasAs = Literal["views", "episodes"]
+UNLABELLED_CHOICES: tuple[str, ...] = get_args(Unlabelled)
+STATE_KEY_CHOICES: tuple[str, ...] = get_args(StateKey)
+CALVIN_ACTION_CHOICES: tuple[str, ...] = get_args(CalvinAction)
+CALVIN_CAPTION_CHOICES: tuple[str, ...] = get_args(CalvinCaption)
+CAMERAS_AS_CHOICES: tuple[str, ...] = get_args(CamerasAs)
 
 
 @dataclass(frozen=True)
@@ -27,6 +36,10 @@ class LayoutOptions:
         calvin_action: CALVIN: "rel_actions" (relative, scaled to [-1, 1]) or "actions" (absolute).
         calvin_caption: CALVIN: task text from the annotation's "ann" (sentence) or "task" (task id).
         play_len: CALVIN: frames per episode of unannotated play (with unlabelled="keep").
+        cameras_as: AVDC: "views" (the camera folders of a task show the same episodes from several cameras: one
+            episode with a video per camera) or "episodes" (each camera folder holds its own rollouts: each becomes an
+            episode with one video, `observation.images.main`).
+        allow_pickle: bridge-numpy: unpickle `out.npy` files, which runs code stored in them (trusted files only).
     """
 
     cameras: tuple[str, ...] | None = None
@@ -34,20 +47,24 @@ class LayoutOptions:
     unlabelled: Unlabelled | None = None
     depth: bool = True
     mapping: dict[str, Any] | None = None
-    state_key: str = "full_state"
-    calvin_action: str = "rel_actions"
-    calvin_caption: str = "ann"
+    state_key: StateKey = "full_state"
+    calvin_action: CalvinAction = "rel_actions"
+    calvin_caption: CalvinCaption = "ann"
     play_len: int = 64
+    cameras_as: CamerasAs = "views"
+    allow_pickle: bool = False
 
 
 @dataclass
 class Listing:
-    """The sorted inputs of one layout, how to read one, and the dataset's frame rate and robot type."""
+    """The sorted inputs of one layout, how to read one, the dataset's frame rate and robot type, and `notes` on how
+    the input was read (shown in the summary line)."""
 
     entries: list[Source | Skipped]
     read: Reader
     fps: int
     robot_type: str | None = None
+    notes: list[str] = field(default_factory=list)
 
 
 ListEpisodes = Callable[[Path, LayoutOptions], Listing]

@@ -19,10 +19,11 @@ from typing import Any
 
 import numpy as np
 
-from dataset_tools.episode import DEPTH_PREFIX, IMAGE_PREFIX, Episode
+from dataset_tools.episode import Episode
 from dataset_tools.errors import ConversionError, SourceError, reading
 from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.loading import Skipped, Source
+from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 
 CALVIN_FPS = 30
 CAMERAS = ("static", "gripper")
@@ -72,10 +73,10 @@ def read_segment(segment: CalvinSegment, options: LayoutOptions) -> Episode:
         SourceError: a frame file missing, unreadable or without a needed key.
     """
     cameras = options.cameras or CAMERAS
-    keys = {f"{IMAGE_PREFIX}{c}": f"rgb_{c}" for c in cameras}
+    keys = {camera_keys(c).image: f"rgb_{c}" for c in cameras}
     if options.depth:
-        keys |= {f"{DEPTH_PREFIX}{c}": f"depth_{c}" for c in cameras}
-    keys["observation.state"] = "robot_obs"
+        keys |= {camera_keys(c).depth: f"depth_{c}" for c in cameras}
+    keys[STATE_KEY] = "robot_obs"
     if options.actions:
         keys["action"] = options.calvin_action
     frames = [_frame(Path(segment.path) / f"episode_{i:07d}.npz", keys.values())

@@ -9,6 +9,7 @@ import cv2
 import numpy as np
 
 from dataset_tools.errors import SourceError, reading
+from dataset_tools.sharding import natural_key
 
 
 def numbered_files(folder: Path, pattern: str) -> list[Path]:
@@ -67,3 +68,25 @@ def as_matrix(values: Any, path: Path, what: str) -> np.ndarray:
     if matrix.ndim != 2:
         raise SourceError(path, f"{what} has shape {matrix.shape}, expected (T, D)")
     return matrix
+
+
+def subfolders(folder: Path) -> list[Path]:
+    """The visible subfolders of `folder`, in natural order ("2" before "10"); [] if it is not a folder."""
+    if not folder.is_dir():
+        return []
+    return sorted((p for p in folder.iterdir() if p.is_dir() and not p.name.startswith(".")),
+                  key=lambda p: natural_key(p.name))
+
+
+def first_file(folder: Path, pattern: str, max_depth: int = 5) -> Path | None:
+    """The first file (breadth first, natural order) under `folder` whose name matches the glob `pattern`, relative
+    to `folder`; None if there is none within `max_depth` folder levels. Shows what shape a tree really has."""
+    level = [folder]
+    for _ in range(max_depth + 1):
+        for parent in level:
+            match = next((p for p in sorted(parent.glob(pattern), key=lambda p: natural_key(p.name)) if p.is_file()),
+                         None)
+            if match is not None:
+                return match.relative_to(folder)
+        level = [child for parent in level for child in subfolders(parent)]
+    return None

@@ -10,7 +10,7 @@ from lerobot.processor import PolicyProcessorPipeline
 from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.envs.keys import camera_keys, env_key
-from lerobot_videoglue.envs.metaworld_tasks import parse_cameras, parse_tasks
+from lerobot_videoglue.envs.metaworld_tasks import MAX_PATH_LENGTH, META_WORLD_FPS, parse_cameras, parse_tasks
 
 GYM_ID = "lerobot_videoglue/MetaWorldRGBD-v0"
 # Registered here, the module forkserver workers import to unpickle `make_metaworld_rgbd`.
@@ -37,17 +37,18 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
     task: str = "door-open-v3"
     camera: str = "corner2"
     image_size: int = 128
-    episode_length: int = 500
+    episode_length: int = MAX_PATH_LENGTH
     fast_render: bool = True
-    fps: int = 80
+    fps: int = META_WORLD_FPS
     features: dict[str, PolicyFeature] = field(default_factory=dict)
     features_map: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         parse_tasks(self.task, "env.task")
         cameras = parse_cameras(self.camera, "env.camera")
-        if not 1 <= self.episode_length <= 500:
-            raise ValueError(f"`env.episode_length` must be in [1, 500] (Meta-World's limit), got {self.episode_length}")
+        if not 1 <= self.episode_length <= MAX_PATH_LENGTH:
+            raise ValueError(f"`env.episode_length` must be in [1, {MAX_PATH_LENGTH}] (Meta-World's limit), "
+                             f"got {self.episode_length}")
         s = self.image_size
         self.features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(4,)),
                          "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(4,))}

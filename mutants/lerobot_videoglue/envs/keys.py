@@ -8,9 +8,15 @@ For a camera `<cam>` a policy sees:
     observation.camera_matrix.<cam>  (B, 3, 4) world-to-pixel projection of the image as returned
 and `observation.state`. The env's raw observation holds the image under `pixels[<cam>]` and the other three under
 the key without the `observation.` prefix (`depth.<cam>`, ...), which LeRobot's `preprocess_observation` maps back.
+
+In a LeRobotDataset (`camera_features`) the image is an RGB video, depth a LeRobot depth video (metres), the mask a
+lossless uint16 image (never video: AV1 is lossy) and the camera matrix float32. Datasets converted from single-camera
+video call their camera `MAIN_CAMERA`. They are read back with `VIDEO_BACKEND` (torchcodec needs FFmpeg's shared
+libraries, which a machine may not have).
 """
 
 from dataclasses import dataclass
+from typing import Any, Literal, get_args
 
 OBS_PREFIX = "observation."
 IMAGE_PREFIX = "observation.images."
@@ -19,6 +25,12 @@ MASK_PREFIX = "observation.object_mask."
 CAMERA_MATRIX_PREFIX = "observation.camera_matrix."
 STATE_KEY = "observation.state"
 PER_PIXEL_PREFIXES = (DEPTH_PREFIX, MASK_PREFIX)
+MAIN_CAMERA = "main"
+VIDEO_BACKEND = "pyav"
+PIXEL_NAMES = ("height", "width", "channels")  # the `names` of every per-pixel feature
+
+CameraStream = Literal["image", "depth", "object_mask", "camera_matrix"]
+CAMERA_STREAMS: tuple[CameraStream, ...] = get_args(CameraStream)
 
 
 @dataclass(frozen=True)
@@ -73,3 +85,30 @@ def camera_of_image_key(key: str) -> str:
     if not key.startswith(IMAGE_PREFIX) or key.endswith("_is_pad"):
         raise ValueError(f"{key!r} is not a camera image key ({IMAGE_PREFIX}<camera>)")
     return key.removeprefix(IMAGE_PREFIX)
+
+
+def camera_features(camera: str, height: int, width: int,
+                    streams: tuple[CameraStream, ...] = CAMERA_STREAMS) -> dict[str, dict[str, Any]]:
+    """LeRobot feature entries (plain dicts) of `camera`'s `streams` for height x width pixel frames.
+
+    image: RGB video (H, W, 3); depth: depth video (H, W, 1) in metres; object_mask: uint16 image (H, W, 1);
+    camera_matrix: float32 (3, 4).
+    """
+    keys = camera_keys(camera)
+    stored: dict[CameraStream, dict[str, Any]] = {
+        "image": {"dtype": "video", "shape": (height, width, 3), "names": list(PIXEL_NAMES)},
+        "depth": {"dtype": "video", "shape": (height, width, 1), "names": list(PIXEL_NAMES),
+                  "info": {"is_depth_map": True}},
+        "object_mask": {"dtype": "image", "shape": (height, width, 1), "names": list(PIXEL_NAMES)},
+        "camera_matrix": {"dtype": "float32", "shape": (3, 4), "names": ["row", "col"]},
+    }
+    return {getattr(keys, stream): stored[stream] for stream in streams}
+
+
+def camera_stream_of_key(key: str) -> tuple[str, CameraStream] | None:
+    """(camera, stream) of a per-camera key, e.g. `observation.depth.c` -> ("c", "depth"); None for other keys."""
+    for stream in CAMERA_STREAMS:
+        prefix = getattr(camera_keys(""), stream)
+        if key.startswith(prefix) and len(key) > len(prefix) and not key.endswith("_is_pad"):
+            return key.removeprefix(prefix), stream
+    return None

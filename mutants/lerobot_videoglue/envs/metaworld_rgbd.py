@@ -13,7 +13,6 @@ The Meta-World env is built lazily on first `reset`, inside the worker process o
 worker owns its own GL context.
 """
 
-import os
 from collections.abc import Sequence
 from typing import Any, ClassVar
 
@@ -24,18 +23,17 @@ from gymnasium import spaces
 from lerobot_videoglue.camera import projection_matrix
 from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
+    MAX_PATH_LENGTH,
+    META_WORLD_FPS,
     OBJECT_BODIES,
     UPSIDE_DOWN_CAMERAS,
     parse_cameras,
     parse_tasks,
     task_descriptions,
+    use_default_mujoco_gl,
 )
 
-# Offscreen rendering without a display: EGL unless the user chose a backend (read when mujoco is first imported).
-os.environ.setdefault("MUJOCO_GL", "egl")
-
-META_WORLD_FPS = 80  # frame_skip 5 x timestep 2.5 ms
-MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps
+use_default_mujoco_gl()
 
 
 class MetaWorldRGBDEnv(gym.Env):

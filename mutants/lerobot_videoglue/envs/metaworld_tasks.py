@@ -6,8 +6,19 @@ LeRobot's Meta-World datasets see the same strings.
 """
 
 import json
+import os
 from functools import cache
-from importlib.resources import files
+from importlib.util import find_spec
+from pathlib import Path
+
+META_WORLD_FPS = 80  # simulation steps per second: frame_skip 5 x timestep 2.5 ms
+MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps in one episode
+MUJOCO_GL_DEFAULT = "egl"  # offscreen rendering without a display, unless the user chose a backend
+
+
+def use_default_mujoco_gl() -> None:
+    """Set `MUJOCO_GL` to `MUJOCO_GL_DEFAULT` unless the user chose one (read when `mujoco` is first imported)."""
+    os.environ.setdefault("MUJOCO_GL", MUJOCO_GL_DEFAULT)
 
 # The body whose subtree of geoms is "the object" of each task: the thing the robot must move. Selected by
 # name (MuJoCo ids differ between model versions; AVDC's numeric ids are from the v2 fork and do not apply).
@@ -72,7 +83,8 @@ UPSIDE_DOWN_CAMERAS: frozenset[str] = frozenset({"corner", "corner2", "corner3"}
 @cache
 def task_descriptions() -> dict[str, str]:
     """Task name -> natural-language instruction, e.g. 'door-open-v3' -> 'Open a door with a revolving joint'."""
-    text = files("lerobot.envs").joinpath("metaworld_config.json").read_text()
+    (lerobot_dir,) = find_spec("lerobot").submodule_search_locations  # found without importing LeRobot (slow)
+    text = (Path(lerobot_dir) / "envs" / "metaworld_config.json").read_text()
     return dict(json.loads(text)["TASK_DESCRIPTIONS"])
 
 

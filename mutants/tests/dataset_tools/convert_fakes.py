@@ -1,4 +1,6 @@
-"""Tiny converter inputs with the real file layouts: rendered videos, Bridge / CALVIN / AVDC trees, npz / HDF5.
+"""Tiny converter inputs in the released file layouts and pickle shapes: rendered videos, Bridge raw recordings
+(release layout and flat folders), BridgeData numpy files, CALVIN splits, AVDC's Meta-World and iTHOR trees, npz /
+HDF5. Only the frame sizes are smaller than the real ones.
 
 Frame t of every fake is a flat colour chosen by `colour(t, seed)`, distinct between frames, so a lossy codec
 keeps each frame recognisable: `frame_ids` maps decoded frames back to t.
@@ -67,22 +69,56 @@ def write_images(folder: Path, images: np.ndarray, name: str) -> None:
         cv2.imwrite(str(folder / name.format(t)), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
 
 
-def bridge_trajectory(root: Path, date: str, group: int, traj: int, n: int, *, cameras: int = 1,
+def bridge_trajectory(root: Path, date: str | None, group: int, traj: int, n: int, *, cameras: int = 1,
                       instruction: str | None = "put the spoon in the pot", actions: int | None = None,
                       seed: int = 0, size: tuple[int, int] = (32, 32)) -> Path:
-    """A Bridge V2 raw trajectory with n images per camera, state (n, 7), n - 1 actions (or `actions`)."""
-    folder = root / "toykitchen1" / "put_spoon" / date / "raw" / f"traj_group{group}" / f"traj{traj}"
+    """A Bridge V2 raw trajectory as the robot stack records it: n images per camera (`images<k>/im_<t>.jpg`),
+    `obs_dict.pkl` with state (n, 6), full_state (n, 7) and `time_stamp` as a Python list, `policy_out.pkl` a list of
+    n - 1 (or `actions`) dicts whose last one is a zero action with identity transforms, `lang.txt` with the
+    instruction and an annotator's confidence line (date given) or one line (a flat recording, `date=None`), and an
+    `agent_data.pkl` that needs ROS classes to unpickle.
+
+    With a date, the trajectory sits in BridgeData's release layout `<scene>/<task>/<date>/raw/traj_group<g>/traj<i>`;
+    without one, directly in `root/traj<i>` (a user's own collection).
+    """
+    folder = (root / "toykitchen1" / "put_spoon" / date / "raw" / f"traj_group{group}" / f"traj{traj}" if date
+              else root / f"traj{traj}")
     for camera in range(cameras):
         write_images(folder / f"images{camera}", frames(n, *size, seed=seed + camera), "im_{}.jpg")
     state = np.arange(n * 7, dtype=np.float64).reshape(n, 7) + 1000 * seed
-    _write_pickle(folder / "obs_dict.pkl", {"state": state[:, :6], "full_state": state, "time_stamp": np.arange(n)})
+    _write_pickle(folder / "obs_dict.pkl", {"state": state[:, :6], "full_state": state,
+                                            "time_stamp": [1.6e9 + 0.2 * t for t in range(n)]})
     count = n - 1 if actions is None else actions
-    _write_pickle(folder / "policy_out.pkl",
-                  [{"actions": np.full(7, t + 100 * seed, np.float64), "new_robot_transform": None}
-                   for t in range(count)])
+    steps = [{"actions": np.full(7, t + 100 * seed, np.float64), "new_robot_transform": np.eye(4),
+              "delta_robot_transform": np.eye(4), "policy_type": "VRTeleopPolicy"} for t in range(count)]
+    if steps:
+        steps[-1]["actions"] = np.zeros(7)  # the recorder's closing step
+    _write_pickle(folder / "policy_out.pkl", steps)
+    (folder / "agent_data.pkl").write_bytes(b"cgenpy.message\nMessage\n(tR.")  # a ROS message class
     if instruction is not None:
-        (folder / "lang.txt").write_text(f"{instruction}\nconfidence: 1\n")
+        (folder / "lang.txt").write_text(f"{instruction}\nconfidence: 1\n" if date else f"{instruction}\n")
     return folder
+
+
+def bridge_numpy_file(path: Path, lengths: list[int], *, cameras: int = 1, size: tuple[int, int] = (32, 32)) -> Path:
+    """An `out.npy` of BridgeData's numpy format (what AVDC trains on): a pickled object array of trajectories, each a
+    dict with `observations` / `next_observations` (lists of dicts with `images<k>` uint8, `state` (7,),
+    `time_stamp`), `actions` (a list of (7,) arrays, one per observation) and `terminals`. Trajectory i of T frames
+    has frame colours `colour(t, seed=i)`, state[0] = 10 i + t and action[0] = 100 i + t."""
+    trajectories = []
+    for i, n in enumerate(lengths):
+        images = {f"images{k}": frames(n + 1, *size, seed=i + 5 * k) for k in range(cameras)}
+
+        def observation(t: int, images: dict = images, i: int = i) -> dict:
+            return {**{key: value[t] for key, value in images.items()}, "state": np.full(7, 10.0 * i + t),
+                    "time_stamp": 0.2 * t}
+
+        trajectories.append({"observations": [observation(t) for t in range(n)],
+                             "next_observations": [observation(t + 1) for t in range(n)],
+                             "actions": [np.full(7, 100.0 * i + t) for t in range(n)], "terminals": [0] * n})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.save(path, np.array(trajectories, dtype=object), allow_pickle=True)
+    return path
 
 
 def calvin_split(root: Path, n: int, annotations: list[tuple[int, int, str]], *, sequences: list[tuple[int, int]],
@@ -107,23 +143,34 @@ def calvin_split(root: Path, n: int, annotations: list[tuple[int, int, str]], *,
     return root
 
 
-def avdc_tree(root: Path, tasks: dict[str, list[int]], *, cameras: tuple[str, ...] = ("corner", "corner2"),
-              actions: str | None = "list") -> Path:
-    """`<root>/<task>/<camera>/<episode>/<frame>.png`; `tasks` maps a task folder to its episodes' frame counts.
+def avdc_metaworld_tree(root: Path, lengths: dict[str, dict[str, list[int]]], *, actions: bool = True,
+                        separate_rollouts: bool = False, size: tuple[int, int] = (24, 32)) -> Path:
+    """AVDC's released Meta-World layout: `<task>/<camera>/<episode:03d>/<frame:02d>.png`, `lengths[task][camera]`
+    the frame counts of that camera's episode folders. Each episode folder holds the camera's `action.pkl` as
+    released: a list with one entry per episode folder, entry e a list of N_e - 1 (4,) float64 arrays.
 
-    actions: "list" (one `action.pkl` per task and camera), "episode" (one per episode folder) or None.
+    Frame t of episode e has colour `colour(t, seed=e + 3 k)` and action [t + 100 e + 1000 k] * 4, where k = 0 for
+    every camera (views of the same episodes) or, with `separate_rollouts`, the camera's position in `lengths[task]`.
     """
-    for task, lengths in tasks.items():
-        for camera in cameras:
-            per_episode = []
-            for episode, n in enumerate(lengths):
-                write_images(root / task / camera / str(episode), frames(n, 32, 32, seed=episode), "{}.png")
-                acts = np.stack([np.full(4, t + 100 * episode, np.float64) for t in range(n - 1)])
-                per_episode.append(acts)
-                if actions == "episode":
-                    _write_pickle(root / task / camera / str(episode) / "action.pkl", acts)
-            if actions == "list":
-                _write_pickle(root / task / camera / "action.pkl", per_episode)
+    for task, cameras in lengths.items():
+        for k, (camera, counts) in enumerate(cameras.items()):
+            k = k if separate_rollouts else 0
+            per_episode = [[np.full(4, t + 100 * e + 1000 * k, np.float64) for t in range(n - 1)]
+                           for e, n in enumerate(counts)]
+            for e, n in enumerate(counts):
+                folder = root / task / camera / f"{e:03d}"
+                write_images(folder, frames(n, *size, seed=e + 3 * k), "{:02d}.png")
+                if actions:
+                    _write_pickle(folder / "action.pkl", per_episode)
+    return root
+
+
+def avdc_thor_tree(root: Path, lengths: dict[str, list[int]], size: int = 64) -> Path:
+    """AVDC's released iTHOR layout: `<target>/<episode:03d>/frames/<frame:02d>.png` (64 x 64), no actions; frame t of
+    episode e has colour `colour(t, seed=e)`."""
+    for target, counts in lengths.items():
+        for e, n in enumerate(counts):
+            write_images(root / target / f"{e:03d}" / "frames", frames(n, size, size, seed=e), "{:02d}.png")
     return root
 
 

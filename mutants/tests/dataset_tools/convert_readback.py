@@ -7,6 +7,7 @@ import numpy as np
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from dataset_tools.staging import read_sources
+from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 
 
 @dataclass
@@ -19,7 +20,7 @@ class ReadEpisode:
 
 
 def read_back(root: Path, repo_id: str = "local/test") -> tuple[LeRobotDataset, list[ReadEpisode]]:
-    ds = LeRobotDataset(repo_id, root=root, video_backend="pyav", depth_output_unit="m")
+    ds = LeRobotDataset(repo_id, root=root, video_backend=VIDEO_BACKEND, depth_output_unit="m")
     sources = read_sources(root)
     keys = [k for k, ft in ds.meta.features.items()
             if k.startswith(("observation.", "action")) and ft["dtype"] != "string"]

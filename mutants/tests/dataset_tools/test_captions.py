@@ -59,22 +59,49 @@ def test_sidecar_text_files_caption_their_video(tmp_path):
     assert entries["b.gif"].reason == "empty caption" and "c.txt is missing" in entries["c.avi"].reason
 
 
-def test_ssv2_labels_caption_by_label_or_template_and_filter_templates(tmp_path):
-    videos = touch_videos(tmp_path / "20bn-something-something-v2", "1.webm", "2.webm", "3.webm")
-    labels = tmp_path / "labels"
-    labels.mkdir()
-    (labels / "labels.json").write_text(json.dumps({"Pushing [something] from left to right": "0"}))
-    (labels / "test.json").write_text(json.dumps([{"id": "3"}]))
-    (labels / "train.json").write_text(json.dumps([
+def ssv2_labels(folder):
+    """An SSv2 labels folder as released: labels.json (template -> index as a string), train/validation lists with
+    string ids, test.json with ids only."""
+    folder.mkdir()
+    (folder / "labels.json").write_text(json.dumps({"Pushing something from left to right": "93",
+                                                    "Putting something on something": "112",
+                                                    "Moving something up": "64"}))
+    (folder / "train.json").write_text(json.dumps([
         {"id": "1", "label": "pushing a pen from left to right", "template": "Pushing [something] from left to right",
          "placeholders": ["a pen"]},
-        {"id": "2", "label": "putting a cup on a box", "template": "Putting [something] on [something]"},
-        {"id": "9", "label": "moving a box", "template": "Moving [something]"}]))
+        {"id": "9", "label": "moving a box up", "template": "Moving [something] up", "placeholders": ["a box"]}]))
+    (folder / "validation.json").write_text(json.dumps([
+        {"id": "2", "label": "putting a cup on a box", "template": "Putting [something] on [something]",
+         "placeholders": ["a cup", "a box"]}]))
+    (folder / "test.json").write_text(json.dumps([{"id": "3"}]))
+    return folder
+
+
+def test_ssv2_labels_as_released_caption_by_label_or_template_and_list_test_clips_as_unlabelled(tmp_path):
+    videos = touch_videos(tmp_path / "20bn-something-something-v2", "1.webm", "2.webm", "3.webm")
+    labels = ssv2_labels(tmp_path / "labels")
     by_label = list_clips(videos, labels)
     assert captions_of(by_label) == {"1.webm": "pushing a pen from left to right", "2.webm": "putting a cup on a box"}
-    assert [e.source_id for e in by_label if isinstance(e, Skipped)] == ["9.webm"]  # listed, video missing
+    problems = {e.source_id: e for e in by_label if isinstance(e, Skipped)}
+    assert not problems["9.webm"].filtered and "video is missing" in problems["9.webm"].reason
+    assert problems["3.webm"].filtered and "unlabelled" in problems["3.webm"].reason  # test.json: ids only
     by_template = list_clips(videos, labels, caption_by="template", templates=["putting something on something"])
     assert captions_of(by_template) == {"2.webm": "Putting something on something"}
+    assert captions_of(list_clips(videos, labels / "validation.json")) == {"2.webm": "putting a cup on a box"}
+
+
+def test_ssv2_template_index_alone_and_unknown_templates_are_errors(tmp_path):
+    videos = touch_videos(tmp_path / "videos", "1.webm")
+    labels = ssv2_labels(tmp_path / "labels")
+    with pytest.raises(ConversionError, match="labels.json: only the template index"):
+        list_clips(videos, labels / "labels.json")
+    with pytest.raises(ConversionError, match="'putting something onto something' is not a template .*close ones: "
+                                              r"\['putting something on something'"):
+        list_clips(videos, labels, templates=["Putting something onto something"])
+    (labels / "extra.json").write_text(json.dumps({"clips": 3}))
+    with pytest.raises(ConversionError, match="extra.json: not a Something-Something v2 labels file; expected "
+                                              "labels.json"):
+        list_clips(videos, labels)
 
 
 def test_unreadable_captions_stop_before_anything_is_converted(tmp_path):

@@ -8,8 +8,11 @@ import torch
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from dataset_tools import expert_rollouts
+from dataset_tools.errors import ConversionError
 from dataset_tools.expert_rollouts import record_episode
 from dataset_tools.metaworld_demos import generate_demos, main
+from dataset_tools.options import OutputOptions
+from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
 
@@ -17,17 +20,18 @@ TASK, CAMERAS, SIZE, OFFSETS = "button-press-v3", ["corner2", "corner3"], 64, [0
 
 
 def load(root: Path, offsets: list[int] | None = OFFSETS) -> LeRobotDataset:
-    meta = LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav").meta
+    meta = LeRobotDataset(f"local/{root.name}", root=root, video_backend=VIDEO_BACKEND).meta
     keys = [k for k in meta.features if k.startswith("observation.")]
     delta = {k: [o / meta.fps for o in offsets] for k in keys} if offsets else None
-    return LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav", delta_timestamps=delta,
+    return LeRobotDataset(f"local/{root.name}", root=root, video_backend=VIDEO_BACKEND, delta_timestamps=delta,
                           depth_output_unit="m")
 
 
 @pytest.fixture(scope="module")
 def demo_root(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("demos") / "mw"
-    report = generate_demos([TASK], 2, root, CAMERAS, SIZE, repo_id="local/mw", steps_after_success=2)
+    report = generate_demos([TASK], 2, OutputOptions(root, "local/mw", size=(SIZE, SIZE)), cameras=CAMERAS,
+                            steps_after_success=2)
     assert report.episodes == {TASK: 2} and report.frames > 0
     return root
 
@@ -73,11 +77,11 @@ def test_tasks_are_the_meta_world_instructions_and_episodes_succeed(demo_root):
     assert ds.meta.total_frames == sum(e["length"] for e in ds.meta.episodes)
 
 
-def test_existing_root_is_refused_without_overwrite(demo_root):
-    with pytest.raises(SystemExit):
-        main(["--tasks", TASK, "--episodes", "1", "--root", str(demo_root), "--image-size", str(SIZE)])
-    with pytest.raises(FileExistsError, match="--overwrite"):
-        generate_demos([TASK], 1, demo_root, ["corner2"], SIZE)
+def test_existing_root_is_refused_without_overwrite(demo_root, caplog):
+    assert main(["--tasks", TASK, "--episodes", "1", "--root", str(demo_root), "--size", str(SIZE)]) == 1
+    assert f"{demo_root} already exists: pass --overwrite" in caplog.text
+    with pytest.raises(ConversionError, match="--overwrite"):
+        generate_demos([TASK], 1, OutputOptions(demo_root))
 
 
 def test_bad_task_name_is_a_usage_error(tmp_path, capsys):
@@ -100,14 +104,14 @@ def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path,
 
     monkeypatch.setattr(expert_rollouts, "record_episode", crash_on_second)
     with pytest.raises(KeyboardInterrupt):
-        generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0)
+        generate_demos(["reach-v3"], 2, OutputOptions(root, size=(32, 32)), steps_after_success=0)
     assert not root.exists()
     monkeypatch.setattr(expert_rollouts, "record_episode", real)
-    generate_demos(["reach-v3"], 2, root, ["corner2"], 32, steps_after_success=0, resume=True)
+    generate_demos(["reach-v3"], 2, OutputOptions(root, size=(32, 32), resume=True), steps_after_success=0)
     resumed = load(root, offsets=None)
     assert resumed.num_episodes == 2
     fresh_root = tmp_path / "fresh"
-    generate_demos(["reach-v3"], 2, fresh_root, ["corner2"], 32, steps_after_success=0)
+    generate_demos(["reach-v3"], 2, OutputOptions(fresh_root, size=(32, 32)), steps_after_success=0)
     fresh = load(fresh_root, offsets=None)
     assert [e["length"] for e in resumed.meta.episodes] == [e["length"] for e in fresh.meta.episodes]
     for i in (0, resumed.meta.total_frames - 1):
@@ -124,9 +128,9 @@ def test_push_to_hub_uploads_the_dataset_at_root_under_the_hub_id(demo_root, mon
 
 
 def test_worker_processes_write_the_same_dataset_as_one_process(tmp_path):
-    kwargs = {"cameras": ["corner2"], "image_size": 32, "steps_after_success": 0}
-    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "one", **kwargs)
-    generate_demos(["reach-v3", "push-v3"], 2, tmp_path / "two", workers=2, **kwargs)
+    kwargs = {"cameras": ["corner2"], "steps_after_success": 0}
+    generate_demos(["reach-v3", "push-v3"], 2, OutputOptions(tmp_path / "one", size=(32, 32)), **kwargs)
+    generate_demos(["reach-v3", "push-v3"], 2, OutputOptions(tmp_path / "two", size=(32, 32), workers=2), **kwargs)
     one, two = load(tmp_path / "one", offsets=None), load(tmp_path / "two", offsets=None)
     assert [e["length"] for e in one.meta.episodes] == [e["length"] for e in two.meta.episodes]
     assert list(one.meta.tasks.index) == list(two.meta.tasks.index)

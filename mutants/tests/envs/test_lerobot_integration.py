@@ -39,9 +39,12 @@ def test_make_env_rolls_out_two_async_envs():
         obs, _ = vec.reset(seed=[0, 1])
         assert list(vec.get_attr("task_description")) == ["Reach a goal position"] * 2
         assert list(vec.get_attr("task")) == ["reach-v3"] * 2
+        flags = []
         for _ in range(5):
             obs, _, terminated, truncated, _ = vec.step(np.zeros((2, 4), np.float32))
-        assert truncated.all() or terminated.any()
+            flags.append((terminated.tolist(), truncated.tolist()))
+        # A still arm never succeeds; both envs truncate exactly at episode_length (5), not before.
+        assert flags == [([False, False], [False, False])] * 4 + [([False, False], [True, True])]
         batch = preprocess_observation(obs)
         batch["task"] = list(vec.call("task_description"))
         pre, _ = cfg.get_env_processors()

@@ -454,6 +454,9 @@ def test_non_tensor_conditioning_passes_through_sampling_unchanged() -> None:
     diffusion = GaussianDiffusion(DiffusionConfig(num_train_timesteps=10))
     out = diffusion.sample(Scaled(), (2, 3), {"scale": 0.5}, steps=2, num_samples=2, guidance_weight=1.0)
     assert out.shape == (4, 3)
+    assert diffusion.training_loss(Scaled(), torch.zeros(2, 3), {"scale": 0.0}) > 0
+    with pytest.raises(ValueError, match=re.escape("model output (2, 3) does not match x0 (2, 4)")):
+        diffusion.training_loss(lambda x_t, t: torch.zeros(2, 3), torch.zeros(2, 4))
 
 
 def test_clip_sample_argument_overrides_the_config() -> None:
@@ -470,7 +473,7 @@ def test_clip_sample_argument_overrides_the_config() -> None:
 
 def test_boundary_values_of_the_configs_are_accepted() -> None:
     for schedule in ("cosine", "linear", "scaled_linear"):
-        DiffusionConfig(num_train_timesteps=1, schedule=schedule)
+        DiffusionConfig(num_train_timesteps=1, schedule=schedule, min_snr_gamma=1.0)
     assert GaussianDiffusion(DiffusionConfig(num_train_timesteps=10)).ddim_timesteps(1) == [(9, -1)]
     with pytest.raises(ValueError, match=re.escape("schedule must be 'cosine', 'linear' or 'scaled_linear', got 'x'")):
         make_betas("x", 10)

@@ -60,7 +60,7 @@ def test_wrong_inputs_name_the_field() -> None:
         ResNetConfig(base_width=6, norm_groups=4)
     with pytest.raises(ValueError, match=re.escape("cond must be (B, film_dim) = (1, 4), got (1, 3)")):
         net(torch.rand(1, 3, 32, 32), torch.randn(1, 3))
-    with pytest.raises(ValueError, match="has no FiLM"):
+    with pytest.raises(ValueError, match="^" + re.escape("this ResNet has no FiLM (film_dim=None) but got a cond vector") + "$"):
         ResNet(ResNetConfig(depth=18, base_width=8))(torch.rand(1, 3, 32, 32), torch.randn(1, 4))
     for kwargs, message in [({"in_channels": 0}, "in_channels must be >= 1, got 0"),
                             ({"film_dim": 0}, "film_dim must be >= 1 or None, got 0")]:
@@ -136,6 +136,18 @@ def test_film_is_one_plus_gamma_times_x_plus_beta_after_every_block() -> None:
         layer.register_forward_hook(lambda module, args, out: calls.append(args[0].shape[1]))
     net(torch.rand(1, 3, 32, 32), torch.randn(1, 2))
     assert calls == [8, 8, 16, 16, 32, 32, 64, 64]
+
+
+def test_smallest_valid_settings_are_accepted_and_a_strided_block_projects_its_shortcut() -> None:
+    from lerobot_videoglue.models.resnet import BasicBlock
+
+    ResNet(ResNetConfig(depth=18, in_channels=1, base_width=4, film_dim=1))(torch.rand(1, 1, 32, 32), torch.ones(1, 1))
+    block = BasicBlock(8, 8, stride=2, groups=4)
+    assert block(torch.rand(1, 8, 16, 16)).shape == (1, 8, 8, 8)
+
+
+def test_coordinate_channels_follow_the_input_dtype() -> None:
+    assert coordinate_channels(torch.zeros(1, 3, 2, 2, dtype=torch.bfloat16)).dtype == torch.bfloat16
 
 
 def test_out_dim_and_stage_strides() -> None:
