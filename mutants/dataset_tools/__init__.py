@@ -1,1 +1,0 @@
-"""Console tools that write LeRobotDataset v3: Meta-World demos, actionless videos, language-labelled episodes."""

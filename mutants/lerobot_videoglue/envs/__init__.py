@@ -1,2 +1,0 @@
-"""Env plugins: `metaworld_rgbd` (its EnvConfig and gym id are registered by `configuration_metaworld_rgbd`), the
-per-camera key scheme (`keys`, importable without LeRobot or a simulator) and Meta-World's scripted experts."""

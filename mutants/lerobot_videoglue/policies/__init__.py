@@ -1,1 +1,0 @@
-"""LeRobot policies of this plugin: `videoglue` (with its trainable parts) and `avdc`."""

@@ -1,1 +1,0 @@
-"""AVDC: actions from video dense correspondences."""

@@ -1,1 +1,0 @@
-"""VideoGlue (GHIL-Glue): filtered subgoals for a goal-conditioned low-level policy."""

@@ -1,7 +1,0 @@
-"""Test-wide settings: offscreen MuJoCo through EGL, no Hub access."""
-
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")
-os.environ.setdefault("HF_HUB_OFFLINE", "1")
-os.environ.setdefault("SVT_LOG", "1")
