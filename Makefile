@@ -3,7 +3,7 @@ export MUJOCO_GL ?= egl
 export HF_HUB_OFFLINE ?= 1
 PY := .venv/bin/python
 
-.PHONY: setup demo test
+.PHONY: setup demo test lint mutation
 
 setup:
 	bash scripts/setup_env.sh
@@ -11,5 +11,13 @@ setup:
 demo: setup
 	$(PY) -m lerobot_videoglue.quickstart --out outputs/demo
 
-test: setup
+test: setup lint
 	$(PY) -m pytest -q tests
+
+lint: setup
+	.venv/bin/ruff check .
+
+# Mutation testing of the maths (slow, not part of CI). Kill rate per file in
+# tests/mutation/results.json; survivors must be listed in tests/mutation/equivalent_mutants.toml.
+mutation: setup
+	PYTHONPATH= $(PY) scripts/mutation_report.py --max-children $$(nproc)

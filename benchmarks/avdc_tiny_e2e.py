@@ -170,7 +170,8 @@ def main() -> None:
         shutil.copyfile(picture, target)
         pictures.append(str(target))
     result = {
-        "variant": args.variant, "tasks": list(TASKS), "camera": CAMERA, "image_size": SIZE, "episodes_per_task": args.episodes,
+        "variant": args.variant, "tasks": list(TASKS), "camera": CAMERA, "image_size": SIZE,
+        "episodes_per_task": args.episodes,
         "seeds": args.seeds, "minutes": args.minutes, "train_steps": trained["steps"],
         "train_wall_s": round(trained["wall_s"], 1), **evaluated,
         "oracle_success": truth["per_task"] if truth else None, "pictures": pictures,

@@ -112,7 +112,8 @@ def merge_after_shards(convert: ConvertShard, merge: MergeShards, options: Execu
         # a process with threads hung in the test suite).
         multiprocess.get_context("forkserver").set_forkserver_preload(["dataset_tools.writer"])
         multiprocess.set_start_method("forkserver", force=True)
-        shards = LocalPipelineExecutor([convert], tasks=options.shards, workers=min(options.shards, os.cpu_count() or 1),
+        workers = min(options.shards, os.cpu_count() or 1)
+        shards = LocalPipelineExecutor([convert], tasks=options.shards, workers=workers,
                                        logging_dir=str(logs / "shards"), start_method="forkserver")
         return LocalPipelineExecutor([merge], tasks=1, logging_dir=str(logs / "merge"), depends=shards)
     common = {"partition": options.partition, "time": options.time, "cpus_per_task": options.cpus_per_task,

@@ -142,10 +142,12 @@ def main(argv: list[str] | None = None) -> int:
         for key, diff in r.unexplained:
             print(f"\nunexplained survivor {key} ({function_of(key)}):\n{diff.strip()}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps([{"file": r.path, "mutants": r.total, "killed": r.killed,
+    rows = {row["file"]: row for row in (json.loads(args.json.read_text()) if args.json.exists() else [])}
+    rows.update({r.path: {"file": r.path, "mutants": r.total, "killed": r.killed,
                                       "of_which_timeouts": r.timeouts, "equivalent": r.equivalent, "other": r.other,
                                       "unexplained": [k for k, _ in r.unexplained],
-                                      "kill_rate": round(r.kill_rate, 4)} for r in reports], indent=2) + "\n")
+                           "kill_rate": round(r.kill_rate, 4)} for r in reports})
+    args.json.write_text(json.dumps([rows[p] for p in sorted(rows)], indent=2) + "\n")  # other files' rows kept
     failing = [r.path for r in reports if r.kill_rate < args.goal and r.unexplained]
     if failing:
         print(f"\nbelow {args.goal:.0%} with unexplained survivors: {', '.join(failing)}")

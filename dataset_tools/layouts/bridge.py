@@ -98,7 +98,8 @@ def find_trajectories(input_dir: Path) -> list[Path]:
     for folder, subfolders, files in os.walk(input_dir):
         subfolders[:] = [name for name in subfolders if not name.startswith(".")]
         here = Path(folder)
-        if _TRAJECTORY.fullmatch(here.name) and ("obs_dict.pkl" in files or any(map(CAMERA_NAME.fullmatch, subfolders))):
+        has_cameras = "obs_dict.pkl" in files or any(map(CAMERA_NAME.fullmatch, subfolders))
+        if _TRAJECTORY.fullmatch(here.name) and has_cameras:
             found.append(here)
             subfolders[:] = []  # no trajectory inside a trajectory; its image folders hold thousands of files
     return sorted(found, key=lambda p: natural_key(p.relative_to(input_dir).as_posix()))

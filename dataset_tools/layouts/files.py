@@ -13,7 +13,8 @@ from dataset_tools.sharding import natural_key
 
 
 def numbered_files(folder: Path, pattern: str) -> list[Path]:
-    """Files of `folder` named by `pattern` (a regex with one group of digits, e.g. r"im_(\\d+)\\.jpg"), in numeric order.
+    """Files of `folder` named by `pattern` (a regex with one group of digits, e.g. r"im_(\\d+)\\.jpg"), in numeric
+    order.
 
     Raises:
         SourceError: the numbers are not exactly 0..N-1 (a frame is missing or duplicated), or there are none.

@@ -67,7 +67,9 @@ class MetaWorldRGBDEnv(gym.Env):
         if not 16 <= image_size <= 1024:
             raise ValueError(f"`image_size` must be in [16, 1024] pixels, got {image_size}")
         if not 1 <= episode_length <= MAX_PATH_LENGTH:
-            raise ValueError(f"`episode_length` must be in [1, {MAX_PATH_LENGTH}] (Meta-World's limit), got {episode_length}")
+            raise ValueError(
+                f"`episode_length` must be in [1, {MAX_PATH_LENGTH}] (Meta-World's limit), got {episode_length}"
+            )
         self.task_description = task_descriptions()[self.task]
         self.image_size = image_size
         self.fast_render = fast_render

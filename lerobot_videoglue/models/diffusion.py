@@ -357,8 +357,3 @@ class EMA(nn.Module):
         for ema_b, b in zip(self.model.buffers(), model.buffers(), strict=True):
             ema_b.copy_(b)
         self.num_updates += 1
-
-    @torch.no_grad()
-    def copy_to(self, model: nn.Module) -> None:
-        """Load the averaged weights into `model`."""
-        model.load_state_dict(self.model.state_dict())

@@ -83,9 +83,6 @@ class TextEncoder:
     def cache_size(self) -> int:
         return len(self._cache)
 
-    def clear_cache(self) -> None:
-        self._cache.clear()
-
     def encode(self, texts: Sequence[str], device: torch.device | str | None = None) -> TextEmbedding:
         """Encode B strings. Returns tokens (B, L, D), mask (B, L) and pooled (B, D) on `device` (default CPU)."""
         if isinstance(texts, str):
@@ -354,10 +351,6 @@ class PerceiverResampler(nn.Module):
             nn.ModuleList([PerceiverAttention(dim, heads, dim_head, scale), feed_forward()]) for _ in range(depth)
         )
         self.norm_out = nn.Identity() if imagen else nn.LayerNorm(dim)
-
-    @property
-    def num_outputs(self) -> int:
-        return self.latents.shape[0] + self.num_mean_latents
 
     def forward(self, tokens: Tensor, mask: Tensor | None = None) -> Tensor:
         b, length, _ = tokens.shape

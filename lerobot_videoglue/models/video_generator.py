@@ -111,6 +111,7 @@ class VideoGenerator(nn.Module):
         b, _, h, w = current.shape
         shape = (b, c.out_channels or c.in_channels, num_frames or c.num_frames, h, w)
         return self.diffusion.sample(
-            self.unet if denoiser is None else denoiser, shape, self.condition(current, texts), sampler=sampler, steps=steps,
+            self.unet if denoiser is None else denoiser, shape, self.condition(current, texts), sampler=sampler,
+            steps=steps,
             guidance_weight=guidance_weight, num_samples=num_samples, generator=generator,
         )

@@ -146,7 +146,8 @@ def test_conform_resizes_converts_and_scales_each_stream() -> None:
 @pytest.mark.parametrize(("arrays", "message"), [
     ({"observation.state": np.zeros((3, 2)), "action": np.zeros((3, 2))},
      "streams differ from the dataset's: missing ['next.reward'], unexpected ['action']"),
-    ({"observation.state": np.zeros((3, 2))}, "streams differ from the dataset's: missing ['next.reward'], unexpected []"),
+    ({"observation.state": np.zeros((3, 2))},
+     "streams differ from the dataset's: missing ['next.reward'], unexpected []"),
     ({"observation.state": np.zeros((3, 2)), "next.reward": np.zeros((2, 1))},
      "streams have different frame counts {'observation.state': 3, 'next.reward': 2}"),
     ({"observation.state": np.zeros((0, 2)), "next.reward": np.zeros((0, 1))}, "zero frames"),
@@ -171,7 +172,8 @@ def test_conform_rejects_bad_images_depth_and_non_finite_values_and_filters_sing
                   (np.full((2, 4, 4, 3), 1.5, np.float32), f"is float but outside [0, 1]; {colour_rule}"),
                   (np.full((2, 4, 4, 3), -0.1, np.float32), f"is float but outside [0, 1]; {colour_rule}"),
                   (np.full((2, 4, 4, 3), np.nan, np.float32), "NaN or infinite values in ~ at frames [0, 1]"),
-                  (np.zeros((2, 4, 4, 3), np.int32), "has dtype int32; colour frames must be uint8 or floats in [0, 1]")]
+                  (np.zeros((2, 4, 4, 3), np.int32),
+                   "has dtype int32; colour frames must be uint8 or floats in [0, 1]")]
     for image, message in bad_images:
         message = message.replace("~", IMAGE) if "~" in message else f"{IMAGE} {message}"
         with pytest.raises(SourceError, match=_whole(f"/data/ep0.npz: {message}")):

@@ -6,6 +6,7 @@ import re
 
 import pytest
 import torch
+from model_weights import randomize_weights
 from torch import Tensor, nn
 
 from lerobot_videoglue.models.diffusion import EMA, DiffusionConfig, GaussianDiffusion, make_betas
@@ -93,12 +94,8 @@ def test_ddpm_runs_every_step_and_ddim_its_steps_with_cfg_batched_in_one_call() 
 
 
 def _randomized_unet(frames: int = 2) -> VideoUNet:
-    model = VideoUNet(VideoUNetConfig.tiny(num_frames=frames, text_pooling="vector", cond_dim=8)).eval()
-    g = torch.Generator().manual_seed(0)
-    with torch.no_grad():
-        for p in model.parameters():
-            p.add_(torch.randn(p.shape, generator=g) * 0.05)
-    return model
+    config = VideoUNetConfig.tiny(num_frames=frames, text_pooling="vector", cond_dim=8)
+    return randomize_weights(VideoUNet(config).eval())
 
 
 def test_k_samples_give_b_times_k_distinct_rows_equal_to_sequential_calls() -> None:
@@ -117,11 +114,7 @@ def test_k_samples_give_b_times_k_distinct_rows_equal_to_sequential_calls() -> N
 
 
 def test_the_text_condition_is_encoded_once_per_sampling_call_with_the_same_result() -> None:
-    model = VideoUNet(VideoUNetConfig.tiny(num_frames=1)).eval()
-    g = torch.Generator().manual_seed(0)
-    with torch.no_grad():
-        for p in model.parameters():
-            p.add_(torch.randn(p.shape, generator=g) * 0.05)
+    model = randomize_weights(VideoUNet(VideoUNetConfig.tiny(num_frames=1)).eval())
     calls = []
     model.cond_embed.perceiver.register_forward_hook(lambda module, args, out: calls.append(out.shape[0]))
     diffusion, b, k = GaussianDiffusion(), 2, 3
@@ -368,7 +361,8 @@ def test_training_target_is_the_objectives_closed_form(objective: str) -> None:
     """With the model answering the target exactly the loss is 0; the target is eps, v = alpha eps - sigma x0, or x0."""
     diffusion = GaussianDiffusion(DiffusionConfig(objective=objective, min_snr_gamma=None))
     g = torch.Generator().manual_seed(3)
-    x0, noise, t = torch.randn(3, 2, 1, 4, 4, generator=g), torch.randn(3, 2, 1, 4, 4, generator=g), torch.tensor([0, 30, 99])
+    x0, noise = torch.randn(3, 2, 1, 4, 4, generator=g), torch.randn(3, 2, 1, 4, 4, generator=g)
+    t = torch.tensor([0, 30, 99])
     alpha, sigma = (v.view(-1, 1, 1, 1, 1) for v in (diffusion.alpha[t], diffusion.sigma[t]))
     target = {"eps": noise, "v": alpha * noise - sigma * x0, "x0": x0}[objective]
 

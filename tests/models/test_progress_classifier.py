@@ -44,12 +44,14 @@ def test_negatives_differ_from_their_positives():
     goal = torch.rand(b, 3, 8, 8)
     texts = torch.arange(b) % 3
     episodes = torch.arange(b) // 2  # two rows per episode
-    batch = build_classifier_batch(obs, goal, texts, episodes, NegativeSamplingConfig(), torch.Generator().manual_seed(1))
+    generator = torch.Generator().manual_seed(1)
+    batch = build_classifier_batch(obs, goal, texts, episodes, NegativeSamplingConfig(), generator)
     kinds = batch.kinds
     assert torch.bincount(kinds, minlength=4).tolist() == [24, 10, 9, 5]
     for i in range(b):
         if kinds[i] == POSITIVE:
-            assert torch.equal(batch.obs[i], obs[i]) and torch.equal(batch.goal[i], goal[i]) and batch.text_index[i] == i
+            assert torch.equal(batch.obs[i], obs[i]) and torch.equal(batch.goal[i], goal[i])
+            assert batch.text_index[i] == i
         elif kinds[i] == WRONG_INSTRUCTION:
             assert torch.equal(batch.goal[i], goal[i]) and texts[batch.text_index[i]] != texts[i]
         elif kinds[i] == REVERSED:

@@ -60,7 +60,8 @@ def test_wrong_inputs_name_the_field() -> None:
         ResNetConfig(base_width=6, norm_groups=4)
     with pytest.raises(ValueError, match=re.escape("cond must be (B, film_dim) = (1, 4), got (1, 3)")):
         net(torch.rand(1, 3, 32, 32), torch.randn(1, 3))
-    with pytest.raises(ValueError, match="^" + re.escape("this ResNet has no FiLM (film_dim=None) but got a cond vector") + "$"):
+    no_film = "this ResNet has no FiLM (film_dim=None) but got a cond vector"
+    with pytest.raises(ValueError, match="^" + re.escape(no_film) + "$"):
         ResNet(ResNetConfig(depth=18, base_width=8))(torch.rand(1, 3, 32, 32), torch.randn(1, 4))
     for kwargs, message in [({"in_channels": 0}, "in_channels must be >= 1, got 0"),
                             ({"film_dim": 0}, "film_dim must be >= 1 or None, got 0")]:

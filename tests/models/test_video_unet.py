@@ -2,6 +2,7 @@
 
 import pytest
 import torch
+from model_weights import randomize_weights
 
 from lerobot_videoglue.models.video_unet import (
     FactorizedConv3d,
@@ -11,14 +12,6 @@ from lerobot_videoglue.models.video_unet import (
     VideoUNetConfig,
     count_parameters,
 )
-
-
-def _randomize(model: torch.nn.Module, seed: int = 0) -> None:
-    """Move every weight off its init (zero-initialised layers would hide the conditioning)."""
-    g = torch.Generator().manual_seed(seed)
-    with torch.no_grad():
-        for p in model.parameters():
-            p.add_(torch.randn(p.shape, generator=g) * 0.05)
 
 
 def _inputs(b: int, t: int, size: int = 16, cond_dim: int = 32, length: int = 5) -> dict[str, torch.Tensor]:
@@ -66,7 +59,7 @@ def test_temporal_conv_starts_as_identity_and_mixes_frames_once_changed() -> Non
 
 def test_text_changes_the_output_and_drop_cond_removes_it() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
-    _randomize(model)
+    randomize_weights(model)
     inputs = _inputs(2, 2, size=8)
     other_text = dict(inputs, text=torch.randn_like(inputs["text"]))
     dropped = torch.ones(2, dtype=torch.bool)
@@ -77,7 +70,7 @@ def test_text_changes_the_output_and_drop_cond_removes_it() -> None:
 
 def test_training_mode_drops_the_condition_with_its_probability() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=1, text_pooling="vector", cond_drop_prob=0.5))
-    _randomize(model)
+    randomize_weights(model)
     b = 64
     inputs = _inputs(b, 1, size=8)
     inputs["text"] = inputs["text"][:, 0]
@@ -95,7 +88,7 @@ def test_training_mode_drops_the_condition_with_its_probability() -> None:
 
 def test_encoded_condition_gives_the_text_path_and_is_dropped_like_it() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
-    _randomize(model)
+    randomize_weights(model)
     inputs = _inputs(3, 2, size=8)
     encoded = model.encode_condition(inputs)
     assert "text" not in encoded and "text_mask" not in encoded and encoded["cond_emb"].shape == (3, 64)
@@ -116,7 +109,7 @@ def test_gradient_checkpointing_gives_the_same_gradients() -> None:
     for checkpointing in (False, True):
         torch.manual_seed(0)
         model = VideoUNet(VideoUNetConfig.tiny(num_frames=2, cond_drop_prob=0.0, gradient_checkpointing=checkpointing))
-        _randomize(model)
+        randomize_weights(model)
         model.train()
         model(**_inputs(2, 2, size=8)).square().mean().backward()
         grads.append(torch.cat([p.grad.flatten() for p in model.parameters()]))
@@ -125,17 +118,20 @@ def test_gradient_checkpointing_gives_the_same_gradients() -> None:
 
 def test_forward_and_backward_under_bf16_autocast_on_cpu() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2))
-    _randomize(model)
+    randomize_weights(model)
+    with torch.no_grad():
+        reference = model(**_inputs(2, 2, size=8))
     with torch.autocast("cpu", dtype=torch.bfloat16):
         out = model(**_inputs(2, 2, size=8))
-    assert out.shape == (2, 3, 2, 8, 8) and torch.isfinite(out).all()
+    assert out.shape == (2, 3, 2, 8, 8) and out.dtype == torch.bfloat16
+    assert (out.float() - reference).norm() / reference.norm() < 0.05  # wrong-but-finite bf16 paths are far off
     out.float().square().mean().backward()
     assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
 
 
 def test_bf16_weights_run_in_bf16_close_to_fp32() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
-    _randomize(model)
+    randomize_weights(model)
     inputs = _inputs(2, 2, size=8)
     half = {k: v.bfloat16() if v.is_floating_point() else v for k, v in inputs.items()}
     with torch.no_grad():
@@ -192,7 +188,7 @@ def test_optional_temporal_attention_starts_as_identity_and_mixes_frames_once_ch
 def test_per_frame_attention_norm_ignores_the_other_frames_statistics(norm: str) -> None:
     torch.manual_seed(0)
     layer = SpatialAttention(32, heads=2, groups=8, per_frame_norm=norm == "frame").eval()
-    _randomize(layer)
+    randomize_weights(layer)
     x = torch.randn(2, 32, 3, 4, 4)
     shifted = x.clone()
     shifted[:, :, 1:] = shifted[:, :, 1:] * 5.0 + 3.0  # other frames: new mean and scale
@@ -214,7 +210,7 @@ def test_legacy_qkv_order_splits_q_k_v_inside_each_head() -> None:
     torch.manual_seed(0)
     channels, heads, length = 8, 2, 5
     layer = SpatialAttention(channels, heads=heads, groups=1, qkv_order="legacy")
-    _randomize(layer)
+    randomize_weights(layer)
     tokens = torch.randn(3, length, channels)
     # guided-diffusion's QKVAttentionLegacy: the 3C channels are (heads, [q, k, v], head_dim).
     qkv = layer.qkv(tokens).reshape(3, length, heads, 3, channels // heads)
@@ -230,7 +226,7 @@ def test_legacy_qkv_order_splits_q_k_v_inside_each_head() -> None:
 
 def test_zero_text_unconditional_branch_is_the_pooling_of_zeroed_text() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2, uncond_embedding="zero_text")).eval()
-    _randomize(model)
+    randomize_weights(model)
     inputs = _inputs(2, 2, size=8)
     zeroed = dict(inputs, text=torch.zeros_like(inputs["text"]))
     drop = torch.tensor([True, False])

@@ -13,7 +13,9 @@ from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGl
 
 def make_videoglue_pre_post_processors(
     config: VideoGlueBaseConfig, dataset_stats: dict[str, dict[str, torch.Tensor]] | None = None
-) -> tuple[PolicyProcessorPipeline[dict[str, Any], dict[str, Any]], PolicyProcessorPipeline[PolicyAction, PolicyAction]]:
+) -> tuple[
+    PolicyProcessorPipeline[dict[str, Any], dict[str, Any]], PolicyProcessorPipeline[PolicyAction, PolicyAction]
+]:
     return make_default_pre_post_processors(config, dataset_stats)
 
 
