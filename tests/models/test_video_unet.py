@@ -57,6 +57,20 @@ def test_temporal_conv_starts_as_identity_and_mixes_frames_once_changed() -> Non
     assert torch.allclose(frame_alone, conv.spatial(x[:, :, 2:3]), atol=1e-6)
 
 
+@pytest.mark.parametrize("frames", [1, 3])
+def test_unet_output_depends_on_the_current_frame(frames: int) -> None:
+    """Every output frame of a row reads that row's current frame (tiled over time), and no other row's."""
+    model = randomize_weights(VideoUNet(VideoUNetConfig.tiny(num_frames=frames)).eval())
+    inputs = _inputs(2, frames, size=8)
+    other = inputs["cond_frame"].clone()
+    other[1] = torch.rand_like(other[1]) * 2 - 1
+    with torch.no_grad():
+        out, changed = model(**inputs), model(**dict(inputs, cond_frame=other))
+    assert torch.allclose(changed[0], out[0], atol=1e-6)
+    for t in range(frames):
+        assert not torch.allclose(changed[1, :, t], out[1, :, t], atol=1e-3)
+
+
 def test_text_changes_the_output_and_drop_cond_removes_it() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()
     randomize_weights(model)
