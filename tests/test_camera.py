@@ -1,5 +1,7 @@
 """Pinhole maths of `lerobot_videoglue.camera` against closed forms and OpenCV (an independent implementation)."""
 
+import re
+
 import cv2
 import numpy as np
 import pytest
@@ -107,13 +109,20 @@ def test_resized_matrix_projects_where_opencv_resize_moves_the_pixel():
     np.testing.assert_allclose(uv2, resize_pixels(uv, src_hw, dst_hw), atol=1e-9)
     np.testing.assert_allclose(depth2, depth, atol=1e-12)
     np.testing.assert_allclose(resize_pixels([[0.0, 0.0]], (4, 4), (8, 16)), [[1.5, 0.5]])
+    sub_pixel = np.array([[0.7, 0.3], [1.1, 2.9]], np.float32)  # float32 input, float64 arithmetic
+    expected = (sub_pixel.astype(np.float64) + 0.5) * [96 / W, 80 / H] - 0.5
+    np.testing.assert_array_equal(resize_pixels(sub_pixel, src_hw, dst_hw), expected)
 
 
-def test_resize_refuses_empty_images():
-    with pytest.raises(ValueError, match=r"positive, got \(0, 4\) -> \(8, 8\)"):
-        resize_camera_matrix(np.eye(3, 4), (0, 4), (8, 8))
-    with pytest.raises(ValueError, match="positive"):
-        resize_camera_matrix(np.eye(3, 4), (4, 4), (8, 0))
+@pytest.mark.parametrize("sizes", [((0, 4), (8, 8)), ((4, 0), (8, 8)), ((4, 4), (0, 8)), ((4, 4), (8, 0))])
+def test_resize_refuses_empty_images(sizes):
+    with pytest.raises(ValueError, match=re.escape(f"positive, got {sizes[0]} -> {sizes[1]}")):
+        resize_camera_matrix(np.eye(3, 4), *sizes)
+
+
+def test_resize_accepts_a_one_pixel_side():
+    np.testing.assert_allclose(resize_camera_matrix(np.eye(3, 4), (1, 4), (2, 8)), np.diag([2.0, 2.0, 1.0]) @
+                               np.eye(3, 4) + np.array([[0, 0, 0.5, 0], [0, 0, 0.5, 0], [0, 0, 0, 0]]))
 
 
 @pytest.mark.parametrize("rotate", [False, True])

@@ -138,6 +138,9 @@ def test_conform_resizes_converts_and_scales_each_stream() -> None:
         assert np.array_equal(done.arrays[IMAGE][0], fit(np.round(ramp[0, ..., None].repeat(3, -1) * 255)
                                                          .astype(np.uint8), (4, 4), mode))
         assert np.array_equal(done.arrays[DEPTH][0, ..., 0], fit(steps[0], (4, 4), mode, depth=True))
+    odd = conform(_episode(**{IMAGE: np.repeat(ramp[..., None], 3, axis=-1), DEPTH: steps}),
+                  {IMAGE: {"shape": (5, 7, 3)}, DEPTH: {"shape": (5, 7, 1)}}, "squash")
+    assert set(np.unique(odd.arrays[DEPTH])) == {1.0, 3.0}  # nearest neighbour: no depth between two surfaces
     assert (out.source_id, out.path, out.task) == ("ep0", "/data/ep0.npz", "open the drawer")
     frames = list(lerobot_frames(out))
     assert len(frames) == 2 and frames[1]["task"] == "open the drawer" and frames[1]["next.reward"][0] == 1.0
