@@ -71,8 +71,10 @@ def compare_sampling(lengths: list[int], stride: int) -> dict[str, float]:
 
 def make_demos(root: Path, episodes: int, size: int) -> None:
     from dataset_tools.metaworld_demos import generate_demos
+    from dataset_tools.options import OutputOptions
 
-    generate_demos(TASKS, episodes, root, ["corner2"], size, repo_id="local/avdc_bench", steps_after_success=10)
+    generate_demos(TASKS, episodes, OutputOptions(root, "local/avdc_bench", size=(size, size)), cameras=["corner2"],
+                   steps_after_success=10)
 
 
 def dataloader_rate(root: Path, delta: dict[str, list[float]], samples: int, workers: int, seed: int) -> float:

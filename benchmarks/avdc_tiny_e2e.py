@@ -66,7 +66,7 @@ def make_dataset(work: Path, episodes: int) -> Path:
     demos, videos = work / "demos", work / "videos"
     if not demos.exists():
         run([str(BIN / "videoglue-metaworld-demos"), "--tasks", ",".join(TASKS), "--episodes", str(episodes),
-             "--cameras", CAMERA, "--image-size", str(SIZE), "--seed", str(DEMO_SEED), "--root", str(demos),
+             "--cameras", CAMERA, "--size", str(SIZE), "--seed", str(DEMO_SEED), "--root", str(demos),
              "--repo-id", "local/avdc_e2e"],
             work / "demos.log")
     if not videos.exists():

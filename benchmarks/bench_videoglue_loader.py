@@ -43,6 +43,7 @@ def main() -> None:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
     from dataset_tools.metaworld_demos import generate_demos
+    from dataset_tools.options import OutputOptions
     from lerobot_videoglue.envs.keys import camera_keys
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -57,8 +58,8 @@ def main() -> None:
     results: dict[str, dict[str, list[float]]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         demos = Path(tmp) / "demos"
-        generate_demos(["button-press-v3", "door-open-v3"], args.episodes, demos, image_size=args.image_size,
-                       repo_id="local/bench")
+        generate_demos(["button-press-v3", "door-open-v3"], args.episodes,
+                       OutputOptions(demos, "local/bench", size=(args.image_size, args.image_size)))
         keys = camera_keys("corner2")
         rgb = Path(tmp) / "rgb"
         remove_feature(LeRobotDataset("local/bench", root=demos, video_backend="pyav"),
