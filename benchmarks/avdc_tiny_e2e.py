@@ -35,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.common import write_result
+from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -111,6 +112,7 @@ def evaluate(work: Path, model: Path, seeds: int, batch: int, variant: str) -> d
     run([str(BIN / "lerobot-eval"), f"--policy.path={model}", "--env.type=metaworld_rgbd", f"--env.image_size={SIZE}",
          f"--env.camera={CAMERA}", f"--env.task={','.join(TASKS)}", f"--eval.n_episodes={seeds}",
          f"--eval.batch_size={batch}", "--seed=0", f"--output_dir={out}", f"--policy.save_plans={plans}",
+         f"--policy.flow_options={json.dumps(AVDC_FLOW_OPTIONS)}",  # the oracle's flow, whatever the checkpoint says
          "--policy.grasp_mode=table", "--policy.tuned_controller=true",
          *VARIANTS[variant][1]], work / f"eval_{variant}.log")
     info = json.loads((out / "eval_info.json").read_text())
