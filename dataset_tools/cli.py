@@ -12,8 +12,9 @@ from collections.abc import Callable
 
 from tqdm.contrib.logging import logging_redirect_tqdm
 
-from dataset_tools.distributed import EXECUTORS, ExecutorOptions, run_sharded
+from dataset_tools.distributed import run_sharded
 from dataset_tools.errors import ConversionError
+from dataset_tools.executors import EXECUTORS, ExecutorOptions
 from dataset_tools.frames import RESIZE_MODES
 from dataset_tools.options import DEFAULT_WORKERS, ON_ERROR_CHOICES, OutputOptions
 from dataset_tools.sharding import parse_shard

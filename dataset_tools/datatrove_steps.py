@@ -14,8 +14,8 @@ from datatrove.executor.base import PipelineExecutor
 from datatrove.executor.slurm import SlurmPipelineExecutor
 from datatrove.pipeline.base import PipelineStep
 
-from dataset_tools.distributed import ExecutorOptions, python_environment, shard_options, shards_dir
 from dataset_tools.errors import ConversionError
+from dataset_tools.executors import ExecutorOptions, python_environment, shard_options, shards_dir
 from dataset_tools.options import OutputOptions
 from dataset_tools.summary import SKIPPED_FILE, RunSummary
 

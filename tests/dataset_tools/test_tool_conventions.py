@@ -93,7 +93,7 @@ def test_the_slurm_executor_runs_n_shard_jobs_then_one_merge_job_that_depends_on
     from datatrove.executor.slurm import SlurmPipelineExecutor
 
     from dataset_tools.datatrove_steps import ConvertShard, MergeShards, merge_after_shards
-    from dataset_tools.distributed import ExecutorOptions
+    from dataset_tools.executors import ExecutorOptions
 
     with pytest.raises(ConversionError, match="--executor slurm needs --partition"):
         ExecutorOptions("slurm", 8)
