@@ -13,8 +13,10 @@ from lerobot_videoglue.models.progress_classifier import (
     NegativeSamplingConfig,
     ProgressClassifier,
     ProgressClassifierConfig,
+    assign_kinds,
     build_classifier_batch,
     classifier_loss,
+    sample_partners,
 )
 from lerobot_videoglue.models.resnet import ResNetConfig
 
@@ -115,3 +117,18 @@ def test_weighted_loss_divides_by_the_weight_sum_even_below_two():
     expected = F.binary_cross_entropy_with_logits(torch.tensor(-1.2), torch.tensor(0.0))
     assert torch.allclose(classifier_loss(logits, labels, weights), expected)
     assert torch.allclose(classifier_loss(logits, labels, torch.tensor([0.0, 0.5, 0.0])), expected * 0.5)
+
+
+def test_partners_are_long_and_the_loss_keeps_the_logits_dtype():
+    assert sample_partners(torch.tensor([0, 1, 1], dtype=torch.int32)).dtype == torch.long
+    logits, labels = torch.tensor([0.3, -1.2]), torch.tensor([1.0, 0.0])
+    assert classifier_loss(logits, labels, torch.tensor([1.0, 2.0], dtype=torch.float64)).dtype == torch.float32
+
+
+def test_equal_remainders_go_to_the_kind_listed_first():
+    # 4 negatives at (0.1, 0.3, 0.6): 0.4 / 1.2 / 2.4 -> floors 0 / 1 / 2, one left, remainders 0.4 / 0.2 / 0.4 tie
+    config = NegativeSamplingConfig(positive_fraction=0.5, negative_fractions=(0.1, 0.3, 0.6))
+    assert torch.bincount(assign_kinds(8, config), minlength=4).tolist() == [4, 1, 1, 2]
+    # 28 negatives at (0.7, 0.2, 0.1): 19.6 / 5.6 / 2.8 -> two left: 0.8 first, then the tie 0.6 / 0.6 to the first
+    config = NegativeSamplingConfig(positive_fraction=0.5, negative_fractions=(0.7, 0.2, 0.1))
+    assert torch.bincount(assign_kinds(56, config), minlength=4).tolist() == [28, 20, 5, 3]
