@@ -1,0 +1,180 @@
+"""The rigid fit's maths against independent references: SO(3) maps against scipy's Rotation and finite
+differences, the Levenberg-Marquardt MAP fit against scipy's least_squares on the same objective, and every input
+check at its boundary with its full message."""
+
+import re
+
+import numpy as np
+import pytest
+from scipy.optimize import least_squares
+from scipy.spatial.transform import Rotation
+
+from lerobot_videoglue.correspondence import rigid
+from lerobot_videoglue.correspondence.rigid import (
+    MIN_POINTS,
+    FitOptions,
+    fit_object_motion,
+    so3_exp,
+    so3_left_jacobian,
+    so3_log,
+)
+
+PROJ = np.array([[100.0, 0.0, 32.0, 0.0], [0.0, 100.0, 32.0, 0.0], [0.0, 0.0, 1.0, 0.0]])  # camera at the origin
+
+
+def scene(n: int = 40, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Points (n, 3) on a 10 cm box 1 m ahead, and a small true motion x = (w, tau) about their centroid."""
+    rng = np.random.default_rng(seed)
+    points = rng.uniform([-0.05, -0.05, 0.95], [0.05, 0.05, 1.05], size=(n, 3))
+    return points, np.r_[rng.normal(0, 0.05, 3), rng.normal(0, 0.01, 3)]
+
+
+def project(points: np.ndarray) -> np.ndarray:
+    hom = points @ PROJ[:, :3].T + PROJ[:, 3]
+    return hom[:, :2] / hom[:, 2:3]
+
+
+@pytest.mark.parametrize("scale", [1e-9, 1e-7, 1e-3, 0.5, 2.0, np.pi - 1e-4])
+def test_exp_and_log_agree_with_scipy(scale):
+    for seed in range(3):
+        w = np.random.default_rng(seed).normal(size=3)
+        w *= scale / np.linalg.norm(w)
+        np.testing.assert_allclose(so3_exp(w), Rotation.from_rotvec(w).as_matrix(), atol=1e-15, rtol=0)
+        matrix = Rotation.from_rotvec(w).as_matrix()
+        np.testing.assert_allclose(so3_log(matrix), Rotation.from_matrix(matrix).as_rotvec(), atol=1e-11, rtol=0)
+
+
+def test_log_of_float32_matrices_and_of_rounding_outside_the_arccos_domain():
+    matrix = Rotation.from_rotvec([0.3, -0.2, 0.1]).as_matrix().astype(np.float32)
+    np.testing.assert_allclose(so3_log(matrix), so3_log(matrix.astype(np.float64)), atol=1e-14, rtol=0)
+    np.testing.assert_array_equal(so3_log(np.eye(3) * (1 + 1e-12)), np.zeros(3))  # trace just above 3
+    half_turn = np.diag([1.0, -1.0, -1.0]) * (1 + 1e-12)  # trace just below -1
+    np.testing.assert_allclose(np.abs(so3_log(half_turn)), [np.pi, 0.0, 0.0], atol=1e-6)
+
+
+@pytest.mark.parametrize("scale", [1e-7, 1e-3, 0.8, 2.5])
+def test_left_jacobian_is_the_derivative_of_exp(scale):
+    """exp(w + d) = exp(J_l(w) d) exp(w): central differences of exp(w + e_i h) exp(w)^T give J_l's columns."""
+    w = np.array([0.6, -0.3, 0.74]) * scale / np.linalg.norm([0.6, -0.3, 0.74])
+    h = 1e-6
+    numeric = np.stack([
+        so3_log(so3_exp(w + h * e) @ so3_exp(w).T) / (2 * h) - so3_log(so3_exp(w - h * e) @ so3_exp(w).T) / (2 * h)
+        for e in np.eye(3)], axis=1)
+    np.testing.assert_allclose(so3_left_jacobian(w), numeric, atol=1e-8, rtol=0)
+
+
+def map_cost_residuals(points, pixels, center, noise_var, precision):
+    def residuals(x):
+        moved = (points - center) @ Rotation.from_rotvec(x[:3]).as_matrix().T + center + x[3:]
+        return np.r_[(project(moved) - pixels).ravel() / np.sqrt(noise_var), np.sqrt(precision) * x]
+    return residuals
+
+
+@pytest.mark.parametrize("prior", [False, True])
+def test_levenberg_marquardt_reaches_scipys_map_optimum_in_few_iterations(prior):
+    points, x_true = scene()
+    x_true[:3] *= 0.5 / np.linalg.norm(x_true[:3])  # half a radian: the left Jacobian is far from the identity
+    center = points.mean(0)
+    moved = (points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:]
+    pixels = project(moved) + np.random.default_rng(1).normal(0, 0.5, size=(len(points), 2))
+    noise_var = 0.25
+    precision = np.r_[np.full(3, 0.02**-2), np.full(3, 0.004**-2)] if prior else np.zeros(6)  # a prior that pulls
+    reference = least_squares(map_cost_residuals(points, pixels, center, noise_var, precision), np.zeros(6),
+                              method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    ours = rigid._levenberg_marquardt(points, pixels, PROJ, center, noise_var, precision, np.zeros(6), 6)
+    np.testing.assert_allclose(ours, reference, atol=3e-7, rtol=0)  # LM stops at a 1e-10 relative decrease
+    if prior:
+        assert np.linalg.norm(reference - x_true) > 1e-3  # the prior moved the optimum: its sign and size matter
+
+
+def test_prior_precision_is_the_inverse_variance_of_each_parameter():
+    np.testing.assert_allclose(rigid._prior_precision(FitOptions(prior_rotation_rad=0.2, prior_translation_m=0.05)),
+                               [25.0, 25.0, 25.0, 400.0, 400.0, 400.0])
+    np.testing.assert_array_equal(rigid._prior_precision(FitOptions(prior=False)), np.zeros(6))
+
+
+def test_levenberg_marquardt_refuses_a_start_behind_the_camera():
+    points, _ = scene()
+    with pytest.raises(ValueError, match="^points are behind the camera at the initial motion$"):
+        rigid._levenberg_marquardt(points, project(points), PROJ, points.mean(0), 1.0, np.zeros(6),
+                                   np.r_[0.0, 0.0, 0.0, 0.0, 0.0, -3.0], 5)
+
+
+def test_fit_of_noisy_points_with_the_prior_is_that_map_estimate_and_world_frame_motion():
+    points, x_true = scene(60, seed=3)
+    center = points.mean(0)
+    moved = (points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:]
+    fit = fit_object_motion(points, project(moved), PROJ)
+    np.testing.assert_allclose(fit.rotation @ points.T + fit.translation[:, None], moved.T, atol=1e-6)
+    np.testing.assert_allclose(fit.translation, center + x_true[3:] - so3_exp(x_true[:3]) @ center, atol=1e-6)
+    assert fit.inliers.all() and fit.reprojection_px < 1e-3
+
+
+@pytest.mark.parametrize(("points", "pixels", "proj", "message"), [
+    (np.zeros((5, 2)), np.zeros((5, 2)), PROJ, "need points (N, 3) and pixels (N, 2), got (5, 2) and (5, 2)"),
+    (np.zeros(15), np.zeros((5, 2)), PROJ, "need points (N, 3) and pixels (N, 2), got (15,) and (5, 2)"),
+    (np.zeros((5, 3)), np.zeros((4, 2)), PROJ, "need points (N, 3) and pixels (N, 2), got (5, 3) and (4, 2)"),
+    (np.zeros((5, 3)), np.zeros((5, 2)), PROJ[:, :3], "camera_matrix must be (3, 4), got (3, 3)"),
+    (np.zeros((3, 3)), np.zeros((3, 2)), PROJ, f"a rigid fit needs at least {MIN_POINTS} correspondences, got 3"),
+])
+def test_fit_names_bad_shapes(points, pixels, proj, message):
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        fit_object_motion(points, pixels, proj)
+
+
+@pytest.mark.parametrize("bad", ["points", "pixels"])
+def test_fit_refuses_non_finite_points_or_pixels_alone(bad):
+    points, _ = scene(8)
+    pixels = project(points)
+    (points if bad == "points" else pixels)[2, 0] = np.nan
+    with pytest.raises(ValueError, match="^points and pixels must be finite$"):
+        fit_object_motion(points, pixels, PROJ)
+
+
+def test_fit_accepts_exactly_the_minimum_number_of_points():
+    points, _ = scene(MIN_POINTS, seed=5)
+    fit = fit_object_motion(points, project(points), PROJ)
+    np.testing.assert_allclose(fit.rotation, np.eye(3), atol=1e-6)
+
+
+@pytest.mark.parametrize(("offsets", "spread"), [
+    (np.zeros((6, 3)), "[0.0, 0.0, 0.0]"),  # one point six times
+    (np.outer(np.linspace(0, 0.1, 6), [1.0, 0.0, 0.0]), None),  # collinear
+    (np.outer(np.linspace(0, 2e-7, 6), [1.0, 0.0, 0.0]) + np.outer(np.linspace(0, 1, 6) ** 2, [0, 1e-13, 0]), None),
+])
+def test_degenerate_point_sets_are_refused(offsets, spread):
+    points = np.array([0.0, 0.0, 1.0]) + offsets
+    message = f"degenerate point set: the 6 points are (nearly) coincident or collinear (spread {spread}"
+    with pytest.raises(ValueError, match=re.escape(message) if spread else "^degenerate point set: the 6 points"):
+        fit_object_motion(points, project(points), PROJ)
+
+
+def test_a_thin_but_planar_point_set_is_accepted():
+    # second singular value 2e-6 of a 1 m spread: above 1e-6 x max(1, spread), so the fit runs
+    rng = np.random.default_rng(0)
+    points = np.array([0.0, 0.0, 1.0]) + np.c_[rng.uniform(-0.5, 0.5, 12), rng.uniform(-4e-6, 4e-6, 12), np.zeros(12)]
+    rigid._check_spread(points)
+    small = np.array([0.0, 0.0, 1.0]) + np.c_[rng.uniform(-4e-6, 4e-6, 12), rng.uniform(-4e-6, 4e-6, 12), np.zeros(12)]
+    rigid._check_spread(small)  # a 1e-5 m object: the tolerance is absolute below 1 m
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"solver": "bfgs"}, "FitOptions.solver must be one of ('local', 'pnp'), got 'bfgs'"),
+    ({"ransac_iterations": 0}, "FitOptions.ransac_iterations and max_iterations must be >= 1"),
+    ({"max_iterations": 0}, "FitOptions.ransac_iterations and max_iterations must be >= 1"),
+    ({"prior_translation_m": 0.0}, "FitOptions.prior_translation_m must be positive, got 0.0"),
+])
+def test_fit_options_name_the_bad_field(kwargs, message):
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        FitOptions(**kwargs)
+
+
+def test_fit_options_accept_one_iteration():
+    FitOptions(ransac_iterations=1, max_iterations=1)
+
+
+def test_too_few_agreeing_correspondences_are_named():
+    points, _ = scene(12, seed=2)
+    pixels = np.random.default_rng(0).uniform(0, 64, size=(12, 2))  # nothing agrees on a motion
+    with pytest.raises(ValueError, match=r"^only \d of 12 correspondences agree on one motion \(need 4\)$"):
+        fit_object_motion(points, pixels, PROJ, solver="local", prior=False, reselect_inliers=False)
