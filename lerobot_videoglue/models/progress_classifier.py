@@ -112,14 +112,16 @@ class ClassifierBatch:
 
 def assign_kinds(batch_size: int, config: NegativeSamplingConfig, generator: torch.Generator | None = None) -> Tensor:
     """(B,) long kinds in random order, with counts as close to the configured fractions as integers allow
-    (positives round(B * positive_fraction), negatives split by largest remainder)."""
+    (positives round(B * positive_fraction), negatives split by largest remainder; equal remainders, such as
+    0.4 and 0.4 from shares 0.1 and 0.6 of 4 negatives, go to the kind listed first)."""
     positives = round(batch_size * config.positive_fraction)
     negatives = batch_size - positives
     exact = torch.tensor(config.negative_fractions, dtype=torch.float64) * negatives
     counts = exact.floor().long()
     leftover = negatives - int(counts.sum())
     if leftover:
-        counts[torch.argsort(exact - counts, descending=True)[:leftover]] += 1
+        remainders = torch.round(exact - counts, decimals=9)  # binary rounding must not decide a tie
+        counts[torch.argsort(remainders, descending=True, stable=True)[:leftover]] += 1
     kinds = torch.cat([torch.full((positives,), POSITIVE)] +
                       [torch.full((int(n),), kind) for kind, n in zip((WRONG_INSTRUCTION, REVERSED, WRONG_GOAL),
                                                                        counts, strict=True)])
