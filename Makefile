@@ -9,7 +9,7 @@ setup:
 	bash scripts/setup_env.sh
 
 demo: setup
-	$(PY) -m lerobot_videoglue.quickstart --out outputs/demo
+	$(PY) -m apps.demo --out outputs/demo
 
 test: setup
 	$(PY) -m pytest -q tests
