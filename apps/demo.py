@@ -216,6 +216,32 @@ def eval_results(eval_dir: Path) -> dict[str, dict[str, Any]]:
     return results
 
 
+def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: list[dict[str, Any]],
+              load_start: tuple[float, float, float], start: float) -> dict[str, Any]:
+    """The run's measured numbers (paths relative to `args.out`); draws loss_curves.png and demos.png."""
+    from lerobot_videoglue.viz import save_image
+
+    out = args.out
+    curves = parse_training_log((out / "train.log").read_text(errors="replace"), plan.log_freq)
+    plot_curves(curves, out / "loss_curves.png")
+    save_image(out / "demos.png", contact_sheet(out / "data"))
+    success = eval_results(out / "eval")
+    for r in success.values():
+        r["videos"] = [os.path.relpath(v, out) for v in r["videos"]]
+    decisions = sorted((out / "decisions").glob("decision_*.png"))
+    if not decisions:
+        raise RuntimeError(f"lerobot-eval saved no decision under {out / 'decisions'}")
+    return {
+        "scale": args.scale, "mode": args.mode, "config": str(plan.config.relative_to(REPO)), "tasks": tasks,
+        "image_size": SCALES[args.scale].image_size, "episode_length": episode_length(args),
+        "train_steps": plan.steps, "success": success, "stages": stages, "curves": curves,
+        "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
+        "decision": os.path.relpath(decisions[0], out), "cpu_count": os.cpu_count(),
+        "load_average_start": list(load_start), "load_average_end": list(os.getloadavg()),
+        "total_s": time.perf_counter() - start,
+    }
+
+
 def write_report(out: Path, summary: dict[str, Any]) -> Path:
     """`<out>/report.md` and `<out>/report.json` from the run's measured numbers (paths relative to `out`)."""
     lines = [
@@ -292,10 +318,11 @@ def main(argv: list[str] | None = None) -> int:
         print(shlex.join(plan.train))
         print(shlex.join(plan.eval))
         return 0
-    for key, value in (("MUJOCO_GL", "egl"), ("HF_HUB_OFFLINE", "1"), ("PYTHONPATH", str(REPO)),
-                       # one thread per process: on a shared 2-core machine PyTorch's spin-waiting threads are ~10x slower
-                       ("OMP_NUM_THREADS", "1")):
+    # One thread per process: on a shared 2-core machine PyTorch's spin-waiting threads are ~10x slower.
+    for key, value in (("MUJOCO_GL", "egl"), ("HF_HUB_OFFLINE", "1"), ("OMP_NUM_THREADS", "1")):
         os.environ.setdefault(key, value)
+    # lerobot-train and lerobot-eval import the plugin from this checkout, as this process does.
+    os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH")) if p)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     args.out.mkdir(parents=True, exist_ok=True)
     for previous in ("train", "eval", "decisions"):  # lerobot-train refuses an existing output_dir
@@ -312,7 +339,6 @@ def main(argv: list[str] | None = None) -> int:
         return result
 
     from dataset_tools.metaworld_demos import main as demos_main
-    from lerobot_videoglue.viz import save_image
 
     if stage("demos", f"{plan.demos_per_task} expert episodes per task of {', '.join(tasks)}",
              lambda: demos_main(plan.demos)):
@@ -322,29 +348,11 @@ def main(argv: list[str] | None = None) -> int:
     stage("eval", f"lerobot-eval, {plan.eval_episodes} episodes per task",
           lambda: run_shown(plan.eval, args.out / "eval.log"))
 
-    def report() -> Path:
-        curves = parse_training_log((args.out / "train.log").read_text(errors="replace"), plan.log_freq)
-        plot_curves(curves, args.out / "loss_curves.png")
-        save_image(args.out / "demos.png", contact_sheet(args.out / "data"))
-        success = eval_results(args.out / "eval")
-        for r in success.values():
-            r["videos"] = [os.path.relpath(v, args.out) for v in r["videos"]]
-        decisions = sorted((args.out / "decisions").glob("decision_*.png"))
-        if not decisions:
-            raise RuntimeError(f"lerobot-eval saved no decision under {args.out / 'decisions'}")
-        summary = {
-            "argv": shlex.join(argv if argv is not None else sys.argv[1:]), "scale": args.scale, "mode": args.mode,
-            "config": str(plan.config.relative_to(REPO)), "tasks": tasks, "image_size": SCALES[args.scale].image_size,
-            "episode_length": episode_length(args), "train_steps": plan.steps, "success": success,
-            "stages": stages, "curves": curves, "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
-            "decision": os.path.relpath(decisions[0], args.out), "cpu_count": os.cpu_count(),
-            "load_average_start": list(load_start), "load_average_end": list(os.getloadavg()),
-            "total_s": time.perf_counter() - start,
-        }
-        return write_report(args.out, summary)
-
-    path = report()
-    rates = ", ".join(f"{t} {r['successes']}/{r['episodes']}" for t, r in eval_results(args.out / "eval").items())
+    log.info("[demo] report: loss curves, demos' frames, success table")
+    summary = summarize(args, plan, tasks, stages, load_start, start)
+    summary["argv"] = shlex.join(argv if argv is not None else sys.argv[1:])
+    path = write_report(args.out, summary)
+    rates = ", ".join(f"{t} {r['successes']}/{r['episodes']}" for t, r in summary["success"].items())
     log.info("success: %s | %s | %.1f min in all", rates, path, (time.perf_counter() - start) / 60)
     return 0
 
