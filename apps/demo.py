@@ -69,8 +69,10 @@ class Scale:
 
 
 SCALES = {
+    # 500 steps, not the config's 600: 600 took 997 s of the first timed run's 1304 s (load 3-4.6); the curves
+    # flatten from about step 400 (subgoal and classifier losses).
     "tiny": Scale("_tiny", image_size=64, demos_per_task=4, eval_episodes=5, eval_batch=5, episode_length=200,
-                  log_freq=10),
+                  log_freq=10, steps=500),
     "paper": Scale("", image_size=128, demos_per_task=25, eval_episodes=25, eval_batch=5, episode_length=500,
                    log_freq=200),
 }
@@ -236,7 +238,7 @@ def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: li
         "image_size": SCALES[args.scale].image_size, "episode_length": episode_length(args),
         "train_steps": plan.steps, "success": success, "stages": stages, "curves": curves,
         "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
-        "decision": os.path.relpath(decisions[0], out), "cpu_count": os.cpu_count(),
+        "decision": os.path.relpath(decisions[len(decisions) // 2], out), "decisions_saved": len(decisions), "cpu_count": os.cpu_count(),
         "load_average_start": list(load_start), "load_average_end": list(os.getloadavg()),
         "total_s": time.perf_counter() - start,
     }
@@ -268,7 +270,8 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
               "![training loss curves](loss_curves.png)", "",
               "## A high-level decision", "",
               ("The current frame and the K generated candidates ranked by the progress classifier's logit; the "
-              "chosen one is framed in green (the first decision of the evaluation, `--policy.save_decisions`)."), "",
+              f"chosen one is framed in green: the middle one of the {summary['decisions_saved']} decisions the "
+              "evaluation saved (`--policy.save_decisions`), one row per env stepped together."), "",
               f"![ranked subgoals]({summary['decision']})", "", "## Eval videos", ""]
     for task, r in summary["success"].items():
         lines += [f"- {task}: " + ", ".join(f"[{Path(v).name}]({v})" for v in r["videos"])]

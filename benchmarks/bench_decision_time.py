@@ -8,7 +8,7 @@ generation + scoring time the policy records itself (`policy.last_decision.secon
 decision, the low level's action and, in unipi, inverse dynamics over the chosen plan) is reported beside it.
 The first call of each row warms up (text embedding, kernels) and is not counted (except in the extrapolated rows).
 
-    PYTHONPATH=. python benchmarks/bench_decision_time.py [--modes susie,unipi] [--configs tiny,paper]
+    PYTHONPATH=. python benchmarks/bench_decision_time.py [--rows susie/tiny,unipi/tiny,susie/paper,unipi/paper]
         [--repeats 3] [--smoke] [--out benchmarks/results/bench_decision_time.json]
 
 On the CPU the paper configs' 50 DDIM steps would take minutes to hours per decision: there each decision is
@@ -119,12 +119,12 @@ def run_row(mode: str, config: str, device: str, repeats: int, smoke: bool) -> d
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--modes", default="susie,unipi")
-    parser.add_argument("--configs", default="tiny,paper")
+    parser.add_argument("--rows", default="susie/tiny,unipi/tiny,susie/paper,unipi/paper",
+                        help="comma list of mode/config (configs: tiny, paper)")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--threads", type=int, default=1, help="torch threads on the CPU (one is faster on a shared "
                         "2-core machine: PyTorch's threads spin-wait under contention)")
-    parser.add_argument("--smoke", action="store_true", help="tiny configs, hashed text, one repeat")
+    parser.add_argument("--smoke", action="store_true", help="the tiny rows only, hashed text, one repeat")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/bench_decision_time.json"))
     args = parser.parse_args(argv)
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -133,12 +133,13 @@ def main(argv: list[str] | None = None) -> None:
     import lerobot_policy_videoglue  # noqa: F401
 
     torch.set_num_threads(args.threads)
-    configs = ["tiny"] if args.smoke else args.configs.split(",")
+    wanted = [tuple(row.split("/")) for row in args.rows.split(",")]
+    if args.smoke:
+        wanted = [(mode, config) for mode, config in wanted if config == "tiny"]
     repeats = 1 if args.smoke else args.repeats
     devices = ["cpu"] + (["cuda"] if torch.cuda.is_available() else [])
     load_start = os.getloadavg()
-    rows = [run_row(mode, config, device, repeats, args.smoke)
-            for device in devices for config in configs for mode in args.modes.split(",")]
+    rows = [run_row(mode, config, device, repeats, args.smoke) for device in devices for mode, config in wanted]
     print_table(f"Seconds per high-level decision, K = {K} (generation + scoring), one env", COLUMNS, rows)
     print("* extrapolated from 1 and 2 sampling steps to the config's steps")
     print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores, {args.threads} thread(s)")
