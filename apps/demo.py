@@ -14,7 +14,7 @@ Stages, each announced by one line and closed by one with its wall time:
    `<out>/loss_curves.png`, the demos' frames `<out>/demos.png`, a ranked-subgoal grid of a real decision, links to the eval videos) and the same
    numbers in `<out>/report.json`.
 
-`--scale tiny` (default) fits 2 CPU cores in about 20 minutes; `--scale paper` uses the paper's configs (a GPU).
+`--scale tiny` (default) took 15.7 minutes on 2 shared CPU cores; `--scale paper` uses the paper's configs (a GPU).
 Options after `--train-args` / `--eval-args` (one quoted string each) are appended to that command.
 """
 
