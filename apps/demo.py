@@ -11,8 +11,8 @@ Stages, each announced by one line and closed by one with its wall time:
 3. eval: `lerobot-eval --env.type=metaworld_rgbd` on every task, `--policy.save_decisions` writing each high-level
    decision's ranked candidates; LeRobot's log in `<out>/eval.log`, its videos under `<out>/eval/videos/`.
 4. report: `<out>/report.md` (success per task, the stage times, the training loss curves
-   `<out>/loss_curves.png`, the demos' frames `<out>/demos.png`, a ranked-subgoal grid of a real decision, links to the eval videos) and the same
-   numbers in `<out>/report.json`.
+   `<out>/loss_curves.png`, the demos' frames `<out>/demos.png`, a ranked-subgoal grid of a real decision (the
+   middle one saved), links to the eval videos) and the same numbers in `<out>/report.json`.
 
 `--scale tiny` (default) took 15.7 minutes on 2 shared CPU cores; `--scale paper` uses the paper's configs (a GPU).
 Options after `--train-args` / `--eval-args` (one quoted string each) are appended to that command.
@@ -238,7 +238,8 @@ def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: li
         "image_size": SCALES[args.scale].image_size, "episode_length": episode_length(args),
         "train_steps": plan.steps, "success": success, "stages": stages, "curves": curves,
         "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
-        "decision": os.path.relpath(decisions[len(decisions) // 2], out), "decisions_saved": len(decisions), "cpu_count": os.cpu_count(),
+        "decision": os.path.relpath(decisions[len(decisions) // 2], out), "decisions_saved": len(decisions),
+        "cpu_count": os.cpu_count(),
         "load_average_start": list(load_start), "load_average_end": list(os.getloadavg()),
         "total_s": time.perf_counter() - start,
     }
