@@ -295,6 +295,12 @@ def _robust_sigma(points: np.ndarray, pixels: np.ndarray, proj: np.ndarray, cent
     return 1.4826 * float(np.median(np.abs(_project(proj, moved)[0] - pixels)))
 
 
+def _params_to_world(x: np.ndarray, center: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """x = (w, tau) of the rotation about `center` -> (R (3, 3), t (3,)) in the world: X -> R X + t."""
+    rotation = so3_exp(x[:3])
+    return rotation, center + x[3:] - rotation @ center
+
+
 def _world_to_params(rotation: np.ndarray, translation: np.ndarray, center: np.ndarray) -> np.ndarray:
     """(R, t) in the world -> x = (w, tau) of the rotation about `center`."""
     return np.r_[so3_log(rotation), rotation @ center + translation - center]
@@ -344,18 +350,16 @@ def fit_object_motion(
     if options.reselect_inliers:
         inliers = _residual_norms(points, pixels, proj, center, x) < max(options.ransac_threshold_px, 3.5 * sigma)
         _check_consensus(points, inliers)
-        rotation = so3_exp(x[:3])
-        translation = center + x[3:] - rotation @ center
-        center = points[inliers].mean(0)
-        x = _world_to_params(rotation, translation, center)
+        new_center = points[inliers].mean(0)
+        x = _world_to_params(*_params_to_world(x, center), new_center)  # the same motion, about the new centroid
+        center = new_center
     if options.reselect_inliers or (options.prior and noise_var > floor_var):
         # With the prior weighed by the measured noise; from zero motion when there is noise (the clean-data fit
         # may have run off along the viewing ray), else from the clean-data fit.
         start = np.zeros(6) if options.prior and noise_var > 100.0 * floor_var else x
         x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center,
                                  noise_var if options.prior else floor_var, precision, start, options.max_iterations)
-    rotation = so3_exp(x[:3])
-    translation = center + x[3:] - rotation @ center
+    rotation, translation = _params_to_world(x, center)
     residual = _residual_norms(points[inliers], pixels[inliers], proj, center, x)
     return RigidFit(rotation, translation, inliers, float(residual.mean()))
 

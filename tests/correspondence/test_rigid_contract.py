@@ -178,3 +178,13 @@ def test_too_few_agreeing_correspondences_are_named():
     pixels = np.random.default_rng(0).uniform(0, 64, size=(12, 2))  # nothing agrees on a motion
     with pytest.raises(ValueError, match=r"^only \d of 12 correspondences agree on one motion \(need 4\)$"):
         fit_object_motion(points, pixels, PROJ, solver="local", prior=False, reselect_inliers=False)
+
+
+def test_parameters_about_a_centre_and_world_motion_convert_both_ways():
+    points, x = scene(10, seed=4)
+    rotation, translation = rigid._params_to_world(x, points[0])
+    moved = (points - points[0]) @ so3_exp(x[:3]).T + points[0] + x[3:]
+    np.testing.assert_allclose(points @ rotation.T + translation, moved, atol=1e-12)
+    other = points.mean(0)
+    x_other = rigid._world_to_params(rotation, translation, other)
+    np.testing.assert_allclose((points - other) @ so3_exp(x_other[:3]).T + other + x_other[3:], moved, atol=1e-12)

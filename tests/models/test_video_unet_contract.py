@@ -37,8 +37,10 @@ def _tiny(**overrides: object) -> VideoUNetConfig:
      "attention_resolutions holds downsample factors, powers of 2 in [1, 4] for 3 levels; got 0"),
     ({"attention_resolutions": (3,)},
      "attention_resolutions holds downsample factors, powers of 2 in [1, 4] for 3 levels; got 3"),
-    ({"num_heads": 3}, "16 channels cannot be split into 3 attention heads; change head_channels (16) or num_heads (3)"),
-    ({"num_heads": 0}, "16 channels cannot be split into 0 attention heads; change head_channels (16) or num_heads (0)"),
+    ({"num_heads": 3}, ("16 channels cannot be split into 3 attention heads; change head_channels (16) or "
+                        "num_heads (3)")),
+    ({"num_heads": 0}, ("16 channels cannot be split into 0 attention heads; change head_channels (16) or "
+                        "num_heads (0)")),
     ({"text_pooling": "mean"}, "text_pooling must be one of ('perceiver', 'vector', 'none'), got 'mean'"),
     ({"perceiver_scale": 0.0}, "perceiver_scale must be > 0, got 0.0"),
     ({"cond_drop_prob": 1.0}, "cond_drop_prob must be in [0, 1), got 1.0"),
