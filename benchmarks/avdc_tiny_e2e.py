@@ -26,15 +26,13 @@ import argparse
 import json
 import os
 import shutil
-import signal
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from benchmarks.common import write_result
+from benchmarks.common import run, write_result
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -50,15 +48,6 @@ VARIANTS: dict[str, tuple[list[str], list[str]]] = {
 }
 DROPPED = ["action", "next.reward", "next.success", "observation.state", f"observation.depth.{CAMERA}",
            f"observation.object_mask.{CAMERA}", f"observation.camera_matrix.{CAMERA}"]
-
-
-def run(cmd: list[str], log: Path) -> None:
-    """Run a command with its output in `log`; raise with the log's tail if it fails."""
-    with log.open("w") as f:
-        code = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=os.environ, check=False).returncode
-    if code:
-        tail = "".join(log.read_text().splitlines(True)[-30:])
-        raise RuntimeError(f"{' '.join(cmd[:2])} failed ({code}); see {log}:\n{tail}")
 
 
 def make_dataset(work: Path, episodes: int) -> Path:
@@ -84,17 +73,7 @@ def train(work: Path, videos: Path, minutes: float, save_freq: int, variant: str
            "--dataset.repo_id=local/avdc_e2e_videos", f"--dataset.root={videos}", f"--output_dir={out}",
            "--steps=1000000", f"--save_freq={save_freq}", "--log_freq=25", *VARIANTS[variant][0]]
     start = time.perf_counter()
-    with (work / f"train_{variant}.log").open("w") as log:
-        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
-        try:
-            proc.wait(timeout=minutes * 60)
-        except subprocess.TimeoutExpired:  # time is up: stop it (lerobot-train does not stop on SIGINT)
-            os.killpg(proc.pid, signal.SIGTERM)
-            try:
-                proc.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
+    run(cmd, work / f"train_{variant}.log", timeout_s=minutes * 60)
     seconds = time.perf_counter() - start
     checkpoint = out / "checkpoints" / "last"
     if not (checkpoint / "pretrained_model" / "model.safetensors").exists():

@@ -1,8 +1,10 @@
-"""What the benchmarks share: a fixed-width table printer and writing a result JSON with the machine's state
-(CPU count, load average at the start and the end of the run), atomically."""
+"""What the benchmarks share: a fixed-width table printer, writing a result JSON with the machine's state
+(CPU count, load average at the start and the end of the run) atomically, and running a command with its log."""
 
 import json
 import os
+import signal
+import subprocess
 from pathlib import Path
 from typing import Any
 
@@ -25,3 +27,24 @@ def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[f
     tmp = path.with_name(f".{path.name}.tmp")
     tmp.write_text(json.dumps(result, indent=1))
     os.replace(tmp, path)
+
+
+def run(cmd: list[str], log: Path, timeout_s: float | None = None) -> bool:
+    """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s`, stop it
+    (SIGTERM to its process group, SIGKILL a minute later) when that much wall time has passed and return True."""
+    with log.open("w") as f:
+        proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
+        try:
+            code = proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:  # time is up (lerobot-train does not stop on SIGINT)
+            os.killpg(proc.pid, signal.SIGTERM)
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
+            return True
+    if code:
+        tail = "".join(log.read_text().splitlines(True)[-30:])
+        raise RuntimeError(f"{' '.join(cmd[:2])} failed ({code}); see {log}:\n{tail}")
+    return False

@@ -1,0 +1,147 @@
+"""The low level on its own, driven by oracle subgoals: how well does VideoGlue's goal-conditioned diffusion policy
+reach a true future frame, trained with de-synchronized vs synchronized augmentation? This separates the low
+level's quality from the generator's.
+
+1. `videoglue-metaworld-demos` on >= 5 tasks (corner2, env seeds 100..), depth and masks removed.
+2. `lerobot-train --policy.type=videoglue_lowlevel` twice with the tiny config's low level
+   (`--policy.desync_policy_aug=true|false`), same data, steps and seed.
+3. Held-out env seeds 0..N-1 per task: every SUBGOAL_INTERVAL = 20 steps (VideoGlue's decision interval in
+   'susie') the subgoal is the true frame HORIZON = 20 steps ahead, rendered by Meta-World's scripted expert
+   rolled forward from the same simulator state and put back (`envs.metaworld_oracle.expert_video`; the expert's
+   last frame when it finishes sooner). The low level gets it as `observation.subgoal` and acts (chunks,
+   temporal ensembling, EMA weights) until the task is solved or `--max-steps` pass.
+
+    PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
+        [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle] [--smoke]
+"""
+
+import argparse
+import os
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from benchmarks.common import print_table, write_result
+from benchmarks.videoglue_runs import (
+    CAMERA,
+    make_demos,
+    part_options,
+    set_run_environment,
+    spread,
+    to_images,
+    train,
+)
+
+TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
+HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
+SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
+VARIANTS = {"desync": "true", "sync": "false"}  # --policy.desync_policy_aug
+
+
+def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
+    """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
+    from lerobot_videoglue.envs.metaworld_oracle import expert_video
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import SUBGOAL_KEY
+
+    obs, _ = env.reset(seed=seed)
+    policy.reset()
+    goal = None
+    for step in range(max_steps):
+        if step % SUBGOAL_INTERVAL == 0:
+            video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
+            goal = to_images(video.views["rgb"])
+        batch = {policy.config.camera_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text]}
+        with torch.no_grad():
+            action = policy.select_action(batch)[0].cpu().numpy()
+        obs, _, _, _, info = env.step(action)
+        if info["is_success"]:
+            return {"seed": seed, "success": True, "steps": step + 1}
+    return {"seed": seed, "success": False, "steps": max_steps}
+
+
+def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size: int, max_steps: int,
+             label: str) -> dict[str, list[dict[str, Any]]]:
+    """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds`."""
+    import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
+    from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+    from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+
+    policy = VideoGlueLowLevelPolicy.from_pretrained(model).eval()
+    episodes: dict[str, list[dict[str, Any]]] = {}
+    bar = tqdm(total=len(tasks) * len(seeds), desc=f"oracle {label}", unit="ep")
+    for task in tasks:
+        env = MetaWorldRGBDEnv(task, cameras=[CAMERA], image_size=image_size)
+        try:
+            episodes[task] = []
+            for seed in seeds:
+                episodes[task].append(oracle_episode(policy, env, seed, task_descriptions()[task], max_steps))
+                bar.update(1)
+        finally:
+            env.close()
+    bar.close()
+    return episodes
+
+
+def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tasks", default=",".join(TASKS), help="comma list, >= 5 Meta-World tasks")
+    parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
+    parser.add_argument("--seeds", type=int, default=5, help="evaluation env seeds per task (0..N-1)")
+    parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
+    parser.add_argument("--steps", type=int, default=2000, help="low-level training steps")
+    parser.add_argument("--batch-size", type=int, default=16)
+    parser.add_argument("--image-size", type=int, default=64)
+    parser.add_argument("--seed", type=int, default=1000)
+    parser.add_argument("--work", type=Path, default=Path("outputs/bench/oracle"))
+    parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
+    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/oracle_subgoals.json"))
+    parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
+                        "25 env steps, LeRobot's scripts run in this process")
+    args = parser.parse_args(argv)
+    tasks = args.tasks.split(",")
+    if args.smoke:
+        tasks, args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = tasks[:2], 1, 1, 2, 4, 25
+    elif len(tasks) < 5:
+        parser.error("--tasks: the benchmark needs >= 5 tasks")
+    set_run_environment()
+    load_start, t0 = os.getloadavg(), time.perf_counter()
+    demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)
+    seeds = list(range(args.seeds))
+    results: dict[str, Any] = {}
+    for name, desync in VARIANTS.items():
+        trained = train(demos, args.work / f"train_{name}",
+                        [*part_options("videoglue_lowlevel"), f"--policy.desync_policy_aug={desync}"],
+                        args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
+                        in_process=args.smoke)
+        start = time.perf_counter()
+        episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name)
+        per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}
+        results[name] = {"success_per_task": per_task, "success_mean": float(np.mean(list(per_task.values()))),
+                         "success_over_tasks": spread(list(per_task.values())), "episodes": episodes,
+                         "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1),
+                         "eval_wall_s": round(time.perf_counter() - start, 1)}
+    rows = [{"task": task, **{name: f"{results[name]['success_per_task'][task]:.0f}%" for name in VARIANTS}}
+            for task in tasks]
+    rows.append({"task": "mean", **{name: f"{results[name]['success_mean']:.1f}%" for name in VARIANTS}})
+    print_table(f"low level towards oracle subgoals ({HORIZON} steps ahead, new one every {SUBGOAL_INTERVAL} steps): "
+                f"success over {args.seeds} env seeds per task, at most {args.max_steps} steps",
+                [("task", "task", 18), ("de-sync aug", "desync", 11), ("sync aug", "sync", 9)], rows)
+    result = {"smoke": args.smoke, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
+              "train_episodes_per_task": args.episodes, "eval_seeds": seeds, "max_steps": args.max_steps,
+              "horizon": HORIZON, "subgoal_interval": SUBGOAL_INTERVAL, "steps": args.steps,
+              "batch_size": args.batch_size, "seed": args.seed, "variants": results,
+              "total_wall_s": round(time.perf_counter() - t0, 1)}
+    write_result(args.out, result, load_start)
+    print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
+          f"{result['total_wall_s'] / 60:.1f} min; {args.out}")
+    return result
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,153 @@
+"""What the VideoGlue benchmarks share: Meta-World demos reduced to what the policies read (one RGB camera, the
+state, the action), the tiny configs' fields of each part as `lerobot-train` options, one `lerobot-train` run of a
+part (or of LeRobot's own policies) with its wall time, and env frames as policy tensors.
+
+Every run goes through LeRobot's own scripts (`videoglue-metaworld-demos`, `lerobot-edit-dataset`, `lerobot-train`,
+`lerobot-eval`): as subprocesses with their logs kept beside the outputs, or, for the benchmarks' `--smoke` modes,
+their `main()` called in this process (the same argument parsing, without a new interpreter's start-up).
+"""
+
+import importlib
+import json
+import os
+import shutil
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from unittest import mock
+
+import numpy as np
+import torch
+
+from benchmarks.common import run
+from lerobot_videoglue.envs.keys import camera_keys
+
+REPO = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+CAMERA = "corner2"
+DEMO_SEED = 100  # demos from env seeds 100, 101, ...: evaluations use seeds 0.. (unseen initial states)
+# Fields of configs/policy/videoglue_*.json that every part takes; each part's own start with its name (or are named).
+SHARED_FIELDS = ("push_to_hub", "mode", "text_encoder", "goal_offset_stride", "warmup_steps")
+SCRIPT_MODULES = {"videoglue-metaworld-demos": "dataset_tools.metaworld_demos",
+                  "lerobot-edit-dataset": "lerobot.scripts.lerobot_edit_dataset",
+                  "lerobot-train": "lerobot.scripts.lerobot_train", "lerobot-eval": "lerobot.scripts.lerobot_eval"}
+PART_FIELDS = {"videoglue_subgoal": ("subgoal_", ("video_frames",)), "videoglue_lowlevel": ("lowlevel_", ()),
+               "videoglue_classifier": ("classifier_", ())}
+
+
+def set_run_environment() -> None:
+    """Offscreen MuJoCo, no Hub, one thread per process (two OpenMP threads spin-wait on a shared 2-core machine)."""
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    os.environ.setdefault("SVT_LOG", "1")
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), os.environ.get("PYTHONPATH")]))
+
+
+def run_script(script: str, args: Sequence[str], log: Path, in_process: bool = False) -> None:
+    """Run one of SCRIPT_MODULES' console scripts: a subprocess writing `log`, or its `main()` in this process
+    (output to this process's stdout; `log` then holds the command line)."""
+    if not in_process:
+        run([str(BIN / script), *args], log)
+        return
+    log.write_text(" ".join([script, *args]) + "\n(run in-process)\n")
+    main = importlib.import_module(SCRIPT_MODULES[script]).main
+    with mock.patch.object(sys, "argv", [script, *args]):
+        main()
+
+
+@dataclass
+class Demos:
+    """A LeRobotDataset of expert demos: root folder, repo id, tasks, episodes per task, image side (pixels)."""
+
+    root: Path
+    repo_id: str
+    tasks: tuple[str, ...]
+    episodes: int
+    image_size: int
+
+
+def make_demos(work: Path, tasks: Sequence[str], episodes: int, image_size: int, in_process: bool = False) -> Demos:
+    """`episodes` successful expert demos per task from env seeds DEMO_SEED.., CAMERA only, then depth, object
+    masks and camera matrices removed (`lerobot-edit-dataset remove_feature`). Reuses `work/demos` if present."""
+    raw, root = work / "demos_raw", work / "demos"
+    name = f"local/{work.name}"
+    if not root.exists():
+        shutil.rmtree(raw, ignore_errors=True)
+        work.mkdir(parents=True, exist_ok=True)
+        run_script("videoglue-metaworld-demos", ["--tasks", ",".join(tasks), "--episodes", str(episodes),
+             "--cameras", CAMERA, "--size", str(image_size), "--seed", str(DEMO_SEED), "--root", str(raw),
+             "--repo-id", f"{name}_raw"], work / "demos.log", in_process)
+        keys = camera_keys(CAMERA)
+        dropped = [keys.depth, keys.object_mask, keys.camera_matrix]
+        run_script("lerobot-edit-dataset", ["--repo_id", f"{name}_raw", "--root", str(raw),
+             "--new_repo_id", name, "--new_root", str(root), "--operation.type", "remove_feature",
+             "--operation.feature_names", json.dumps(dropped).replace('"', "'")], work / "edit.log",
+                   in_process)
+        shutil.rmtree(raw)
+    return Demos(root, name, tuple(tasks), episodes, image_size)
+
+
+def part_options(policy_type: str, config: str = "videoglue_susie_tiny") -> list[str]:
+    """`--policy.<field>=<value>` for a part type (`videoglue_subgoal|_lowlevel|_classifier`) with the part's fields
+    from configs/policy/<config>.json, so that parts trained alone are that composite's parts."""
+    if policy_type not in PART_FIELDS:
+        raise ValueError(f"policy_type must be one of {sorted(PART_FIELDS)}, got {policy_type!r}")
+    fields = json.loads((REPO / "configs" / "policy" / f"{config}.json").read_text())["policy"]
+    prefix, names = PART_FIELDS[policy_type]
+    chosen = {k: v for k, v in fields.items() if k in SHARED_FIELDS or k in names or k.startswith(prefix)}
+    return [f"--policy.type={policy_type}"] + [f"--policy.{k}={v if isinstance(v, str) else json.dumps(v)}"
+                                            for k, v in chosen.items()]
+
+
+@dataclass
+class Trained:
+    """A finished lerobot-train run: the checkpoint folder, its steps and the run's wall time (seconds)."""
+
+    model: Path
+    steps: int
+    wall_s: float
+
+
+def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, batch_size: int, seed: int,
+          num_workers: int = 1, device: str = "cpu", max_seconds: float | None = None, save_freq: int | None = None,
+          in_process: bool = False) -> Trained:
+    """One `lerobot-train` run on the demos (log in `out`.log); reuses a finished run's checkpoint in `out`.
+
+    With `max_seconds`, the run is stopped after that much wall time and its last checkpoint (saved every
+    `save_freq` steps) is the result ("the same time" as another run); `steps` still sets LeRobot's schedule."""
+    checkpoint = out / "checkpoints" / "last"
+    timing = out.with_name(f"{out.name}.time.json")
+    if not (checkpoint / "pretrained_model" / "model.safetensors").exists() or not timing.exists():
+        shutil.rmtree(out, ignore_errors=True)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        start = time.perf_counter()
+        args = [*policy_options, f"--dataset.repo_id={demos.repo_id}",
+             f"--dataset.root={demos.root}", "--dataset.video_backend=pyav", f"--output_dir={out}",
+             f"--steps={steps}", f"--batch_size={batch_size}", f"--seed={seed}", f"--num_workers={num_workers}",
+             f"--save_freq={save_freq or steps}", f"--log_freq={max(1, min(50, steps // 4))}",
+             "--wandb.enable=false", "--policy.push_to_hub=false", f"--policy.device={device}"]
+        log = out.with_name(f"{out.name}.log")
+        if max_seconds is None:
+            run_script("lerobot-train", args, log, in_process)
+        else:
+            run([str(BIN / "lerobot-train"), *args], log, timeout_s=max_seconds)
+        timing.write_text(json.dumps({"wall_s": time.perf_counter() - start}))
+    if not (checkpoint / "training_state" / "training_step.json").exists():
+        raise RuntimeError(f"{out} has no checkpoint (stopped after {max_seconds} s before step {save_freq}?)")
+    step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
+    return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"])
+
+
+def to_images(frames: np.ndarray) -> torch.Tensor:
+    """(N, H, W, 3) uint8 frames -> (N, 3, H, W) float32 in [0, 1]."""
+    return torch.from_numpy(np.ascontiguousarray(frames)).permute(0, 3, 1, 2).float() / 255.0
+
+
+def spread(values: Sequence[float]) -> dict[str, float]:
+    """Mean, sample standard deviation (0 for one value), min and max of a list of numbers."""
+    array = np.asarray(values, dtype=np.float64)
+    return {"mean": float(array.mean()), "std": float(array.std(ddof=1)) if len(array) > 1 else 0.0,
+            "min": float(array.min()), "max": float(array.max())}

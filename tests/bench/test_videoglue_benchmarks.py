@@ -1,0 +1,100 @@
+"""The VideoGlue benchmarks: their `--smoke` modes run every code path through LeRobot's scripts and write the
+result JSON; the ranking's metrics and distractors are checked on images and logits with known answers."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from benchmarks import classifier_ranking, oracle_subgoals, videoglue_ablation
+from benchmarks.videoglue_runs import make_demos, part_options, set_run_environment
+
+TASKS = "door-open-v3,button-press-v3"
+
+
+@pytest.fixture(scope="module")
+def demos_folder(tmp_path_factory):
+    """One tiny demo dataset (2 tasks x 1 episode, 64 x 64) shared by the three smoke runs."""
+    set_run_environment()
+    work = tmp_path_factory.mktemp("bench") / "demos_smoke"
+    make_demos(work, TASKS.split(","), 1, 64, in_process=True)
+    return work
+
+
+def test_classifier_ranking_smoke_scores_both_augmentations(demos_folder, tmp_path):
+    out = tmp_path / "ranking.json"
+    classifier_ranking.main(["--smoke", "--tasks", TASKS, "--demos", str(demos_folder), "--work", str(tmp_path),
+                             "--out", str(out)])
+    result = json.loads(out.read_text())
+    assert result["queries"] > 0 and len(result["load_average_start"]) == 3 and result["cpu_count"] >= 1
+    for name in ("desync", "sync"):
+        metrics = result["variants"][name]
+        assert 0.0 <= metrics["top1"] <= 1.0 and 0.0 <= metrics["auc"] <= 1.0
+        assert set(metrics["true_beats"]) == set(classifier_ranking.DISTRACTORS) and metrics["train_steps"] == 2
+
+
+def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
+    out = tmp_path / "oracle.json"
+    oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--demos", str(demos_folder), "--work", str(tmp_path),
+                          "--out", str(out)])
+    result = json.loads(out.read_text())
+    for name in ("desync", "sync"):
+        episodes = result["variants"][name]["episodes"]
+        assert set(episodes) == set(TASKS.split(",")) and all(len(e) == 1 for e in episodes.values())
+        assert all(0 < e[0]["steps"] <= 25 for e in episodes.values())
+
+
+def test_videoglue_ablation_smoke_fills_every_row(demos_folder, tmp_path):
+    out = tmp_path / "ablation.json"
+    videoglue_ablation.main(["--smoke", "--demos", str(demos_folder), "--work", str(tmp_path), "--out", str(out)])
+    result = json.loads(out.read_text())
+    assert set(result["table"]) == set(videoglue_ablation.ROWS)
+    (seed,) = result["per_seed"].values()
+    assert all(set(s) == set(TASKS.split(",")) for s in seed["success"].values())
+    assert seed["train_wall_s"]["lerobot_diffusion_steps"] == 2
+
+
+def test_ranking_metrics_count_strict_wins_and_pairwise_order():
+    # row 0: the true pair wins; row 1: it ties the best distractor (not a win); row 2: it loses to two.
+    logits = np.array([[5.0, 1, 2, 3, 4, 0, -1, -2],
+                       [4.0, 4, 0, 0, 0, 0, 0, 0],
+                       [1.0, 2, 3, 0, 0, 0, 0, 0]])
+    metrics = classifier_ranking.ranking_metrics(logits)
+    assert metrics["top1"] == pytest.approx(1 / 3)
+    assert metrics["true_beats"]["other_task"] == pytest.approx(1 / 3)  # column 1: 1 < 5, 4 = 4, 2 > 1
+    assert metrics["true_beats"]["reversed"] == pytest.approx(2 / 3)  # column 2: 2 < 5, 0 < 4, 3 > 1
+    # AUC by hand: 3 positives x 21 negatives; pairs won count 1, ties 1/2
+    positives, negatives = logits[:, 0], logits[:, 1:].ravel()
+    expected = ((positives[:, None] > negatives).sum() + 0.5 * (positives[:, None] == negatives).sum()) / 63
+    assert metrics["auc"] == pytest.approx(expected)
+
+
+def test_distractors_corrupt_the_subgoal_where_they_should():
+    red = torch.zeros(3, 16, 16)
+    red[0] = 1.0
+    assert torch.allclose(classifier_ranking.colour_shift(red)[1], torch.ones(16, 16), atol=1e-5)  # red -> green
+    flat = torch.full((3, 16, 16), 0.3)
+    assert torch.allclose(classifier_ranking.blur(flat), flat, atol=1e-6)
+    edge = torch.zeros(3, 64, 64)
+    edge[:, :, 32:] = 1.0
+    blurred = classifier_ranking.blur(edge)  # sigma 1.5 px at 64 px
+    assert 0.0 < blurred[0, 0, 31] < 0.5 < blurred[0, 0, 32] < 1.0 and blurred[0, 0, 20] == 0.0
+    image = torch.rand(3, 64, 64)
+    cut = classifier_ranking.cutout(image, np.array([10.0, 20.0]))  # (u, v): column 10, row 20
+    changed = (cut != image).any(dim=0).nonzero()
+    assert (cut[:, 12:28, 2:18] == 0.5).all() and changed[:, 0].min() >= 12 and changed[:, 1].max() < 18
+    pasted = classifier_ranking.second_gripper(image, np.array([10.0, 20.0]))
+    assert torch.equal(pasted[:, 12:28, 23:39], image[:, 12:28, 2:18])  # copied a third of the width to the right
+    assert torch.equal(pasted[:, 12:28, 2:18], image[:, 12:28, 2:18])
+
+
+def test_part_options_take_only_that_parts_fields_of_the_tiny_config():
+    lowlevel = part_options("videoglue_lowlevel")
+    assert lowlevel[0] == "--policy.type=videoglue_lowlevel" and "--policy.mode=susie" in lowlevel
+    assert any(o.startswith("--policy.lowlevel_diffusion_head=") for o in lowlevel)
+    assert not any(o.startswith(("--policy.subgoal_", "--policy.classifier_", "--policy.num_candidates"))
+                   for o in lowlevel)
+    assert "--policy.video_frames=6" in part_options("videoglue_subgoal", "videoglue_unipi_tiny")
+    with pytest.raises(ValueError, match="policy_type"):
+        part_options("videoglue")
