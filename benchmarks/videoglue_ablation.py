@@ -82,7 +82,7 @@ BUDGETS = {
                   ("--policy.pretrained_backbone_weights=null", "--policy.use_group_norm=true",
                    "--policy.crop_shape=[112,112]", "--policy.num_inference_steps=20")),
 }
-SMOKE = replace(BUDGETS["cpu"], episodes=1, steps=2, batch_size=4, seeds=(1000,), eval_episodes=1, episode_length=3,
+SMOKE = replace(BUDGETS["cpu"], tasks=("door-open-v3",), episodes=1, steps=2, batch_size=4, seeds=(1000,), eval_episodes=1, episode_length=3,
                 eval_batch=1, diffusion=(*CPU_DIFFUSION_SHARED, "--policy.down_dims=[16,32,64]"))
 # Each row: (low level de-sync, classifier de-sync) of the assembled policy, and its acting options.
 VARIANTS: dict[str, tuple[tuple[bool, bool], tuple[str, ...]]] = {
@@ -143,8 +143,9 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
         composites[low, cls] = out
     success = {v: evaluate(composites[VARIANTS[v][0]], budget, work / f"eval_{v}", VARIANTS[v][1], in_process)
                for v in variants if v in VARIANTS}
-    train_s = {"subgoal": subgoal.wall_s, **{f"lowlevel_desync_{flag(d)}": t.wall_s for d, t in lowlevel.items()},
-               **{f"classifier_desync_{flag(d)}": t.wall_s for d, t in classifier.items()}}
+    parts = {"subgoal": subgoal, **{f"lowlevel_desync_{flag(d)}": t for d, t in lowlevel.items()},
+             **{f"classifier_desync_{flag(d)}": t for d, t in classifier.items()}}
+    train_s = {name: t.wall_s for name, t in parts.items()}
     if BASELINE in variants:
         # the same wall time as VideoGlue's three parts (the de-synchronized ones where they were trained)
         full = subgoal.wall_s + max(lowlevel.items())[1].wall_s + max(classifier.items())[1].wall_s
@@ -157,7 +158,29 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
         train_s["videoglue_full"] = full
         success[BASELINE] = evaluate(baseline.model, budget, work / "eval_diffusion", (), in_process)
         train_s[f"{BASELINE}_steps"] = baseline.steps
-    return {"success": success, "train_wall_s": {k: round(v, 1) for k, v in train_s.items()}}
+    return {"success": success, "train_wall_s": {k: round(v, 1) for k, v in train_s.items()},
+            "train_steps": {name: t.steps for name, t in parts.items()}}
+
+
+def link_parts(work: Path, lowlevel_from: Path | None, classifier_from: Path | None) -> list[str]:
+    """Use the low levels of an `oracle_subgoals.py` run and the classifiers of a `classifier_ranking.py` run
+    (their `train_desync` / `train_sync` folders, trained on the same demos with the same config and seed) as this
+    seed's parts instead of training them again. Returns what was linked."""
+    linked = []
+    for source, part in ((lowlevel_from, "lowlevel"), (classifier_from, "classifier")):
+        if source is None:
+            continue
+        for variant, desync in (("desync", True), ("sync", False)):
+            for suffix in ("", ".time.json", ".log"):
+                target = work / f"{part}_desync_{flag(desync)}{suffix}"
+                origin = (source / f"train_{variant}{suffix}").resolve()
+                if not origin.exists():
+                    raise FileNotFoundError(f"--{part}-from: {origin} is missing; run that benchmark first")
+                if not target.exists():
+                    work.mkdir(parents=True, exist_ok=True)
+                    target.symlink_to(origin, target_is_directory=origin.is_dir())
+            linked.append(f"{part}_desync_{flag(desync)} <- {source / f'train_{variant}'}")
+    return linked
 
 
 def summarize(per_seed: dict[int, dict[str, Any]], variants: Sequence[str]) -> dict[str, Any]:
@@ -173,7 +196,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--budget", choices=sorted(BUDGETS), default="cpu")
     parser.add_argument("--smoke", action="store_true", help="every row once: 2 training steps, 1 episode of 3 env "
-                        "steps per task, LeRobot's scripts run in this process")
+                        "steps of door-open-v3, LeRobot's scripts run in this process")
     parser.add_argument("--variants", help=f"comma list of rows (default: all of {','.join(ROWS)})")
     for f in fields(Budget):
         if f.name not in ("config", "device", "diffusion"):
@@ -181,6 +204,10 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--work", type=Path, help="default: outputs/bench/ablation_<budget>")
     parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
     parser.add_argument("--out", type=Path, help="default: benchmarks/results/videoglue_ablation_<budget>.json")
+    parser.add_argument("--lowlevel-from", type=Path, help="for the first seed, reuse the low levels of this "
+                        "oracle_subgoals.py work folder (same demos, config and training seed)")
+    parser.add_argument("--classifier-from", type=Path, help="for the first seed, reuse the classifiers of this "
+                        "classifier_ranking.py work folder")
     args = parser.parse_args(argv)
     budget = SMOKE if args.smoke else BUDGETS[args.budget]
     overrides = {}
@@ -204,6 +231,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     load_start, t0 = os.getloadavg(), time.perf_counter()
     demos = make_demos(args.demos or work, budget.tasks, budget.episodes, budget.image_size, args.smoke)
     per_seed = {}
+    reused = link_parts(work / f"seed_{budget.seeds[0]}", args.lowlevel_from, args.classifier_from)
     for seed in budget.seeds:
         per_seed[seed] = run_seed(demos, budget, seed, work / f"seed_{seed}", variants, args.smoke)
         print(f"seed {seed}: {json.dumps(per_seed[seed])}", flush=True)
@@ -216,7 +244,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
                 [("row", "row", 22), ("mean", "mean", 7), ("std", "std", 5), ("min", "min", 5), ("max", "max", 5),
                  ("per seed", "seeds", 14)], rows)
     result = {"budget": name, "budget_config": asdict(budget), "overrides": overrides,
-              "full_budget": asdict(BUDGETS[args.budget]), "variants": variants, "per_seed": per_seed,
+              "full_budget": asdict(BUDGETS[args.budget]), "variants": variants, "reused_parts": reused, "per_seed": per_seed,
               "table": table, "total_wall_s": round(time.perf_counter() - t0, 1)}
     write_result(out, result, load_start)
     print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "

@@ -45,14 +45,18 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
         assert all(0 < e[0]["steps"] <= 25 for e in episodes.values())
 
 
-def test_videoglue_ablation_smoke_fills_every_row(demos_folder, tmp_path):
+def test_videoglue_ablation_smoke_fills_its_rows(demos_folder, tmp_path):
+    # the rows that share the full combination, and the baseline (each row costs a lerobot-eval)
+    rows = ["videoglue", "no_filtering", "K=16", "lerobot_diffusion"]
     out = tmp_path / "ablation.json"
-    videoglue_ablation.main(["--smoke", "--demos", str(demos_folder), "--work", str(tmp_path), "--out", str(out)])
+    videoglue_ablation.main(["--smoke", "--variants", ",".join(rows), "--demos", str(demos_folder), "--work",
+                             str(tmp_path), "--out", str(out)])
     result = json.loads(out.read_text())
-    assert set(result["table"]) == set(videoglue_ablation.ROWS)
+    assert list(result["table"]) == rows
     (seed,) = result["per_seed"].values()
-    assert all(set(s) == set(TASKS.split(",")) for s in seed["success"].values())
+    assert all(set(s) == set(videoglue_ablation.SMOKE.tasks) for s in seed["success"].values())
     assert seed["train_wall_s"]["lerobot_diffusion_steps"] == 2
+    assert set(seed["train_steps"]) == {"subgoal", "lowlevel_desync_true", "classifier_desync_true"}
 
 
 def test_ranking_metrics_count_strict_wins_and_pairwise_order():
@@ -98,3 +102,17 @@ def test_part_options_take_only_that_parts_fields_of_the_tiny_config():
     assert "--policy.video_frames=6" in part_options("videoglue_subgoal", "videoglue_unipi_tiny")
     with pytest.raises(ValueError, match="policy_type"):
         part_options("videoglue")
+
+
+def test_ablation_links_the_other_benchmarks_parts_or_names_the_missing_one(tmp_path):
+    oracle = tmp_path / "oracle"
+    for variant in ("desync", "sync"):
+        (oracle / f"train_{variant}").mkdir(parents=True)
+        (oracle / f"train_{variant}.time.json").write_text('{"wall_s": 1.0}')
+        (oracle / f"train_{variant}.log").write_text("")
+    linked = videoglue_ablation.link_parts(tmp_path / "seed", oracle, None)
+    assert len(linked) == 2
+    assert (tmp_path / "seed" / "lowlevel_desync_false").resolve() == (oracle / "train_sync").resolve()
+    assert (tmp_path / "seed" / "lowlevel_desync_true.time.json").read_text() == '{"wall_s": 1.0}'
+    with pytest.raises(FileNotFoundError, match="classifier-from"):
+        videoglue_ablation.link_parts(tmp_path / "seed", None, tmp_path / "nothing")
