@@ -110,7 +110,8 @@ def evaluate(model: Path, budget: Budget, out: Path, options: Sequence[str], in_
                                     "--env.type=metaworld_rgbd", f"--env.camera={CAMERA}",
                                     f"--env.image_size={budget.image_size}", f"--env.task={','.join(budget.tasks)}",
                                     f"--env.episode_length={budget.episode_length}",
-                                    f"--eval.n_episodes={budget.eval_episodes}", f"--eval.batch_size={budget.eval_batch}",
+                                    f"--eval.n_episodes={budget.eval_episodes}",
+                                    f"--eval.batch_size={min(budget.eval_batch, budget.eval_episodes)}",
                                     f"--eval.use_async_envs={flag(not in_process)}", "--seed=0",
                                     f"--output_dir={out}", *options],
                    out.with_name(f"{out.name}.log"), in_process)
@@ -141,8 +142,12 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
             assemble(out, [f"--subgoal_path={subgoal.model}", f"--lowlevel_path={lowlevel[low].model}",
                            f"--classifier_path={classifier[cls].model}", f"--device={budget.device}"], overwrite=True)
         composites[low, cls] = out
-    success = {v: evaluate(composites[VARIANTS[v][0]], budget, work / f"eval_{v}", VARIANTS[v][1], in_process)
-               for v in variants if v in VARIANTS}
+    success, eval_s = {}, {}
+    for v in variants:
+        if v in VARIANTS:
+            start = time.perf_counter()
+            success[v] = evaluate(composites[VARIANTS[v][0]], budget, work / f"eval_{v}", VARIANTS[v][1], in_process)
+            eval_s[v] = round(time.perf_counter() - start, 1)
     parts = {"subgoal": subgoal, **{f"lowlevel_desync_{flag(d)}": t for d, t in lowlevel.items()},
              **{f"classifier_desync_{flag(d)}": t for d, t in classifier.items()}}
     train_s = {name: t.wall_s for name, t in parts.items()}
@@ -156,9 +161,11 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
                          in_process=in_process)
         train_s[BASELINE] = baseline.wall_s
         train_s["videoglue_full"] = full
+        start = time.perf_counter()
         success[BASELINE] = evaluate(baseline.model, budget, work / "eval_diffusion", (), in_process)
+        eval_s[BASELINE] = round(time.perf_counter() - start, 1)
         train_s[f"{BASELINE}_steps"] = baseline.steps
-    return {"success": success, "train_wall_s": {k: round(v, 1) for k, v in train_s.items()},
+    return {"success": success, "train_wall_s": {k: round(v, 1) for k, v in train_s.items()}, "eval_wall_s": eval_s,
             "train_steps": {name: t.steps for name, t in parts.items()}}
 
 
@@ -199,7 +206,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
                         "steps of door-open-v3, LeRobot's scripts run in this process")
     parser.add_argument("--variants", help=f"comma list of rows (default: all of {','.join(ROWS)})")
     for f in fields(Budget):
-        if f.name not in ("config", "device", "diffusion"):
+        if f.name not in ("device", "diffusion"):
             parser.add_argument(f"--{f.name.replace('_', '-')}", help=f"override the budget's {f.name}")
     parser.add_argument("--work", type=Path, help="default: outputs/bench/ablation_<budget>")
     parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
@@ -216,7 +223,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         if value is not None:
             if f.name in ("tasks", "seeds"):
                 value = tuple(value.split(",")) if f.name == "tasks" else tuple(int(s) for s in value.split(","))
-            else:
+            elif f.name != "config":
                 value = int(value)
             overrides[f.name] = value
     budget = replace(budget, **overrides)
