@@ -17,7 +17,7 @@ distractors on held-out Meta-World episodes, trained with and without de-synchro
 Goal (issue 11): top-1 >= 80%, AUC >= 0.95.
 
     PYTHONPATH=. nice -n 10 python benchmarks/classifier_ranking.py [--steps 2000] [--episodes 6] [--held-out 3]
-        [--tasks door-open-v3,...] [--work outputs/bench/classifier] [--smoke]
+        [--tasks door-open-v3,...] [--work outputs/bench/classifier_ranking] [--smoke]
 """
 
 import argparse
@@ -31,26 +31,25 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from benchmarks.common import print_table, write_result
+from benchmarks.common import print_table
 from benchmarks.videoglue_runs import (
     CAMERA,
     Demos,
+    add_part_benchmark_arguments,
+    finish,
     make_demos,
-    part_options,
     set_run_environment,
     to_images,
-    train,
+    train_desync_variants,
 )
 from lerobot_videoglue.augment import hsv_to_rgb, rgb_to_hsv
 from lerobot_videoglue.camera import project
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 
-TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
 DISTRACTORS = ("other_task", "reversed", "far", "colour_shift", "blur", "cutout", "second_gripper")
 HORIZON = (16, 24)  # k of the true subgoal: the classifier's positive range (classifier_goal_range)
 FAR = 40  # steps between the far frame and the pair
 QUERY_STRIDE = 8  # steps between query frames within an episode
-VARIANTS = {"desync": "true", "sync": "false"}  # --policy.desync_classifier_aug
 
 
 def held_out_episodes(tasks: Sequence[str], seeds: Sequence[int], image_size: int) -> dict[str, list[dict]]:
@@ -178,16 +177,8 @@ def ranking_metrics(logits: np.ndarray) -> dict[str, Any]:
 
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tasks", default=",".join(TASKS), help="comma list, >= 3 Meta-World tasks")
-    parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
+    add_part_benchmark_arguments(parser, "classifier_ranking", "classifier", min_tasks=3)
     parser.add_argument("--held-out", type=int, default=3, help="held-out episodes per task (env seeds 0..N-1)")
-    parser.add_argument("--steps", type=int, default=2000, help="classifier training steps")
-    parser.add_argument("--batch-size", type=int, default=16)
-    parser.add_argument("--image-size", type=int, default=64)
-    parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--work", type=Path, default=Path("outputs/bench/classifier"))
-    parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/classifier_ranking.json"))
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 held-out episode each, 2 steps, "
                         "LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
@@ -204,11 +195,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     if not queries:
         raise RuntimeError(f"no held-out episode is longer than {HORIZON[1]} steps")
     rows, results = [], {}
-    for name, desync in VARIANTS.items():
-        trained = train(demos, args.work / f"train_{name}",
-                        [*part_options("videoglue_classifier"), f"--policy.desync_classifier_aug={desync}"],
-                        args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
-                        in_process=args.smoke)
+    for name, trained in train_desync_variants(demos, args, "videoglue_classifier", "desync_classifier_aug"):
         metrics = ranking_metrics(score_queries(trained.model, queries))
         results[name] = {**metrics, "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1)}
         rows.append({"variant": name, "top1": f"{100 * metrics['top1']:.1f}%", "auc": f"{metrics['auc']:.3f}",
@@ -224,12 +211,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
               "held_out_seeds": list(range(args.held_out)), "queries": len(queries),
               "far_future_queries": sum(q["far"] == "future" for q in queries), "horizon": HORIZON,
               "distractors": DISTRACTORS, "steps": args.steps, "batch_size": args.batch_size, "seed": args.seed,
-              "goal": {"top1": 0.8, "auc": 0.95}, "variants": results,
-              "total_wall_s": round(time.perf_counter() - t0, 1)}
-    write_result(args.out, result, load_start)
-    print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
-          f"{result['total_wall_s'] / 60:.1f} min; {args.out}")
-    return result
+              "goal": {"top1": 0.8, "auc": 0.95}, "variants": results}
+    return finish(args.out, result, load_start, t0)
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ level's quality from the generator's.
    temporal ensembling, EMA weights) until the task is solved or `--max-steps` pass.
 
     PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
-        [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle] [--smoke]
+        [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
 """
 
 import argparse
@@ -26,21 +26,21 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from benchmarks.common import print_table, write_result
+from benchmarks.common import print_table
 from benchmarks.videoglue_runs import (
     CAMERA,
+    add_part_benchmark_arguments,
+    finish,
     make_demos,
-    part_options,
     set_run_environment,
     spread,
     to_images,
-    train,
+    train_desync_variants,
 )
 
-TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
-VARIANTS = {"desync": "true", "sync": "false"}  # --policy.desync_policy_aug
+VARIANTS = ("desync", "sync")  # --policy.desync_policy_aug true / false
 
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
@@ -90,17 +90,9 @@ def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size
 
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tasks", default=",".join(TASKS), help="comma list, >= 5 Meta-World tasks")
-    parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
+    add_part_benchmark_arguments(parser, "oracle_subgoals", "low-level", min_tasks=5)
     parser.add_argument("--seeds", type=int, default=5, help="evaluation env seeds per task (0..N-1)")
     parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
-    parser.add_argument("--steps", type=int, default=2000, help="low-level training steps")
-    parser.add_argument("--batch-size", type=int, default=16)
-    parser.add_argument("--image-size", type=int, default=64)
-    parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--work", type=Path, default=Path("outputs/bench/oracle"))
-    parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/oracle_subgoals.json"))
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
@@ -114,11 +106,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)
     seeds = list(range(args.seeds))
     results: dict[str, Any] = {}
-    for name, desync in VARIANTS.items():
-        trained = train(demos, args.work / f"train_{name}",
-                        [*part_options("videoglue_lowlevel"), f"--policy.desync_policy_aug={desync}"],
-                        args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
-                        in_process=args.smoke)
+    for name, trained in train_desync_variants(demos, args, "videoglue_lowlevel", "desync_policy_aug"):
         start = time.perf_counter()
         episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name)
         per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}
@@ -135,12 +123,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     result = {"smoke": args.smoke, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
               "train_episodes_per_task": args.episodes, "eval_seeds": seeds, "max_steps": args.max_steps,
               "horizon": HORIZON, "subgoal_interval": SUBGOAL_INTERVAL, "steps": args.steps,
-              "batch_size": args.batch_size, "seed": args.seed, "variants": results,
-              "total_wall_s": round(time.perf_counter() - t0, 1)}
-    write_result(args.out, result, load_start)
-    print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
-          f"{result['total_wall_s'] / 60:.1f} min; {args.out}")
-    return result
+              "batch_size": args.batch_size, "seed": args.seed, "variants": results}
+    return finish(args.out, result, load_start, t0)
 
 
 if __name__ == "__main__":

@@ -36,10 +36,12 @@ from typing import Any
 
 import numpy as np
 
-from benchmarks.common import print_table, write_result
+from benchmarks.common import print_table
 from benchmarks.videoglue_runs import (
     CAMERA,
+    TASKS,
     Demos,
+    finish,
     make_demos,
     part_options,
     run_script,
@@ -77,8 +79,7 @@ CPU_DIFFUSION = (*CPU_DIFFUSION_SHARED, "--policy.down_dims=[128,256,512]")
 BUDGETS = {
     "cpu": Budget("videoglue_susie_tiny", "cpu", ("door-open-v3", "button-press-v3"), 6, 64, 1000, 16,
                   (1000, 1001, 1002), 10, 300, 5, CPU_DIFFUSION),
-    "gpu": Budget("videoglue_susie", "cuda", ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3",
-                                              "window-open-v3"), 25, 128, 20000, 32, (1000, 1001, 1002), 25, 500, 25,
+    "gpu": Budget("videoglue_susie", "cuda", TASKS, 25, 128, 20000, 32, (1000, 1001, 1002), 25, 500, 25,
                   ("--policy.pretrained_backbone_weights=null", "--policy.use_group_norm=true",
                    "--policy.crop_shape=[112,112]", "--policy.num_inference_steps=20")),
 }
@@ -250,13 +251,10 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
                 f"over {len(budget.tasks)} tasks x {budget.eval_episodes} episodes, {len(budget.seeds)} training seeds",
                 [("row", "row", 22), ("mean", "mean", 7), ("std", "std", 5), ("min", "min", 5), ("max", "max", 5),
                  ("per seed", "seeds", 14)], rows)
-    result = {"budget": name, "budget_config": asdict(budget), "overrides": overrides,
+    result = {"budget": name, "demos": str(demos.root), "budget_config": asdict(budget), "overrides": overrides,
               "full_budget": asdict(BUDGETS[args.budget]), "variants": variants, "reused_parts": reused, "per_seed": per_seed,
-              "table": table, "total_wall_s": round(time.perf_counter() - t0, 1)}
-    write_result(out, result, load_start)
-    print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
-          f"{result['total_wall_s'] / 60:.1f} min; {out}")
-    return result
+              "table": table}
+    return finish(out, result, load_start, t0)
 
 
 if __name__ == "__main__":

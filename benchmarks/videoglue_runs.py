@@ -7,13 +7,14 @@ Every run goes through LeRobot's own scripts (`videoglue-metaworld-demos`, `lero
 their `main()` called in this process (the same argument parsing, without a new interpreter's start-up).
 """
 
+import argparse
 import importlib
 import json
 import os
 import shutil
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from unittest import mock
@@ -21,12 +22,13 @@ from unittest import mock
 import numpy as np
 import torch
 
-from benchmarks.common import run
+from benchmarks.common import run, write_result
 from lerobot_videoglue.envs.keys import camera_keys
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 CAMERA = "corner2"
+TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
 DEMO_SEED = 100  # demos from env seeds 100, 101, ...: evaluations use seeds 0.. (unseen initial states)
 # Fields of configs/policy/videoglue_*.json that every part takes; each part's own start with its name (or are named).
 SHARED_FIELDS = ("push_to_hub", "mode", "text_encoder", "goal_offset_stride", "warmup_steps")
@@ -44,6 +46,20 @@ def set_run_environment() -> None:
     os.environ.setdefault("SVT_LOG", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), os.environ.get("PYTHONPATH")]))
+
+
+def add_part_benchmark_arguments(parser: argparse.ArgumentParser, name: str, trained: str, min_tasks: int) -> None:
+    """The flags of the benchmarks that train one part twice (`classifier_ranking`, `oracle_subgoals`): tasks,
+    demos, training steps / batch / seed, work, demos and result paths, smoke. `name` names the default folders."""
+    parser.add_argument("--tasks", default=",".join(TASKS), help=f"comma list, >= {min_tasks} Meta-World tasks")
+    parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
+    parser.add_argument("--steps", type=int, default=2000, help=f"{trained} training steps")
+    parser.add_argument("--batch-size", type=int, default=16)
+    parser.add_argument("--image-size", type=int, default=64)
+    parser.add_argument("--seed", type=int, default=1000, help="training seed")
+    parser.add_argument("--work", type=Path, default=Path(f"outputs/bench/{name}"))
+    parser.add_argument("--demos", type=Path, help="reuse this demos work folder (made by another benchmark)")
+    parser.add_argument("--out", type=Path, default=Path(f"benchmarks/results/{name}.json"))
 
 
 def run_script(script: str, args: Sequence[str], log: Path, in_process: bool = False) -> None:
@@ -151,3 +167,22 @@ def spread(values: Sequence[float]) -> dict[str, float]:
     array = np.asarray(values, dtype=np.float64)
     return {"mean": float(array.mean()), "std": float(array.std(ddof=1)) if len(array) > 1 else 0.0,
             "min": float(array.min()), "max": float(array.max())}
+
+
+def train_desync_variants(demos: Demos, args: argparse.Namespace, policy_type: str,
+                          switch: str) -> Iterator[tuple[str, Trained]]:
+    """The part trained twice from the tiny config with `--policy.<switch>` true ("desync") and false ("sync"),
+    with the flags of `add_part_benchmark_arguments` (in this process and without loader workers with --smoke)."""
+    for name, desync in (("desync", "true"), ("sync", "false")):
+        yield name, train(demos, args.work / f"train_{name}", [*part_options(policy_type), f"--policy.{switch}={desync}"],
+                          args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
+                          in_process=args.smoke)
+
+
+def finish(out: Path, result: dict, load_start: tuple[float, float, float], start: float) -> dict:
+    """Add the run's wall time (since perf_counter `start`) to the result, write it, print the load; return it."""
+    result = {**result, "total_wall_s": round(time.perf_counter() - start, 1)}
+    write_result(out, result, load_start)
+    print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
+          f"{result['total_wall_s'] / 60:.1f} min; {out}")
+    return result
