@@ -196,8 +196,11 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         raise RuntimeError(f"no held-out episode is longer than {HORIZON[1]} steps")
     rows, results = [], {}
     for name, trained in train_desync_variants(demos, args, "videoglue_classifier", "desync_classifier_aug"):
-        metrics = ranking_metrics(score_queries(trained.model, queries))
-        results[name] = {**metrics, "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1)}
+        logits = score_queries(trained.model, queries)
+        metrics = ranking_metrics(logits)
+        results[name] = {**metrics, "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1),
+                         "train_reused": trained.reused,
+                         "logits": np.round(logits, 4).tolist()}
         rows.append({"variant": name, "top1": f"{100 * metrics['top1']:.1f}%", "auc": f"{metrics['auc']:.3f}",
                      **{k: f"{100 * v:.0f}%" for k, v in metrics["true_beats"].items()},
                      "goal": "met" if metrics["top1"] >= 0.8 and metrics["auc"] >= 0.95 else "missed"})

@@ -113,6 +113,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         results[name] = {"success_per_task": per_task, "success_mean": float(np.mean(list(per_task.values()))),
                          "success_over_tasks": spread(list(per_task.values())), "episodes": episodes,
                          "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1),
+                         "train_reused": trained.reused,
                          "eval_wall_s": round(time.perf_counter() - start, 1)}
     rows = [{"task": task, **{name: f"{results[name]['success_per_task'][task]:.0f}%" for name in VARIANTS}}
             for task in tasks]

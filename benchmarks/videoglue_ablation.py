@@ -167,7 +167,8 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
         eval_s[BASELINE] = round(time.perf_counter() - start, 1)
         train_s[f"{BASELINE}_steps"] = baseline.steps
     return {"success": success, "train_wall_s": {k: round(v, 1) for k, v in train_s.items()}, "eval_wall_s": eval_s,
-            "train_steps": {name: t.steps for name, t in parts.items()}}
+            "train_steps": {name: t.steps for name, t in parts.items()},
+            "train_reused": sorted(name for name, t in parts.items() if t.reused)}
 
 
 def link_parts(work: Path, lowlevel_from: Path | None, classifier_from: Path | None) -> list[str]:

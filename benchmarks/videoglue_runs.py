@@ -120,11 +120,13 @@ def part_options(policy_type: str, config: str = "videoglue_susie_tiny") -> list
 
 @dataclass
 class Trained:
-    """A finished lerobot-train run: the checkpoint folder, its steps and the run's wall time (seconds)."""
+    """A finished lerobot-train run: the checkpoint folder, its steps, the run's wall time (seconds) and whether
+    it was an earlier run's checkpoint found in place (its wall time is then that run's)."""
 
     model: Path
     steps: int
     wall_s: float
+    reused: bool
 
 
 def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, batch_size: int, seed: int,
@@ -136,7 +138,8 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
     `save_freq` steps) is the result ("the same time" as another run); `steps` still sets LeRobot's schedule."""
     checkpoint = out / "checkpoints" / "last"
     timing = out.with_name(f"{out.name}.time.json")
-    if not (checkpoint / "pretrained_model" / "model.safetensors").exists() or not timing.exists():
+    reused = (checkpoint / "pretrained_model" / "model.safetensors").exists() and timing.exists()
+    if not reused:
         shutil.rmtree(out, ignore_errors=True)
         out.parent.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
@@ -154,7 +157,7 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
     if not (checkpoint / "training_state" / "training_step.json").exists():
         raise RuntimeError(f"{out} has no checkpoint (stopped after {max_seconds} s before step {save_freq}?)")
     step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
-    return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"])
+    return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"], reused)
 
 
 def to_images(frames: np.ndarray) -> torch.Tensor:
