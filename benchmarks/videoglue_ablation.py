@@ -78,7 +78,7 @@ CPU_DIFFUSION_SHARED = ("--policy.pretrained_backbone_weights=null", "--policy.u
 CPU_DIFFUSION = (*CPU_DIFFUSION_SHARED, "--policy.down_dims=[128,256,512]")
 BUDGETS = {
     "cpu": Budget("videoglue_susie_tiny", "cpu", ("door-open-v3", "button-press-v3"), 6, 64, 1000, 16,
-                  (1000, 1001, 1002), 10, 300, 5, CPU_DIFFUSION),
+                  (1000, 1001, 1002), 10, 200, 5, CPU_DIFFUSION),
     "gpu": Budget("videoglue_susie", "cuda", TASKS, 25, 128, 20000, 32, (1000, 1001, 1002), 25, 500, 25,
                   ("--policy.pretrained_backbone_weights=null", "--policy.use_group_norm=true",
                    "--policy.crop_shape=[112,112]", "--policy.num_inference_steps=20")),
