@@ -45,12 +45,14 @@ def set_run_environment() -> None:
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("SVT_LOG", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
-    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), os.environ.get("PYTHONPATH")]))
+    paths = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    if str(REPO) not in paths:  # lerobot-train / lerobot-eval subprocesses import this checkout's plugin
+        os.environ["PYTHONPATH"] = os.pathsep.join([str(REPO), *paths])
 
 
 def add_part_benchmark_arguments(parser: argparse.ArgumentParser, name: str, trained: str, min_tasks: int) -> None:
     """The flags of the benchmarks that train one part twice (`classifier_ranking`, `oracle_subgoals`): tasks,
-    demos, training steps / batch / seed, work, demos and result paths, smoke. `name` names the default folders."""
+    demos, training steps / batch / seed, work, demos and result paths. `name` names the default folders."""
     parser.add_argument("--tasks", default=",".join(TASKS), help=f"comma list, >= {min_tasks} Meta-World tasks")
     parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
     parser.add_argument("--steps", type=int, default=2000, help=f"{trained} training steps")

@@ -6,6 +6,7 @@ import json
 import numpy as np
 import pytest
 import torch
+from torchvision.transforms.functional import gaussian_blur
 
 from benchmarks import classifier_ranking, oracle_subgoals, videoglue_ablation
 from benchmarks.videoglue_runs import make_demos, part_options, set_run_environment
@@ -77,14 +78,13 @@ def test_ranking_metrics_count_strict_wins_and_pairwise_order():
 def test_distractors_corrupt_the_subgoal_where_they_should():
     red = torch.zeros(3, 16, 16)
     red[0] = 1.0
-    assert torch.allclose(classifier_ranking.colour_shift(red)[1], torch.ones(16, 16), atol=1e-5)  # red -> green
-    flat = torch.full((3, 16, 16), 0.3)
-    assert torch.allclose(classifier_ranking.blur(flat), flat, atol=1e-6)
-    edge = torch.zeros(3, 64, 64)
-    edge[:, :, 32:] = 1.0
-    blurred = classifier_ranking.blur(edge)  # sigma 1.5 px at 64 px
-    assert 0.0 < blurred[0, 0, 31] < 0.5 < blurred[0, 0, 32] < 1.0 and blurred[0, 0, 20] == 0.0
+    green = torch.zeros(3, 16, 16)
+    green[1] = 1.0
+    assert torch.allclose(classifier_ranking.colour_shift(red), green, atol=1e-5)  # a third of a turn
     image = torch.rand(3, 64, 64)
+    # torchvision's Gaussian blur with the same kernel (4 sigma + 1 taps, sigma 1.5 px at 64 px) away from the border
+    reference = gaussian_blur(image, kernel_size=7, sigma=1.5)
+    assert torch.allclose(classifier_ranking.blur(image)[:, 4:-4, 4:-4], reference[:, 4:-4, 4:-4], atol=1e-5)
     cut = classifier_ranking.cutout(image, np.array([10.0, 20.0]))  # (u, v): column 10, row 20
     changed = (cut != image).any(dim=0).nonzero()
     assert (cut[:, 12:28, 2:18] == 0.5).all() and changed[:, 0].min() >= 12 and changed[:, 1].max() < 18
