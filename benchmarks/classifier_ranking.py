@@ -137,7 +137,8 @@ def build_queries(episodes: dict[str, list[dict]], rng: np.random.Generator) -> 
                 far_future = t + k + FAR < length
                 far = frames[t + k + FAR] if far_future else frames[max(0, t - FAR)]
                 gripper = episode["gripper"][t + k]
-                goals = [g, other_goal, s, far, colour_shift(g), blur(g), cutout(g, gripper), second_gripper(g, gripper)]
+                goals = [g, other_goal, s, far, colour_shift(g), blur(g), cutout(g, gripper),
+                         second_gripper(g, gripper)]
                 obs = [s, s, g, s, s, s, s, s]
                 queries.append({"obs": torch.stack(obs), "goal": torch.stack(goals), "text": episode["text"],
                                 "task": task, "far": "future" if far_future else "past"})

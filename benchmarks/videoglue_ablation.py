@@ -83,8 +83,9 @@ BUDGETS = {
                   ("--policy.pretrained_backbone_weights=null", "--policy.use_group_norm=true",
                    "--policy.crop_shape=[112,112]", "--policy.num_inference_steps=20")),
 }
-SMOKE = replace(BUDGETS["cpu"], tasks=("door-open-v3",), episodes=1, steps=2, batch_size=4, seeds=(1000,), eval_episodes=1, episode_length=3,
-                eval_batch=1, diffusion=(*CPU_DIFFUSION_SHARED, "--policy.down_dims=[16,32,64]"))
+SMOKE = replace(BUDGETS["cpu"], tasks=("door-open-v3",), episodes=1, steps=2, batch_size=4, seeds=(1000,),
+                eval_episodes=1, episode_length=3, eval_batch=1,
+                diffusion=(*CPU_DIFFUSION_SHARED, "--policy.down_dims=[16,32,64]"))
 # Each row: (low level de-sync, classifier de-sync) of the assembled policy, and its acting options.
 VARIANTS: dict[str, tuple[tuple[bool, bool], tuple[str, ...]]] = {
     "videoglue": ((True, True), ("--policy.num_candidates=8",)),
@@ -253,8 +254,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
                 [("row", "row", 22), ("mean", "mean", 7), ("std", "std", 5), ("min", "min", 5), ("max", "max", 5),
                  ("per seed", "seeds", 14)], rows)
     result = {"budget": name, "demos": str(demos.root), "budget_config": asdict(budget), "overrides": overrides,
-              "full_budget": asdict(BUDGETS[args.budget]), "variants": variants, "reused_parts": reused, "per_seed": per_seed,
-              "table": table}
+              "full_budget": asdict(BUDGETS[args.budget]), "variants": variants, "reused_parts": reused,
+              "per_seed": per_seed, "table": table}
     return finish(out, result, load_start, t0)
 
 

@@ -179,7 +179,8 @@ def train_desync_variants(demos: Demos, args: argparse.Namespace, policy_type: s
     """The part trained twice from the tiny config with `--policy.<switch>` true ("desync") and false ("sync"),
     with the flags of `add_part_benchmark_arguments` (in this process and without loader workers with --smoke)."""
     for name, desync in (("desync", "true"), ("sync", "false")):
-        yield name, train(demos, args.work / f"train_{name}", [*part_options(policy_type), f"--policy.{switch}={desync}"],
+        options = [*part_options(policy_type), f"--policy.{switch}={desync}"]
+        yield name, train(demos, args.work / f"train_{name}", options,
                           args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
                           in_process=args.smoke)
 
