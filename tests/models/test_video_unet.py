@@ -131,7 +131,7 @@ def test_gradient_checkpointing_gives_the_same_gradients() -> None:
 
 
 def test_forward_and_backward_under_bf16_autocast_on_cpu() -> None:
-    model = VideoUNet(VideoUNetConfig.tiny(num_frames=2))
+    model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()  # no random condition dropout between the two
     randomize_weights(model)
     with torch.no_grad():
         reference = model(**_inputs(2, 2, size=8))
