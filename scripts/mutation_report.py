@@ -131,8 +131,15 @@ def main(argv: list[str] | None = None) -> int:
         # A fresh copy: mutmut does not notice that a file joined `only_mutate` after an earlier run.
         shutil.rmtree(ROOT / "mutants", ignore_errors=True)
         names = [path.removesuffix(".py").replace("/", ".") + ".*" for path in paths] if args.files else []
-        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children), *names],
-                       cwd=ROOT, check=False, stdout=subprocess.DEVNULL)
+        log = ROOT / "mutants" / "mutmut_run.log"
+        log.parent.mkdir(exist_ok=True)
+        with log.open("w") as out:
+            subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children), *names],
+                           cwd=ROOT, check=False, stdout=out, stderr=subprocess.STDOUT)
+        text = log.read_text(errors="replace")
+        if "Failed to run clean test" in text or "failed to collect stats" in text:
+            tail = "\n".join(text.replace("\r", "\n").splitlines()[-25:])
+            raise SystemExit(f"mutmut could not run the unmutated tests (a test fails or is flaky); see {log}:\n{tail}")
     reports = report(paths)
     print(f"{'file':<48} {'mutants':>7} {'killed':>7} {'equiv.':>7} {'other':>6} {'unexpl.':>7} {'kill %':>7}")
     for r in reports:
