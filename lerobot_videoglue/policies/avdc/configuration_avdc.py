@@ -24,6 +24,7 @@ from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
 from lerobot_videoglue.policies import delta_timestamps
+from lerobot_videoglue.policies.normalization import identity_normalization
 
 log = logging.getLogger(__name__)
 delta_timestamps.install()  # AVDCConfig.delta_timestamps decides which frames of which keys are decoded
@@ -139,13 +140,7 @@ class AVDCConfig(PreTrainedConfig):
     id_encoder_width: int = 64
     id_hidden_dim: int = 256
 
-    normalization_mapping: dict[str, NormalizationMode] = field(
-        default_factory=lambda: {
-            "VISUAL": NormalizationMode.IDENTITY,
-            "STATE": NormalizationMode.IDENTITY,
-            "ACTION": NormalizationMode.IDENTITY,
-        }
-    )
+    normalization_mapping: dict[str, NormalizationMode] = field(default_factory=identity_normalization)
 
     def __post_init__(self) -> None:
         super().__post_init__()

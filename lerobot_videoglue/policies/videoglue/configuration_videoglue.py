@@ -50,6 +50,7 @@ from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig,
 from lerobot_videoglue.models.text import TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
+from lerobot_videoglue.policies.normalization import identity_normalization
 
 Mode = Literal["susie", "unipi"]
 MODES: tuple[Mode, ...] = get_args(Mode)
@@ -208,13 +209,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     grad_clip_norm: float = 10.0
     training_metrics: dict[str, float] = field(default_factory=dict)
 
-    normalization_mapping: dict[str, NormalizationMode] = field(
-        default_factory=lambda: {
-            "VISUAL": NormalizationMode.IDENTITY,
-            "STATE": NormalizationMode.IDENTITY,
-            "ACTION": NormalizationMode.IDENTITY,
-        }
-    )
+    normalization_mapping: dict[str, NormalizationMode] = field(default_factory=identity_normalization)
 
     def __post_init__(self) -> None:
         super().__post_init__()
