@@ -36,6 +36,7 @@ from benchmarks.videoglue_runs import (
     CAMERA,
     Demos,
     add_part_benchmark_arguments,
+    benchmark_tasks,
     finish,
     make_demos,
     set_run_environment,
@@ -183,11 +184,9 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 held-out episode each, 2 steps, "
                         "LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
-    tasks = args.tasks.split(",")
+    tasks = benchmark_tasks(parser, args, min_tasks=3)
     if args.smoke:
-        tasks, args.episodes, args.held_out, args.steps, args.batch_size = tasks[:2], 1, 1, 2, 4
-    elif len(tasks) < 3:
-        parser.error("--tasks: the benchmark needs >= 3 tasks")
+        args.episodes, args.held_out, args.steps, args.batch_size = 1, 1, 2, 4
     set_run_environment()
     load_start, t0 = os.getloadavg(), time.perf_counter()
     demos: Demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)

@@ -30,6 +30,7 @@ from benchmarks.common import print_table
 from benchmarks.videoglue_runs import (
     CAMERA,
     add_part_benchmark_arguments,
+    benchmark_tasks,
     finish,
     make_demos,
     set_run_environment,
@@ -96,11 +97,9 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
-    tasks = args.tasks.split(",")
+    tasks = benchmark_tasks(parser, args, min_tasks=5)
     if args.smoke:
-        tasks, args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = tasks[:2], 1, 1, 2, 4, 25
-    elif len(tasks) < 5:
-        parser.error("--tasks: the benchmark needs >= 5 tasks")
+        args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = 1, 1, 2, 4, 25
     set_run_environment()
     load_start, t0 = os.getloadavg(), time.perf_counter()
     demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)

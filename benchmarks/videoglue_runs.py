@@ -64,6 +64,16 @@ def add_part_benchmark_arguments(parser: argparse.ArgumentParser, name: str, tra
     parser.add_argument("--out", type=Path, default=Path(f"benchmarks/results/{name}.json"))
 
 
+def benchmark_tasks(parser: argparse.ArgumentParser, args: argparse.Namespace, min_tasks: int) -> list[str]:
+    """The --tasks list: its first two with --smoke, else at least `min_tasks` of them (a parser error if fewer)."""
+    tasks = args.tasks.split(",")
+    if args.smoke:
+        return tasks[:2]
+    if len(tasks) < min_tasks:
+        parser.error(f"--tasks: the benchmark needs >= {min_tasks} tasks")
+    return tasks
+
+
 def run_script(script: str, args: Sequence[str], log: Path, in_process: bool = False) -> None:
     """Run one of SCRIPT_MODULES' console scripts: a subprocess writing `log`, or its `main()` in this process
     (output to this process's stdout; `log` then holds the command line)."""
