@@ -115,13 +115,18 @@ def skew(v: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
+def _one_minus_cos_over_square(theta: float) -> float:
+    """(1 - cos theta) / theta^2 without the cancellation of 1 - cos theta at small angles (theta > 0 radians)."""
+    return 0.5 * (np.sin(0.5 * theta) / (0.5 * theta)) ** 2
+
+
 def so3_exp(w: np.ndarray) -> np.ndarray:
     """Rotation vector (3,) radians -> rotation matrix (3, 3) (Rodrigues)."""
     theta = float(np.sqrt(w @ w))
     k = skew(w)
     if theta < 1e-8:
         return np.eye(3) + k + 0.5 * k @ k
-    return np.eye(3) + np.sin(theta) / theta * k + (1 - np.cos(theta)) / theta**2 * k @ k
+    return np.eye(3) + np.sin(theta) / theta * k + _one_minus_cos_over_square(theta) * k @ k
 
 
 def so3_log(rotation: np.ndarray) -> np.ndarray:
@@ -143,7 +148,7 @@ def so3_left_jacobian(w: np.ndarray) -> np.ndarray:
     k = skew(w)
     if theta < 1e-6:
         return np.eye(3) + 0.5 * k + k @ k / 6.0
-    return np.eye(3) + (1 - np.cos(theta)) / theta**2 * k + (theta - np.sin(theta)) / theta**3 * k @ k
+    return np.eye(3) + _one_minus_cos_over_square(theta) * k + (theta - np.sin(theta)) / theta**3 * k @ k
 
 
 def _check_inputs(points: np.ndarray, pixels: np.ndarray, proj: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -164,7 +169,7 @@ def _check_inputs(points: np.ndarray, pixels: np.ndarray, proj: np.ndarray) -> t
 
 def _check_spread(points: np.ndarray) -> None:
     spread = np.linalg.svd(points - points.mean(0), compute_uv=False)
-    if spread[1] < 1e-6 * max(1.0, spread[0]) or spread[0] < 1e-6:
+    if spread[1] < 1e-6 * max(1.0, spread[0]):  # coincident points too: spread[1] <= spread[0]
         raise ValueError(
             f"degenerate point set: the {len(points)} points are (nearly) coincident or collinear "
             f"(spread {spread.round(7).tolist()} m); a rigid motion is not determined"
@@ -236,7 +241,8 @@ def similarity_inliers(
     src: np.ndarray, dst: np.ndarray, iterations: int, threshold: float, rng: np.random.Generator
 ) -> np.ndarray:
     """The reference's inliers: the correspondences (N,) bool within `threshold` pixels of the 2-D similarity
-    (rotation, scale, translation) that the most agree with, among `iterations` fitted to random pairs."""
+    (rotation, scale, translation) that the most agree with, among `iterations` fitted to random pairs (a pair
+    of coincident pixels proposes no motion)."""
     n = len(src)
     first = rng.integers(0, n, size=iterations)
     second = (first + rng.integers(1, n, size=iterations)) % n  # a different point

@@ -2,6 +2,7 @@
 differences, the Levenberg-Marquardt MAP fit against scipy's least_squares on the same objective, and every input
 check at its boundary with its full message."""
 
+import math
 import re
 
 import numpy as np
@@ -188,3 +189,88 @@ def test_parameters_about_a_centre_and_world_motion_convert_both_ways():
     other = points.mean(0)
     x_other = rigid._world_to_params(rotation, translation, other)
     np.testing.assert_allclose((points - other) @ so3_exp(x_other[:3]).T + other + x_other[3:], moved, atol=1e-12)
+
+
+def power_series(w: np.ndarray, shift: int) -> np.ndarray:
+    """sum_n skew(w)^n / (n + shift)!: exp(w) for shift 0, J_l(w) for shift 1 (converges fast for |w| < 1)."""
+    k, term, total = rigid.skew(w), np.eye(3), np.zeros((3, 3))
+    for n in range(30):
+        total, term = total + term / math.factorial(n + shift), term @ k
+    return total
+
+
+def second_order_part(matrix: np.ndarray) -> np.ndarray:
+    """The off-diagonal symmetric part: for exp(w) and J_l(w) it holds the skew(w)^2 terms alone."""
+    sym = (matrix + matrix.T) / 2
+    return sym - np.diag(np.diag(sym))
+
+
+@pytest.mark.parametrize("theta", [1e-9, 1e-8, 2e-8, 5e-7, 1e-6, 2e-6, 1e-5, 1e-3])
+def test_exp_and_left_jacobian_match_their_power_series_near_and_across_the_small_angle_switch(theta):
+    w = np.array([0.6, -0.3, 0.74]) * theta / np.linalg.norm([0.6, -0.3, 0.74])
+    for ours, shift, rtol in [(so3_exp(w), 0, 1e-9), (so3_left_jacobian(w), 1, 1e-3)]:
+        reference = power_series(w, shift)
+        np.testing.assert_allclose(ours, reference, atol=2.3e-16, rtol=0)
+        # the theta^2 terms, far below the identity's rounding, relative to their own size (J_l's general form
+        # computes theta - sin(theta), which keeps about 4 digits of it at theta = 1e-6)
+        np.testing.assert_allclose(second_order_part(ours), second_order_part(reference), rtol=rtol, atol=0)
+
+
+def test_solver_presets_are_looked_up_by_name_and_unknown_names_are_listed():
+    for name, options in rigid.SOLVER_PRESETS.items():
+        assert rigid.solver_options(name) is options
+    with pytest.raises(ValueError, match=r"^unknown solver preset 'bfgs'; valid: prior, reference, pnp, pnp-prior$"):
+        rigid.solver_options("bfgs")
+
+
+def rectangle(half_length: float, half_width: float) -> np.ndarray:
+    """Four corners of a rectangle 1 m ahead: the spread (singular values) is (2 x half_length, 2 x half_width)."""
+    return np.array([[1.0, 1.0, 0.0], [1.0, -1.0, 0.0], [-1.0, 1.0, 0.0], [-1.0, -1.0, 0.0]]) * [
+        half_length, half_width, 0.0] + [0.0, 0.0, 1.0]
+
+
+@pytest.mark.parametrize(("half_length", "half_width", "accepted"), [
+    (0.25, 5e-7, True),  # width 1e-6 m of a 0.5 m set: exactly at the tolerance, accepted
+    (0.5, 7.5e-7, True),  # 1.5e-6 of 1 m: the tolerance is 1e-6 m up to 1 m
+    (5.0, 2.5e-6, False),  # 5e-6 of 10 m: above 1 m the tolerance grows with the length (1e-5 here)
+    (2e3, 1e-3, False),  # 2 mm across 4 km: collinear at that scale
+])
+def test_spread_tolerance_is_absolute_below_one_metre_and_relative_above(half_length, half_width, accepted):
+    points = rectangle(half_length, half_width)
+    width = np.linalg.svd(points - points.mean(0), compute_uv=False)[1]
+    assert width == (1e-6 if half_width == 5e-7 else pytest.approx(2 * half_width, rel=1e-12))
+    if accepted:
+        rigid._check_spread(points)
+    else:
+        with pytest.raises(ValueError, match="^degenerate point set: the 4 points"):
+            rigid._check_spread(points)
+
+
+def test_degenerate_spread_is_reported_to_seven_decimals():
+    points = rectangle(0.123456789 / 2, 0.0)
+    message = ("degenerate point set: the 4 points are (nearly) coincident or collinear "
+               "(spread [0.1234568, 0.0, 0.0] m); a rigid motion is not determined")
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
+        rigid._check_spread(points)
+
+
+def test_residual_norms_are_pixel_distances_under_the_motion_about_the_centre():
+    points, _ = scene(30, seed=6)
+    x = np.r_[0.3, -0.2, 0.25, 0.2, -0.1, 0.05]  # a large translation along x: its entries are not the rotation's
+    center = points.mean(0)
+    pixels = np.random.default_rng(2).uniform(0, 64, size=(30, 2))
+    moved = (points - center) @ Rotation.from_rotvec(x[:3]).as_matrix().T + center + x[3:]
+    np.testing.assert_allclose(rigid._residual_norms(points, pixels, PROJ, center, x),
+                               np.hypot(*(project(moved) - pixels).T), rtol=1e-12)
+
+
+def test_robust_sigma_is_the_pixel_noise_and_a_minority_of_outliers_barely_moves_it():
+    points, _ = scene(2000, seed=7)
+    x = np.r_[0.1, 0.2, -0.1, 0.2, 0.0, 0.0]
+    center = points.mean(0)
+    moved = (points - center) @ Rotation.from_rotvec(x[:3]).as_matrix().T + center + x[3:]
+    rng = np.random.default_rng(3)
+    pixels = project(moved) + rng.normal(0.0, 0.3, size=(2000, 2))
+    assert rigid._robust_sigma(points, pixels, PROJ, center, x) == pytest.approx(0.3, rel=0.05)
+    pixels[:200] += 20.0  # 10 % gross outliers: the median absolute deviation grows by about 13 %
+    assert rigid._robust_sigma(points, pixels, PROJ, center, x) == pytest.approx(0.3 * 1.13, rel=0.05)
