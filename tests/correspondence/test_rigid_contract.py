@@ -274,3 +274,92 @@ def test_robust_sigma_is_the_pixel_noise_and_a_minority_of_outliers_barely_moves
     assert rigid._robust_sigma(points, pixels, PROJ, center, x) == pytest.approx(0.3, rel=0.05)
     pixels[:200] += 20.0  # 10 % gross outliers: the median absolute deviation grows by about 13 %
     assert rigid._robust_sigma(points, pixels, PROJ, center, x) == pytest.approx(0.3 * 1.13, rel=0.05)
+
+
+def exact_scene() -> np.ndarray:
+    """16 points on a 1/64 m grid 1 m ahead: with PROJ's integer entries every projection, the centroid and the
+    zero-motion prediction are exact in float64, so the zero motion fits their projections with cost exactly 0."""
+    grid = np.array([[i, j, k] for i in (-2, -1, 1, 2) for j in (-1, 1) for k in (0, 1)], dtype=np.float64)
+    return grid / 64 + [0.0, 0.0, 1.0]
+
+
+def test_levenberg_marquardt_gives_up_when_no_step_lowers_the_cost_once_damping_passes_1e12(monkeypatch):
+    points = exact_scene()
+    evaluations = []
+    monkeypatch.setattr(rigid, "so3_exp", lambda w: evaluations.append(w) or so3_exp(w))
+    x = rigid._levenberg_marquardt(points, project(points), PROJ, points.mean(0), 1.0, np.zeros(6), np.zeros(6), 30)
+    np.testing.assert_array_equal(x, np.zeros(6))
+    assert len(evaluations) == 1 + 20  # the start, then one try per damping 1e-6, 1e-5, ..., 1e13 (x 10 each)
+
+
+def noisy_problem(noise_px: float = 0.5) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Points (40, 3), pixels, centre and the true motion x of a 0.4 rad, 2 cm motion seen with pixel noise."""
+    points, _ = scene()
+    x_true = np.r_[0.3, -0.2, 0.1, 0.02, 0.01, -0.01]
+    center = points.mean(0)
+    moved = (points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:]
+    pixels = project(moved) + np.random.default_rng(4).normal(0, noise_px, size=(len(points), 2))
+    return points, pixels, center, x_true
+
+
+def count_iterations(monkeypatch) -> list:
+    """Each Levenberg-Marquardt iteration evaluates the left Jacobian once: the list grows by one per iteration."""
+    iterations = []
+    monkeypatch.setattr(rigid, "so3_left_jacobian", lambda w: iterations.append(w) or so3_left_jacobian(w))
+    return iterations
+
+
+def test_levenberg_marquardt_stops_when_a_step_lowers_the_cost_by_less_than_1e10_of_it(monkeypatch):
+    points, pixels, center, _ = noisy_problem()
+    optimum = least_squares(map_cost_residuals(points, pixels, center, 0.25, np.zeros(6)), np.zeros(6), method="lm",
+                            xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    start = optimum + 3e-8 * np.r_[1.0, -1.0, 1.0, 1.0, 1.0, -1.0]  # a step of 3e-8 (> 1e-8) gains 4e-11 of the cost
+    iterations = count_iterations(monkeypatch)
+    x = rigid._levenberg_marquardt(points, pixels, PROJ, center, 0.25, np.zeros(6), start, 30)
+    assert len(iterations) == 1
+    assert np.abs(x - start).max() > 1e-8 and np.abs(x - optimum).max() < 0.2 * 3e-8  # it took the step
+
+
+def test_levenberg_marquardt_stops_when_its_step_is_below_1e8(monkeypatch):
+    points, x_true = scene()
+    center = points.mean(0)
+    pixels = project((points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:])  # clean: the cost falls to ~0
+    iterations = count_iterations(monkeypatch)
+    x = rigid._levenberg_marquardt(points, pixels, PROJ, center, 1.0, np.zeros(6), x_true + 3e-9, 30)
+    assert len(iterations) == 1
+    np.testing.assert_allclose(x, x_true, atol=1e-13, rtol=0)
+
+
+def test_levenberg_marquardt_converges_quadratically_from_zero_motion_on_clean_data():
+    """Gauss-Newton with the exact Jacobian (damping 1e-6 at the start): the error squares at each iteration."""
+    points, _ = scene()
+    center = points.mean(0)
+    x_true = np.r_[0.3, -0.4, 0.2, 0.2, -0.1, 0.1]  # large enough for every entry of x to matter in the Jacobian
+    pixels = project((points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:])
+    errors = [np.abs(rigid._levenberg_marquardt(points, pixels, PROJ, center, 1.0, np.zeros(6), np.zeros(6), k)
+                     - x_true).max() for k in range(1, 6)]
+    assert errors[1] < 0.02 and errors[2] < 1e-4 and errors[3] < 1e-8 and errors[4] < 1e-14, errors
+
+
+def test_levenberg_marquardt_reaches_the_map_optimum_from_a_start_beyond_it():
+    points, pixels, center, x_true = noisy_problem()
+    precision = np.r_[np.full(3, 0.02**-2), np.full(3, 0.004**-2)]
+    reference = least_squares(map_cost_residuals(points, pixels, center, 0.25, precision), np.zeros(6), method="lm",
+                              xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    ours = rigid._levenberg_marquardt(points, pixels, PROJ, center, 0.25, precision, 1.5 * x_true, 30)
+    np.testing.assert_allclose(ours, reference, atol=1e-7, rtol=0)
+
+
+@pytest.mark.parametrize("x_true", [np.r_[2.5, 0.5, 0.3, 0.0, 0.0, 0.0], np.r_[0.1, 0.1, 0.1, 0.0, 0.0, -0.6]])
+def test_levenberg_marquardt_damps_the_steps_that_overshoot_and_still_converges(monkeypatch, x_true):
+    """A 2.6 rad turn, or a move 0.6 m towards the camera, from zero motion: some Gauss-Newton steps raise the
+    cost, are refused and retried with more damping (more evaluations than iterations), and the fit converges."""
+    points, _ = scene()
+    center = points.mean(0)
+    pixels = project((points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:])
+    iterations = count_iterations(monkeypatch)
+    evaluations = []
+    monkeypatch.setattr(rigid, "so3_exp", lambda w: evaluations.append(w) or so3_exp(w))
+    x = rigid._levenberg_marquardt(points, pixels, PROJ, center, 1.0, np.zeros(6), np.zeros(6), 30)
+    np.testing.assert_allclose(x, x_true, atol=1e-12, rtol=0)
+    assert len(evaluations) > len(iterations) + 2
