@@ -266,9 +266,10 @@ def test_residual_norms_are_pixel_distances_under_the_motion_about_the_centre():
 
 def test_robust_sigma_is_the_pixel_noise_and_a_minority_of_outliers_barely_moves_it():
     points, _ = scene(2000, seed=7)
-    x = np.r_[0.1, 0.2, -0.1, 0.2, 0.0, 0.0]
+    x = np.r_[0.1, 0.2, -0.1, 0.2, 0.0, 0.0]  # translation entries unlike the rotation's
     center = points.mean(0)
     moved = (points - center) @ Rotation.from_rotvec(x[:3]).as_matrix().T + center + x[3:]
+    assert rigid._robust_sigma(points, project(moved), PROJ, center, x) < 1e-12  # the exact motion: no residual
     rng = np.random.default_rng(3)
     pixels = project(moved) + rng.normal(0.0, 0.3, size=(2000, 2))
     assert rigid._robust_sigma(points, pixels, PROJ, center, x) == pytest.approx(0.3, rel=0.05)
@@ -363,3 +364,67 @@ def test_levenberg_marquardt_damps_the_steps_that_overshoot_and_still_converges(
     x = rigid._levenberg_marquardt(points, pixels, PROJ, center, 1.0, np.zeros(6), np.zeros(6), 30)
     np.testing.assert_allclose(x, x_true, atol=1e-12, rtol=0)
     assert len(evaluations) > len(iterations) + 2
+
+
+def test_pnp_accepts_exactly_the_minimum_number_of_points():
+    points, x = scene(MIN_POINTS, seed=5)
+    rotation, translation = rigid._params_to_world(x, points.mean(0))
+    fit = fit_object_motion(points, project(points @ rotation.T + translation), PROJ, solver="pnp", prior=False,
+                            reselect_inliers=False)
+    assert fit.inliers.all()
+    np.testing.assert_allclose(fit.rotation, rotation, atol=1e-6)
+
+
+def test_pnp_without_an_agreeing_subset_is_refused_by_name():
+    points, _ = scene(12, seed=2)
+    pixels = np.random.default_rng(0).uniform(0, 64, size=(12, 2))
+    with pytest.raises(ValueError, match=r"^PnP found no motion that 4 or more of 12 correspondences agree on$"):
+        fit_object_motion(points, pixels, PROJ, solver="pnp")
+
+
+def test_pnp_ransac_draws_as_many_hypotheses_as_it_is_given():
+    """40 % outliers: one SQPnP hypothesis rarely finds the motion, the default 100 always do."""
+    found = {1: 0, 100: 0}
+    for seed in range(5):
+        rng = np.random.default_rng(seed)
+        points, x = scene(40, seed=seed)
+        rotation, translation = rigid._params_to_world(x, points.mean(0))
+        pixels = project(points @ rotation.T + translation)
+        bad = rng.random(40) < 0.4
+        pixels[bad] += rng.uniform(5, 20, (bad.sum(), 2)) * rng.choice([-1, 1], (bad.sum(), 2))
+        for iterations in found:
+            try:
+                fit_object_motion(points, pixels, PROJ, solver="pnp", ransac_iterations=iterations)
+                found[iterations] += 1
+            except ValueError as error:
+                assert str(error).startswith("PnP found no motion")
+    assert found[100] == 5 and found[1] <= 2, found
+
+
+def seed_sensitive_problem() -> tuple[np.ndarray, np.ndarray]:
+    """0.4 px noise against the 0.5 px similarity threshold: which points RANSAC keeps depends on its draws."""
+    points, x = scene(60, seed=8)
+    rotation, translation = rigid._params_to_world(x, points.mean(0))
+    return points, project(points @ rotation.T + translation) + np.random.default_rng(5).normal(0, 0.4, (60, 2))
+
+
+def test_fits_are_reproducible_from_the_seed_and_the_default_seed_is_zero():
+    points, pixels = seed_sensitive_problem()
+    fits = {seed: fit_object_motion(points, pixels, PROJ, rng=seed, options=rigid.SOLVER_PRESETS["reference"])
+            for seed in (0, 3, 4)}
+    assert (fits[3].inliers != fits[4].inliers).any()  # the seed matters here ...
+    again = fit_object_motion(points, pixels, PROJ, rng=3, options=rigid.SOLVER_PRESETS["reference"])
+    np.testing.assert_array_equal(again.inliers, fits[3].inliers)  # ... and the same seed gives the same fit
+    np.testing.assert_array_equal(again.translation, fits[3].translation)
+    default = fit_object_motion(points, pixels, PROJ, options=rigid.SOLVER_PRESETS["reference"])
+    np.testing.assert_array_equal(default.inliers, fits[0].inliers)
+    np.testing.assert_array_equal(default.translation, fits[0].translation)
+
+
+def test_keyword_overrides_replace_the_fields_of_the_options():
+    points, pixels = seed_sensitive_problem()
+    overridden = fit_object_motion(points, pixels, PROJ, options=FitOptions(), prior=False, reselect_inliers=False)
+    explicit = fit_object_motion(points, pixels, PROJ, options=rigid.SOLVER_PRESETS["reference"])
+    default = fit_object_motion(points, pixels, PROJ)
+    np.testing.assert_array_equal(overridden.translation, explicit.translation)
+    assert np.abs(default.translation - explicit.translation).max() > 1e-4
