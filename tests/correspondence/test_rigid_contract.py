@@ -4,7 +4,9 @@ check at its boundary with its full message."""
 
 import math
 import re
+from dataclasses import replace
 
+import cv2
 import numpy as np
 import pytest
 from scipy.optimize import least_squares
@@ -428,3 +430,68 @@ def test_keyword_overrides_replace_the_fields_of_the_options():
     default = fit_object_motion(points, pixels, PROJ)
     np.testing.assert_array_equal(overridden.translation, explicit.translation)
     assert np.abs(default.translation - explicit.translation).max() > 1e-4
+
+
+def test_pnp_inliers_are_opencvs_sqpnp_ransac_at_999_per_mille_confidence():
+    rng = np.random.default_rng(2)  # 0.2 px noise and 20 % outliers: stopping at 99 % confidence keeps one point fewer
+    points = rng.uniform([-0.05, -0.05, 0.95], [0.05, 0.05, 1.05], size=(40, 3))
+    pixels = project(points) + rng.normal(0, 0.2, (40, 2))
+    bad = rng.random(40) < 0.2
+    pixels[bad] += rng.uniform(5, 20, (bad.sum(), 2)) * rng.choice([-1, 1], (bad.sum(), 2))
+    _, _, inliers = rigid._pnp(points, pixels, PROJ, FitOptions(solver="pnp"))
+    found = {}
+    for confidence in (0.99, 0.999):
+        _, _, _, idx = cv2.solvePnPRansac(points, pixels, PROJ[:, :3], None, iterationsCount=100, reprojectionError=0.5,
+                                          confidence=confidence, flags=cv2.SOLVEPNP_SQPNP)
+        found[confidence] = set(idx.ravel().tolist())
+    assert found[0.99] != found[0.999]
+    assert set(np.flatnonzero(inliers).tolist()) == found[0.999]
+
+
+def map_fit(points, pixels, center, noise_var, precision):
+    """scipy's least-squares optimum of the MAP cost from zero motion."""
+    return least_squares(map_cost_residuals(points, pixels, center, noise_var, precision), np.zeros(6), method="lm",
+                         xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+
+
+def documented_fit(points, pixels, options):
+    """`fit_object_motion` as FitOptions documents it, with scipy's optimiser: similarity-RANSAC inliers, a fit at
+    the noise floor, the pixel noise from its residuals (1.4826 x median absolute residual), optionally the inliers
+    of that rigid motion (residual below max(threshold, 3.5 sigma)), then the MAP fit with that noise."""
+    inliers = rigid.similarity_inliers(project(points), pixels, options.ransac_iterations,
+                                       options.ransac_threshold_px, np.random.default_rng(0))
+    precision = rigid._prior_precision(options)
+    floor_var = options.noise_floor_px**2
+    center = points[inliers].mean(0)
+    x = map_fit(points[inliers], pixels[inliers], center, floor_var, precision)
+    rotation, translation = rigid._params_to_world(x, center)
+    residuals = project(points @ rotation.T + translation) - pixels
+    sigma = 1.4826 * np.median(np.abs(residuals))
+    if options.reselect_inliers:
+        inliers = np.hypot(*residuals.T) < max(options.ransac_threshold_px, 3.5 * sigma)
+        center = points[inliers].mean(0)
+    if options.reselect_inliers or options.prior:
+        noise_var = max(sigma**2, floor_var) if options.prior else floor_var
+        x = map_fit(points[inliers], pixels[inliers], center, noise_var, precision)
+        rotation, translation = rigid._params_to_world(x, center)
+    return rotation, translation, inliers
+
+
+@pytest.mark.parametrize(("noise_px", "overrides"), [
+    (0.3, {}),  # the default: reselection and the prior weighed by the measured noise
+    (0.3, {"reselect_inliers": False}),  # the prior alone
+    (0.0, {"noise_floor_px": 0.3}),  # clean data: the prior weighed by the noise floor
+])
+def test_fit_is_the_documented_estimator(noise_px, overrides):
+    rng = np.random.default_rng(9)
+    points, x_true = scene(80, seed=9)
+    rotation, translation = rigid._params_to_world(x_true * 3, points.mean(0))  # beyond the prior's scale
+    pixels = project(points @ rotation.T + translation) + rng.normal(0, noise_px, (80, 2))
+    pixels[:10] += rng.uniform(3, 15, (10, 2)) * rng.choice([-1, 1], (10, 2))  # outliers ...
+    pixels[10:16] += 1.25 * np.c_[np.cos(np.arange(6)), np.sin(np.arange(6))]  # ... and points 1.25 px off
+    options = replace(FitOptions(), **overrides)
+    fit = fit_object_motion(points, pixels, PROJ, options=options)
+    rotation, translation, inliers = documented_fit(points, pixels, options)
+    np.testing.assert_array_equal(fit.inliers, inliers)
+    np.testing.assert_allclose(fit.rotation, rotation, atol=1e-7, rtol=0)  # LM stops at a 1e-10 relative gain
+    np.testing.assert_allclose(fit.translation, translation, atol=1e-7, rtol=0)
