@@ -495,3 +495,63 @@ def test_fit_is_the_documented_estimator(noise_px, overrides):
     np.testing.assert_array_equal(fit.inliers, inliers)
     np.testing.assert_allclose(fit.rotation, rotation, atol=1e-7, rtol=0)  # LM stops at a 1e-10 relative gain
     np.testing.assert_allclose(fit.translation, translation, atol=1e-7, rtol=0)
+
+
+def stepwise_fit(points, pixels, options):
+    """`fit_object_motion` without reselection, step by step with its Levenberg-Marquardt (pinned against scipy
+    above): the fit at the noise floor, then, with the prior and measured noise, the MAP fit, started from zero
+    motion when the noise is over 10 x the floor (the clean-data fit may have run off) and from that fit below."""
+    if options.solver == "pnp":
+        rotation, translation, inliers = rigid._pnp(points, pixels, PROJ, options)
+        start = rigid._world_to_params(rotation, translation, points[inliers].mean(0))
+    else:
+        inliers = rigid.similarity_inliers(project(points), pixels, options.ransac_iterations,
+                                           options.ransac_threshold_px, np.random.default_rng(0))
+        start = np.zeros(6)
+    center, precision, floor_var = points[inliers].mean(0), rigid._prior_precision(options), options.noise_floor_px**2
+    x = rigid._levenberg_marquardt(points[inliers], pixels[inliers], PROJ, center, floor_var, precision, start,
+                                   options.max_iterations)
+    rotation, translation = rigid._params_to_world(x, center)
+    noise_var = max((1.4826 * np.median(np.abs(project(points @ rotation.T + translation) - pixels)))**2, floor_var)
+    if options.prior and noise_var > floor_var:
+        start = np.zeros(6) if noise_var > 100 * floor_var else x
+        x = rigid._levenberg_marquardt(points[inliers], pixels[inliers], PROJ, center, noise_var, precision, start,
+                                       options.max_iterations)
+    return (*rigid._params_to_world(x, center), inliers)
+
+
+@pytest.mark.parametrize(("noise_px", "overrides"), [
+    (0.3, {}),  # noise 300 x the floor: the MAP fit starts from zero motion
+    (0.004, {}),  # 4 x the floor: it starts from the fit at the floor
+    (0.3, {"prior": False}),  # no prior: the fit at the floor is the answer
+    (0.0, {"noise_floor_px": 0.05}),  # clean data: no noise above the floor, no second fit
+    (0.004, {"solver": "pnp"}),  # PnP with the prior: the fit at the floor starts from PnP's motion
+])
+def test_one_iteration_fits_show_where_each_fit_starts(noise_px, overrides):
+    """With one Levenberg-Marquardt iteration per fit the answer depends on every start and on which fits run."""
+    rng = np.random.default_rng(10)
+    points, x_true = scene(60, seed=10)
+    rotation, translation = rigid._params_to_world(0.2 * x_true, points.mean(0))
+    pixels = project(points @ rotation.T + translation) + rng.normal(0, noise_px, (60, 2))
+    options = replace(FitOptions(), reselect_inliers=False, max_iterations=1, ransac_threshold_px=2.0, **overrides)
+    fit = fit_object_motion(points, pixels, PROJ, options=options)
+    rotation, translation, inliers = stepwise_fit(points, pixels, options)
+    np.testing.assert_array_equal(fit.inliers, inliers)
+    np.testing.assert_allclose(fit.rotation, rotation, atol=1e-14, rtol=0)
+    np.testing.assert_allclose(fit.translation, translation, atol=1e-14, rtol=0)
+
+
+@pytest.mark.parametrize("ratio", [99.5, 100.5])
+def test_the_map_fit_starts_from_zero_motion_once_the_noise_variance_passes_100_floors(ratio):
+    rng = np.random.default_rng(10)
+    points, x_true = scene(60, seed=10)
+    rotation, translation = rigid._params_to_world(0.2 * x_true, points.mean(0))
+    pixels = project(points @ rotation.T + translation) + rng.normal(0, 0.004, (60, 2))
+    options = FitOptions(reselect_inliers=False, max_iterations=1, ransac_threshold_px=2.0)
+    fit = fit_object_motion(points, pixels, PROJ, options=options, prior=False)  # the fit at the noise floor
+    sigma = 1.4826 * np.median(np.abs(project(fit.apply(points)) - pixels))
+    options = replace(options, noise_floor_px=sigma / np.sqrt(ratio))  # noise variance `ratio` x the floor's
+    fit = fit_object_motion(points, pixels, PROJ, options=options)
+    rotation, translation, _ = stepwise_fit(points, pixels, options)
+    np.testing.assert_allclose(fit.translation, translation, atol=1e-14, rtol=0)
+    np.testing.assert_allclose(fit.rotation, rotation, atol=1e-14, rtol=0)
