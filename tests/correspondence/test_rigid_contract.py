@@ -17,6 +17,7 @@ from lerobot_videoglue.correspondence.rigid import (
     MIN_POINTS,
     FitOptions,
     fit_object_motion,
+    similarity_inliers,
     so3_exp,
     so3_left_jacobian,
     so3_log,
@@ -555,3 +556,59 @@ def test_the_map_fit_starts_from_zero_motion_once_the_noise_variance_passes_100_
     rotation, translation, _ = stepwise_fit(points, pixels, options)
     np.testing.assert_allclose(fit.translation, translation, atol=1e-14, rtol=0)
     np.testing.assert_allclose(fit.rotation, rotation, atol=1e-14, rtol=0)
+
+
+def similarity_pixels(src: np.ndarray, scale_rotation: complex, shift: complex) -> np.ndarray:
+    """(N, 2) pixels under the 2-D similarity z -> scale_rotation z + shift (pixels as complex numbers u + iv)."""
+    z = scale_rotation * (src[:, 0] + 1j * src[:, 1]) + shift
+    return np.c_[z.real, z.imag]
+
+
+def test_similarity_ransac_of_two_points_is_the_similarity_through_them():
+    src = np.array([[10.0, 20.0], [30.0, 25.0]])
+    dst = similarity_pixels(src, 1.1 * np.exp(0.3j), 4.0 - 2.0j)
+    for seed in range(10):
+        assert similarity_inliers(src, dst, 1, 0.5, np.random.default_rng(seed)).all()
+
+
+def test_similarity_ransac_finds_a_third_of_points_that_agree_among_scattered_outliers():
+    rng = np.random.default_rng(0)
+    src = rng.uniform(0, 64, (60, 2))
+    dst = rng.uniform(0, 64, (60, 2))  # outliers: anywhere ...
+    dst[:20] = similarity_pixels(src[:20], 0.95 * np.exp(-0.2j), 3.0 + 1.0j)  # ... but 20 points on one similarity
+    for seed in range(10):  # (each hypothesis pairs two independently drawn points)
+        np.testing.assert_array_equal(similarity_inliers(src, dst, 100, 0.5, np.random.default_rng(seed)),
+                                      np.arange(60) < 20)
+
+
+def test_similarity_ransac_pairs_of_coincident_pixels_propose_no_motion():
+    src = np.array([[10.0, 20.0], [10.0, 20.0], [10.0, 20.0], [30.0, 25.0]])  # three points on one viewing ray
+    for seed in range(10):  # one hypothesis: half the draws are a coincident pair, the others the identity too
+        assert similarity_inliers(src, src.copy(), 1, 0.5, np.random.default_rng(seed)).all()
+
+
+@pytest.mark.parametrize(("offset_px", "winner"), [(0.4, "second"), (0.7, "first")])
+def test_similarity_ransac_votes_count_the_points_within_the_threshold(offset_px, winner):
+    """70 points on one similarity, 30 on a second and 100 at `offset_px` from the second in all directions: within
+    the 0.5 px threshold they vote for it (130 against 70), beyond it they do not (30 against 70)."""
+    for seed in range(3):
+        rng = np.random.default_rng(seed)
+        src = rng.uniform(0, 64, (200, 2))
+        dst = np.r_[similarity_pixels(src[:70], 1.02 * np.exp(0.05j), 2.0 + 1.0j),
+                    similarity_pixels(src[70:], 0.97 * np.exp(-0.08j), -3.0 + 2.0j)]
+        angles = np.linspace(0, 2 * np.pi, 100, endpoint=False)
+        dst[100:] += offset_px * np.c_[np.cos(angles), np.sin(angles)]
+        inliers = similarity_inliers(src, dst, 100, 0.5, np.random.default_rng(seed))
+        if winner == "first":
+            np.testing.assert_array_equal(inliers, np.arange(200) < 70)
+        else:
+            assert inliers[70:].all() and not inliers[:70].any()
+
+
+
+def test_similarity_ransac_points_exactly_at_the_threshold_are_not_inliers():
+    src = np.full((8, 2), [10.0, 20.0])  # one viewing ray: every pair is coincident and proposes no motion
+    dst = src + np.r_[np.zeros((4, 2)), [[0.5, 0.0], [-0.5, 0.0], [0.0, 0.5], [0.0, -0.5]]]  # 0.5 px: the threshold
+    for seed in range(3):
+        np.testing.assert_array_equal(similarity_inliers(src, dst, 10, 0.5, np.random.default_rng(seed)),
+                                      np.arange(8) < 4)
