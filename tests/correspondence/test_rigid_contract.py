@@ -612,3 +612,26 @@ def test_similarity_ransac_points_exactly_at_the_threshold_are_not_inliers():
     for seed in range(3):
         np.testing.assert_array_equal(similarity_inliers(src, dst, 10, 0.5, np.random.default_rng(seed)),
                                       np.arange(8) < 4)
+
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_pnp_returns_the_least_squares_reprojection_optimum_on_its_inliers(seed):
+    """SQPnP's global solution lets OpenCV's LM refinement converge: the motion minimises the inliers' squared
+    reprojection error to 1e-8 (an iterative PnP start leaves the same refinement 1e-7 short)."""
+    rng = np.random.default_rng(seed)
+    points = rng.uniform([-0.05, -0.05, 0.95], [0.05, 0.05, 1.05], size=(40, 3))
+    pixels = project(points) + rng.normal(0, 0.2, (40, 2))
+    bad = rng.random(40) < 0.2
+    pixels[bad] += rng.uniform(5, 20, (bad.sum(), 2)) * rng.choice([-1, 1], (bad.sum(), 2))
+    fit = fit_object_motion(points, pixels, PROJ, options=rigid.SOLVER_PRESETS["pnp"])
+    inliers = fit.inliers
+
+    def residuals(v):
+        moved = points[inliers] @ Rotation.from_rotvec(v[:3]).as_matrix().T + v[3:]
+        return (project(moved) - pixels[inliers]).ravel()
+
+    start = np.r_[Rotation.from_matrix(fit.rotation).as_rotvec(), fit.translation]
+    optimum = least_squares(residuals, start, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    np.testing.assert_allclose(fit.rotation, Rotation.from_rotvec(optimum[:3]).as_matrix(), atol=1e-8, rtol=0)
+    np.testing.assert_allclose(fit.translation, optimum[3:], atol=1e-8, rtol=0)
