@@ -635,3 +635,15 @@ def test_pnp_returns_the_least_squares_reprojection_optimum_on_its_inliers(seed)
     optimum = least_squares(residuals, start, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15).x
     np.testing.assert_allclose(fit.rotation, Rotation.from_rotvec(optimum[:3]).as_matrix(), atol=1e-8, rtol=0)
     np.testing.assert_allclose(fit.translation, optimum[3:], atol=1e-8, rtol=0)
+
+
+def test_rigid_reselection_drops_a_point_exactly_at_the_threshold():
+    """15 points symmetric about (0, 0, 1) m and one more, all on a 1/64 m grid: with no motion every prediction
+    is exact, the 15 fit with zero residual (noise estimate 0), and the 16th, 0.5 px off, is at the threshold."""
+    pairs = np.array([[1, 0, 0], [0, 1, 0], [1, 1, 1], [2, -1, 1], [-1, 2, -1], [2, 2, 0], [1, -2, 2]]) / 64
+    points = np.r_[[[0.0, 0.0, 1.0]], 1.0 * np.eye(3)[2] + pairs, 1.0 * np.eye(3)[2] - pairs, [[3 / 64, 0.0, 1.0]]]
+    pixels = project(points)
+    pixels[15, 0] += 0.5
+    fit = fit_object_motion(points, pixels, PROJ, ransac_iterations=1)  # seed 0 draws two of the 15: no motion
+    np.testing.assert_array_equal(fit.inliers, np.arange(16) < 15)
+    np.testing.assert_array_equal(fit.rotation, np.eye(3))
