@@ -130,16 +130,23 @@ def so3_exp(w: np.ndarray) -> np.ndarray:
 
 
 def so3_log(rotation: np.ndarray) -> np.ndarray:
-    """Rotation matrix (3, 3) -> rotation vector (3,) radians."""
+    """Rotation matrix (3, 3) -> rotation vector (3,) radians, angle in [0, pi]."""
     rotation = np.asarray(rotation, dtype=np.float64)
     axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
-    theta = float(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0)))
-    if theta < 1e-6:
+    two_sin = float(np.sqrt(axis @ axis))  # 2 sin(theta) |unit axis|
+    two_cos = float(np.trace(rotation) - 1.0)
+    theta = float(np.arctan2(two_sin, two_cos))  # no arccos ill-conditioning near 0 or pi
+    if theta < 1e-8:  # theta / (2 sin(theta)) = 1/2 to float64 precision
         return 0.5 * axis
-    if theta > np.pi - 1e-3:  # sin(theta) ~ 0: the axis is ill-conditioned this way
-        vec, _ = cv2.Rodrigues(rotation)
-        return vec.ravel()
-    return theta / (2.0 * np.sin(theta)) * axis
+    if theta < 0.75 * np.pi:
+        return theta / two_sin * axis
+    # Near pi the antisymmetric part vanishes: the axis n from (R + R^T) / 2 - cos(theta) I = (1 - cos(theta)) n n^T,
+    # its largest column; the antisymmetric part still gives the sign.
+    one_minus_cos = 1.0 - 0.5 * two_cos
+    outer = 0.5 * (rotation + rotation.T) - 0.5 * two_cos * np.eye(3)
+    col = int(np.argmax(np.diag(outer)))
+    unit = outer[:, col] / np.sqrt(outer[col, col] * one_minus_cos)
+    return theta * (-unit if unit @ axis < 0 else unit)
 
 
 def so3_left_jacobian(w: np.ndarray) -> np.ndarray:
