@@ -38,8 +38,8 @@ def project(points: np.ndarray) -> np.ndarray:
     return hom[:, :2] / hom[:, 2:3]
 
 
-@pytest.mark.parametrize("scale", [1e-9, 1e-8, 1e-7, 1e-3, 0.5, 2.0, 0.75 * np.pi, 3.0, np.pi - 1e-3, np.pi - 1e-4,
-                                   np.pi - 1e-6, np.pi - 1e-9])
+@pytest.mark.parametrize("scale", [1e-9, 1e-8, 1e-7, 1e-3, 0.25, 0.5, 2.0, 0.75 * np.pi, 3.0, np.pi - 1e-3,
+                                   np.pi - 1e-4, np.pi - 1e-6, np.pi - 1e-9])
 def test_exp_and_log_agree_with_scipy(scale):
     """To float64 precision at every angle: across the small-angle switch (1e-8), the switch to the symmetric part
     (3 pi / 4) and up to a half turn, where the axis' sign must still come from the antisymmetric part."""
@@ -50,7 +50,7 @@ def test_exp_and_log_agree_with_scipy(scale):
         matrix = Rotation.from_rotvec(w).as_matrix()
         log = so3_log(matrix)
         np.testing.assert_allclose(log, Rotation.from_matrix(matrix).as_rotvec(), atol=3e-15, rtol=0)
-        np.testing.assert_allclose(log, w, rtol=1e-14, atol=0)  # relative too: tiny angles keep their digits
+        assert np.abs(log - w).max() < 1e-15 * scale  # relative too: tiny angles keep their digits
 
 
 def test_log_of_float32_matrices_and_of_rounding_outside_the_arccos_domain():
