@@ -1,6 +1,8 @@
-"""The rigid fit's maths against independent references: SO(3) maps against scipy's Rotation and finite
-differences, the Levenberg-Marquardt MAP fit against scipy's least_squares on the same objective, and every input
-check at its boundary with its full message."""
+"""The rigid fit's maths against independent references: SO(3) maps against scipy's Rotation, their power series
+and finite differences, the Levenberg-Marquardt MAP fit against scipy's least_squares on the same objective (and
+its stop and damping rules by counting its evaluations), PnP against OpenCV, the whole fit against the estimator
+FitOptions documents, RANSAC on constructed consensus sets, and every input check at its boundary with its full
+message."""
 
 import math
 import re
@@ -53,7 +55,7 @@ def test_exp_and_log_agree_with_scipy(scale):
         assert np.abs(log - w).max() < 1e-15 * scale  # relative too: tiny angles keep their digits
 
 
-def test_log_of_float32_matrices_and_of_rounding_outside_the_arccos_domain():
+def test_log_of_float32_matrices_and_of_a_trace_rounded_past_its_range():
     matrix = Rotation.from_rotvec([0.3, -0.2, 0.1]).as_matrix().astype(np.float32)
     np.testing.assert_allclose(so3_log(matrix), so3_log(matrix.astype(np.float64)), atol=1e-14, rtol=0)
     np.testing.assert_array_equal(so3_log(np.eye(3) * (1 + 1e-12)), np.zeros(3))  # trace just above 3
