@@ -654,3 +654,17 @@ def test_rigid_reselection_drops_a_point_exactly_at_the_threshold():
     fit = fit_object_motion(points, pixels, PROJ, ransac_iterations=1)  # seed 0 draws two of the 15: no motion
     np.testing.assert_array_equal(fit.inliers, np.arange(16) < 15)
     np.testing.assert_array_equal(fit.rotation, np.eye(3))
+
+
+@pytest.mark.parametrize(("depth", "refused"), [(1e-6, True), (2e-6, False)])
+def test_levenberg_marquardt_counts_a_point_at_1e6_m_depth_as_behind_the_camera(depth, refused):
+    """Points on the camera's z = 0 plane, centred on its origin, moved `depth` along z: every depth is exactly
+    `depth` in float64, at or above the 1e-6 m the fit requires."""
+    points = np.array([[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]) / 64
+    start = np.r_[0.0, 0.0, 0.0, 0.0, 0.0, depth]
+    pixels = np.full((4, 2), 32.0)
+    if refused:
+        with pytest.raises(ValueError, match="^points are behind the camera at the initial motion$"):
+            rigid._levenberg_marquardt(points, pixels, PROJ, points.mean(0), 1.0, np.zeros(6), start, 1)
+    else:
+        rigid._levenberg_marquardt(points, pixels, PROJ, points.mean(0), 1.0, np.zeros(6), start, 1)
