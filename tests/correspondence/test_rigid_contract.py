@@ -668,3 +668,31 @@ def test_levenberg_marquardt_counts_a_point_at_1e6_m_depth_as_behind_the_camera(
             rigid._levenberg_marquardt(points, pixels, PROJ, points.mean(0), 1.0, np.zeros(6), start, 1)
     else:
         rigid._levenberg_marquardt(points, pixels, PROJ, points.mean(0), 1.0, np.zeros(6), start, 1)
+
+
+def test_similarity_ransac_every_point_votes():
+    """Three points that no similarity fits together: each pair is a hypothesis its two points alone support, so
+    which pair wins depends only on the random voters, and over 20 seeds each pair wins at least once."""
+    src = np.array([[10.0, 10.0], [40.0, 12.0], [20.0, 45.0]])
+    dst = src + np.array([[0.0, 0.0], [5.0, -3.0], [-7.0, 4.0]])
+    winners = {tuple(similarity_inliers(src, dst, 100, 0.5, np.random.default_rng(seed))) for seed in range(20)}
+    assert winners == {(True, True, False), (True, False, True), (False, True, True)}
+
+
+def test_similarity_ransac_draws_every_pair_equally_often():
+    """One hypothesis per call on the three points above: over 300 seeds each pair is drawn a third of the time
+    (binomial standard deviation 0.027)."""
+    src = np.array([[10.0, 10.0], [40.0, 12.0], [20.0, 45.0]])
+    dst = src + np.array([[0.0, 0.0], [5.0, -3.0], [-7.0, 4.0]])
+    drawn = np.array([similarity_inliers(src, dst, 1, 0.5, np.random.default_rng(seed)) for seed in range(300)])
+    frequencies = [np.mean(~drawn[:, left_out]) for left_out in range(3)]
+    np.testing.assert_allclose(frequencies, 1 / 3, atol=0.08)
+
+
+def test_similarity_ransac_pixels_1e9_apart_count_as_coincident():
+    src = np.array([[0.0, 0.0], [1e-9, 0.0]])  # 1e-9 px apart: the tolerance, still a coincident pair
+    dst = src + [3.0, 0.0]  # shifted 3 px: the pair's "no motion" explains neither point
+    np.testing.assert_array_equal(similarity_inliers(src, dst, 1, 0.5, np.random.default_rng(0)), [False, False])
+    src[1, 0] = 2e-9  # just beyond it the pair proposes the shift
+    np.testing.assert_array_equal(similarity_inliers(src, src + [3.0, 0.0], 1, 0.5, np.random.default_rng(0)),
+                                  [True, True])
