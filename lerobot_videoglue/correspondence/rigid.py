@@ -133,7 +133,7 @@ def so3_log(rotation: np.ndarray) -> np.ndarray:
     """Rotation matrix (3, 3) -> rotation vector (3,) radians, angle in [0, pi]."""
     rotation = np.asarray(rotation, dtype=np.float64)
     axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
-    two_sin = float(np.sqrt(axis @ axis))  # 2 sin(theta) |unit axis|
+    two_sin = float(np.sqrt(axis @ axis))  # the antisymmetric part is 2 sin(theta) n
     two_cos = float(np.trace(rotation) - 1.0)
     theta = float(np.arctan2(two_sin, two_cos))  # no arccos ill-conditioning near 0 or pi
     if theta < 1e-8:  # theta / (2 sin(theta)) = 1/2 to float64 precision
