@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -134,9 +135,12 @@ def main(argv: list[str] | None = None) -> int:
         names = [path.removesuffix(".py").replace("/", ".") + ".*" for path in paths] if args.files else []
         log = ROOT / "mutants" / "mutmut_run.log"
         log.parent.mkdir(exist_ok=True)
+        # mutmut forks one child per mutant from a process that has used torch's OpenMP pool; a forked child that
+        # enters a parallel region hangs (a timeout, counted as killed), so every child runs single-threaded.
+        env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
         with log.open("w") as out:
             subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.max_children), *names],
-                           cwd=ROOT, check=False, stdout=out, stderr=subprocess.STDOUT)
+                           cwd=ROOT, check=False, stdout=out, stderr=subprocess.STDOUT, env=env)
         text = log.read_text(errors="replace")
         if "Failed to run clean test" in text or "failed to collect stats" in text:
             tail = "\n".join(text.replace("\r", "\n").splitlines()[-25:])

@@ -12,6 +12,7 @@ from lerobot.policies.act.modeling_act import ACTTemporalEnsembler
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
 
 CPU = torch.device("cpu")
+META = torch.device("meta")  # a device other than the CPU's (shapes and devices only), standing in for a GPU
 
 
 def ensembled_closed_form(chunks: list[torch.Tensor], resets: dict[int, torch.Tensor]) -> list[torch.Tensor]:
@@ -93,6 +94,7 @@ def test_a_row_reset_forgets_only_that_rows_predictions():
 def test_a_full_reset_starts_over_and_a_row_reset_before_any_step_is_harmless():
     chunks = random_chunks(6)
     ensembler = ChunkEnsembler()
+    assert ensembler.sums is None and ensembler.counts is None
     ensembler.reset(torch.tensor([True, False, True]))  # nothing predicted yet
     for chunk in chunks[:4]:
         ensembler.step(chunk)
@@ -158,6 +160,7 @@ def test_a_reset_row_gets_a_fresh_chunk_while_the_others_run_on():
 
 def test_a_full_reset_or_a_new_batch_size_asks_every_row_for_a_chunk():
     queue = ChunkQueue()
+    assert queue.chunks is None and queue.position is None
     queue.reset(torch.tensor([True, False]))  # before any chunk: harmless
     run_queue(queue, steps=2, chunk_size=3, batch=2, resets={})
     queue.reset()
@@ -172,3 +175,17 @@ def test_the_queued_action_keeps_the_chunks_dtype():
     queue = ChunkQueue()
     rows = queue.rows_needing_chunk(2, 3, CPU)
     assert queue.step(torch.zeros(2, 3, 4, dtype=torch.bfloat16), rows).dtype == torch.bfloat16
+
+
+def test_choices_ensembles_and_queues_stay_on_the_inputs_device():
+    candidates = torch.empty(2, 3, 4, device=META)
+    for scores in (None, torch.empty(2, 3, device=META)):
+        chosen, index = select_candidates(candidates, scores)
+        assert chosen.device == index.device == META and chosen.shape == (2, 4)
+    ensembler = ChunkEnsembler()
+    assert ensembler.step(torch.empty(2, 3, 4, device=META)).device == META and ensembler.counts.device == META
+    queue = ChunkQueue()
+    rows = queue.rows_needing_chunk(2, 3, META)
+    assert rows.device == META
+    action = queue.step(torch.empty(2, 3, 4, device=META), rows)
+    assert action.device == queue.chunks.device == queue.position.device == META and action.shape == (2, 4)

@@ -103,3 +103,10 @@ def test_fit_resizes_like_pils_antialiased_bilinear(size):
 def test_fit_returns_frames_of_the_right_size_untouched():
     images = torch.rand(2, 3, 24, 40)
     assert fit(images, [24, 40]) is images
+
+
+def test_padding_and_episode_ends_stay_on_the_frames_device():
+    meta = torch.device("meta")  # a device other than the CPU's (shapes and devices only), standing in for a GPU
+    w = FrameWindow(torch.empty(2, 3, 3, 4, 4, device=meta), None, [0, 1, 2])
+    assert w.is_pad.device == meta and w.at_episode_end().device == meta
+    assert FrameWindow(torch.empty(2, 1, 3, 4, 4, device=meta), None, [0]).at_episode_end().device == meta
