@@ -47,7 +47,8 @@ def test_crop_box_is_the_centred_window_with_the_floor_of_half_the_margin(crop, 
 
 @pytest.mark.parametrize("crop", [(H + 1, W), (H, W + 1), (H + 1, W + 1)])
 def test_a_crop_larger_than_the_frames_names_the_field_and_both_sizes(crop):
-    with pytest.raises(ValueError, match=re.escape(f"`policy.center_crop` {crop} is larger than the 48x64 frames")):
+    message = f"`policy.center_crop` {crop} is larger than the 48x64 frames"
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
         crop_box(H, W, crop)
 
 
@@ -151,7 +152,8 @@ def test_stride_spreads_a_clip_over_the_median_episode(lengths, frames, stride):
 
 
 def test_stride_of_a_dataset_without_episodes_is_refused_with_the_field():
-    with pytest.raises(ValueError, match=re.escape("cannot derive `policy.frame_stride`: the dataset has no episodes")):
+    message = "cannot derive `policy.frame_stride`: the dataset has no episodes"
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
         stride_for_episodes([], 8)
 
 

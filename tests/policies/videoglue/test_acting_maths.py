@@ -55,10 +55,9 @@ def test_select_candidates_without_scores_takes_the_first_of_every_row():
 
 def test_select_candidates_refuses_scores_of_another_shape_and_names_both():
     candidates = torch.zeros(2, 3, 5)
-    message = re.escape("scores (2, 4) must be (B, K) = (2, 3)")
-    with pytest.raises(ValueError, match=message):
+    with pytest.raises(ValueError, match="^" + re.escape("scores (2, 4) must be (B, K) = (2, 3)") + "$"):
         select_candidates(candidates, torch.zeros(2, 4))
-    with pytest.raises(ValueError, match=re.escape("scores (2, 3, 5) must be (B, K) = (2, 3)")):
+    with pytest.raises(ValueError, match="^" + re.escape("scores (2, 3, 5) must be (B, K) = (2, 3)") + "$"):
         select_candidates(candidates, torch.zeros(2, 3, 5))
 
 

@@ -29,9 +29,10 @@ def test_frames_at_an_offset_and_a_span_are_those_decoded_for_it():
 
 
 def test_an_offset_that_was_not_decoded_is_refused_with_the_key_and_the_offsets():
-    with pytest.raises(ValueError, match=re.escape("offset 2 is not among the decoded offsets [0, 1, 4, 8] of camera")):
+    message = "offset {} is not among the decoded offsets [0, 1, 4, 8] of {}"
+    with pytest.raises(ValueError, match="^" + re.escape(message.format(2, "camera")) + "$"):
         window().at(2)
-    with pytest.raises(ValueError, match=re.escape("offset 3 is not among the decoded offsets [0, 1, 4, 8] of cam0")):
+    with pytest.raises(ValueError, match="^" + re.escape(message.format(3, "cam0")) + "$"):
         window(key="cam0").padded(3)
 
 
@@ -40,7 +41,7 @@ def test_frames_of_the_wrong_layout_name_the_key_the_offsets_and_the_shape(shape
     message = (f"cam0 must be (B, T=4, 3, H, W) with the policy's observation_delta_indices [0, 1, 4, 8], got "
                f"{shape}; train through lerobot-train (it decodes those offsets), or build the batch with the same "
                "delta timestamps")
-    with pytest.raises(ValueError, match=re.escape(message)):
+    with pytest.raises(ValueError, match="^" + re.escape(message) + "$"):
         FrameWindow(torch.zeros(shape), None, OFFSETS, "cam0")
 
 
