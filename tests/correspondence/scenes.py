@@ -4,6 +4,7 @@ known rigid motions, with exact depth and exact flow."""
 import numpy as np
 
 from lerobot_videoglue.camera import backproject, intrinsics, project
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, size: int = 128, fovy_deg: float = 45.0) -> np.ndarray:
@@ -25,6 +26,14 @@ def motion(rotation: np.ndarray, translation: np.ndarray) -> np.ndarray:
 def about(center: np.ndarray, rotation: np.ndarray, shift: np.ndarray) -> np.ndarray:
     """(4, 4) world motion: rotate about `center`, then shift."""
     return motion(rotation, center + shift - rotation @ center)
+
+
+def plan_through(points: np.ndarray) -> ObjectPlan:
+    """A plan whose subgoals are `points` (T, 3): pure translations from each subgoal to the next."""
+    points = np.asarray(points, float)
+    motions = np.tile(np.eye(4), (len(points) - 1, 1, 1))
+    motions[:, :3, 3] = np.diff(points, axis=0)
+    return ObjectPlan.from_motions(points[0], motions)
 
 
 def plane_depth(proj: np.ndarray, normal: np.ndarray, offset: float, size_hw: tuple[int, int]) -> np.ndarray:

@@ -3,19 +3,11 @@ follow phases with their thresholds, the gripper command, and the replanning cou
 
 import numpy as np
 import pytest
+from scenes import plan_through
 
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds, decide_mode
-from lerobot_videoglue.correspondence.object_plan import ObjectPlan
 
 TH = ControllerThresholds()
-
-
-def plan_through(points) -> ObjectPlan:
-    """A plan whose subgoals are `points` (T, 3): pure translations from each subgoal to the next."""
-    points = np.asarray(points, float)
-    motions = np.tile(np.eye(4), (len(points) - 1, 1, 1))
-    motions[:, :3, 3] = np.diff(points, axis=0)
-    return ObjectPlan.from_motions(points[0], motions)
 
 
 GRASP = np.array([0.0, 0.7, 0.1])
