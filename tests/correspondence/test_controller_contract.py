@@ -59,6 +59,15 @@ def test_thresholds_refuse_a_timeout_below_one_step_and_negative_replans():
         AVDCController(mode="pull")
     with pytest.raises(RuntimeError, match=r"call set_plan\(\) before step\(\)"):
         AVDCController().step(G)
+    with pytest.raises(ValueError, match="^the first plan cannot be None$"):
+        AVDCController().set_plan(None)
+
+
+def test_a_new_controller_has_no_plan_yet():
+    ctrl = AVDCController()
+    assert ctrl.mode is None and ctrl.grasped is False and ctrl.subgoals == [] and ctrl.plans_made == 0
+    assert ctrl.countdown == 15 and ctrl.replans_left == 6
+    np.testing.assert_array_equal(ctrl.grasp, np.zeros(3))
 
 
 @pytest.mark.parametrize(("dz", "mode"), [(0.1, "push"), (0.1001, "grasp"), (-0.1001, "grasp")])
@@ -78,6 +87,14 @@ def test_mode_ignores_the_first_and_last_steps_horizontal_motion_and_short_plans
     steps = np.stack([G + [0, 0, 0.15 * min(k, 2)] for k in range(5)])  # one 0.15 m step between subgoals 1, 2
     assert decide_mode(steps) == "grasp"
     assert decide_mode(steps, ControllerThresholds(grasp_mode_dz_m=0.2)) == "push"
+
+
+def test_the_controller_decides_the_mode_with_its_own_threshold():
+    steps = plan_through([G + [0, 0, 0.15 * min(k, 2)] for k in range(5)])
+    for threshold, mode in ((0.1, "grasp"), (0.2, "push")):
+        ctrl = AVDCController(ControllerThresholds(grasp_mode_dz_m=threshold))
+        ctrl.set_plan(steps)
+        assert ctrl.mode == mode
 
 
 def test_mode_is_decided_by_the_first_plan_and_kept_through_replans():
@@ -105,6 +122,44 @@ def test_approach_goes_above_the_grasp_then_descends(offset, target):
     hand = G + offset
     expect(ctrl.step(hand), target, hand, -0.8 if abs(offset[2]) >= 0.08 else 0.8)
     assert not ctrl.grasped
+
+
+def test_thresholds_are_inclusive_where_the_reference_compares_strictly():
+    """Exactly at a threshold: within 2 cm in xy descends, within 4 cm in z grasps, exactly 8 cm above opens the
+    gripper (< 0.08), a subgoal exactly 4 cm (12 cm pushing) away is reached, exactly 1 mm moved is not still."""
+    zero = np.zeros(3)  # a grasp point at the origin: the offsets below are exact in floating point
+    plan = plan_through([zero, [0.0, 0.0, 0.2], [0.0, 0.2, 0.2]])
+    ctrl = AVDCController(mode="grasp")
+    ctrl.set_plan(plan)
+    expect(ctrl.step([0.02, 0.0, 0.08]), zero, np.array([0.02, 0.0, 0.08]), -0.8)  # descend; open at 8 cm
+    assert not ctrl.grasped
+    ctrl.step([0.0, 0.0, 0.04])
+    assert ctrl.grasped
+    for mode, reach, contact in (("grasp", 0.04, zero), ("push", 0.12, np.array([0.0, -0.08, 0.0]))):
+        ctrl = AVDCController(mode=mode)
+        ctrl.set_plan(plan)
+        ctrl.step(contact)
+        assert ctrl.grasped
+        lowered = [0.0, 0.0, 0.03 if mode == "push" else 0.0]
+        hand = zero - lowered + [reach, 0.0, 0.0]  # exactly `reach` from subgoal 0: reached
+        expect(ctrl.step(hand), plan.subgoals[1] - lowered, hand, 0.8)
+    ctrl = AVDCController(mode="grasp")
+    ctrl.set_plan(plan)
+    hands = [np.zeros(3), np.array([0.001, 0.0, 0.0])] * 10  # moving back and forth by exactly 1 mm
+    assert not any(ctrl.step(hand).replan_due for hand in hands) and ctrl.countdown == 15
+
+
+def test_float32_hand_positions_are_compared_exactly():
+    """Two float32 states (LeRobot's dtype) 0.99999998686 mm apart: still (< 1 mm), though float32 arithmetic
+    rounds their distance to exactly 1 mm."""
+    a = np.array([-0.42629406, 0.18326601, 0.29926994], np.float32)
+    b = np.array([-0.42648694, 0.18243904, 0.29874182], np.float32)
+    assert np.linalg.norm(b.astype(np.float64) - a) < 0.001 <= np.linalg.norm(b - a)
+    ctrl = AVDCController(mode="grasp")
+    ctrl.set_plan(STAIRS)
+    ctrl.step(np.r_[a, 0.0])  # (4,) states: xyz + gripper
+    ctrl.step(np.r_[b, 1.0])
+    assert ctrl.countdown == 14
 
 
 @pytest.mark.parametrize("dz", [0.039, -0.039, 0.0])
@@ -194,10 +249,14 @@ def test_push_backoff_falls_back_to_the_last_direction_and_to_none():
     ctrl = AVDCController(mode="push")
     ctrl.set_plan(near)
     np.testing.assert_allclose(ctrl.grasp, G - [0, 0.08, 0], atol=1e-15)
-    still = plan_through([G, G, G])  # no motion: no direction, no backoff (and no division by zero)
-    ctrl = AVDCController(mode="push")
-    ctrl.set_plan(still)
-    np.testing.assert_array_equal(ctrl.grasp, G)
+    zero = np.zeros(3)
+    # (In 3-D, with the subgoals not lowered: lowered ones are always 3 cm below the grasp point, a direction.)
+    for thresholds in (ControllerThresholds(), ControllerThresholds.tuned(push_lower_m=0.0)):
+        # No motion, or under a nanometre: no direction, no backoff (and no division by zero).
+        for still in (plan_through([G, G, G]), plan_through([zero, zero + [1e-9, 0, 0]])):
+            ctrl = AVDCController(thresholds, mode="push")
+            ctrl.set_plan(still)
+            np.testing.assert_array_equal(ctrl.grasp, still.grasp_point)
 
 
 def test_3d_backoff_is_against_the_lowered_subgoals_3d_direction():
@@ -229,7 +288,7 @@ def test_push_approaches_the_backed_off_point_and_reapproaches_after_every_repla
     assert ctrl.grasped
     moved = plan_through([G + [0.1 + 0.05 * k, 0, 0] for k in range(6)])  # the object moved 10 cm
     out = ctrl.replan(moved, approach)
-    assert not ctrl.grasped
+    assert ctrl.grasped is False
     expect(out, G + [0.02, 0, 0.2], approach, 0.8)
 
 
