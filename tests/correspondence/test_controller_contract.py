@@ -20,7 +20,7 @@ def move(target: np.ndarray, hand: np.ndarray) -> np.ndarray:
 
 
 def expect(out, target: np.ndarray, hand: np.ndarray, gripper: float) -> None:
-    assert not out.replan_due and out.action.dtype == np.float32 and out.action.shape == (4,)
+    assert out.replan_due is False and out.action.dtype == np.float32 and out.action.shape == (4,)
     np.testing.assert_allclose(out.action[:3], move(target, hand), atol=1e-6, rtol=0)
     assert out.action[3] == np.float32(gripper)
 
@@ -50,14 +50,14 @@ def test_defaults_are_the_reference_values():
 
 def test_thresholds_refuse_a_timeout_below_one_step_and_negative_replans():
     ControllerThresholds(plan_timeout=1, max_replans=0)  # the smallest valid values
-    message = "plan_timeout must be >= 1 and max_replans >= 0"
+    message = "^ControllerThresholds: plan_timeout must be >= 1 and max_replans >= 0$"
     with pytest.raises(ValueError, match=message):
         ControllerThresholds(plan_timeout=0)
     with pytest.raises(ValueError, match=message):
         ControllerThresholds(max_replans=-1)
     with pytest.raises(ValueError, match=r"mode must be one of \('grasp', 'push'\) or None, got 'pull'"):
         AVDCController(mode="pull")
-    with pytest.raises(RuntimeError, match=r"call set_plan\(\) before step\(\)"):
+    with pytest.raises(RuntimeError, match=r"^call set_plan\(\) before step\(\)$"):
         AVDCController().step(G)
     with pytest.raises(ValueError, match="^the first plan cannot be None$"):
         AVDCController().set_plan(None)
@@ -67,7 +67,7 @@ def test_a_new_controller_has_no_plan_yet():
     ctrl = AVDCController()
     assert ctrl.mode is None and ctrl.grasped is False and ctrl.subgoals == [] and ctrl.plans_made == 0
     assert ctrl.countdown == 15 and ctrl.replans_left == 6
-    np.testing.assert_array_equal(ctrl.grasp, np.zeros(3))
+    assert ctrl.grasp.shape == (3,) and not ctrl.grasp.any()
 
 
 @pytest.mark.parametrize(("dz", "mode"), [(0.1, "push"), (0.1001, "grasp"), (-0.1001, "grasp")])

@@ -77,6 +77,7 @@ def test_a_new_grasp_point_keeps_the_motions_and_the_camera():
     motions = np.stack([random_motion(seed) for seed in range(3)])
     plan = ObjectPlan.from_motions([0, 0, 0], motions, camera_matrix=PROJ)
     assert plan.grasp_point.dtype == np.float64 and plan.motions.dtype == np.float64
+    assert ObjectPlan.from_motions([0, 0, 0], np.eye(4, dtype=int)[None]).motions.dtype == np.float64
     moved = plan.with_grasp_point([1, 2, 3])
     assert moved.grasp_point.dtype == np.float64 and moved.camera_matrix is PROJ
     expected = [chain(np.array([1.0, 2.0, 3.0]), motions[:k]) for k in range(4)]
@@ -97,6 +98,16 @@ def test_away_from_camera_is_the_horizontal_unit_direction_from_the_camera():
 def test_timing_rounds_to_10_microseconds():
     timing = PlanTiming(flow_s=0.1234567, tracking_s=1.0, fit_s=2e-6, total_s=3.000005)
     assert timing.as_dict() == {"flow_s": 0.12346, "tracking_s": 1.0, "fit_s": 0.0, "total_s": 3.0}
+
+
+def test_500_points_by_default_from_a_mask_of_any_dtype():
+    """The reference samples 500 points; a 0/255 uint8 mask (a PNG) selects the same pixels as a bool one."""
+    flows, depth, mask = patch(steps=2)
+    plan = plan_object_motion(still(), depth, mask, PROJ, flows)
+    assert plan.points_world.shape == (500, 3) and plan.tracks.shape == (3, 500, 2)
+    png = plan_object_motion(still(), depth, mask.astype(np.uint8) * 255, PROJ, flows)
+    np.testing.assert_array_equal(png.points_world, plan.points_world)
+    np.testing.assert_array_equal(png.grasp_point, plan.grasp_point)
 
 
 def test_points_are_lifted_with_the_object_depth_only():
@@ -162,6 +173,9 @@ def test_forward_backward_misses_up_to_1px_plus_5_percent_of_the_shift_are_kept(
     left = plan.tracks[0, :, 0] + 2 * SHIFT[0] < 31
     assert not np.isnan(plan.tracks[-1, left, 0]).any() and not np.isnan(plan.tracks[1, right, 0]).any()
     assert (~np.isnan(plan.tracks[2:, right, 0])).all() == kept and np.isnan(plan.tracks[2, right, 0]).all() != kept
+    coloured = plan_object_motion(np.full((4, 64, 64, 3), 9, np.uint8), depth, mask, PROJ, flows,
+                                  backward_flows=backward, max_color_change=1.0)  # a colour check that passes
+    np.testing.assert_array_equal(np.isnan(coloured.tracks), np.isnan(plan.tracks))
     unchecked = plan_object_motion(still(), depth, mask, PROJ, flows, backward_flows=backward, consistency_px=None)
     assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
     loose = plan_object_motion(still(), depth, mask, PROJ, flows, backward_flows=backward, consistency_px=1.2)
@@ -169,33 +183,37 @@ def test_forward_backward_misses_up_to_1px_plus_5_percent_of_the_shift_are_kept(
 
 
 class VideoFlow:
-    """A flow estimator that knows the patch video: forward flows for it, backward flows for it reversed (the
-    video's first frame is black, its last white), and counts its calls."""
+    """A flow estimator that knows one video: its forward flows for it, its backward flows for it reversed (pairs
+    T-1 -> T-2 first); it refuses any other video and counts its calls."""
 
     name = "known"
 
-    def __init__(self, forward: np.ndarray, backward: np.ndarray) -> None:
-        self.forward, self.backward, self.calls = forward, backward, 0
+    def __init__(self, video: np.ndarray, forward: np.ndarray, backward: np.ndarray) -> None:
+        self.video, self.forward, self.backward, self.calls = video, forward, backward, 0
 
     def __call__(self, frames: np.ndarray) -> np.ndarray:
         self.calls += 1
-        return self.forward if frames[0].max() == 0 else self.backward[::-1]  # reversed: pairs (T-1 -> T-2) first
+        if np.array_equal(frames, self.video):
+            return self.forward
+        assert np.array_equal(frames, self.video[::-1]), "not the video, nor the video reversed"
+        return self.backward[::-1]
 
 
 def test_an_estimator_gives_the_backward_flows_from_the_reversed_video():
     flows, depth, mask = patch(steps=3)
     backward = -flows.copy()
     backward[0, :, 32:, 0] += 3.0  # step 0's backward flow misses by 3 px on the right
-    frames = np.zeros((4, 64, 64, 3), np.uint8)
-    frames[-1] = 255
-    estimator = VideoFlow(flows, backward)
+    frames = np.arange(4, dtype=np.uint8)[:, None, None, None] * np.ones((4, 64, 64, 3), np.uint8)
+    estimator = VideoFlow(frames, flows, backward)
     plan = plan_object_motion(frames, depth, mask, PROJ, estimator)
     assert estimator.calls == 2
     right = plan.tracks[0, :, 0] + SHIFT[0] > 33
     assert np.isnan(plan.tracks[1, right, 0]).all() and not np.isnan(plan.tracks[1, ~right & (
         plan.tracks[0, :, 0] + SHIFT[0] < 31), 0]).any()
     np.testing.assert_array_equal(plan.flows, flows)
-    estimator = VideoFlow(flows, backward)
+    precomputed = plan_object_motion(still(), depth, mask, PROJ, flows.astype(np.float64), consistency_px=None)
+    assert precomputed.flows.dtype == np.float32  # as an estimator returns them
+    estimator = VideoFlow(frames, flows, backward)
     unchecked = plan_object_motion(frames, depth, mask, PROJ, estimator, consistency_px=None, keep_flows=False)
     assert estimator.calls == 1 and unchecked.flows is None
     assert not np.isnan(unchecked.tracks[-1, :, 0]).any()
@@ -222,11 +240,15 @@ def test_colour_changes_up_to_the_limit_from_the_first_frame_are_kept():
     assert not np.isnan(one.tracks[-1, :, 0]).any()
 
 
+@pytest.mark.parametrize("checks", ["none", "backward", "colour"])
 @pytest.mark.parametrize("carry_hidden", [False, True])
-def test_points_leaving_the_image_are_dropped_or_carried(carry_hidden):
+def test_points_leaving_the_image_are_dropped_or_carried(carry_hidden, checks):
+    """Also when the checks pass there (lookups outside clamp to the border, where flow and colour agree)."""
     flows, depth, mask = patch(steps=3)
     flows[...] = [9.0, 0.0]  # the patch (u in [20, 44)) crosses the right border (u = 63) in step 2
-    plan = plan_object_motion(still(), depth, mask, PROJ, flows, carry_hidden=carry_hidden)
+    frames = np.full((4, 64, 64, 3), 100, np.uint8)
+    kwargs = {"none": {}, "backward": {"backward_flows": -flows}, "colour": {"max_color_change": 1.0}}[checks]
+    plan = plan_object_motion(frames, depth, mask, PROJ, flows, carry_hidden=carry_hidden, **kwargs)
     u = plan.tracks[0, :, 0]
     out = u + 27 > 63.5  # outside in frame 3
     assert out.sum() > 20 and plan.lost_at is None
@@ -258,12 +280,12 @@ def test_lost_tracking_stops_the_plan_or_repeats_the_last_motion():
 
 def test_each_stage_is_timed_on_the_clock(monkeypatch):
     """A clock that advances 1 s per reading: flow 1 s, sampling 1 s, then per step tracking 2 s and fitting 1 s."""
-    ticks = iter(range(1000))
+    ticks = iter(range(100, 1000))  # (not from 0: a start time of 0 would hide its sign)
     monkeypatch.setattr(object_plan, "time", SimpleNamespace(perf_counter=lambda: float(next(ticks))))
     flows, depth, mask = patch(steps=4)
     timing = plan_object_motion(still(), depth, mask, PROJ, flows).timing
     assert timing.as_dict() == {"flow_s": 1.0, "tracking_s": 9.0, "fit_s": 4.0, "total_s": 29.0}
-    ticks = iter(range(1000))
+    ticks = iter(range(100, 1000))
     flows[2] = [500.0, 0.0]  # lost at step 2: two full steps, then the tracking and the failed fit of step 2
     timing = plan_object_motion(still(), depth, mask, PROJ, flows).timing
     assert timing.as_dict() == {"flow_s": 1.0, "tracking_s": 6.0, "fit_s": 3.0, "total_s": 21.0}
@@ -313,8 +335,13 @@ def test_inputs_that_do_not_fit_together_are_refused_with_their_shapes():
         plan_object_motion(still(), depth, mask, PROJ, flows[..., 0])
     with pytest.raises(ValueError, match=r"flows must be \(T-1, 64, 64, 2\) for the frames, got \(0, 64, 64, 2\)"):
         plan_object_motion(still(), depth, mask, PROJ, flows[:0])
+    with pytest.raises(ValueError, match=r"flows must be \(T-1, 48, 64, 2\) for the frames, got \(3, 64, 64, 2\)"):
+        plan_object_motion(np.zeros((1, 48, 64, 3), np.uint8), depth, mask, PROJ, flows)
     with pytest.raises(ValueError, match=r"3 flows for 5 frames \(need T-1\)"):
         plan_object_motion(still(5), depth, mask, PROJ, flows)
+    with pytest.raises(ValueError, match=r"3 flows for 2 frames \(need T-1\)"):
+        plan_object_motion(still(2), depth, mask, PROJ, flows)
     plan_object_motion(still(4), depth, mask, PROJ, flows)  # T-1 flows for T frames
+    assert plan_object_motion(still(2), depth, mask, PROJ, flows[:1]).num_frames == 2  # one flow is enough
     with pytest.raises(ValueError, match=r"backward flows \(2, 64, 64, 2\) must match the flows \(3, 64, 64, 2\)"):
         plan_object_motion(still(), depth, mask, PROJ, flows, backward_flows=-flows[:2])
