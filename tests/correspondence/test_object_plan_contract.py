@@ -89,9 +89,11 @@ def test_away_from_camera_is_the_horizontal_unit_direction_from_the_camera():
     eye, grasp = np.array([1.2, -0.6, 1.1]), np.array([0.0, 0.7, 0.1])
     plan = ObjectPlan.from_motions(grasp, np.eye(4)[None], camera_matrix=look_at(eye, grasp))
     np.testing.assert_allclose(plan.away_from_camera(), [-1.2, 1.3, 0.0] / np.hypot(1.2, 1.3), atol=1e-12)
+    near = ObjectPlan.from_motions(grasp, np.eye(4)[None], camera_matrix=look_at(grasp + [0.3, -0.4, 0.5], grasp))
+    np.testing.assert_allclose(near.away_from_camera(), [-0.6, 0.8, 0.0], atol=1e-12)  # 0.5 m away: still unit
     below = ObjectPlan.from_motions(eye - [0, 0, 1.0], np.eye(4)[None], camera_matrix=look_at(eye, grasp))
     np.testing.assert_allclose(below.away_from_camera(), 0.0, atol=1e-6)  # straight below: no direction, no NaN
-    with pytest.raises(ValueError, match="this plan has no camera matrix"):
+    with pytest.raises(ValueError, match="^this plan has no camera matrix$"):
         ObjectPlan.from_motions(grasp, np.eye(4)[None]).away_from_camera()
 
 
