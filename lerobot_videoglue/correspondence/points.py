@@ -14,9 +14,8 @@ def bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
     h, w = image.shape[:2]
     u = np.clip(np.asarray(pixels[:, 0], dtype=np.float64), 0.0, w - 1.0)
     v = np.clip(np.asarray(pixels[:, 1], dtype=np.float64), 0.0, h - 1.0)
-    u0 = np.minimum(np.floor(u).astype(np.int64), w - 2) if w > 1 else np.zeros(len(u), np.int64)
-    v0 = np.minimum(np.floor(v).astype(np.int64), h - 2) if h > 1 else np.zeros(len(v), np.int64)
-    u1, v1 = np.minimum(u0 + 1, w - 1), np.minimum(v0 + 1, h - 1)
+    u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    u1, v1 = np.minimum(u0 + 1, w - 1), np.minimum(v0 + 1, h - 1)  # on the last row/column a (b) is 0
     a, b = u - u0, v - v0
     if image.ndim == 3:
         a, b = a[:, None], b[:, None]

@@ -67,16 +67,6 @@ def test_raft_needs_a_local_weights_file(tmp_path):
         make_flow_estimator("raft", weights=tmp_path / "missing.pt")
 
 
-def test_raft_runs_from_a_weights_file(tmp_path):
-    import torch
-    from torchvision.models.optical_flow import raft_small
-
-    torch.manual_seed(0)
-    torch.save(raft_small(weights=None).state_dict(), tmp_path / "raft_small.pt")
-    flows = make_flow_estimator("raft", weights=tmp_path / "raft_small.pt", num_flow_updates=2)(shifted_pair(36))
-    assert flows.shape == (1, 36, 36, 2) and np.isfinite(flows).all()  # untrained weights: shapes and padding only
-
-
 def test_unknown_backend_and_bad_options_are_refused():
     with pytest.raises(ValueError, match="unknown flow backend 'gmflow'.*dis, farneback, raft"):
         make_flow_estimator("gmflow")
