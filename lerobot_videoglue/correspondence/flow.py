@@ -117,7 +117,7 @@ def dis_flow(
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         gray_a, gray_b = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY) for x in (a, b))
-        return dis.calc(gray_a, gray_b, None).astype(np.float32)
+        return dis.calc(gray_a, gray_b, None)  # float32
 
     return _PairwiseFlow(f"dis-{preset}", pair, upsample)
 
@@ -132,9 +132,8 @@ def farneback_flow(
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         gray_a, gray_b = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY) for x in (a, b))
-        flow = cv2.calcOpticalFlowFarneback(gray_a, gray_b, None, pyr_scale, levels, winsize, iterations, poly_n,
-                                            poly_sigma, 0)
-        return flow.astype(np.float32)
+        return cv2.calcOpticalFlowFarneback(gray_a, gray_b, None, pyr_scale, levels, winsize, iterations, poly_n,
+                                            poly_sigma, 0)  # float32
 
     return _PairwiseFlow("farneback", pair, upsample)
 
@@ -181,7 +180,7 @@ def raft_flow(
         x = torch.nn.functional.pad(x, (0, -big_w % 8, 0, -big_h % 8), mode="replicate")
         with torch.inference_mode():
             flow = net(x[:1], x[1:], num_flow_updates=num_flow_updates)[-1][0]
-        return resize_flow(flow[:, :big_h, :big_w].permute(1, 2, 0).cpu().numpy().astype(np.float32), (h, w))
+        return resize_flow(flow[:, :big_h, :big_w].permute(1, 2, 0).cpu().numpy(), (h, w))  # float32
 
     return _PairwiseFlow(f"raft-{model}", pair, upsample)
 
@@ -226,5 +225,5 @@ def rigid_flow(
     points = backproject(camera_matrix, pixels, depth[v, u])
     k = labels[v, u]
     moved = np.einsum("nij,nj->ni", rotations[k], points) + translations[k]
-    flow[v, u] = (project(camera_matrix, moved)[0] - pixels).astype(np.float32)
+    flow[v, u] = project(camera_matrix, moved)[0] - pixels
     return flow

@@ -19,7 +19,6 @@ def bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
     a, b = u - u0, v - v0
     if image.ndim == 3:
         a, b = a[:, None], b[:, None]
-    image = np.asarray(image, dtype=np.float64)
     top = image[v0, u0] * (1 - a) + image[v0, u1] * a
     bottom = image[v1, u0] * (1 - a) + image[v1, u1] * a
     return top * (1 - b) + bottom * b

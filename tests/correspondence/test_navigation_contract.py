@@ -146,6 +146,13 @@ def test_the_plan_stops_when_fewer_than_the_minimum_fraction_of_points_stay_insi
     assert motions(kept + 1) == []
     wider = NavigationThresholds(num_points=1024, min_fraction=kept / 1024, border_px=4.5)  # fewer stay inside
     assert scene_motions(flows, depth, K, wider) == []
+    # Points near the right edge that move 1.5 px (not 8) land inside, but the fitted motion carries them out:
+    # dropped after the fit, the rest are too few to go on.
+    stuck = flows.copy()
+    stuck[0, :, SIZE - 12:] = [1.5, 0.0]
+    landed = int(inside(warp(stuck[0], uv), (SIZE, SIZE), 4.0).sum())
+    assert landed > kept + 20
+    assert len(scene_motions(stuck, depth, K, NavigationThresholds(num_points=1024, min_fraction=landed / 1024))) == 1
 
 
 def test_the_actions_end_at_the_first_done():

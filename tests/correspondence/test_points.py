@@ -38,6 +38,13 @@ def test_bilinear_matches_scipys_map_coordinates_inside_outside_and_on_the_edges
     np.testing.assert_allclose(values, scipy_bilinear(image, pixels), atol=1e-12, rtol=0)
 
 
+def test_bilinear_weighs_float32_positions_in_double_precision():
+    image = np.random.default_rng(8).normal(size=(5, 6))
+    pixels = np.array([[1 + 2.0**-20, 2 + 2.0**-21], [3.9999995, 0.5000001]], np.float32)
+    np.testing.assert_allclose(bilinear(image, pixels), scipy_bilinear(image, pixels.astype(np.float64)),
+                               atol=1e-15, rtol=0)
+
+
 def test_bilinear_agrees_with_opencvs_remap_on_uint8_images():
     image = np.random.default_rng(2).integers(0, 256, (9, 13, 3), dtype=np.uint8)
     pixels = probe_pixels((9, 13), seed=3)
