@@ -186,10 +186,15 @@ class NotAStateDict:
 @pytest.fixture(scope="module")
 def raft_files(tmp_path_factory):
     """Two small-RAFT weights files: random (seeded) weights, and weights whose every update adds (0.5, -0.25) px
-    at 1/8 resolution (all zero but the flow head's last bias), so N updates give 8 N (0.5, -0.25) px."""
+    at 1/8 resolution (all zero but the flow head's last bias), so N updates give 8 N (0.5, -0.25) px.
+
+    Torch runs on one thread meanwhile: mutmut runs each mutant in a process forked from one whose OpenMP threads
+    are gone, and RAFT's large tensors would wait on them forever."""
     import torch
     from torchvision.models.optical_flow import raft_small
 
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
     folder = tmp_path_factory.mktemp("raft")
     torch.manual_seed(0)
     net = raft_small(weights=None)
@@ -200,7 +205,8 @@ def raft_files(tmp_path_factory):
         net.update_block.flow_head.conv2.bias.copy_(torch.tensor([0.5, -0.25]))
     torch.save(net.state_dict(), folder / "constant.pt")
     torch.save({"payload": NotAStateDict()}, folder / "pickle.pt")
-    return folder
+    yield folder
+    torch.set_num_threads(threads)
 
 
 def test_raft_is_torchvisions_network_on_its_own_preprocessing(raft_files):
