@@ -35,7 +35,7 @@ class NavigationThresholds:
 
 def intrinsics_projection(intrinsics: np.ndarray) -> np.ndarray:
     """(3, 3) K -> (3, 4) [K | 0]: the projection of camera coordinates."""
-    return np.concatenate([np.asarray(intrinsics, np.float64), np.zeros((3, 1))], 1)
+    return np.concatenate([intrinsics, np.zeros((3, 1))], 1)  # float64 whatever K's dtype
 
 
 def scene_motions(

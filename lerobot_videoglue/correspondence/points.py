@@ -12,8 +12,8 @@ def bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
     Returns (N,) or (N, C) float64.
     """
     h, w = image.shape[:2]
-    u = np.clip(np.asarray(pixels[:, 0], dtype=np.float64), 0.0, w - 1.0)
-    v = np.clip(np.asarray(pixels[:, 1], dtype=np.float64), 0.0, h - 1.0)
+    u = np.clip(pixels[:, 0], 0.0, w - 1.0)  # any dtype: u - u0 below is float64
+    v = np.clip(pixels[:, 1], 0.0, h - 1.0)
     u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
     u1, v1 = np.minimum(u0 + 1, w - 1), np.minimum(v0 + 1, h - 1)  # on the last row/column a (b) is 0
     a, b = u - u0, v - v0

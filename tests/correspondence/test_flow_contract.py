@@ -99,7 +99,9 @@ def test_farneback_is_opencvs_with_its_usual_parameters_and_with_given_ones():
     frames = video()
     estimator = farneback_flow()
     assert estimator.name == "farneback"
-    np.testing.assert_array_equal(estimator(frames), opencv_farneback(frames, 0.5, 3, 15, 3, 5, 1.2))
+    big = video((512, 520), steps=1)  # OpenCV skips levels under 32 px: 512 px has a 4th, which 3 levels leave out
+    np.testing.assert_array_equal(estimator(big), opencv_farneback(big, 0.5, 3, 15, 3, 5, 1.2))
+    assert not np.array_equal(estimator(big), opencv_farneback(big, 0.5, 4, 15, 3, 5, 1.2))
     given = {"pyr_scale": 0.6, "levels": 2, "winsize": 9, "iterations": 4, "poly_n": 7, "poly_sigma": 1.5}
     np.testing.assert_array_equal(farneback_flow(**given)(frames), opencv_farneback(frames, *given.values()))
     upsampled = make_flow_estimator("farneback", upsample=2.0)(frames)

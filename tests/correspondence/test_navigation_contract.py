@@ -155,6 +155,36 @@ def test_the_plan_stops_when_fewer_than_the_minimum_fraction_of_points_stay_insi
     assert len(scene_motions(stuck, depth, K, NavigationThresholds(num_points=1024, min_fraction=landed / 1024))) == 1
 
 
+def test_fitted_points_carried_into_the_border_are_dropped_for_good():
+    """A band of pixels moves 2 px where the rest moves 8: they land inside, but the fitted 8 px motion carries
+    them into the 4 px border. They are dropped there even though the next flow (8 px back) would bring them in,
+    so with a minimum of every landed point the plan stops after its first motion."""
+    flows, depth = flows_of(FACING, [translation(x=0.5), translation(x=-0.5)])
+    flows[0, :, 52:55] = [2.0, 0.0]
+    uv = sample_mask(np.ones((SIZE, SIZE), bool), 1024, np.random.default_rng(0))
+    landed = int(inside(warp(flows[0], uv), (SIZE, SIZE), 4.0).sum())
+    thresholds = NavigationThresholds(num_points=1024, min_fraction=landed / 1024)
+    assert len(scene_motions(flows, depth, K, thresholds)) == 1
+    assert len(scene_motions(flows, depth, K, NavigationThresholds(num_points=1024, min_fraction=0.5))) == 2
+
+
+def test_the_actions_follow_the_generator_and_the_default_seed_of_the_motions():
+    """On a turn right at the 0.2 m threshold, with noisy flow, the sampled points decide the action."""
+    flows, depth = flows_of(FACING, [translation(x=0.2)])
+    flows = flows + np.random.default_rng(0).normal(0.0, 1.0, flows.shape).astype(np.float32)
+
+    def action(rng) -> str:
+        (scene_motion,) = scene_motions(flows, depth, K, rng=rng)
+        return motion_to_action(scene_motion)
+
+    assert {action(seed) for seed in range(2)} == {"MoveAhead", "RotateLeft"}
+    assert navigation_actions(flows, depth, K) == [action(0)]
+    for seed in range(2):
+        generator = np.random.default_rng(seed)
+        assert navigation_actions(flows, depth, K, rng=generator) == [action(seed)]
+        assert generator.bit_generator.state != np.random.default_rng(seed).bit_generator.state  # it was drawn from
+
+
 def test_the_actions_end_at_the_first_done():
     ahead = translation(z=-0.25)  # the camera moves 0.25 m toward the wall
     flows, depth = flows_of(FACING, [ahead, np.eye(4), ahead])

@@ -103,8 +103,8 @@ def test_inside_keeps_points_on_the_margin_and_drops_points_beyond_it(margin):
     beyond = np.array([[lo - eps, 10], [right + eps, 10], [15, lo - eps], [15, bottom + eps]])
     np.testing.assert_array_equal(inside(on, (h, w), margin), True)
     np.testing.assert_array_equal(inside(beyond, (h, w), margin), False)
-    if margin:
-        np.testing.assert_array_equal(inside(on, (h, w)), True)  # the default margin is 0
+    if margin:  # the default margin is 0: the outermost pixel centres are inside
+        np.testing.assert_array_equal(inside(np.array([[0.0, 0.0], [w - 1, h - 1]]), (h, w)), True)
         np.testing.assert_array_equal(inside(np.array([[-eps, 10], [w - 1 + eps, 10]]), (h, w)), False)
 
 
