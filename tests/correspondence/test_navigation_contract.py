@@ -157,13 +157,14 @@ def test_the_plan_stops_when_fewer_than_the_minimum_fraction_of_points_stay_insi
 
 def test_fitted_points_carried_into_the_border_are_dropped_for_good():
     """A band of pixels moves 2 px where the rest moves 8: they land inside, but the fitted 8 px motion carries
-    them into the 4 px border. They are dropped there even though the next flow (8 px back) would bring them in,
-    so with a minimum of every landed point the plan stops after its first motion."""
-    flows, depth = flows_of(FACING, [translation(x=0.5), translation(x=-0.5)])
+    them into the 4 px border. They are dropped there even though the next flow (4 px back) would bring them in,
+    so with a minimum of all landed points but half the band's the plan stops after its first motion."""
+    flows, depth = flows_of(FACING, [translation(x=0.5), translation(x=-0.25)])
     flows[0, :, 52:55] = [2.0, 0.0]
     uv = sample_mask(np.ones((SIZE, SIZE), bool), 1024, np.random.default_rng(0))
-    landed = int(inside(warp(flows[0], uv), (SIZE, SIZE), 4.0).sum())
-    thresholds = NavigationThresholds(num_points=1024, min_fraction=landed / 1024)
+    landed = inside(warp(flows[0], uv), (SIZE, SIZE), 4.0)
+    band = int((landed & (uv[:, 0] > 51.5) & (uv[:, 0] < 54.5)).sum())
+    thresholds = NavigationThresholds(num_points=1024, min_fraction=(landed.sum() - band // 2) / 1024)
     assert len(scene_motions(flows, depth, K, thresholds)) == 1
     assert len(scene_motions(flows, depth, K, NavigationThresholds(num_points=1024, min_fraction=0.5))) == 2
 
