@@ -68,7 +68,7 @@ def resize_flow(flow: np.ndarray, size_hw: tuple[int, int]) -> np.ndarray:
     if (h, w) == (h2, w2):
         return flow.astype(np.float32, copy=False)
     resized = cv2.resize(flow, (w2, h2), interpolation=cv2.INTER_LINEAR)
-    return (resized * np.array([w2 / w, h2 / h], np.float32)).astype(np.float32)
+    return (resized * np.array([w2 / w, h2 / h])).astype(np.float32)
 
 
 @dataclass
@@ -145,7 +145,8 @@ def raft_flow(
     """torchvision RAFT with weights from a local file (a state dict, e.g. torchvision's `raft_small` weights file).
 
     Frames smaller than 128 pixels are resized up to it (RAFT's correlation pyramid needs that much), then padded
-    to a multiple of 8. Nothing is downloaded: without `weights` this raises.
+    to a multiple of 8 by repeating the last row and column. Weights saved from GPU tensors load on the CPU first.
+    Nothing is downloaded: without `weights` this raises.
 
     Raises:
         ValueError: no weights given, or an unknown model.

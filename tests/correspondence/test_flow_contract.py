@@ -5,6 +5,7 @@ padding and number of updates; every input check with its message."""
 
 import pickle
 import re
+import zipfile
 from itertools import pairwise
 
 import cv2
@@ -207,6 +208,11 @@ def raft_files(tmp_path_factory):
         net.update_block.flow_head.conv2.bias.copy_(torch.tensor([0.5, -0.25]))
     torch.save(net.state_dict(), folder / "constant.pt")
     torch.save({"payload": NotAStateDict()}, folder / "pickle.pt")
+    with zipfile.ZipFile(folder / "random.pt") as saved, zipfile.ZipFile(folder / "gpu.pt", "w") as gpu:
+        for entry in saved.infolist():  # the same file as written from tensors on the first GPU
+            data = saved.read(entry)
+            gpu.writestr(entry, data.replace(b"X\x03\x00\x00\x00cpu", b"X\x06\x00\x00\x00cuda:0")
+                         if entry.filename.endswith("data.pkl") else data)
     yield folder
     torch.set_num_threads(threads)
 
@@ -227,17 +233,25 @@ def test_raft_is_torchvisions_network_on_its_own_preprocessing(raft_files):
     flows = estimator(frames)
     assert np.abs(reference).max() > 0.1  # the untrained network's flow depends on the frames
     np.testing.assert_allclose(flows[0], reference, atol=1e-4, rtol=0)
+    # 130 x 133 frames run padded to 136 x 136 with their last rows and columns repeated (NumPy's edge padding).
+    odd = video((130, 133), steps=1)
+    padded = np.pad(odd, ((0, 0), (0, 6), (0, 3), (0, 0)), mode="edge")
+    img1, img2 = Raft_Small_Weights.DEFAULT.transforms()(*torch.from_numpy(padded).permute(0, 3, 1, 2)[:, None])
+    with torch.inference_mode():
+        reference = net(img1, img2, num_flow_updates=3)[-1][0, :, :130, :133].permute(1, 2, 0).numpy()
+    np.testing.assert_allclose(estimator(odd)[0], reference, atol=1e-4, rtol=0)
 
 
-@pytest.mark.parametrize("size_hw, updates", [((40, 100), None), ((130, 133), 2), ((36, 36), 3)])
+@pytest.mark.parametrize("size_hw, updates", [((40, 100), None), ((130, 133), 2), ((36, 36), 3), ((80, 100), 1)])
 def test_raft_resizes_small_frames_pads_to_eight_and_scales_the_flow_back(raft_files, size_hw, updates):
-    """40 x 100 runs at 128 x 320 (the short side to 128); 130 x 133 is padded to 136 x 136 and cropped back;
-    36 x 36 runs at 128 x 128. There the flow is 8 N (0.5, -0.25) px (N updates, 12 by default), scaled to the
+    """40 x 100 runs at 128 x 320 (the short side to 128), 80 x 100 at 128 x 160; 130 x 133 is padded to 136 x 136
+    and cropped back; 36 x 36 runs at 128 x 128. There the flow is 8 N (0.5, -0.25) px (N updates, 12 by default), scaled to the
     frame's pixels."""
     options = {} if updates is None else {"num_flow_updates": updates}
     flows = make_flow_estimator("raft", weights=raft_files / "constant.pt", **options)(video(size_hw, steps=1))
     h, w = size_hw
-    run_h, run_w = {(40, 100): (128, 320), (130, 133): (130, 133), (36, 36): (128, 128)}[size_hw]
+    run_h, run_w = {(40, 100): (128, 320), (80, 100): (128, 160), (130, 133): (130, 133),
+                    (36, 36): (128, 128)}[size_hw]
     expected = 8 * (updates or 12) * np.array([0.5 * w / run_w, -0.25 * h / run_h])
     assert flows.shape == (1, h, w, 2)
     np.testing.assert_allclose(flows[0], np.broadcast_to(expected, (h, w, 2)), atol=1e-5, rtol=0)
@@ -250,7 +264,10 @@ def test_raft_with_upsampling_runs_on_the_upsampled_frames(raft_files):
 
 
 def test_raft_refuses_missing_or_foreign_weights_and_unknown_models(raft_files, tmp_path):
-    with pytest.raises(ValueError, match="^the 'raft' flow backend needs `weights`: a local file .* Use the 'dis'"):
+    message = ("the 'raft' flow backend needs `weights`: a local file with torchvision's RAFT state dict "
+               "(torchvision.models.optical_flow.Raft_Small_Weights / Raft_Large_Weights); nothing can be downloaded "
+               "here. Use the 'dis' backend otherwise.")
+    with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
         make_flow_estimator("raft")
     with pytest.raises(FileNotFoundError, match=f"^RAFT weights file not found: {re.escape(str(tmp_path))}/no.pt$"):
         make_flow_estimator("raft", weights=tmp_path / "no.pt")
@@ -260,3 +277,7 @@ def test_raft_refuses_missing_or_foreign_weights_and_unknown_models(raft_files, 
         make_flow_estimator("raft", weights=raft_files / "random.pt", model="large")
     with pytest.raises(pickle.UnpicklingError, match="Weights only load failed"):  # never unpickles code
         make_flow_estimator("raft", weights=raft_files / "pickle.pt")
+
+
+def test_raft_weights_saved_from_gpu_tensors_load_on_the_cpu(raft_files):
+    assert make_flow_estimator("raft", weights=raft_files / "gpu.pt").name == "raft-small"
