@@ -245,8 +245,8 @@ def test_raft_is_torchvisions_network_on_its_own_preprocessing(raft_files):
 @pytest.mark.parametrize("size_hw, updates", [((40, 100), None), ((130, 133), 2), ((36, 36), 3), ((80, 100), 1)])
 def test_raft_resizes_small_frames_pads_to_eight_and_scales_the_flow_back(raft_files, size_hw, updates):
     """40 x 100 runs at 128 x 320 (the short side to 128), 80 x 100 at 128 x 160; 130 x 133 is padded to 136 x 136
-    and cropped back; 36 x 36 runs at 128 x 128. There the flow is 8 N (0.5, -0.25) px (N updates, 12 by default), scaled to the
-    frame's pixels."""
+    and cropped back; 36 x 36 runs at 128 x 128. There the flow is 8 N (0.5, -0.25) px (N updates, 12 by default),
+    scaled to the frame's pixels."""
     options = {} if updates is None else {"num_flow_updates": updates}
     flows = make_flow_estimator("raft", weights=raft_files / "constant.pt", **options)(video(size_hw, steps=1))
     h, w = size_hw
