@@ -12,15 +12,13 @@ def bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
     Returns (N,) or (N, C) float64.
     """
     h, w = image.shape[:2]
-    u = np.clip(np.asarray(pixels[:, 0], dtype=np.float64), 0.0, w - 1.0)
-    v = np.clip(np.asarray(pixels[:, 1], dtype=np.float64), 0.0, h - 1.0)
-    u0 = np.minimum(np.floor(u).astype(np.int64), w - 2) if w > 1 else np.zeros(len(u), np.int64)
-    v0 = np.minimum(np.floor(v).astype(np.int64), h - 2) if h > 1 else np.zeros(len(v), np.int64)
-    u1, v1 = np.minimum(u0 + 1, w - 1), np.minimum(v0 + 1, h - 1)
+    u = np.clip(pixels[:, 0], 0.0, w - 1.0)  # any dtype: u - u0 below is float64
+    v = np.clip(pixels[:, 1], 0.0, h - 1.0)
+    u0, v0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    u1, v1 = np.minimum(u0 + 1, w - 1), np.minimum(v0 + 1, h - 1)  # on the last row/column a (b) is 0
     a, b = u - u0, v - v0
     if image.ndim == 3:
         a, b = a[:, None], b[:, None]
-    image = np.asarray(image, dtype=np.float64)
     top = image[v0, u0] * (1 - a) + image[v0, u1] * a
     bottom = image[v1, u0] * (1 - a) + image[v1, u1] * a
     return top * (1 - b) + bottom * b
