@@ -281,3 +281,30 @@ def test_raft_refuses_missing_or_foreign_weights_and_unknown_models(raft_files, 
 
 def test_raft_weights_saved_from_gpu_tensors_load_on_the_cpu(raft_files):
     assert make_flow_estimator("raft", weights=raft_files / "gpu.pt").name == "raft-small"
+
+
+def test_raft_runs_the_network_and_the_frames_on_the_requested_device(raft_files, monkeypatch):
+    """On the meta device (tensors without data; a CPU-only machine has no second device) the network's weights and
+    the frames it is called with are both there, and only the copy of the flow back to NumPy fails."""
+    import torch
+    from torchvision.models import optical_flow
+
+    seen: dict[str, torch.device] = {}
+    build = optical_flow.raft_small
+
+    def recording_raft_small(**kwargs):
+        net = build(**kwargs)
+        forward = net.forward
+
+        def spy(image1, image2, **options):
+            seen.update(weights=next(net.parameters()).device, frames=image1.device)
+            return forward(image1, image2, **options)
+
+        net.forward = spy
+        return net
+
+    monkeypatch.setattr(optical_flow, "raft_small", recording_raft_small)
+    estimator = make_flow_estimator("raft", weights=raft_files / "random.pt", num_flow_updates=1, device="meta")
+    with pytest.raises(NotImplementedError, match="^Cannot copy out of meta tensor; no data!"):
+        estimator(video((128, 128), steps=1))
+    assert seen == {"weights": torch.device("meta"), "frames": torch.device("meta")}
