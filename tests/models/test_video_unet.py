@@ -34,9 +34,10 @@ def test_output_has_the_shape_of_the_noisy_input(frames: int) -> None:
     assert out.shape == inputs["x"].shape
 
 
-def test_image_mode_builds_no_temporal_layers() -> None:
+@pytest.mark.parametrize("frames", [2, 7])
+def test_image_mode_builds_no_temporal_layers(frames: int) -> None:
     image = VideoUNet(VideoUNetConfig.tiny(num_frames=1))
-    video = VideoUNet(VideoUNetConfig.tiny(num_frames=7))
+    video = VideoUNet(VideoUNetConfig.tiny(num_frames=frames))
     assert not any("temporal" in name for name, _ in image.named_parameters())
     assert any("temporal" in name for name, _ in video.named_parameters())
     with pytest.raises(ValueError, match="num_frames=1"):
@@ -112,7 +113,8 @@ def test_encoded_condition_gives_the_text_path_and_is_dropped_like_it() -> None:
         assert torch.allclose(model(**encoded, drop_cond=drop), model(**inputs, drop_cond=drop), atol=1e-6)
         unconditional = model(**dict(encoded, cond_emb=torch.randn(3, 64)), drop_cond=torch.ones(3, dtype=torch.bool))
         assert torch.allclose(unconditional[1], model(**encoded, drop_cond=drop)[1], atol=1e-6)
-    with pytest.raises(ValueError, match="exactly one of `text` or `cond_emb`"):
+    with pytest.raises(ValueError, match="^text_pooling='perceiver' needs exactly one of `text` or `cond_emb`; pass "
+                                         "drop_cond to go unconditional$"):
         model(**inputs, cond_emb=encoded["cond_emb"])
     with pytest.raises(ValueError, match="cond_emb must be"):
         model(**dict(encoded, cond_emb=torch.randn(3, 32)))
