@@ -24,7 +24,7 @@ from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, 
 
 def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) -> Path:
     """Build the composite from `--<part>_path=...` and other `VideoGlueConfig` overrides; save it to output_dir."""
-    import lerobot_policy_videoglue  # noqa: F401  (registers the part types for from_pretrained)
+    import lerobot_videoglue.plugin  # noqa: F401  (registers the part types for from_pretrained)
     from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
     from lerobot_videoglue.policies.videoglue.processor_videoglue import make_videoglue_pre_post_processors
 
