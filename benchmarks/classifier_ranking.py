@@ -184,7 +184,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 held-out episode each, 2 steps, "
                         "LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
-    tasks = benchmark_tasks(parser, args, min_tasks=3)
+    tasks = benchmark_tasks(parser, args)
     if args.smoke:
         args.episodes, args.held_out, args.steps, args.batch_size = 1, 1, 2, 4
     set_run_environment()

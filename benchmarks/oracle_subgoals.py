@@ -97,7 +97,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
-    tasks = benchmark_tasks(parser, args, min_tasks=5)
+    tasks = benchmark_tasks(parser, args)
     if args.smoke:
         args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = 1, 1, 2, 4, 25
     set_run_environment()

@@ -52,7 +52,9 @@ def set_run_environment() -> None:
 
 def add_part_benchmark_arguments(parser: argparse.ArgumentParser, name: str, trained: str, min_tasks: int) -> None:
     """The flags of the benchmarks that train one part twice (`classifier_ranking`, `oracle_subgoals`): tasks,
-    demos, training steps / batch / seed, work, demos and result paths. `name` names the default folders."""
+    demos, training steps / batch / seed, work, demos and result paths. `name` names the default folders;
+    `min_tasks` is kept in the parsed arguments for `benchmark_tasks`."""
+    parser.set_defaults(min_tasks=min_tasks)
     parser.add_argument("--tasks", default=",".join(TASKS), help=f"comma list, >= {min_tasks} Meta-World tasks")
     parser.add_argument("--episodes", type=int, default=6, help="training demos per task")
     parser.add_argument("--steps", type=int, default=2000, help=f"{trained} training steps")
@@ -64,13 +66,14 @@ def add_part_benchmark_arguments(parser: argparse.ArgumentParser, name: str, tra
     parser.add_argument("--out", type=Path, default=Path(f"benchmarks/results/{name}.json"))
 
 
-def benchmark_tasks(parser: argparse.ArgumentParser, args: argparse.Namespace, min_tasks: int) -> list[str]:
-    """The --tasks list: its first two with --smoke, else at least `min_tasks` of them (a parser error if fewer)."""
+def benchmark_tasks(parser: argparse.ArgumentParser, args: argparse.Namespace) -> list[str]:
+    """The --tasks list: its first two with --smoke, else at least the `min_tasks` that
+    `add_part_benchmark_arguments` was given (a parser error if fewer)."""
     tasks = args.tasks.split(",")
     if args.smoke:
         return tasks[:2]
-    if len(tasks) < min_tasks:
-        parser.error(f"--tasks: the benchmark needs >= {min_tasks} tasks")
+    if len(tasks) < args.min_tasks:
+        parser.error(f"--tasks: the benchmark needs >= {args.min_tasks} tasks")
     return tasks
 
 

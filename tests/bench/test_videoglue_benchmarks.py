@@ -1,6 +1,7 @@
 """The VideoGlue benchmarks: their `--smoke` modes run every code path through LeRobot's scripts and write the
 result JSON; the ranking's metrics and distractors are checked on images and logits with known answers."""
 
+import argparse
 import json
 
 import numpy as np
@@ -9,7 +10,13 @@ import torch
 from torchvision.transforms.functional import gaussian_blur
 
 from benchmarks import classifier_ranking, oracle_subgoals, videoglue_ablation
-from benchmarks.videoglue_runs import make_demos, part_options, set_run_environment
+from benchmarks.videoglue_runs import (
+    add_part_benchmark_arguments,
+    benchmark_tasks,
+    make_demos,
+    part_options,
+    set_run_environment,
+)
 
 TASKS = "door-open-v3,button-press-v3"
 
@@ -116,3 +123,17 @@ def test_ablation_links_the_other_benchmarks_parts_or_names_the_missing_one(tmp_
     assert (tmp_path / "seed" / "lowlevel_desync_true.time.json").read_text() == '{"wall_s": 1.0}'
     with pytest.raises(FileNotFoundError, match="classifier-from"):
         videoglue_ablation.link_parts(tmp_path / "seed", None, tmp_path / "nothing")
+
+
+
+@pytest.mark.parametrize("minimum", [3, 5])
+def test_benchmark_tasks_needs_the_minimum_the_arguments_were_built_with(minimum, capsys):
+    parser = argparse.ArgumentParser(prog="bench")
+    add_part_benchmark_arguments(parser, "bench", "part", min_tasks=minimum)
+    parser.add_argument("--smoke", action="store_true")
+    names = [f"task-{i}" for i in range(minimum)]
+    assert benchmark_tasks(parser, parser.parse_args(["--tasks", ",".join(names)])) == names
+    assert benchmark_tasks(parser, parser.parse_args(["--tasks", ",".join(names), "--smoke"])) == names[:2]
+    with pytest.raises(SystemExit):
+        benchmark_tasks(parser, parser.parse_args(["--tasks", ",".join(names[1:])]))
+    assert f"bench: error: --tasks: the benchmark needs >= {minimum} tasks" in capsys.readouterr().err
