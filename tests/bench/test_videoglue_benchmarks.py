@@ -125,7 +125,6 @@ def test_ablation_links_the_other_benchmarks_parts_or_names_the_missing_one(tmp_
         videoglue_ablation.link_parts(tmp_path / "seed", None, tmp_path / "nothing")
 
 
-
 @pytest.mark.parametrize("minimum", [3, 5])
 def test_benchmark_tasks_needs_the_minimum_the_arguments_were_built_with(minimum, capsys):
     parser = argparse.ArgumentParser(prog="bench")
