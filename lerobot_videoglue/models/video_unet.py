@@ -261,7 +261,25 @@ class FactorizedConv3d(nn.Module):
             out = F.conv2d(x.squeeze(2), conv.weight.squeeze(2), conv.bias, conv.stride[1:], conv.padding[1:])
             return out.unsqueeze(2)
         x = self.spatial(x)
-        return x if self.temporal is None else self.temporal(x)
+        return x if self.temporal is None else temporal_conv(self.temporal, x)
+
+
+def temporal_conv(conv: nn.Conv3d, x: Tensor) -> Tensor:
+    """The (3, 1, 1) temporal conv of a FactorizedConv3d: (B, C, T, H, W) -> (B, C_out, T, H, W).
+
+    On CPU in reduced precision (bf16 autocast, or bf16/fp16 inputs) it is computed in float32 and the result cast
+    back to the reduced dtype. oneDNN's bf16 Conv3d gives wrong weight gradients for this kernel on some shapes
+    (T = 2 with 64 channels: non-finite or huge on AVX512 CPUs, with and without native bf16; upstream bf16
+    conv3d faults of the same kind: pytorch/pytorch#169688, #188426), and a float32 conv never reaches that kernel. On
+    CPU the float32 kernel is as fast as the bf16 one here (`benchmarks/bench_temporal_conv.py`). Elsewhere (CUDA)
+    the layer runs as autocast chooses.
+    """
+    reduced = torch.get_autocast_dtype("cpu") if torch.is_autocast_enabled("cpu") else x.dtype
+    if x.device.type != "cpu" or reduced not in (torch.bfloat16, torch.float16):
+        return conv(x)
+    with torch.autocast("cpu", enabled=False):
+        out = F.conv3d(x.float(), conv.weight.float(), conv.bias.float(), padding=conv.padding)
+    return out.to(reduced)
 
 
 class ResBlock(nn.Module):

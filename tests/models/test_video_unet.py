@@ -132,17 +132,21 @@ def test_gradient_checkpointing_gives_the_same_gradients() -> None:
     assert torch.allclose(grads[0], grads[1], atol=1e-6)
 
 
-def test_forward_and_backward_under_bf16_autocast_on_cpu() -> None:
+def test_forward_and_backward_under_bf16_autocast_on_cpu_match_fp32() -> None:
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()  # no random condition dropout between the two
     randomize_weights(model)
-    with torch.no_grad():
-        reference = model(**_inputs(2, 2, size=8))
+    reference = model(**_inputs(2, 2, size=8))
+    reference.square().mean().backward()
+    expected = {name: p.grad.clone() for name, p in model.named_parameters()}
+    model.zero_grad()
     with torch.autocast("cpu", dtype=torch.bfloat16):
         out = model(**_inputs(2, 2, size=8))
     assert out.shape == (2, 3, 2, 8, 8) and out.dtype == torch.bfloat16
     assert (out.float() - reference).norm() / reference.norm() < 0.05  # wrong-but-finite bf16 paths are far off
     out.float().square().mean().backward()
-    assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+    for name, p in model.named_parameters():  # every weight, the temporal kernels included, as in fp32
+        assert torch.isfinite(p.grad).all(), name
+        assert (p.grad - expected[name]).norm() <= 0.1 * expected[name].norm() + 1e-6, name
 
 
 def test_bf16_weights_run_in_bf16_close_to_fp32() -> None:
