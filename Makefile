@@ -3,7 +3,7 @@ export MUJOCO_GL ?= egl
 export HF_HUB_OFFLINE ?= 1
 PY := .venv/bin/python
 
-.PHONY: setup demo test lint mutation
+.PHONY: setup demo test lint mutation lock
 
 setup:
 	bash scripts/setup_env.sh
@@ -13,6 +13,10 @@ demo: setup
 
 test: setup lint
 	$(PY) -m pytest -q tests
+
+# Renew constraints.txt (every dependency at its newest allowed version); then rm -rf .venv && make test.
+lock:
+	bash scripts/update_constraints.sh
 
 lint: setup
 	.venv/bin/ruff check .

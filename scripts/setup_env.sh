@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Creates .venv (Python 3.12) with the package installed editable, and the apt packages for offscreen MuJoCo (EGL).
+# Every Python package is installed at the version in constraints.txt (the lock; `make lock` renews it).
 # Idempotent: each step is skipped when already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,11 +20,11 @@ command -v "$PYTHON" >/dev/null || PYTHON=python
 if [ ! -x .venv/bin/python ]; then
   echo "[setup] creating .venv with $($PYTHON --version)"
   "$PYTHON" -m venv .venv
-  .venv/bin/pip install -q --upgrade pip
+  .venv/bin/pip install -q -c constraints.txt pip
 fi
-if [ ! -f .venv/.installed ] || [ pyproject.toml -nt .venv/.installed ]; then
-  echo "[setup] pip install -e .[dev] (torch and lerobot: a few minutes the first time)"
-  .venv/bin/pip install -q -e ".[dev]"
+if [ ! -f .venv/.installed ] || [ pyproject.toml -nt .venv/.installed ] || [ constraints.txt -nt .venv/.installed ]; then
+  echo "[setup] pip install -c constraints.txt -e .[dev] (torch and lerobot: a few minutes the first time)"
+  .venv/bin/pip install -q -c constraints.txt -e ".[dev]"
   touch .venv/.installed
 fi
 .venv/bin/python -c "import lerobot_policy_videoglue" 
