@@ -133,8 +133,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="CALVIN: task text from the sentence (ann) or the task id (default: %(default)s)")
     parser.add_argument("--play-len", type=int, default=64, help="CALVIN with --unlabelled keep: frames per "
                         "episode of unannotated play (default: %(default)s)")
-    parser.add_argument("--allow-pickle", action="store_true", help="bridge-numpy: unpickle the out.npy files; "
-                        "this RUNS CODE stored in them: only for files you trust")
+    parser.add_argument("--allow-pickle", action="store_true", help="unpickle with plain pickle the files that the "
+                        "restricted reader refuses (classes beyond plain data and NumPy arrays); this RUNS CODE "
+                        "stored in them: only for files you trust")
     add_output_arguments(parser)
     return parser
 

@@ -30,11 +30,11 @@ from dataset_tools.layouts.files import (
     as_matrix,
     first_file,
     numbered_files,
-    read_pickle,
     read_rgb_sequence,
     subfolders,
 )
 from dataset_tools.loading import Skipped, Source
+from dataset_tools.safe_pickle import load_pickle
 from dataset_tools.sharding import natural_key
 from lerobot_videoglue.envs.keys import MAIN_CAMERA, camera_keys
 from lerobot_videoglue.envs.metaworld_tasks import META_WORLD_FPS
@@ -124,7 +124,7 @@ def read_episode(ref: AvdcEpisode, options: LayoutOptions) -> Episode:
         return Episode(ref.source_id, ref.path, ref.task, arrays)
     frames = next(iter(counts.values()))
     actions = {folder: a for folder, _ in ref.views
-               if (a := episode_actions(task_dir / folder / ref.episode, frames)) is not None}
+               if (a := episode_actions(task_dir / folder / ref.episode, frames, options.allow_pickle)) is not None}
     if actions:
         first = next(iter(actions.values()))
         differ = [c for c, a in actions.items() if not np.array_equal(a, first)]
@@ -134,9 +134,9 @@ def read_episode(ref: AvdcEpisode, options: LayoutOptions) -> Episode:
     return Episode(ref.source_id, ref.path, ref.task, arrays)
 
 
-def episode_actions(episode_dir: Path, frames: int) -> np.ndarray | None:
-    """The (frames - 1, D) actions of an episode folder from its `action.pkl` (AVDC's list, entry = folder number);
-    None if the folder has no `action.pkl`.
+def episode_actions(episode_dir: Path, frames: int, allow_pickle: bool = False) -> np.ndarray | None:
+    """The (frames - 1, D) actions of an episode folder from its `action.pkl` (AVDC's list, entry = folder number,
+    read by the restricted unpickler unless `allow_pickle`); None if the folder has no `action.pkl`.
 
     Raises:
         SourceError: not a list, a folder name that is not a number, no entry for it, or an entry whose length is
@@ -145,7 +145,7 @@ def episode_actions(episode_dir: Path, frames: int) -> np.ndarray | None:
     path = episode_dir / "action.pkl"
     if not path.is_file():
         return None
-    entries = read_pickle(path)
+    entries = load_pickle(path, allow_pickle=allow_pickle)
     if not isinstance(entries, list):
         raise SourceError(path, f"expected AVDC's list with one action sequence per episode folder, found "
                                 f"{type(entries).__name__}")

@@ -39,7 +39,9 @@ class LayoutOptions:
         cameras_as: AVDC: "views" (the camera folders of a task show the same episodes from several cameras: one
             episode with a video per camera) or "episodes" (each camera folder holds its own rollouts: each becomes an
             episode with one video, `observation.images.main`).
-        allow_pickle: bridge-numpy: unpickle `out.npy` files, which runs code stored in them (trusted files only).
+        allow_pickle: every layout reads its pickles with a restricted unpickler (plain data and NumPy arrays; nothing
+            runs); True unpickles what that refuses with plain pickle, which runs code stored in the files (trusted
+            files only).
     """
 
     cameras: tuple[str, ...] | None = None

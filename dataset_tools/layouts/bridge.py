@@ -5,10 +5,10 @@ recorded; `depth_images*` are not cameras), `obs_dict.pkl` (a dict with `state`,
 and `time_stamp`: a list with one entry per image), `policy_out.pkl` (a list of one dict per transition, one fewer
 than images, with `actions` (7,) and the robot transforms; the last one can be a zero action with identity
 transforms; older data stores plain arrays) and `lang.txt` (the instruction on the first line, optionally followed
-by an annotator's "confidence: ..." line; a missing or empty file means action-only data). `agent_data.pkl` needs
-ROS classes to unpickle and is never read. Trajectory folders are found wherever they are below the input: in
-BridgeData's release layout `<...>/<YYYY-MM-DD_HH-MM-SS>/raw/traj_group*/traj*/`, or a user's own flat folder
-of `traj0/`, `traj1/`, ...
+by an annotator's "confidence: ..." line; a missing or empty file means action-only data). `agent_data.pkl` (ROS
+messages) is never read; the pickles are read without running code (`dataset_tools.safe_pickle`). Trajectory
+folders are found wherever they are below the input: in BridgeData's release layout
+`<...>/<YYYY-MM-DD_HH-MM-SS>/raw/traj_group*/traj*/`, or a user's own flat folder of `traj0/`, `traj1/`, ...
 
 Frame t of an episode pairs image t and state t with action t; the last image, which has no action, is dropped,
 as in BridgeData's own conversion. Data collected before 2021-07-23 has one step of camera latency: as its authors
@@ -30,8 +30,9 @@ import numpy as np
 from dataset_tools.episode import Episode, drop_last_frame_for_actions
 from dataset_tools.errors import ConversionError, SourceError
 from dataset_tools.layouts.base import LayoutOptions, Listing
-from dataset_tools.layouts.files import as_matrix, first_file, numbered_files, read_pickle, read_rgb_sequence
+from dataset_tools.layouts.files import as_matrix, first_file, numbered_files, read_rgb_sequence
 from dataset_tools.loading import Skipped, Source
+from dataset_tools.safe_pickle import load_pickle
 from dataset_tools.sharding import natural_key
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 
@@ -120,10 +121,10 @@ def read_trajectory(traj: BridgeTrajectory, options: LayoutOptions) -> Episode:
     if len(set(counts.values())) != 1:
         raise SourceError(folder, f"cameras have different frame counts {counts}")
     n = len(next(iter(arrays.values())))
-    arrays[STATE_KEY] = _state(folder / "obs_dict.pkl", options.state_key, n)
+    arrays[STATE_KEY] = _state(folder / "obs_dict.pkl", options.state_key, n, options.allow_pickle)
     if not options.actions:
         return Episode(traj.source_id, traj.path, traj.task, arrays)
-    actions = _actions(folder / "policy_out.pkl")
+    actions = _actions(folder / "policy_out.pkl", options.allow_pickle)
     if len(actions) != n - 1:
         raise SourceError(folder / "policy_out.pkl", f"{len(actions)} actions for {n} images (expected {n - 1})")
     if traj.latency_shift:
@@ -160,9 +161,9 @@ def _collection_date(folder: Path) -> datetime | None:
         return None
 
 
-def _state(path: Path, key: str, images: int) -> np.ndarray:
+def _state(path: Path, key: str, images: int, allow_pickle: bool) -> np.ndarray:
     """The (images, D) `key` rows of an `obs_dict.pkl`, checked against the image count (and its `time_stamp` list)."""
-    obs = read_pickle(path)
+    obs = load_pickle(path, allow_pickle=allow_pickle)
     if not isinstance(obs, dict) or key not in obs:
         raise SourceError(path, f"no {key!r} in it (keys: {sorted(obs) if isinstance(obs, dict) else type(obs)})")
     state = as_matrix(obs[key], path, key)
@@ -174,8 +175,8 @@ def _state(path: Path, key: str, images: int) -> np.ndarray:
     return state
 
 
-def _actions(path: Path) -> np.ndarray:
-    steps = read_pickle(path)
+def _actions(path: Path, allow_pickle: bool) -> np.ndarray:
+    steps = load_pickle(path, allow_pickle=allow_pickle)
     if isinstance(steps, list) and steps and isinstance(steps[0], dict):
         if any("actions" not in step for step in steps):
             raise SourceError(path, "a step has no 'actions'")

@@ -7,9 +7,10 @@ berkeley/<scene>/<task>/<split>/out.npy`) is a pickled NumPy object array of tra
 latency shift of old data is already applied. One episode per trajectory, the task being the task folder's name with
 underscores as spaces (as AVDC reads it); cameras: those of the first trajectory unless chosen. Bridge runs at 5 Hz.
 
-Unpickling runs code stored in the file, so it needs `allow_pickle` (`--allow-pickle`): only for files you trust.
-Listing reads only the files' headers (shape and dtype), which runs nothing. A reader process keeps the last file it
-read in memory (one file at a time).
+The trajectories are unpickled by the restricted reader (`dataset_tools.safe_pickle`: plain data and NumPy
+arrays, no code runs); a file that needs other classes is refused unless `allow_pickle` (`--allow-pickle`). Listing
+reads the files' headers (shape and dtype) and the first file's trajectories (for its cameras). A reader process
+keeps the last file it read in memory (one file at a time).
 """
 
 from dataclasses import dataclass
@@ -25,6 +26,7 @@ from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.layouts.bridge import BRIDGE_FPS, CAMERA_NAME
 from dataset_tools.layouts.files import as_matrix, first_file
 from dataset_tools.loading import Source
+from dataset_tools.safe_pickle import load_npy, npy_header
 from dataset_tools.sharding import natural_key
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 
@@ -46,18 +48,21 @@ def list_episodes(input_dir: Path, options: LayoutOptions) -> Listing:
     """Every trajectory of every `out.npy` under `input_dir`, sorted by file then index.
 
     Raises:
-        ConversionError: no `out.npy`, one outside <task>/<train|val>/, one that is not a 1-D object array, or pickled
-            files without `allow_pickle`.
+        ConversionError: no `out.npy`, one outside <task>/<train|val>/, one that is not a 1-D object array, or a
+            first file that names classes outside the restricted reader's allowlist without `allow_pickle`.
     """
     files = sorted(input_dir.rglob("out.npy"), key=lambda p: natural_key(p.relative_to(input_dir).as_posix()))
     if not files:
         hint = "; it holds traj*/ folders: pass --layout bridge" if first_file(input_dir, "obs_dict.pkl") else ""
         raise ConversionError(f"{input_dir}: no out.npy files under it; expected {EXPECTED}{hint}")
-    counts = {file: _trajectory_count(file, options.allow_pickle) for file in files}
+    counts = {file: _trajectory_count(file) for file in files}
     first = next((file for file, count in counts.items() if count), None)
     if first is None:
         raise ConversionError(f"{input_dir}: its {len(files)} out.npy files hold no trajectories")
-    cameras = options.cameras or _image_keys(_load(first)[0], first)
+    try:
+        cameras = options.cameras or _image_keys(_load(first, options.allow_pickle)[0], first)
+    except SourceError as exc:
+        raise ConversionError(str(exc)) from exc
     entries: list[Source] = []
     for file, count in counts.items():
         relative = file.relative_to(input_dir).as_posix()
@@ -75,7 +80,7 @@ def read_trajectory(ref: NumpyTrajectory, options: LayoutOptions) -> Episode:
             or has as many actions as observations.
     """
     path = Path(ref.path)
-    trajectory = _load(path)[ref.index]
+    trajectory = _load(path, options.allow_pickle)[ref.index]
     where = f"trajectory {ref.index}"
     if not isinstance(trajectory, dict) or not {"observations", "actions"} <= set(trajectory):
         raise SourceError(path, f"{where} is {type(trajectory).__name__}; expected {_TRAJECTORY}")
@@ -96,32 +101,25 @@ def read_trajectory(ref: NumpyTrajectory, options: LayoutOptions) -> Episode:
     return Episode(ref.source_id, ref.path, ref.task, arrays)
 
 
-def _trajectory_count(file: Path, allow_pickle: bool) -> int:
+def _trajectory_count(file: Path) -> int:
     """The length of the 1-D object array in `file`, read from its header (nothing is unpickled)."""
     if file.parent.name not in SPLITS:
         raise ConversionError(f"{file}: expected {EXPECTED}")
-    with reading(file), file.open("rb") as handle:
-        version = np.lib.format.read_magic(handle)
-        if version == (1, 0):
-            shape, _, dtype = np.lib.format.read_array_header_1_0(handle)
-        elif version == (2, 0):
-            shape, _, dtype = np.lib.format.read_array_header_2_0(handle)
-        else:
-            raise ConversionError(f"{file}: .npy format version {version} is not supported (1.0 or 2.0)")
+    try:
+        with reading(file), file.open("rb") as handle:
+            shape, _, dtype = npy_header(handle, file)
+    except SourceError as exc:
+        raise ConversionError(str(exc)) from exc
     if dtype != np.dtype(object) or len(shape) != 1:
         raise ConversionError(f"{file}: a {dtype} array of shape {shape}; expected a 1-D object array of trajectories "
                               f"({_TRAJECTORY})")
-    if not allow_pickle:
-        raise ConversionError(f"{file}: a pickled array of trajectories; unpickling it runs code stored in the file: "
-                              f"pass --allow-pickle if you trust where it came from")
     return shape[0]
 
 
 @lru_cache(maxsize=1)
-def _load(path: Path) -> Any:
-    """The trajectories of one `out.npy` (unpickled: only called once `allow_pickle` was checked)."""
-    with reading(path):
-        return np.load(path, allow_pickle=True)
+def _load(path: Path, allow_pickle: bool) -> Any:
+    """The trajectories of one `out.npy`: restricted unpickling unless `allow_pickle`."""
+    return load_npy(path, allow_pickle=allow_pickle)
 
 
 def _image_keys(trajectory: Any, path: Path) -> list[str]:

@@ -23,6 +23,7 @@ from dataset_tools.episode import Episode
 from dataset_tools.errors import ConversionError, SourceError, reading
 from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.loading import Skipped, Source
+from dataset_tools.safe_pickle import load_npy
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
 
 CALVIN_FPS = 30
@@ -54,7 +55,8 @@ def list_episodes(input_dir: Path, options: LayoutOptions) -> Listing:
     if unknown:
         raise ConversionError(f"unknown CALVIN cameras {unknown}; choose from {list(CAMERAS)}")
     keep_play = (options.unlabelled or "drop") == "keep"
-    annotated = _annotations(input_dir, options.calvin_caption, required=not keep_play)
+    annotated = _annotations(input_dir, options.calvin_caption, required=not keep_play,
+                             allow_pickle=options.allow_pickle)
     segments = [CalvinSegment(f"{start:07d}-{end:07d}/ann{i}", str(input_dir), start, end, task)
                 for i, (start, end, task) in enumerate(annotated)]
     if keep_play:
@@ -95,18 +97,22 @@ def _frame(path: Path, keys: Any) -> dict[str, np.ndarray]:
         return {key: npz[key] for key in keys}
 
 
-def _annotations(split: Path, caption: str, *, required: bool) -> list[tuple[int, int, str]]:
-    """(start, end, text) of every language annotation of a split folder."""
+def _annotations(split: Path, caption: str, *, required: bool, allow_pickle: bool) -> list[tuple[int, int, str]]:
+    """(start, end, text) of every language annotation of a split folder (a pickled dict in a `.npy`, read by the
+    restricted unpickler unless `allow_pickle`)."""
     path = split / ANNOTATIONS
     if not path.is_file():
         if required:
             raise ConversionError(f"{path}: missing; pass --unlabelled keep to convert the unannotated play")
         return []
     try:
-        with reading(path):
-            data = np.load(path, allow_pickle=True).item()
-            texts, spans = data["language"][caption], data["info"]["indx"]
-    except (SourceError, TypeError, AttributeError) as exc:
+        data = load_npy(path, allow_pickle=allow_pickle)
+    except SourceError as exc:
+        raise ConversionError(str(exc)) from exc
+    try:
+        data = data.item()
+        texts, spans = data["language"][caption], data["info"]["indx"]
+    except (TypeError, AttributeError, KeyError, ValueError) as exc:
         raise ConversionError(f"{path}: not a CALVIN annotation dict with language.{caption} and info.indx "
                               f"({exc})") from exc
     if len(texts) != len(spans):

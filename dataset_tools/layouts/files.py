@@ -1,6 +1,6 @@
-"""File readers shared by the layouts: numbered image sequences, images, pickles. Errors name the file."""
+"""File readers shared by the layouts: numbered image sequences, images, arrays. Errors name the file (pickles:
+`dataset_tools.safe_pickle`)."""
 
-import pickle
 import re
 from pathlib import Path
 from typing import Any
@@ -8,7 +8,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from dataset_tools.errors import SourceError, reading
+from dataset_tools.errors import SourceError
 from dataset_tools.sharding import natural_key
 
 
@@ -52,12 +52,6 @@ def read_rgb_sequence(paths: list[Path]) -> np.ndarray:
         if image.shape != first:
             raise SourceError(path, f"size {image.shape[:2]} differs from {first[:2]} of {paths[0].name}")
     return np.stack(images)
-
-
-def read_pickle(path: Path) -> Any:
-    """Unpickle a file (Python 2 pickles too, as BridgeData's); raises `SourceError` naming it on failure."""
-    with reading(path), path.open("rb") as file:
-        return pickle.load(file, encoding="latin1")
 
 
 def as_matrix(values: Any, path: Path, what: str) -> np.ndarray:

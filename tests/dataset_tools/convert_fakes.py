@@ -13,6 +13,7 @@ import av
 import cv2
 import h5py
 import numpy as np
+from py2_pickle import py2_pickle
 
 CODECS = {".mp4": ("mpeg4", "yuv420p"), ".webm": ("libvpx", "yuv420p"), ".avi": ("mjpeg", "yuvj420p"),
           ".mov": ("libx264", "yuv420p"), ".gif": ("gif", "rgb8")}
@@ -58,8 +59,8 @@ def truncate(path: Path, keep: float = 0.5) -> Path:
     return path
 
 
-def _write_pickle(path: Path, payload: object) -> None:
-    path.write_bytes(pickle.dumps(payload))
+def _write_pickle(path: Path, payload: object, python2: bool = False) -> None:
+    path.write_bytes(py2_pickle(payload) if python2 else pickle.dumps(payload))
 
 
 def write_images(folder: Path, images: np.ndarray, name: str) -> None:
@@ -71,12 +72,13 @@ def write_images(folder: Path, images: np.ndarray, name: str) -> None:
 
 def bridge_trajectory(root: Path, date: str | None, group: int, traj: int, n: int, *, cameras: int = 1,
                       instruction: str | None = "put the spoon in the pot", actions: int | None = None,
-                      seed: int = 0, size: tuple[int, int] = (32, 32)) -> Path:
+                      seed: int = 0, size: tuple[int, int] = (32, 32), python2: bool = False) -> Path:
     """A Bridge V2 raw trajectory as the robot stack records it: n images per camera (`images<k>/im_<t>.jpg`),
     `obs_dict.pkl` with state (n, 6), full_state (n, 7) and `time_stamp` as a Python list, `policy_out.pkl` a list of
     n - 1 (or `actions`) dicts whose last one is a zero action with identity transforms, `lang.txt` with the
     instruction and an annotator's confidence line (date given) or one line (a flat recording, `date=None`), and an
-    `agent_data.pkl` that needs ROS classes to unpickle.
+    `agent_data.pkl` that needs ROS classes to unpickle. `python2`: the two pickles as Python 2's cPickle wrote them
+    (`py2_pickle`), else as Python 3's.
 
     With a date, the trajectory sits in BridgeData's release layout `<scene>/<task>/<date>/raw/traj_group<g>/traj<i>`;
     without one, directly in `root/traj<i>` (a user's own collection).
@@ -87,13 +89,13 @@ def bridge_trajectory(root: Path, date: str | None, group: int, traj: int, n: in
         write_images(folder / f"images{camera}", frames(n, *size, seed=seed + camera), "im_{}.jpg")
     state = np.arange(n * 7, dtype=np.float64).reshape(n, 7) + 1000 * seed
     _write_pickle(folder / "obs_dict.pkl", {"state": state[:, :6], "full_state": state,
-                                            "time_stamp": [1.6e9 + 0.2 * t for t in range(n)]})
+                                            "time_stamp": [1.6e9 + 0.2 * t for t in range(n)]}, python2)
     count = n - 1 if actions is None else actions
     steps = [{"actions": np.full(7, t + 100 * seed, np.float64), "new_robot_transform": np.eye(4),
               "delta_robot_transform": np.eye(4), "policy_type": "VRTeleopPolicy"} for t in range(count)]
     if steps:
         steps[-1]["actions"] = np.zeros(7)  # the recorder's closing step
-    _write_pickle(folder / "policy_out.pkl", steps)
+    _write_pickle(folder / "policy_out.pkl", steps, python2)
     (folder / "agent_data.pkl").write_bytes(b"cgenpy.message\nMessage\n(tR.")  # a ROS message class
     if instruction is not None:
         (folder / "lang.txt").write_text(f"{instruction}\nconfidence: 1\n" if date else f"{instruction}\n")

@@ -96,13 +96,9 @@ def test_a_mismatched_action_count_names_the_file_and_can_be_skipped(tmp_path):
 
 
 # -- BridgeData numpy (AVDC's Bridge data) ------------------------------------------------------------------------
-def test_bridge_numpy_needs_allow_pickle_then_gives_one_episode_per_trajectory(tmp_path):
+def test_bridge_numpy_gives_one_episode_per_trajectory_without_allow_pickle(tmp_path):
     path = bridge_numpy_file(tmp_path / "bridge" / "toykitchen4" / "put_banana_in_pot" / "val" / "out.npy", [4, 6])
-    with pytest.raises(ConversionError, match="out.npy: a pickled array of trajectories; .*pass --allow-pickle"):
-        convert_episodes("bridge-numpy", tmp_path / "bridge", out(tmp_path / "out"))
-    assert not (tmp_path / "out").exists()
-    convert_episodes("bridge-numpy", tmp_path / "bridge", out(tmp_path / "out"),
-                     options=LayoutOptions(allow_pickle=True))
+    convert_episodes("bridge-numpy", tmp_path / "bridge", out(tmp_path / "out"))  # plain data: the restricted reader
     ds, episodes = read_back(tmp_path / "out")
     relative = path.relative_to(tmp_path / "bridge").as_posix()
     assert [(e.source, e.task, e.length) for e in episodes] == [
