@@ -5,6 +5,7 @@ which kernel runs depends on the instruction set."""
 import os
 import subprocess
 import sys
+from functools import cache
 
 import pytest
 import torch
@@ -37,8 +38,17 @@ print(torch.backends.cpu.get_cpu_capability())
 """
 
 
+@cache
+def _best_capability() -> str:
+    """What torch picks on this CPU when nothing forces it (this process may run under ATEN_CPU_CAPABILITY)."""
+    env = {k: v for k, v in os.environ.items() if k != "ATEN_CPU_CAPABILITY"}
+    probe = "import torch; print(torch.backends.cpu.get_cpu_capability())"
+    return subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True, timeout=120,
+                          check=True).stdout.strip()
+
+
 def _offered(capability: str) -> bool:
-    return _RANK[capability.upper()] <= _RANK.get(torch.backends.cpu.get_cpu_capability(), 0)
+    return _RANK[capability.upper()] <= _RANK.get(_best_capability(), 0)
 
 
 @pytest.mark.parametrize("capability", CAPABILITIES)
