@@ -24,6 +24,8 @@ from lerobot_videoglue.envs.keys import STATE_KEY, camera_features
 from lerobot_videoglue.envs.metaworld_tasks import META_WORLD_FPS, parse_cameras, parse_tasks
 
 DEFAULT_SIZE = 128  # pixels: AVDC's Meta-World resolution
+STEPS_AFTER_SUCCESS = 10  # frames recorded after the expert first solves the task
+MAX_ATTEMPTS_FACTOR = 3  # seeds tried per task: this many times the episodes asked for
 log = logging.getLogger("videoglue-metaworld-demos")
 
 
@@ -60,8 +62,8 @@ def generate_demos(
     *,
     cameras: Sequence[str] = ("corner2",),
     seed: int = 0,
-    max_attempts_factor: int = 3,
-    steps_after_success: int = 10,
+    max_attempts_factor: int = MAX_ATTEMPTS_FACTOR,
+    steps_after_success: int = STEPS_AFTER_SUCCESS,
     keep_failures: bool = False,
 ) -> DemoReport:
     """Write `episodes` expert demos of every task (of `out.shard`'s slice of `tasks`) to a LeRobotDataset.
@@ -138,8 +140,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "used corner,corner2,corner3)")
     parser.add_argument("--seed", type=int, default=0, help="first env seed; each attempt uses the next one "
                         "(default: %(default)s)")
-    parser.add_argument("--steps-after-success", type=int, default=10, help="frames recorded after the task is "
-                        "first solved (default: %(default)s)")
+    parser.add_argument("--steps-after-success", type=int, default=STEPS_AFTER_SUCCESS,
+                        help="frames recorded after the task is first solved (default: %(default)s)")
     parser.add_argument("--keep-failures", action="store_true", help="also keep episodes that did not succeed")
     add_output_arguments(parser, reads_inputs=False)
     return parser

@@ -193,12 +193,17 @@ class MetaWorldRGBDEnv(gym.Env):
     # -- gym API --------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[dict[str, Any], dict[str, Any]]:
         super().reset(seed=seed)
+        self.reset_without_render(seed)
+        return self._observation(), {"is_success": False}
+
+    def reset_without_render(self, seed: int | None = None) -> None:
+        """`reset(seed)`'s new episode (the same initial state) without rendering it; `raw_observation` holds it."""
         self._ensure_sim()
         if seed is not None:
             self._sim.seed(seed)
         self._raw_obs, _ = self._sim.reset()
         self._steps = 0
-        return self._observation(), {"is_success": False}
+        self._last_frame = None
 
     def step(self, action: np.ndarray) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
         reward, success = self.step_without_render(action)
