@@ -183,7 +183,8 @@ def _load_previous(out: Path, config: dict[str, Any]) -> dict[str, dict[str, Any
     if previous.get("config") != config:
         raise SystemExit(f"{out}: written with another config ({previous.get('config')}); --resume needs the same "
                          f"flags, or remove the file")
-    return {t["task"]: t for t in previous["tasks"]}
+    return {t["task"]: {**t, "episodes": [e for e in previous["episodes"] if e["task"] == t["task"]]}
+            for t in previous["tasks"]}
 
 
 def _write(out: Path, config: dict[str, Any], done: dict[str, dict[str, Any]], started: dict[str, Any]) -> None:

@@ -1,0 +1,192 @@
+"""The Meta-World suite: blind baselines (their maths, the env loop's success rule, the demos they replay), the rule
+that picks the suite, the intervals (against SciPy), and RESULTS.md generated from the JSONs with a --check."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from benchmarks.suite import blind, report
+from benchmarks.suite import protocol as p
+from benchmarks.suite.stats import paired_difference, wilson
+from benchmarks.suite.tasks import select_suite, success_rates
+from dataset_tools.expert_rollouts import record_episode
+from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, task_names
+
+
+@pytest.mark.parametrize(("k", "n"), [(0, 10), (3, 10), (10, 10), (1, 30), (29, 30), (17, 25)])
+def test_wilson_interval_equals_scipy(k: int, n: int) -> None:
+    reference = stats.binomtest(k, n).proportion_ci(method="wilson")
+    rate = wilson(k, n)
+    assert rate.rate == k / n
+    assert rate.low == pytest.approx(reference.low, abs=1e-12) and rate.high == pytest.approx(reference.high, abs=1e-12)
+    with pytest.raises(ValueError, match="0 <= successes <= n"):
+        wilson(n + 1, n)
+
+
+def test_paired_difference_equals_scipy_paired_t_interval() -> None:
+    rng = np.random.default_rng(0)
+    a, b = rng.random(30).round(), rng.random(30).round()
+    reference = stats.ttest_rel(a, b).confidence_interval(0.95)
+    d = paired_difference(a.tolist(), b.tolist())
+    assert d.mean == pytest.approx(float(np.mean(a - b))) and d.n == 30
+    assert (d.low, d.high) == pytest.approx((reference.low, reference.high), abs=1e-12)
+    same = paired_difference([1.0, 0.0, 1.0], [0.0, -1.0, 0.0])
+    assert (same.low, same.mean, same.high) == (1.0, 1.0, 1.0)  # constant differences: no spread
+
+
+def _demo(seed: int, actions: list[list[float]], pixel: int = 0) -> blind.Demo:
+    return blind.Demo(seed, np.array(actions, np.float32), np.full((4, 4, 3), pixel, np.uint8))
+
+
+def test_mean_sequence_averages_the_demos_still_running() -> None:
+    demos = [_demo(0, [[1, 0, 0, 0], [3, 0, 0, 0]]), _demo(1, [[3, 2, 0, 0]]), _demo(2, [[2, 1, 0, 1]] * 3)]
+    mean = blind.mean_sequence(demos)
+    assert mean.shape == (3, 4)
+    assert np.allclose(mean[0], [2, 1, 0, 1 / 3]) and np.allclose(mean[1], [2.5, 0.5, 0, 0.5])
+    assert np.allclose(mean[2], [2, 1, 0, 1])  # only the longest demo is still running
+
+
+def test_nearest_demo_is_the_smallest_pixel_distance_and_replay_ends_in_zeros() -> None:
+    demos = [_demo(0, [[1, 1, 1, 1]], pixel=10), _demo(1, [[2, 2, 2, 2]], pixel=200), _demo(2, [[3] * 4], pixel=120)]
+    assert blind.nearest_demo(np.full((4, 4, 3), 150, np.uint8), demos).seed == 2
+    assert blind.nearest_demo(np.zeros((4, 4, 3), np.uint8), demos).seed == 0  # no uint8 wrap-around
+    act = blind.replay(np.array([[1, 2, 3, 4]], np.float32))
+    assert act(0).tolist() == [1, 2, 3, 4] and act(1).tolist() == [0, 0, 0, 0]
+
+
+def test_constant_grid_is_every_hand_direction_with_both_gripper_states() -> None:
+    grid = {tuple(a) for a in blind.constant_grid()}
+    assert len(grid) == 3 ** 3 * 2 and (0.0, 1.0, -1.0, 1.0) in grid and (0.0, 0.0, 0.0, -1.0) in grid
+
+
+class ScriptedEnv:
+    """Succeeds at step `at` (1-based) with reward 1 per step; records the seeds it was reset with."""
+
+    def __init__(self, at: int | None) -> None:
+        self.at, self.seeds, self.t = at, [], 0
+
+    def reset_without_render(self, seed: int) -> None:
+        self.seeds.append(seed)
+        self.t = 0
+
+    def step_without_render(self, action: np.ndarray) -> tuple[float, bool]:
+        self.t += 1
+        return 1.0, self.t == self.at
+
+
+def test_an_episode_succeeds_at_its_first_success_and_stops_there() -> None:
+    env = ScriptedEnv(at=7)
+    assert blind.run_episode(env, 3, lambda t: np.zeros(4), 20) == (True, 7, 7.0) and env.seeds == [3]
+    assert blind.run_episode(ScriptedEnv(at=21), 0, lambda t: np.zeros(4), 20) == (False, 20, 20.0)
+    assert blind.run_episode(ScriptedEnv(at=20), 0, lambda t: np.zeros(4), 20)[0]  # the last step counts
+
+
+def test_demos_are_the_ones_the_demo_generator_keeps() -> None:
+    env = MetaWorldRGBDEnv("reach-v3", cameras=[p.CAMERA], image_size=p.IMAGE_SIZE, episode_length=120)
+    try:
+        demos = blind.collect_demos(env, 2, 120)
+        recorded = [record_episode(env, demo.seed, p.STEPS_AFTER_SUCCESS) for demo in demos]
+    finally:
+        env.close()
+    assert [d.seed for d in demos] == [p.DEMO_SEED, p.DEMO_SEED + 1]
+    for demo, (frames, solved) in zip(demos, recorded, strict=True):
+        assert solved and np.array_equal(demo.actions, np.stack([f["action"] for f in frames]))
+        assert np.array_equal(demo.first_image, frames[0][f"observation.images.{p.CAMERA}"])
+
+
+def _blind_table(rates: dict[str, dict[str, int]], n: int = 20) -> dict:
+    """A complete blind.json: `rates[task][baseline]` successes of n seeds (missing tasks: expert 0)."""
+    episodes = []
+    for task in task_names():
+        for baseline in p.BASELINES:
+            wins = rates.get(task, {}).get(baseline, 0)
+            episodes += [{"task": task, "baseline": baseline, "seed": s, "success": s < wins} for s in range(n)]
+    return {"complete": True, "episodes": episodes}
+
+
+def test_the_suite_is_where_the_expert_succeeds_and_no_blind_policy_does_avdc_tasks_first() -> None:
+    passing = {"expert": 19, "still": 0, "constant": 2, "replay-mean": 1, "replay-nearest": 20}  # 95 %, 10 %: in
+    table = {t: passing for t in ("window-open-v3", "push-v3", "reach-v3", "hammer-v3", "door-open-v3",
+                                  "assembly-v3", "sweep-v3")}
+    table["pick-place-v3"] = {**passing, "expert": 18}  # 90 %: out
+    table["drawer-open-v3"] = {**passing, "constant": 3}  # 15 %: out
+    suite = select_suite(_blind_table(table))
+    assert suite.qualifying == sorted(suite.qualifying, key=lambda t: (t not in AVDC_TASKS,
+                                                                       AVDC_TASKS.index(t) if t in AVDC_TASKS else t))
+    assert suite.tasks == ["door-open-v3", "hammer-v3", "assembly-v3", "push-v3", "reach-v3", "sweep-v3"]
+    assert "window-open-v3" in suite.qualifying and "pick-place-v3" not in suite.qualifying
+    assert "drawer-open-v3" not in suite.qualifying and suite.rule == p.RULE
+    assert success_rates(_blind_table(table)["episodes"])["door-open-v3"]["expert"] == 0.95
+    with pytest.raises(ValueError, match="only 2 tasks pass"):
+        select_suite(_blind_table({"push-v3": passing, "reach-v3": passing}))
+    with pytest.raises(ValueError, match="not complete"):
+        select_suite({**_blind_table(table), "complete": False})
+
+
+def test_the_blind_smoke_run_writes_every_baseline_and_resumes(tmp_path: Path) -> None:
+    out = tmp_path / "blind.json"
+    blind.main(["--smoke", "--tasks", "reach-v3", "--workers", "1", "--out", str(out)])
+    first = json.loads(out.read_text())
+    assert {(e["baseline"], e["seed"]) for e in first["episodes"]} == {(b, s) for b in p.BASELINES for s in (0, 1)}
+    assert all(e["success"] for e in first["episodes"] if e["baseline"] == "expert") and not first["complete"]
+    with pytest.raises(SystemExit, match="exists: pass --resume"):
+        blind.main(["--smoke", "--tasks", "reach-v3", "--workers", "1", "--out", str(out)])
+    blind.main(["--smoke", "--tasks", "reach-v3,door-open-v3", "--workers", "1", "--resume", "--out", str(out)])
+    both = json.loads(out.read_text())
+    assert [t["task"] for t in both["tasks"]] == ["door-open-v3", "reach-v3"]
+    assert [e for e in both["episodes"] if e["task"] == "reach-v3"] == first["episodes"]  # kept, not rerun
+    with pytest.raises(SystemExit, match="another config"):
+        blind.main(["--tasks", "reach-v3", "--workers", "1", "--resume", "--out", str(out)])  # not the smoke's
+
+
+def _write_results(root: Path, runs: list[dict]) -> None:
+    table = _blind_table({t: {"expert": 20, "constant": 1 if t == "push-v3" else 0}
+                          for t in ("door-open-v3", "hammer-v3", "assembly-v3", "push-v3", "reach-v3", "sweep-v3")})
+    table.update(config={"eval_seeds": list(range(20)), "camera": "corner2", "image_size": 64, "episode_length": 200,
+                         "demo_seed": 100, "demos_per_task": 10}, commit="abc1234", seconds=600.0,
+                 machine={"cpu_count": 2, "processor": "x86_64"}, load_average_start=[1.0], load_average_end=[2.0])
+    (root / "runs").mkdir(parents=True)
+    (root / "blind.json").write_text(json.dumps(table))
+    (root / "suite.json").write_text(json.dumps(select_suite(table).__dict__))
+    for i, run in enumerate(runs):
+        (root / "runs" / f"{i}.json").write_text(json.dumps(run))
+
+
+def _run(policy: str, seed: int, wins: int) -> dict:
+    episodes = [{"task": "push-v3", "seed": s, "success": s < wins} for s in range(10)]
+    return {"policy": policy, "training_seed": seed, "budget": "cpu", "commit": "abc1234", "episodes": episodes}
+
+
+def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(tmp_path: Path) -> None:
+    runs = [_run("videoglue-susie", 0, 6), _run("videoglue-susie", 1, 8), _run("videoglue-susie-k1", 0, 2)]
+    _write_results(tmp_path / "suite", runs)
+    out = tmp_path / "RESULTS.md"
+    assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 1  # not written yet
+    assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out)]) == 0
+    assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 0
+    text = out.read_text()
+    susie = next(line for line in text.splitlines() if line.startswith("| videoglue-susie |"))
+    assert f"| 2 | cpu | {'- | ' * 3}70% [" in susie  # 14 of 20 on push-v3, over both training seeds
+    same = stats.binomtest(1, 10).proportion_ci(method="wilson")  # constant: seed 0 of 0..9 succeeds
+    assert f"| &nbsp; constant, same episodes |" in text and f"10% [{same.low:.0%}, {same.high:.0%}]" in text
+    assert "videoglue-susie - videoglue-susie-k1: +50.0% [" in text  # (0.7 mean per episode) - 0.2
+    assert (tmp_path / "suite" / "success.png").stat().st_size > 0
+    out.write_text(text.replace("70%", "71%"))
+    assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 1
+
+
+def test_a_run_json_without_the_interface_fields_is_refused(tmp_path: Path) -> None:
+    _write_results(tmp_path / "suite", [{"policy": "videoglue-susie", "episodes": []}])
+    with pytest.raises(SystemExit, match=r"0.json: no \['training_seed', 'budget', 'commit'\]"):
+        report.load_results(tmp_path / "suite")
+    (tmp_path / "suite" / "runs" / "0.json").write_text(json.dumps(_run("my-policy", 0, 1)))
+    with pytest.raises(SystemExit, match="policy 'my-policy' is none of"):
+        report.load_results(tmp_path / "suite")
+
+
+def test_the_committed_results_md_is_what_the_committed_jsons_give() -> None:
+    assert report.main(["--check"]) == 0, "run python -m benchmarks.suite.report and commit benchmarks/RESULTS.md"
