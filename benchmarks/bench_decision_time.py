@@ -65,7 +65,7 @@ def time_decisions(policy: Any, size: int, steps: int, repeats: int, warmup: boo
     uncounted decision if `warmup` (without it, the instruction is embedded beforehand)."""
     import torch
 
-    policy.config.subgoal_sampling_steps = steps
+    policy.config.subgoal.sampling_steps = steps
     device = next(policy.parameters()).device
     batch = {CAMERA: torch.rand(1, 3, size, size, device=device), "task": [INSTRUCTION]}
     if not warmup:
@@ -93,7 +93,7 @@ def run_row(mode: str, config: str, device: str, repeats: int, smoke: bool) -> d
     size = IMAGE_SIZE[config]
     print(f"[{mode} {config} on {device}] building the policy", flush=True)
     policy = make_policy(fields, size, device)
-    steps = policy.config.subgoal_sampling_steps
+    steps = policy.config.subgoal.sampling_steps
     row: dict[str, Any] = {"mode": mode, "config": config, "device": device, "image": size, "k": K,
                            "generator_params": count_parameters(policy.subgoal), "sampling_steps": steps}
     if config == "paper" and device == "cpu":

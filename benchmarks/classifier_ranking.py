@@ -3,7 +3,7 @@ distractors on held-out Meta-World episodes, trained with and without de-synchro
 
 1. `videoglue-metaworld-demos` on >= 3 tasks (corner2, env seeds 100..), depth and masks removed.
 2. `lerobot-train --policy.type=videoglue_classifier` twice with the tiny config's classifier
-   (`--policy.desync_classifier_aug=true|false`), same data, steps and seed.
+   (`--policy.classifier.desync_aug=true|false`), same data, steps and seed.
 3. Held-out expert episodes (env seeds 0.., never in the demos). Each query is (s_t, l) with the true subgoal
    g = s_{t+k}, k drawn in [16, 24] (the classifier's positive range), and 7 distractor pairs, scored with l:
    another task's frame as the goal; the reversed pair (g, s); a frame far from s (40 steps past g, or 40 before s
@@ -195,7 +195,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     if not queries:
         raise RuntimeError(f"no held-out episode is longer than {HORIZON[1]} steps")
     rows, results = [], {}
-    for name, trained in train_desync_variants(demos, args, "videoglue_classifier", "desync_classifier_aug"):
+    for name, trained in train_desync_variants(demos, args, "videoglue_classifier"):
         logits = score_queries(trained.model, queries)
         metrics = ranking_metrics(logits)
         results[name] = {**metrics, "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1),

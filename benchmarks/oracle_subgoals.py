@@ -4,7 +4,7 @@ level's quality from the generator's.
 
 1. `videoglue-metaworld-demos` on >= 5 tasks (corner2, env seeds 100..), depth and masks removed.
 2. `lerobot-train --policy.type=videoglue_lowlevel` twice with the tiny config's low level
-   (`--policy.desync_policy_aug=true|false`), same data, steps and seed.
+   (`--policy.lowlevel.desync_aug=true|false`), same data, steps and seed.
 3. Held-out env seeds 0..N-1 per task: every SUBGOAL_INTERVAL = 20 steps (VideoGlue's decision interval in
    'susie') the subgoal is the true frame HORIZON = 20 steps ahead, rendered by Meta-World's scripted expert
    rolled forward from the same simulator state and put back (`envs.metaworld_oracle.expert_video`; the expert's
@@ -41,7 +41,7 @@ from benchmarks.videoglue_runs import (
 
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
-VARIANTS = ("desync", "sync")  # --policy.desync_policy_aug true / false
+VARIANTS = ("desync", "sync")  # --policy.lowlevel.desync_aug true / false
 
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
@@ -105,7 +105,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)
     seeds = list(range(args.seeds))
     results: dict[str, Any] = {}
-    for name, trained in train_desync_variants(demos, args, "videoglue_lowlevel", "desync_policy_aug"):
+    for name, trained in train_desync_variants(demos, args, "videoglue_lowlevel"):
         start = time.perf_counter()
         episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name)
         per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}

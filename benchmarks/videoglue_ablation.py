@@ -6,8 +6,8 @@ training seeds, mean and spread.
 Per training seed, through LeRobot's own scripts:
 1. `videoglue-metaworld-demos` (once; corner2, env seeds 100..), depth and masks removed.
 2. `lerobot-train` of the parts on their own (README "Parts trained on different datasets"): one subgoal
-   generator, the low level with and without `--policy.desync_policy_aug`, the classifier with and without
-   `--policy.desync_classifier_aug` (the switches change nothing else, so the variants share what they can).
+   generator, the low level with and without `--policy.lowlevel.desync_aug`, the classifier with and without
+   `--policy.classifier.desync_aug` (the switches change nothing else, so the variants share what they can).
 3. `videoglue-assemble` of the four (low level, classifier) de-sync combinations.
 4. `lerobot-eval --env.type=metaworld_rgbd` of every row on env seeds 0..N-1 per task: K and filtering are
    acting switches (`--policy.num_candidates`, `--policy.filter_subgoals`) of the full combination.
@@ -131,18 +131,18 @@ def run_seed(demos: Demos, budget: Budget, seed: int, work: Path, variants: Sequ
 
     needed = {VARIANTS[v][0] for v in variants if v in VARIANTS} or {(True, True)}
     subgoal = part("videoglue_subgoal", "subgoal")
-    lowlevel = {d: part("videoglue_lowlevel", f"lowlevel_desync_{flag(d)}", [f"--policy.desync_policy_aug={flag(d)}"])
+    lowlevel = {d: part("videoglue_lowlevel", f"lowlevel_desync_{flag(d)}", [f"--policy.lowlevel.desync_aug={flag(d)}"])
                 for d in {low for low, _ in needed}}
     classifier = {d: part("videoglue_classifier", f"classifier_desync_{flag(d)}",
-                          [f"--policy.desync_classifier_aug={flag(d)}"]) for d in {cls for _, cls in needed}}
+                          [f"--policy.classifier.desync_aug={flag(d)}"]) for d in {cls for _, cls in needed}}
     from lerobot_videoglue.policies.videoglue.assemble import assemble
 
     composites = {}
     for low, cls in needed:
         out = work / f"videoglue_{flag(low)}_{flag(cls)}"
         if not (out / "model.safetensors").exists():
-            assemble(out, [f"--subgoal_path={subgoal.model}", f"--lowlevel_path={lowlevel[low].model}",
-                           f"--classifier_path={classifier[cls].model}", f"--device={budget.device}"], overwrite=True)
+            assemble(out, [f"--subgoal.path={subgoal.model}", f"--lowlevel.path={lowlevel[low].model}",
+                           f"--classifier.path={classifier[cls].model}", f"--device={budget.device}"], overwrite=True)
         composites[low, cls] = out
     success, eval_s = {}, {}
     for v in variants:

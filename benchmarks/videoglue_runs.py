@@ -8,6 +8,7 @@ their `main()` called in this process (the same argument parsing, without a new 
 """
 
 import argparse
+import dataclasses
 import importlib
 import json
 import os
@@ -24,19 +25,16 @@ import torch
 
 from benchmarks.common import run, write_result
 from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import PART_TYPES, VideoGlueBaseConfig
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 CAMERA = "corner2"
 TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
 DEMO_SEED = 100  # demos from env seeds 100, 101, ...: evaluations use seeds 0.. (unseen initial states)
-# Fields of configs/policy/videoglue_*.json that every part takes; each part's own start with its name (or are named).
-SHARED_FIELDS = ("push_to_hub", "mode", "text_encoder", "goal_offset_stride", "warmup_steps")
 SCRIPT_MODULES = {"videoglue-metaworld-demos": "dataset_tools.metaworld_demos",
                   "lerobot-edit-dataset": "lerobot.scripts.lerobot_edit_dataset",
                   "lerobot-train": "lerobot.scripts.lerobot_train", "lerobot-eval": "lerobot.scripts.lerobot_eval"}
-PART_FIELDS = {"videoglue_subgoal": ("subgoal_", ("video_frames",)), "videoglue_lowlevel": ("lowlevel_", ()),
-               "videoglue_classifier": ("classifier_", ())}
 
 
 def set_run_environment() -> None:
@@ -122,13 +120,15 @@ def make_demos(work: Path, tasks: Sequence[str], episodes: int, image_size: int,
 
 
 def part_options(policy_type: str, config: str = "videoglue_susie_tiny") -> list[str]:
-    """`--policy.<field>=<value>` for a part type (`videoglue_subgoal|_lowlevel|_classifier`) with the part's fields
-    from configs/policy/<config>.json, so that parts trained alone are that composite's parts."""
-    if policy_type not in PART_FIELDS:
-        raise ValueError(f"policy_type must be one of {sorted(PART_FIELDS)}, got {policy_type!r}")
+    """`--policy.<field>=<value>` for a part type (`videoglue_subgoal|_lowlevel|_classifier`): the fields every
+    VideoGlue type shares and that part's config from configs/policy/<config>.json, so that parts trained alone
+    are that composite's parts (the device comes from the run)."""
+    parts = {part_type: part for part, part_type in PART_TYPES.items()}
+    if policy_type not in parts:
+        raise ValueError(f"policy_type must be one of {sorted(parts)}, got {policy_type!r}")
     fields = json.loads((REPO / "configs" / "policy" / f"{config}.json").read_text())["policy"]
-    prefix, names = PART_FIELDS[policy_type]
-    chosen = {k: v for k, v in fields.items() if k in SHARED_FIELDS or k in names or k.startswith(prefix)}
+    shared = {f.name for f in dataclasses.fields(VideoGlueBaseConfig)} - {"device", "type"}
+    chosen = {k: v for k, v in fields.items() if k in shared or k == parts[policy_type]}
     return [f"--policy.type={policy_type}"] + [f"--policy.{k}={v if isinstance(v, str) else json.dumps(v)}"
                                             for k, v in chosen.items()]
 
@@ -187,12 +187,12 @@ def spread(values: Sequence[float]) -> dict[str, float]:
             "min": float(array.min()), "max": float(array.max())}
 
 
-def train_desync_variants(demos: Demos, args: argparse.Namespace, policy_type: str,
-                          switch: str) -> Iterator[tuple[str, Trained]]:
-    """The part trained twice from the tiny config with `--policy.<switch>` true ("desync") and false ("sync"),
-    with the flags of `add_part_benchmark_arguments` (in this process and without loader workers with --smoke)."""
+def train_desync_variants(demos: Demos, args: argparse.Namespace, policy_type: str) -> Iterator[tuple[str, Trained]]:
+    """The part trained twice from the tiny config with its `desync_aug` true ("desync") and false ("sync"), with
+    the flags of `add_part_benchmark_arguments` (in this process and without loader workers with --smoke)."""
+    part = policy_type.removeprefix("videoglue_")
     for name, desync in (("desync", "true"), ("sync", "false")):
-        options = [*part_options(policy_type), f"--policy.{switch}={desync}"]
+        options = [*part_options(policy_type), f"--policy.{part}.desync_aug={desync}"]
         yield name, train(demos, args.work / f"train_{name}", options,
                           args.steps, args.batch_size, args.seed, num_workers=0 if args.smoke else 1,
                           in_process=args.smoke)

@@ -11,7 +11,7 @@ from apps import demo
 
 SMALLEST = ["--demos", "1", "--steps", "2", "--log-freq", "1", "--eval-episodes", "1", "--episode-length", "8",
             "--train-args", ("--policy.text_encoder=hashed --num_workers=0 --batch_size=4 --policy.num_candidates=2 "
-            "--policy.subgoal_sampling_steps=2")]
+            "--policy.subgoal.sampling_steps=2")]
 
 
 def test_demo_writes_a_report_holding_the_measured_numbers(tmp_path, monkeypatch):

@@ -103,10 +103,11 @@ def test_distractors_corrupt_the_subgoal_where_they_should():
 def test_part_options_take_only_that_parts_fields_of_the_tiny_config():
     lowlevel = part_options("videoglue_lowlevel")
     assert lowlevel[0] == "--policy.type=videoglue_lowlevel" and "--policy.mode=susie" in lowlevel
-    assert any(o.startswith("--policy.lowlevel_diffusion_head=") for o in lowlevel)
-    assert not any(o.startswith(("--policy.subgoal_", "--policy.classifier_", "--policy.num_candidates"))
-                   for o in lowlevel)
-    assert "--policy.video_frames=6" in part_options("videoglue_subgoal", "videoglue_unipi_tiny")
+    assert any(o.startswith("--policy.lowlevel=") and '"diffusion_head"' in o for o in lowlevel)
+    others = ("--policy.subgoal", "--policy.classifier", "--policy.num_candidates", "--policy.device")
+    assert not any(o.startswith(others) for o in lowlevel)
+    assert any(o.startswith("--policy.subgoal=") and '"video_frames": 6' in o
+               for o in part_options("videoglue_subgoal", "videoglue_unipi_tiny"))
     with pytest.raises(ValueError, match="policy_type"):
         part_options("videoglue")
 

@@ -1,15 +1,13 @@
 """`videoglue-assemble`: a `videoglue` checkpoint from parts trained in separate runs, with no training.
 
-    videoglue-assemble --output_dir outputs/vg --subgoal_path=<dir|repo> --lowlevel_path=<dir|repo> \
-        --classifier_path=<dir|repo> [--num_candidates=8 ... any other videoglue field]
+    videoglue-assemble --output_dir outputs/vg --subgoal.path=<dir|repo> --lowlevel.path=<dir|repo> \
+        --classifier.path=<dir|repo> [--num_candidates=8 ... any other videoglue field]
 
 The result is an ordinary LeRobot checkpoint folder (config.json with the parts' configs, model.safetensors with
 their weights, the processors, a model card): `lerobot-eval --policy.path=<output_dir>` runs it, `hf upload`
 publishes it, and the parts' folders are no longer needed. The policy acts through the low level's camera. The
 folder is written beside `output_dir` and moved into place when complete.
 """
-
-from __future__ import annotations
 
 import argparse
 import shutil
@@ -19,11 +17,11 @@ from pathlib import Path
 import draccus
 from lerobot.configs import PreTrainedConfig
 
-from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, VideoGlueConfig
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, VideoGlueConfig, renamed_fields_message
 
 
 def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) -> Path:
-    """Build the composite from `--<part>_path=...` and other `VideoGlueConfig` overrides; save it to output_dir."""
+    """Build the composite from `--<part>.path=...` and other `VideoGlueConfig` overrides; save it to output_dir."""
     import lerobot_videoglue.plugin  # noqa: F401  (registers the part types for from_pretrained)
     from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
     from lerobot_videoglue.policies.videoglue.processor_videoglue import make_videoglue_pre_post_processors
@@ -31,11 +29,17 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
     output_dir = Path(output_dir)
     if output_dir.exists() and not overwrite:
         raise FileExistsError(f"{output_dir} exists; pass --overwrite to replace it")
+    renamed = renamed_fields_message([arg.removeprefix("--").split("=", 1)[0] for arg in overrides], prefix="--")
+    if renamed is not None:
+        raise ValueError(renamed)
     config = draccus.parse(VideoGlueConfig, args=overrides)
-    missing = [part for part in PARTS if config.part_path(part) is None]
+    missing = [part for part in PARTS if config.part(part).path is None]
     if missing:
-        raise ValueError(f"videoglue-assemble needs every part; missing {', '.join(f'--{p}_path' for p in missing)}")
-    acting = PreTrainedConfig.from_pretrained(config.lowlevel_path)  # the low level's camera is the robot's
+        raise ValueError(f"videoglue-assemble needs every part; missing {', '.join(f'--{p}.path' for p in missing)}")
+    try:
+        acting = PreTrainedConfig.from_pretrained(config.lowlevel.path)  # the low level's camera is the robot's
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"lowlevel.path={config.lowlevel.path!r}: not a LeRobot checkpoint ({exc})") from exc
     config.camera_key = acting.camera_key
     config.input_features = dict(acting.input_features)
     config.output_features = dict(acting.output_features)
@@ -59,7 +63,7 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog="Other arguments are fields of "
-                                     "the videoglue config, e.g. --subgoal_path=outputs/sub/checkpoints/last/"
+                                     "the videoglue config, e.g. --subgoal.path=outputs/sub/checkpoints/last/"
                                      "pretrained_model --num_candidates=4.")
     parser.add_argument("--output_dir", type=Path, required=True, help="checkpoint folder to write")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing output_dir")

@@ -32,11 +32,12 @@ condition); the text is MiniLM instead of MUSE; actions are min-max normalised t
 (GHIL-Glue used raw CALVIN actions, already in [-1, 1]); UniPi's low level is a regression inverse-dynamics model.
 """
 
-from __future__ import annotations
-
 import dataclasses
+import json
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal, get_args
+from pathlib import Path
+from typing import ClassVar, Literal, get_args
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
 from lerobot.optim import AdamWConfig, CosineDecayWithWarmupSchedulerConfig
@@ -77,6 +78,12 @@ def _check_size(name: str, size: tuple[int, int] | None) -> tuple[int, int] | No
     return size
 
 
+def strided(low_high: tuple[int, int], stride: int) -> list[int]:
+    """Every `stride`-th offset of an inclusive (low, high) range."""
+    low, high = low_high
+    return list(range(low, high + 1, stride))
+
+
 def _check_range(name: str, low_high: tuple[int, int], minimum: int) -> tuple[int, int]:
     low_high = tuple(low_high)
     if len(low_high) != 2 or low_high[0] < minimum or low_high[1] < low_high[0]:
@@ -85,103 +92,153 @@ def _check_range(name: str, low_high: tuple[int, int], minimum: int) -> tuple[in
 
 
 @dataclass
-class SubgoalFields:
-    """The subgoal generator (`VideoGenerator`: the project's video U-Net + Gaussian diffusion + frozen text).
+class SubgoalConfig:
+    """The subgoal generator (`VideoGenerator`: the project's video U-Net + Gaussian diffusion + frozen text);
+    `--policy.subgoal.<field>`.
 
-    subgoal_horizon: frames between the current image and the generated subgoal in mode 'susie' (SuSIE: 20).
+    horizon: frames between the current image and the generated subgoal in mode 'susie' (SuSIE: 20).
     video_frames: frames of a generated plan in mode 'unipi', the current one included (UniPi: 16), so the U-Net
         predicts `video_frames - 1` consecutive future frames.
-    subgoal_image_size: (H, W) the generator works at; None = the camera's size. H and W must be divisible by the
-        U-Net's downsampling 2 ** (len(channel_mult) - 1).
-    subgoal_unet: the denoiser (`num_frames` and `cond_dim` follow from the mode and the text encoder).
-    subgoal_diffusion: schedule and objective (AVDC's: 100 steps, cosine, v-prediction, min-SNR 5).
-    subgoal_cond_range: the current frame enters the U-Net in [-1, 1] ('symmetric') or [0, 1] ('unit', AVDC).
-    subgoal_ema_decay: EMA of the U-Net's weights, used for sampling (SuSIE: 0.999).
-    subgoal_sampler, subgoal_sampling_steps: DDIM with 50 steps (SuSIE, GHIL-Glue), or 'ddpm' (all steps).
-    subgoal_guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); SuSIE's
-        prompt weight 7.5 in the eps_u + s (eps_c - eps_u) convention is w = 6.5. None = no guidance (half the cost).
-    subgoal_lr, subgoal_weight_decay: AdamW (SuSIE: 1e-4, 0.01).
+    image_size: (H, W) the generator works at; None = the camera's size. H and W must be divisible by the U-Net's
+        downsampling 2 ** (len(channel_mult) - 1).
+    unet: the denoiser (`num_frames` and `cond_dim` follow from the mode and the text encoder).
+    diffusion: schedule and objective (AVDC's: 100 steps, cosine, v-prediction, min-SNR 5).
+    cond_range: the current frame enters the U-Net in [-1, 1] ('symmetric') or [0, 1] ('unit', AVDC).
+    ema_decay: EMA of the U-Net's weights, used for sampling (SuSIE: 0.999).
+    sampler, sampling_steps: DDIM with 50 steps (SuSIE, GHIL-Glue), or 'ddpm' (all steps).
+    guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); SuSIE's prompt
+        weight 7.5 in the eps_u + s (eps_c - eps_u) convention is w = 6.5. None = no guidance (half the cost).
+    lr, weight_decay: AdamW (SuSIE: 1e-4, 0.01).
+    path: composite only: a `videoglue_subgoal` checkpoint (folder or Hub repo) to use instead of training one.
     """
 
-    subgoal_horizon: int = 20
+    horizon: int = 20
     video_frames: int = 16
-    subgoal_image_size: tuple[int, int] | None = None
-    subgoal_unet: VideoUNetConfig = field(default_factory=paper_unet)
-    subgoal_diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
-    subgoal_cond_range: CondRange = "symmetric"
-    subgoal_ema_decay: float = 0.999
-    subgoal_sampler: Sampler = "ddim"
-    subgoal_sampling_steps: int = 50
-    subgoal_guidance_weight: float | None = 6.5
-    subgoal_lr: float = 1e-4
-    subgoal_weight_decay: float = 0.01
+    image_size: tuple[int, int] | None = None
+    unet: VideoUNetConfig = field(default_factory=paper_unet)
+    diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+    cond_range: CondRange = "symmetric"
+    ema_decay: float = 0.999
+    sampler: Sampler = "ddim"
+    sampling_steps: int = 50
+    guidance_weight: float | None = 6.5
+    lr: float = 1e-4
+    weight_decay: float = 0.01
+    path: str | None = None
+
+    def check(self, mode: Mode) -> None:
+        if self.horizon < 1:
+            raise ValueError(f"subgoal.horizon must be >= 1 frame, got {self.horizon}")
+        if self.video_frames < 2:
+            raise ValueError(f"subgoal.video_frames must be >= 2 (the current frame and at least one more), "
+                             f"got {self.video_frames}")
+        self.image_size = _check_size("subgoal.image_size", self.image_size)
+        self.unet.num_frames = 1 if mode == "susie" else self.video_frames - 1
+        if self.sampling_steps < 1:
+            raise ValueError(f"subgoal.sampling_steps must be >= 1, got {self.sampling_steps}")
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise ValueError(f"subgoal.ema_decay must be in [0, 1), got {self.ema_decay}")
+
+    def offsets(self, mode: Mode) -> list[int]:
+        """The frame offsets its training reads: the current frame and the subgoal, or the whole plan."""
+        return [0, self.horizon] if mode == "susie" else list(range(self.video_frames))
 
 
 @dataclass
-class LowLevelFields:
-    """The goal-conditioned low level.
+class LowLevelConfig:
+    """The goal-conditioned low level; `--policy.lowlevel.<field>`.
 
-    lowlevel_image_size: (H, W) the low level works at; None = the camera's size.
-    lowlevel_diffusion_head: SuSIE's diffusion policy (mode 'susie'): ResNet-34 on obs || goal with coordinate
-        channels, MLP-ResNet denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
-    lowlevel_inverse_dynamics: (s_t, s_{t+1}) -> a_t (mode 'unipi').
-    lowlevel_goal_range: (low, high) frames ahead of the observation its goal is drawn from, uniformly, both ends
-        included (SuSIE: 0..24). Goals past the episode's end are its last frame (hindsight).
-    desync_policy_aug: independent augmentation draws for the observation and the goal (GHIL-Glue: true); false =
-        one draw shared by both (SuSIE).
-    lowlevel_augment: crop and colour jitter (SuSIE / GHIL-Glue appendix B).
-    lowlevel_ema_decay: EMA of the head's weights, used for acting (SuSIE: target update rate 0.002).
+    image_size: (H, W) the low level works at; None = the camera's size.
+    diffusion_head: SuSIE's diffusion policy (mode 'susie'): ResNet-34 on obs || goal with coordinate channels,
+        MLP-ResNet denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
+    inverse_dynamics: (s_t, s_{t+1}) -> a_t (mode 'unipi').
+    goal_range: (low, high) frames ahead of the observation its goal is drawn from, uniformly, both ends included
+        (SuSIE: 0..24). Goals past the episode's end are its last frame (hindsight).
+    desync_aug: independent augmentation draws for the observation and the goal (GHIL-Glue: true); false = one
+        draw shared by both (SuSIE).
+    augment: crop and colour jitter (SuSIE / GHIL-Glue appendix B).
+    ema_decay: EMA of the head's weights, used for acting (SuSIE: target update rate 0.002).
     temporal_ensembling: act with the uniform average of the overlapping chunks predicted at every step (SuSIE);
         false = execute each chunk open loop.
     action_dim: action width, filled from the dataset (or the env at eval).
     action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
         kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
-    lowlevel_lr, lowlevel_weight_decay: AdamW (SuSIE: Adam, 3e-4).
+    lr, weight_decay: AdamW (SuSIE: Adam, 3e-4).
+    path: composite only: a `videoglue_lowlevel` checkpoint (folder or Hub repo) to use instead of training one.
     """
 
-    lowlevel_image_size: tuple[int, int] | None = None
-    lowlevel_diffusion_head: DiffusionActionHeadConfig = field(default_factory=DiffusionActionHeadConfig)
-    lowlevel_inverse_dynamics: InverseDynamicsConfig = field(default_factory=InverseDynamicsConfig)
-    lowlevel_goal_range: tuple[int, int] = (0, 24)
-    desync_policy_aug: bool = True
-    lowlevel_augment: AugmentConfig = field(default_factory=AugmentConfig)
-    lowlevel_ema_decay: float = 0.998
+    image_size: tuple[int, int] | None = None
+    diffusion_head: DiffusionActionHeadConfig = field(default_factory=DiffusionActionHeadConfig)
+    inverse_dynamics: InverseDynamicsConfig = field(default_factory=InverseDynamicsConfig)
+    goal_range: tuple[int, int] = (0, 24)
+    desync_aug: bool = True
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    ema_decay: float = 0.998
     temporal_ensembling: bool = True
     action_dim: int | None = None
     action_normalization: ActionNormalization = "min_max"
-    lowlevel_lr: float = 3e-4
-    lowlevel_weight_decay: float = 0.0
+    lr: float = 3e-4
+    weight_decay: float = 0.0
+    path: str | None = None
+
+    def check(self, mode: Mode) -> None:
+        self.image_size = _check_size("lowlevel.image_size", self.image_size)
+        self.goal_range = _check_range("lowlevel.goal_range", self.goal_range, 0)
+        if self.action_normalization not in ACTION_NORMALIZATIONS:
+            raise ValueError(f"lowlevel.action_normalization must be one of {ACTION_NORMALIZATIONS}, "
+                             f"got {self.action_normalization!r}")
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise ValueError(f"lowlevel.ema_decay must be in [0, 1), got {self.ema_decay}")
+
+    def offsets(self, mode: Mode, stride: int) -> list[int]:
+        """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
+        return sorted({0, *strided(self.goal_range, stride)}) if mode == "susie" else [0, 1]
+
+    def action_offsets(self, mode: Mode) -> list[int]:
+        return list(range(self.diffusion_head.chunk_size)) if mode == "susie" else [0]
 
 
 @dataclass
-class ClassifierFields:
-    """The progress classifier f(s, g, l).
+class ClassifierConfig:
+    """The progress classifier f(s, g, l); `--policy.classifier.<field>`.
 
-    classifier_image_size: (H, W) it works at; None = the camera's size.
-    classifier_model: two FiLM ResNet-34 encoders, MLP 256-256 with LayerNorm and dropout 0.1 (GHIL-Glue).
-    classifier_goal_range: positives (s_t, s_{t+k}, l) with k uniform in this range, both ends included (16..24).
-    classifier_negatives: 50% positives; negatives 40% wrong instruction, 40% reversed, 20% wrong goal.
-    desync_classifier_aug: independent augmentation draws for s and g (GHIL-Glue: true).
-    classifier_augment: crop and colour jitter (GHIL-Glue appendix B).
-    classifier_lr, classifier_weight_decay: AdamW (GHIL-Glue: Adam, 3e-4).
+    image_size: (H, W) it works at; None = the camera's size.
+    model: two FiLM ResNet-34 encoders, MLP 256-256 with LayerNorm and dropout 0.1 (GHIL-Glue).
+    goal_range: positives (s_t, s_{t+k}, l) with k uniform in this range, both ends included (16..24).
+    negatives: 50% positives; negatives 40% wrong instruction, 40% reversed, 20% wrong goal.
+    desync_aug: independent augmentation draws for s and g (GHIL-Glue: true).
+    augment: crop and colour jitter (GHIL-Glue appendix B).
+    lr, weight_decay: AdamW (GHIL-Glue: Adam, 3e-4).
+    path: composite only: a `videoglue_classifier` checkpoint (folder or Hub repo) to use instead of training one.
     """
 
-    classifier_image_size: tuple[int, int] | None = None
-    classifier_model: ProgressClassifierConfig = field(default_factory=ProgressClassifierConfig)
-    classifier_goal_range: tuple[int, int] = (16, 24)
-    classifier_negatives: NegativeSamplingConfig = field(default_factory=NegativeSamplingConfig)
-    desync_classifier_aug: bool = True
-    classifier_augment: AugmentConfig = field(default_factory=AugmentConfig)
-    classifier_lr: float = 3e-4
-    classifier_weight_decay: float = 0.0
+    image_size: tuple[int, int] | None = None
+    model: ProgressClassifierConfig = field(default_factory=ProgressClassifierConfig)
+    goal_range: tuple[int, int] = (16, 24)
+    negatives: NegativeSamplingConfig = field(default_factory=NegativeSamplingConfig)
+    desync_aug: bool = True
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    lr: float = 3e-4
+    weight_decay: float = 0.0
+    path: str | None = None
+
+    def check(self, mode: Mode) -> None:
+        self.image_size = _check_size("classifier.image_size", self.image_size)
+        self.goal_range = _check_range("classifier.goal_range", self.goal_range, 1)
+
+    def offsets(self, mode: Mode, stride: int) -> list[int]:
+        """Frame offsets its training reads: the observation and the positives' goals."""
+        return [0, *strided(self.goal_range, stride)]
 
 
-PART_FIELDS: dict[Part, type] = {"subgoal": SubgoalFields, "lowlevel": LowLevelFields, "classifier": ClassifierFields}
+PartConfig = SubgoalConfig | LowLevelConfig | ClassifierConfig
+PART_CONFIGS: dict[Part, type] = {"subgoal": SubgoalConfig, "lowlevel": LowLevelConfig, "classifier": ClassifierConfig}
 
 
 @dataclass
 class VideoGlueBaseConfig(PreTrainedConfig):
-    """Fields every VideoGlue type shares (not a registered type itself).
+    """Fields every VideoGlue type shares (not a registered type itself). Each type holds the configs of its parts
+    in fields named like the part (`subgoal`, `lowlevel`, `classifier`; `held_parts` lists them).
 
     mode: 'susie' (image subgoals, diffusion low level) or 'unipi' (video plans, inverse dynamics).
     camera_key: the RGB camera the policy reads; None = the first RGB camera of the dataset (depth and masks are
@@ -200,6 +257,8 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         with the checkpoint, carried along when a part is plugged into a composite, shown in the model card.
     """
 
+    held_parts: ClassVar[tuple[Part, ...]] = ()
+
     mode: Mode = "susie"
     camera_key: str | None = None
     text_encoder: TextEncoderName = "minilm"
@@ -217,66 +276,29 @@ class VideoGlueBaseConfig(PreTrainedConfig):
             raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
         if self.goal_offset_stride < 1:
             raise ValueError(f"goal_offset_stride must be >= 1, got {self.goal_offset_stride}")
-        if isinstance(self, SubgoalFields):
-            self._post_init_subgoal()
-        if isinstance(self, LowLevelFields):
-            self._post_init_lowlevel()
-        if isinstance(self, ClassifierFields):
-            self._post_init_classifier()
+        for part in self.held_parts:
+            self.part(part).check(self.mode)
 
-    def _post_init_subgoal(self) -> None:
-        if self.subgoal_horizon < 1:
-            raise ValueError(f"subgoal_horizon must be >= 1 frame, got {self.subgoal_horizon}")
-        if self.video_frames < 2:
-            raise ValueError(f"video_frames must be >= 2 (the current frame and at least one more), "
-                             f"got {self.video_frames}")
-        self.subgoal_image_size = _check_size("subgoal_image_size", self.subgoal_image_size)
-        self.subgoal_unet.num_frames = 1 if self.mode == "susie" else self.video_frames - 1
-        if self.subgoal_sampling_steps < 1:
-            raise ValueError(f"subgoal_sampling_steps must be >= 1, got {self.subgoal_sampling_steps}")
-        if not 0.0 <= self.subgoal_ema_decay < 1.0:
-            raise ValueError(f"subgoal_ema_decay must be in [0, 1), got {self.subgoal_ema_decay}")
-
-    def _post_init_lowlevel(self) -> None:
-        self.lowlevel_image_size = _check_size("lowlevel_image_size", self.lowlevel_image_size)
-        self.lowlevel_goal_range = _check_range("lowlevel_goal_range", self.lowlevel_goal_range, 0)
-        if self.action_normalization not in ACTION_NORMALIZATIONS:
-            raise ValueError(f"action_normalization must be one of {ACTION_NORMALIZATIONS}, "
-                             f"got {self.action_normalization!r}")
-        if not 0.0 <= self.lowlevel_ema_decay < 1.0:
-            raise ValueError(f"lowlevel_ema_decay must be in [0, 1), got {self.lowlevel_ema_decay}")
-
-    def _post_init_classifier(self) -> None:
-        self.classifier_image_size = _check_size("classifier_image_size", self.classifier_image_size)
-        self.classifier_goal_range = _check_range("classifier_goal_range", self.classifier_goal_range, 1)
+    def part(self, part: Part) -> PartConfig:
+        """The config of one of `held_parts`."""
+        return getattr(self, part)
 
     # ------------------------------------------------------------------ offsets each part decodes
+    def part_offsets(self, part: Part) -> list[int]:
+        config = self.part(part)
+        if part == "subgoal":
+            return config.offsets(self.mode)
+        return config.offsets(self.mode, self.goal_offset_stride)
+
     def strided(self, low_high: tuple[int, int]) -> list[int]:
         """Every `goal_offset_stride`-th offset of an inclusive (low, high) range."""
-        low, high = low_high
-        return list(range(low, high + 1, self.goal_offset_stride))
-
-    def subgoal_offsets(self) -> list[int]:
-        return [0, self.subgoal_horizon] if self.mode == "susie" else list(range(self.video_frames))
-
-    def lowlevel_offsets(self) -> list[int]:
-        return sorted({0, *self.strided(self.lowlevel_goal_range)}) if self.mode == "susie" else [0, 1]
-
-    def lowlevel_action_offsets(self) -> list[int]:
-        return list(range(self.lowlevel_diffusion_head.chunk_size)) if self.mode == "susie" else [0]
-
-    def classifier_offsets(self) -> list[int]:
-        return [0, *self.strided(self.classifier_goal_range)]
-
-    def part_offsets(self, part: Part) -> list[int]:
-        return {"subgoal": self.subgoal_offsets, "lowlevel": self.lowlevel_offsets,
-                "classifier": self.classifier_offsets}[part]()
+        return strided(low_high, self.goal_offset_stride)
 
     # ------------------------------------------------------------------ what trains
     @property
     def trained_parts(self) -> tuple[Part, ...]:
         """The parts this config trains (a part type trains its own part)."""
-        raise NotImplementedError
+        return self.held_parts
 
     @property
     def observation_delta_indices(self) -> list[int]:
@@ -284,22 +306,16 @@ class VideoGlueBaseConfig(PreTrainedConfig):
 
     @property
     def action_delta_indices(self) -> list[int] | None:
-        return self.lowlevel_action_offsets() if "lowlevel" in self.trained_parts else None
+        return self.lowlevel.action_offsets(self.mode) if "lowlevel" in self.trained_parts else None
 
     @property
     def reward_delta_indices(self) -> None:
         return None
 
-    def part_lr(self, part: Part) -> float:
-        return getattr(self, f"{part}_lr")
-
-    def part_weight_decay(self, part: Part) -> float:
-        return getattr(self, f"{part}_weight_decay")
-
     @property
     def base_lr(self) -> float:
         """The lr of the first trained part (LeRobot logs the first parameter group's lr)."""
-        return self.part_lr(self.trained_parts[0]) if self.trained_parts else 0.0
+        return self.part(self.trained_parts[0]).lr if self.trained_parts else 0.0
 
     def get_optimizer_preset(self) -> AdamWConfig:
         """AdamW; each part's parameter group carries its own lr and weight decay (`get_optim_params`)."""
@@ -316,22 +332,22 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         inputs the trained parts cannot use, naming what is missing and what to change."""
         self._select_camera()
         camera_size = tuple(self.input_features[self.camera_key].shape[1:])
-        for name in ("subgoal_image_size", "lowlevel_image_size", "classifier_image_size"):
-            if hasattr(self, name) and getattr(self, name) is None:
-                setattr(self, name, camera_size)
-        if isinstance(self, SubgoalFields):
-            factor = self.subgoal_unet.downsample_factor
-            h, w = self.subgoal_image_size
+        for part in self.held_parts:
+            if self.part(part).image_size is None:
+                self.part(part).image_size = camera_size
+        if "subgoal" in self.held_parts:
+            factor = self.subgoal.unet.downsample_factor
+            h, w = self.subgoal.image_size
             if h % factor or w % factor:
                 raise ValueError(
                     f"the subgoal generator works at {h}x{w} ({self.camera_key} is "
                     f"{camera_size[0]}x{camera_size[1]}), which its U-Net cannot downsample "
-                    f"{len(self.subgoal_unet.channel_mult) - 1} times: H and W must be divisible by "
-                    f"2 ** (len(subgoal_unet.channel_mult) - 1) = {factor}. Set --policy.subgoal_image_size to a "
+                    f"{len(self.subgoal.unet.channel_mult) - 1} times: H and W must be divisible by "
+                    f"2 ** (len(subgoal.unet.channel_mult) - 1) = {factor}. Set --policy.subgoal.image_size to a "
                     f"multiple of {factor} (e.g. [{h - h % factor or factor},{w - w % factor or factor}]) or "
                     "use fewer U-Net levels."
                 )
-        if isinstance(self, LowLevelFields):
+        if "lowlevel" in self.held_parts:
             self._resolve_action()
 
     def _select_camera(self) -> None:
@@ -355,23 +371,24 @@ class VideoGlueBaseConfig(PreTrainedConfig):
 
     def _resolve_action(self) -> None:
         action = (self.output_features or {}).get(ACTION)
+        lowlevel = self.lowlevel
         if action is None:
             if "lowlevel" in self.trained_parts:
                 raise ValueError(
                     f"{self.type} trains a low-level policy, which needs the dataset's `action`; this dataset "
                     "has none (actionless video). Train the subgoal generator (--policy.type=videoglue_subgoal) "
                     "or the classifier on it, or plug in a low level trained on action data with "
-                    "--policy.lowlevel_path."
+                    "--policy.lowlevel.path."
                 )
-            if self.action_dim is not None:  # declare what the trained low level outputs
-                self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
+            if lowlevel.action_dim is not None:  # declare what the trained low level outputs
+                self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (lowlevel.action_dim,))}
             return
         if len(action.shape) != 1:
             raise ValueError(f"action must be a vector, got shape {action.shape}")
-        if self.action_dim is None:
-            self.action_dim = action.shape[0]
-        elif self.action_dim != action.shape[0]:
-            raise ValueError(f"the low level acts in {self.action_dim}-D but the dataset or env has "
+        if lowlevel.action_dim is None:
+            lowlevel.action_dim = action.shape[0]
+        elif lowlevel.action_dim != action.shape[0]:
+            raise ValueError(f"the low level acts in {lowlevel.action_dim}-D but the dataset or env has "
                              f"{action.shape[0]}-D actions")
 
     def validate_dataset(self, tasks: list[str]) -> None:
@@ -385,40 +402,58 @@ class VideoGlueBaseConfig(PreTrainedConfig):
             )
 
 
+class PartTypeMixin:
+    """A part type trains its own part and never loads one from `path` (only the composite does)."""
+
+    def _refuse_path(self, part: Part) -> None:
+        if self.part(part).path is not None:
+            raise ValueError(f"{part}.path plugs a trained {part} into --policy.type=videoglue; "
+                             f"{self.type} trains its {part} itself (remove --policy.{part}.path)")
+
+
 @PreTrainedConfig.register_subclass("videoglue_subgoal")
 @dataclass
-class VideoGlueSubgoalConfig(SubgoalFields, VideoGlueBaseConfig):
-    """The subgoal generator alone (see `SubgoalFields`); trains on (actionless) language-labelled video."""
+class VideoGlueSubgoalConfig(PartTypeMixin, VideoGlueBaseConfig):
+    """The subgoal generator alone (see `SubgoalConfig`); trains on (actionless) language-labelled video."""
 
-    @property
-    def trained_parts(self) -> tuple[Part, ...]:
-        return ("subgoal",)
+    held_parts: ClassVar[tuple[Part, ...]] = ("subgoal",)
+    subgoal: SubgoalConfig = field(default_factory=SubgoalConfig)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._refuse_path("subgoal")
 
 
 @PreTrainedConfig.register_subclass("videoglue_lowlevel")
 @dataclass
-class VideoGlueLowLevelConfig(LowLevelFields, VideoGlueBaseConfig):
-    """The low level alone (see `LowLevelFields`); trains on episodes with actions (instructions unused). As a
+class VideoGlueLowLevelConfig(PartTypeMixin, VideoGlueBaseConfig):
+    """The low level alone (see `LowLevelConfig`); trains on episodes with actions (instructions unused). As a
     policy it acts towards a given goal image, `batch["observation.subgoal"]` (B, 3, H, W) in [0, 1]."""
 
-    @property
-    def trained_parts(self) -> tuple[Part, ...]:
-        return ("lowlevel",)
+    held_parts: ClassVar[tuple[Part, ...]] = ("lowlevel",)
+    lowlevel: LowLevelConfig = field(default_factory=LowLevelConfig)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._refuse_path("lowlevel")
 
 
 @PreTrainedConfig.register_subclass("videoglue_classifier")
 @dataclass
-class VideoGlueClassifierConfig(ClassifierFields, VideoGlueBaseConfig):
-    """The progress classifier alone (see `ClassifierFields`); trains on language-labelled episodes."""
+class VideoGlueClassifierConfig(PartTypeMixin, VideoGlueBaseConfig):
+    """The progress classifier alone (see `ClassifierConfig`); trains on language-labelled episodes."""
 
-    @property
-    def trained_parts(self) -> tuple[Part, ...]:
-        return ("classifier",)
+    held_parts: ClassVar[tuple[Part, ...]] = ("classifier",)
+    classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._refuse_path("classifier")
 
 
 @PreTrainedConfig.register_subclass("videoglue")
 @dataclass
-class VideoGlueConfig(SubgoalFields, LowLevelFields, ClassifierFields, VideoGlueBaseConfig):
+class VideoGlueConfig(VideoGlueBaseConfig):
     """VideoGlue: filtered subgoals for a goal-conditioned low level (GHIL-Glue, Hatch et al. 2024).
 
     Acting: every `subgoal_interval` steps per env (and at reset) the generator samples `num_candidates` subgoals
@@ -426,24 +461,26 @@ class VideoGlueConfig(SubgoalFields, LowLevelFields, ClassifierFields, VideoGlue
     level; mode 'susie' then predicts a chunk at every step and averages the overlapping chunks, mode 'unipi'
     turns the chosen video into actions by inverse dynamics between consecutive frames and runs them open loop.
 
-    subgoal_path, lowlevel_path, classifier_path: a part trained elsewhere (local folder or Hub repo of a
-        `videoglue_<part>` checkpoint). Its fields replace this config's fields of that part and its weights are
-        copied in, then the path is cleared (recorded in `part_sources`): the composite's checkpoint holds them.
+    subgoal, lowlevel, classifier: the parts' configs. A part's `path` names a part trained elsewhere (local folder
+        or Hub repo of a `videoglue_<part>` checkpoint): the policy replaces that part's config by the
+        checkpoint's and copies its weights in, then clears the path (recorded in `part_sources`), so the
+        composite's checkpoint holds it.
     freeze_loaded_parts: parts loaded from a path are not trained (true) or fine-tuned (false).
-    frozen_parts: parts that are not trained (loaded frozen parts are added here); their losses are not computed.
+    frozen_parts: parts that are not trained; their losses are not computed.
     num_candidates: K subgoals sampled per decision (GHIL-Glue: 8).
     filter_subgoals: rank the K candidates with the classifier (true); false = follow one unranked sample (the
         "-{subgoal filtering}" ablation; only one candidate is generated).
-    subgoal_interval: env steps between high-level decisions; None = `subgoal_horizon` in 'susie' (20) and
-        `video_frames - 1` (the plan's length) in 'unipi'.
+    subgoal_interval: env steps between high-level decisions; None = `subgoal.horizon` in 'susie' (20) and
+        `subgoal.video_frames - 1` (the plan's length) in 'unipi'.
     save_decisions: a folder; every decision writes a PNG of the current frame and the K candidates ranked by
         score, the chosen one framed (None = off).
     part_sources: where each embedded part came from (filled in; shown in the model card).
     """
 
-    subgoal_path: str | None = None
-    lowlevel_path: str | None = None
-    classifier_path: str | None = None
+    held_parts: ClassVar[tuple[Part, ...]] = PARTS
+    subgoal: SubgoalConfig = field(default_factory=SubgoalConfig)
+    lowlevel: LowLevelConfig = field(default_factory=LowLevelConfig)
+    classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
     freeze_loaded_parts: bool = True
     frozen_parts: list[str] = field(default_factory=list)
     num_candidates: int = 8
@@ -460,47 +497,85 @@ class VideoGlueConfig(SubgoalFields, LowLevelFields, ClassifierFields, VideoGlue
             raise ValueError(f"num_candidates must be >= 1, got {self.num_candidates}")
         if self.subgoal_interval is not None and self.subgoal_interval < 1:
             raise ValueError(f"subgoal_interval must be >= 1 step, got {self.subgoal_interval}")
-        for part in PARTS:
-            path = self.part_path(part)
-            if path is not None:
-                self._embed_part_fields(part, path)
         super().__post_init__()
-        if self.mode == "unipi" and self.resolved_subgoal_interval > self.video_frames - 1:
+        if self.mode == "unipi" and self.resolved_subgoal_interval > self.subgoal.video_frames - 1:
             raise ValueError(f"subgoal_interval={self.subgoal_interval} is longer than the plan "
-                             f"(video_frames - 1 = {self.video_frames - 1} steps)")
+                             f"(subgoal.video_frames - 1 = {self.subgoal.video_frames - 1} steps)")
 
-    def part_path(self, part: Part) -> str | None:
-        return getattr(self, f"{part}_path")
+    def embed_part(self, part: Part, loaded: VideoGlueBaseConfig) -> None:
+        """Take `part`'s config (and its training metrics) from `loaded`, the config of the `videoglue_<part>`
+        checkpoint at `<part>.path`, which stays set until the policy has copied the weights.
 
-    def _embed_part_fields(self, part: Part, path: str) -> None:
-        """Copy the fields of `part` from the checkpoint at `path` (its weights follow in the policy)."""
-        loaded = PreTrainedConfig.from_pretrained(path)
-        expected = PART_TYPES[part]
+        Raises:
+            ValueError: `loaded` is another type, or was trained with another mode or text encoder.
+        """
+        path, expected = self.part(part).path, PART_TYPES[part]
         if loaded.type != expected:
-            raise ValueError(f"{part}_path={path!r} holds a {loaded.type!r} checkpoint; expected {expected!r}")
+            raise ValueError(f"{part}.path={path!r} holds a {loaded.type!r} checkpoint; expected {expected!r}")
         for name in ("mode", "text_encoder"):
             if getattr(loaded, name) != getattr(self, name):
                 raise ValueError(
                     f"the {part} at {path!r} was trained with {name}={getattr(loaded, name)!r} but this policy uses "
                     f"{name}={getattr(self, name)!r}; set --policy.{name}={getattr(loaded, name)}"
                 )
-        for f in dataclasses.fields(PART_FIELDS[part]):
-            setattr(self, f.name, getattr(loaded, f.name))
+        setattr(self, part, dataclasses.replace(loaded.part(part), path=path))
         self.training_metrics.update({k: v for k, v in loaded.training_metrics.items() if k.startswith(f"{part}_")})
-        if self.freeze_loaded_parts and part not in self.frozen_parts:
-            self.frozen_parts.append(part)
 
     @property
     def trained_parts(self) -> tuple[Part, ...]:
-        return tuple(p for p in PARTS if p not in self.frozen_parts)
+        """Every part not in `frozen_parts` and not loaded (still or already) from a path to stay frozen."""
+        loaded = {p for p in PARTS if self.part(p).path is not None or p in self.part_sources}
+        return tuple(p for p in PARTS if p not in self.frozen_parts
+                     and not (self.freeze_loaded_parts and p in loaded))
 
     @property
     def resolved_subgoal_interval(self) -> int:
         if self.subgoal_interval is not None:
             return self.subgoal_interval
-        return self.subgoal_horizon if self.mode == "susie" else self.video_frames - 1
+        return self.subgoal.horizon if self.mode == "susie" else self.subgoal.video_frames - 1
 
     @property
     def candidates_per_decision(self) -> int:
         """Subgoals generated per decision: K with filtering, 1 without (a random pick of K is one sample)."""
         return self.num_candidates if self.filter_subgoals else 1
+
+
+# Flat field names of the VideoGlue configs before the parts became nested configs, and their new spelling.
+_OLD_SPECIAL: dict[tuple[Part, str], str] = {
+    ("subgoal", "video_frames"): "video_frames", ("lowlevel", "desync_aug"): "desync_policy_aug",
+    ("classifier", "desync_aug"): "desync_classifier_aug", ("lowlevel", "temporal_ensembling"): "temporal_ensembling",
+    ("lowlevel", "action_dim"): "action_dim", ("lowlevel", "action_normalization"): "action_normalization",
+}
+RENAMED_FIELDS: dict[str, str] = {
+    _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
+    for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls)
+}
+
+
+def renamed_fields_message(names: Iterable[str], prefix: str = "--policy.") -> str | None:
+    """A message naming the new spelling of every old flat field among `names` (None if there is none)."""
+    old = [name for name in names if name in RENAMED_FIELDS]
+    if not old:
+        return None
+    renames = ", ".join(f"{prefix}{name} -> {prefix}{RENAMED_FIELDS[name]}" for name in old)
+    return f"VideoGlue's part fields are nested now: {renames}"
+
+
+def renamed_flags_message(argv: Sequence[str]) -> str | None:
+    """For a `lerobot-train`/`lerobot-eval` command line of a VideoGlue type (`--policy.type=videoglue*`, or a
+    `--config_path` JSON whose policy is one): the message naming the new spelling of every old flat field it uses,
+    as flags or as the JSON's keys (None if none). LeRobot's parser would only say "unrecognized arguments"."""
+    flags = dict(arg.removeprefix("--").split("=", 1) for arg in argv if arg.startswith("--") and "=" in arg)
+    names = [key.removeprefix("policy.") for key in flags if key.startswith("policy.")]
+    policy_type = flags.get("policy.type", "")
+    if "config_path" in flags and Path(flags["config_path"]).is_file():
+        try:
+            policy = json.loads(Path(flags["config_path"]).read_text()).get("policy", {})
+        except (OSError, ValueError, AttributeError):
+            policy = {}
+        if isinstance(policy, dict):
+            policy_type = policy_type or str(policy.get("type", ""))
+            names += list(policy)
+    if not policy_type.startswith("videoglue"):
+        return None
+    return renamed_fields_message(names)

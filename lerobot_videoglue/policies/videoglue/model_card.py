@@ -1,8 +1,6 @@
 """The VideoGlue section of a pushed checkpoint's model card: the method, the parts and where they came from, the
 training data, and the numbers measured while training (LeRobot's card template adds the generic parts)."""
 
-from __future__ import annotations
-
 from typing import Any
 
 from torch import nn
@@ -19,13 +17,13 @@ def method_text(config: Any) -> str:
     """What this checkpoint does, from its config."""
     lines = []
     if config.type == "videoglue":
-        subgoal = (f"an image subgoal {config.subgoal_horizon} steps ahead" if config.mode == "susie"
-                   else f"a {config.video_frames}-frame video plan")
+        subgoal = (f"an image subgoal {config.subgoal.horizon} steps ahead" if config.mode == "susie"
+                   else f"a {config.subgoal.video_frames}-frame video plan")
         ranking = (f"samples {config.num_candidates} candidates in one batched call, ranks them with the "
                    "progress classifier f(s, g, l) and follows the best" if config.filter_subgoals
                    else "follows one unranked sample (subgoal filtering off)")
         low = ("a goal-conditioned diffusion policy (chunks of "
-               f"{config.lowlevel_diffusion_head.chunk_size}, uniform temporal ensembling)" if config.mode == "susie"
+               f"{config.lowlevel.diffusion_head.chunk_size}, uniform temporal ensembling)" if config.mode == "susie"
                else "inverse dynamics between consecutive frames, open loop")
         lines.append(f"Hierarchical policy after {PAPER}, mode `{config.mode}`: every "
                      f"{config.resolved_subgoal_interval} steps it generates {subgoal} from the current image and "
@@ -33,12 +31,12 @@ def method_text(config: Any) -> str:
     else:
         lines.append(f"The {PART_ROLES[config.trained_parts[0]]} of a VideoGlue policy ({PAPER}), mode "
                      f"`{config.mode}`; plug it into `--policy.type=videoglue` with "
-                     f"`--policy.{config.trained_parts[0]}_path=<this repo>`.")
+                     f"`--policy.{config.trained_parts[0]}.path=<this repo>`.")
     switches = []
-    if hasattr(config, "desync_policy_aug"):
-        switches.append(f"de-synchronized augmentation for the low level: {config.desync_policy_aug}")
-    if hasattr(config, "desync_classifier_aug"):
-        switches.append(f"for the classifier: {config.desync_classifier_aug}")
+    if "lowlevel" in config.held_parts:
+        switches.append(f"de-synchronized augmentation for the low level: {config.lowlevel.desync_aug}")
+    if "classifier" in config.held_parts:
+        switches.append(f"for the classifier: {config.classifier.desync_aug}")
     if switches:
         lines.append("Augmentation (random resized crop + colour jitter): " + "; ".join(switches) + ".")
     lines.append(f"Text encoder: `{config.text_encoder}` (frozen, not part of the weights). Camera: "

@@ -14,8 +14,6 @@ them open loop. A batch that carries `observation.subgoal` (B, 3, H, W) in [0, 1
 subgoal instead (oracle subgoals; in 'unipi' it is the next frame).
 """
 
-from __future__ import annotations
-
 import logging
 import time
 from dataclasses import dataclass
@@ -137,12 +135,12 @@ class VideoGluePolicyMixin:
             if actions is None:
                 raise KeyError("the low level trains on `action`, which this batch lacks")
             loss, part_logs = self.lowlevel.loss(window, actions, batch.get(f"{ACTION}_is_pad"),
-                                                 c.strided(c.lowlevel_goal_range))
+                                                 c.strided(c.lowlevel.goal_range))
             losses.append(loss)
             logs.update(part_logs)
         if "classifier" in c.trained_parts:
             loss, part_logs = self.classifier.loss(window, texts, batch.get("episode_index"),
-                                                   c.strided(c.classifier_goal_range))
+                                                   c.strided(c.classifier.goal_range))
             losses.append(loss)
             logs.update(part_logs)
         self._record(logs)
@@ -162,7 +160,7 @@ class VideoGluePolicyMixin:
         are left out."""
         c = self.config
         groups = [{"params": [p for p in self.parts()[part].training_parameters() if p.requires_grad],
-                   "lr": c.part_lr(part), "weight_decay": c.part_weight_decay(part)} for part in c.trained_parts]
+                   "lr": c.part(part).lr, "weight_decay": c.part(part).weight_decay} for part in c.trained_parts]
         if not groups:
             raise RuntimeError("every part is frozen: nothing to optimise")
         return groups
@@ -200,7 +198,7 @@ class PartOnlyMixin:
         part = self.config.trained_parts[0]
         return NotImplementedError(
             f"a {self.config.type} checkpoint holds the {part} only and does not act; assemble a policy with "
-            f"videoglue-assemble or --policy.type=videoglue --policy.{part}_path=<this checkpoint> (README, VideoGlue)"
+            f"videoglue-assemble or --policy.type=videoglue --policy.{part}.path=<this checkpoint> (README, VideoGlue)"
         )
 
     def reset(self) -> None:
@@ -223,7 +221,7 @@ class VideoGlueSubgoalPolicy(PartOnlyMixin, VideoGluePolicyMixin, PreTrainedPoli
                  dataset_meta: Any = None, **kwargs: Any):
         super().__init__(config)
         self._setup(dataset_meta)
-        self.subgoal = SubgoalPart(config, self.text_encoder)
+        self.subgoal = SubgoalPart(config.subgoal, config.mode, self.text_encoder)
 
     def sample_subgoals(self, current: Tensor, texts: list[str], num_samples: int) -> Tensor:
         """(B, K, 3, T, h, w) candidates in [0, 1] for frames (B, 3, H, W) in [0, 1] and B instructions."""
@@ -240,7 +238,7 @@ class VideoGlueClassifierPolicy(PartOnlyMixin, VideoGluePolicyMixin, PreTrainedP
                  dataset_meta: Any = None, **kwargs: Any):
         super().__init__(config)
         self._setup(dataset_meta)
-        self.classifier = ClassifierPart(config, self.text_encoder)
+        self.classifier = ClassifierPart(config.classifier, config.mode, self.text_encoder)
 
     def score(self, obs: Tensor, goals: Tensor, texts: list[str]) -> Tensor:
         """(N,) progress logits of frames (N, 3, H, W) towards goals (N, 3, h, w), both in [0, 1]."""
@@ -251,8 +249,7 @@ class LowLevelActing:
     """Turns (frame, goal) into one action per env step with the low level: in 'susie' a chunk per step,
     uniformly ensembled (or executed open loop), in 'unipi' inverse dynamics towards the goal as the next frame."""
 
-    def __init__(self, config: Any, lowlevel: LowLevelPart):
-        self.config = config
+    def __init__(self, lowlevel: LowLevelPart):
         self.lowlevel = lowlevel
         self.ensembler = ChunkEnsembler()
         self.queue = ChunkQueue()
@@ -262,17 +259,17 @@ class LowLevelActing:
         self.queue.reset(rows)
 
     def chunk(self, obs: Tensor, goals: Tensor) -> Tensor:
-        if self.config.mode == "susie":
+        if self.lowlevel.mode == "susie":
             return self.lowlevel.act_chunk(obs, goals)
         return self.lowlevel.act_inverse(obs, goals).unsqueeze(1)
 
     def step(self, obs: Tensor, goals: Tensor) -> Tensor:
         """(B, A) actions in env units for frames and goals (B, 3, H, W) in [0, 1]."""
-        if self.config.mode == "unipi":
+        if self.lowlevel.mode == "unipi":
             return self.lowlevel.act_inverse(obs, goals)
-        if self.config.temporal_ensembling:
+        if self.lowlevel.config.temporal_ensembling:
             return self.ensembler.step(self.lowlevel.act_chunk(obs, goals))
-        rows = self.queue.rows_needing_chunk(obs.shape[0], self.config.lowlevel_diffusion_head.chunk_size,
+        rows = self.queue.rows_needing_chunk(obs.shape[0], self.lowlevel.config.diffusion_head.chunk_size,
                                              obs.device)
         new = self.lowlevel.act_chunk(obs[rows], goals[rows]) if rows.any() else None
         return self.queue.step(new, rows)
@@ -289,8 +286,8 @@ class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
                  dataset_meta: Any = None, **kwargs: Any):
         super().__init__(config)
         self._setup(dataset_meta)
-        self.lowlevel = LowLevelPart(config, (dataset_stats or {}).get(ACTION))
-        self.acting = LowLevelActing(config, self.lowlevel)
+        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, (dataset_stats or {}).get(ACTION))
+        self.acting = LowLevelActing(self.lowlevel)
 
     def goals(self, batch: dict[str, Tensor]) -> Tensor:
         if SUBGOAL_KEY not in batch:
@@ -311,6 +308,23 @@ class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
         return self.acting.chunk(self.camera(batch), self.goals(batch))
 
 
+def load_part(part: Part, config: VideoGlueConfig) -> PreTrainedPolicy:
+    """The `videoglue_<part>` policy at `config.<part>.path`, its config embedded into `config` (`embed_part`).
+
+    Raises:
+        ValueError: the path holds no checkpoint of that part type, or one of another mode or text encoder; the
+            message names the path and what it holds.
+    """
+    path = config.part(part).path
+    try:
+        part_config = PreTrainedConfig.from_pretrained(path)
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"{part}.path={path!r}: not a LeRobot checkpoint folder or Hub repo ({exc})") from exc
+    config.embed_part(part, part_config)
+    part_config.device = config.device
+    return get_policy_class(PART_TYPES[part]).from_pretrained(path, config=part_config)
+
+
 class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
     """VideoGlue: subgoal generator + progress classifier + low level (`--policy.type=videoglue`)."""
 
@@ -320,33 +334,28 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
     def __init__(self, config: VideoGlueConfig, dataset_stats: dict | None = None, dataset_meta: Any = None,
                  **kwargs: Any):
         super().__init__(config)
+        loaded = {part: load_part(part, config) for part in PARTS if config.part(part).path is not None}
         self._setup(dataset_meta)
-        self.subgoal = SubgoalPart(config, self.text_encoder)
-        self.lowlevel = LowLevelPart(config, (dataset_stats or {}).get(ACTION))
-        self.classifier = ClassifierPart(config, self.text_encoder)
-        self._load_parts()
+        self.subgoal = SubgoalPart(config.subgoal, config.mode, self.text_encoder)
+        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, (dataset_stats or {}).get(ACTION))
+        self.classifier = ClassifierPart(config.classifier, config.mode, self.text_encoder)
+        self._copy_weights(loaded)
         self._freeze()
-        self.acting = LowLevelActing(config, self.lowlevel)
+        self.acting = LowLevelActing(self.lowlevel)
         self.last_decision: Decision | None = None
         self._decisions_saved = 0
         self.reset()
 
-    def _load_parts(self) -> None:
-        """Copy the weights of the parts named by `*_path` (their fields are already in the config), then clear
-        the paths: from now on the parts live in this policy's checkpoint."""
+    def _copy_weights(self, loaded: dict[Part, PreTrainedPolicy]) -> None:
+        """Copy the weights of the parts loaded from their `path`, then clear the paths (recorded in
+        `part_sources`): from now on the parts live in this policy's checkpoint."""
         c = self.config
-        for part in PARTS:
-            path = c.part_path(part)
-            if path is None:
-                continue
-            part_config = PreTrainedConfig.from_pretrained(path)
-            part_config.device = c.device
-            loaded = get_policy_class(PART_TYPES[part]).from_pretrained(path, config=part_config)
-            self.parts()[part].load_state_dict(loaded.parts()[part].state_dict())
-            c.part_sources[part] = str(path)
-            setattr(c, f"{part}_path", None)
-            state = "frozen" if part in c.frozen_parts else "fine-tuned"
-            logger.info(f"videoglue: the {part} comes from {path} ({state})")
+        for part, policy in loaded.items():
+            self.parts()[part].load_state_dict(policy.parts()[part].state_dict())
+            c.part_sources[part] = str(c.part(part).path)
+            c.part(part).path = None
+            state = "fine-tuned" if part in c.trained_parts else "frozen"
+            logger.info(f"videoglue: the {part} comes from {c.part_sources[part]} ({state})")
 
     # ------------------------------------------------------------------ acting
     def reset(self, rows: Tensor | None = None) -> None:

@@ -1,12 +1,10 @@
-"""The three parts of VideoGlue as modules: each builds its model from the config's fields of that part, computes
-its training loss on a `FrameWindow`, and exposes what acting needs. Every part policy and the composite hold them
-under the same attribute names (`subgoal`, `lowlevel`, `classifier`), so a part's weights move between their
-checkpoints by state-dict prefix.
+"""The three parts of VideoGlue as modules: each builds its model from its part config (`SubgoalConfig`,
+`LowLevelConfig`, `ClassifierConfig`) and the policy's mode, computes its training loss on a `FrameWindow`, and
+exposes what acting needs. Every part policy and the composite hold them under the same attribute names
+(`subgoal`, `lowlevel`, `classifier`), so a part's weights move between their checkpoints by state-dict prefix.
 
-Images enter every method in [0, 1] at any size; each part resizes them to its own `*_image_size`.
+Images enter every method in [0, 1] at any size; each part resizes them to its own `image_size`.
 """
-
-from __future__ import annotations
 
 import functools
 from collections.abc import Iterator, Sequence
@@ -27,6 +25,12 @@ from lerobot_videoglue.models.progress_classifier import (
 )
 from lerobot_videoglue.models.text import TextEncoder, make_text_encoder
 from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
+    ClassifierConfig,
+    LowLevelConfig,
+    Mode,
+    SubgoalConfig,
+)
 from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
 
 Logs = dict[str, float]
@@ -45,15 +49,16 @@ def index_texts(texts: Sequence[str]) -> Tensor:
 
 
 class PartModule(nn.Module):
-    """What every part shares: its config, the image size it works at (`config.<part>_image_size`), the module the
+    """What every part shares: its part config, the policy's mode, the image size it works at, the module the
     optimiser trains (`trained`) and, when it has one, the EMA copy that follows it (`ema`)."""
 
     part: str
-    config: Any
+    config: SubgoalConfig | LowLevelConfig | ClassifierConfig
+    mode: Mode
 
     @property
     def image_size(self) -> tuple[int, int]:
-        return tuple(getattr(self.config, f"{self.part}_image_size"))
+        return tuple(self.config.image_size)
 
     def training_parameters(self) -> Iterator[nn.Parameter]:
         return self.trained.parameters()
@@ -66,17 +71,16 @@ class PartModule(nn.Module):
 
 
 class SubgoalPart(PartModule):
-    """The subgoal generator: an image `subgoal_horizon` ahead (susie) or the next `video_frames - 1` frames
-    (unipi), given the current frame and the instruction; sampled with the EMA weights."""
+    """The subgoal generator: an image `horizon` ahead (susie) or the next `video_frames - 1` frames (unipi),
+    given the current frame and the instruction; sampled with the EMA weights."""
 
-    def __init__(self, config: Any, text_encoder: TextEncoder):
+    def __init__(self, config: SubgoalConfig, mode: Mode, text_encoder: TextEncoder):
         super().__init__()
-        if config.subgoal_unet.text_pooling != "none":
-            config.subgoal_unet.cond_dim = text_encoder.dim
-        self.config = config
-        self.generator = VideoGenerator(config.subgoal_unet, config.subgoal_diffusion, text_encoder,
-                                        config.subgoal_cond_range)
-        self.ema = EMA(self.generator.unet, decay=config.subgoal_ema_decay, update_every=1)
+        if config.unet.text_pooling != "none":
+            config.unet.cond_dim = text_encoder.dim
+        self.config, self.mode = config, mode
+        self.generator = VideoGenerator(config.unet, config.diffusion, text_encoder, config.cond_range)
+        self.ema = EMA(self.generator.unet, decay=config.ema_decay, update_every=1)
 
     part = "subgoal"
 
@@ -87,8 +91,8 @@ class SubgoalPart(PartModule):
     def loss(self, window: FrameWindow, texts: Sequence[str]) -> tuple[Tensor, Logs]:
         c = self.config
         current = fit(window.at(0), self.image_size)
-        if c.mode == "susie":
-            target = fit(window.at(c.subgoal_horizon), self.image_size).unsqueeze(2)
+        if self.mode == "susie":
+            target = fit(window.at(c.horizon), self.image_size).unsqueeze(2)
         else:
             future = window.span(range(1, c.video_frames))
             b, t = future.shape[:2]
@@ -103,8 +107,8 @@ class SubgoalPart(PartModule):
         (susie) or video_frames - 1 (unipi), at the generator's image size."""
         c = self.config
         samples = self.generator.sample(fit(current, self.image_size), texts, num_samples=num_samples,
-                                        sampler=c.subgoal_sampler, steps=c.subgoal_sampling_steps,
-                                        guidance_weight=c.subgoal_guidance_weight, denoiser=self.ema.model,
+                                        sampler=c.sampler, steps=c.sampling_steps,
+                                        guidance_weight=c.guidance_weight, denoiser=self.ema.model,
                                         generator=generator)
         return from_diffusion_space(samples).unflatten(0, (current.shape[0], num_samples))
 
@@ -117,17 +121,17 @@ class LowLevelPart(PartModule):
     the weights) or -1 and 1 ('none'); normalised = 2 (a - low) / (high - low) - 1.
     """
 
-    def __init__(self, config: Any, action_stats: dict[str, Any] | None = None):
+    def __init__(self, config: LowLevelConfig, mode: Mode, action_stats: dict[str, Any] | None = None):
         super().__init__()
         if config.action_dim is None:
-            raise ValueError("the low level needs action_dim: train it on a dataset with `action`")
-        self.config = config
+            raise ValueError("the low level needs lowlevel.action_dim: train it on a dataset with `action`")
+        self.config, self.mode = config, mode
         dim = config.action_dim
-        if config.mode == "susie":
-            self.head: nn.Module = DiffusionActionHead(config.lowlevel_diffusion_head, dim)
+        if mode == "susie":
+            self.head: nn.Module = DiffusionActionHead(config.diffusion_head, dim)
         else:
-            self.head = InverseDynamicsHead(config.lowlevel_inverse_dynamics, dim)
-        self.ema = EMA(self.head, decay=config.lowlevel_ema_decay, update_every=1)
+            self.head = InverseDynamicsHead(config.inverse_dynamics, dim)
+        self.ema = EMA(self.head, decay=config.ema_decay, update_every=1)
         low, high = -torch.ones(dim), torch.ones(dim)
         if config.action_normalization == "min_max" and action_stats is not None:
             low = torch.as_tensor(action_stats["min"], dtype=torch.float32).reshape(dim)
@@ -150,15 +154,13 @@ class LowLevelPart(PartModule):
 
     def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
         c = self.config
-        return augment_pair(fit(obs, self.image_size), fit(goal, self.image_size), c.lowlevel_augment,
-                            desync=c.desync_policy_aug)
+        return augment_pair(fit(obs, self.image_size), fit(goal, self.image_size), c.augment, desync=c.desync_aug)
 
     def loss(self, window: FrameWindow, actions: Tensor, action_is_pad: Tensor | None,
              goal_offsets: Sequence[int]) -> tuple[Tensor, Logs]:
         """actions: (B, chunk, A) from offset 0 on (susie) or (B, 1, A) (unipi); goal_offsets: the decoded offsets
         susie draws goals from."""
-        c = self.config
-        if c.mode == "susie":
+        if self.mode == "susie":
             goal, _ = window.random_among(goal_offsets)
             obs, goal = self.augment(window.at(0), goal)
             mask = None if action_is_pad is None else ~action_is_pad.bool()
@@ -183,11 +185,11 @@ class LowLevelPart(PartModule):
 class ClassifierPart(PartModule):
     """The progress classifier f(s, g, l), trained with in-batch negatives."""
 
-    def __init__(self, config: Any, text_encoder: TextEncoder):
+    def __init__(self, config: ClassifierConfig, mode: Mode, text_encoder: TextEncoder):
         super().__init__()
-        self.config = config
+        self.config, self.mode = config, mode
         self.text_encoder = text_encoder
-        self.model = ProgressClassifier(config.classifier_model, text_encoder.dim)
+        self.model = ProgressClassifier(config.model, text_encoder.dim)
 
     part = "classifier"
 
@@ -196,8 +198,7 @@ class ClassifierPart(PartModule):
         return self.model
 
     def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
-        c = self.config
-        return augment_pair(obs, goal, c.classifier_augment, desync=c.desync_classifier_aug)
+        return augment_pair(obs, goal, self.config.augment, desync=self.config.desync_aug)
 
     def text_vectors(self, texts: Sequence[str], device: torch.device) -> Tensor:
         return self.text_encoder.encode(list(texts), device=device).pooled
@@ -211,7 +212,7 @@ class ClassifierPart(PartModule):
         goal, _ = window.random_among(goal_offsets)
         goal = fit(goal, self.image_size)
         episodes = torch.arange(window.batch_size) if episode_ids is None else episode_ids.cpu()
-        batch = build_classifier_batch(obs, goal, index_texts(texts), episodes, c.classifier_negatives)
+        batch = build_classifier_batch(obs, goal, index_texts(texts), episodes, c.negatives)
         obs, goal = self.augment(batch.obs, batch.goal)
         text = self.text_vectors([texts[i] for i in batch.text_index.tolist()], obs.device)
         logits = self.model(obs, goal, text)

@@ -23,7 +23,7 @@ from lerobot_videoglue.policies.videoglue.modeling_videoglue import SUBGOAL_KEY,
 @pytest.fixture(scope="module")
 def policy() -> VideoGluePolicy:
     torch.manual_seed(0)
-    return VideoGluePolicy(tiny_config(VideoGlueConfig, num_candidates=4, subgoal_sampling_steps=2)).eval()
+    return VideoGluePolicy(tiny_config(VideoGlueConfig, num_candidates=4, subgoal={"sampling_steps": 2})).eval()
 
 
 def test_select_candidates_takes_each_rows_argmax():
@@ -67,7 +67,7 @@ def test_each_env_gets_a_new_subgoal_on_its_own_timer(policy):
 
 
 def test_filtering_off_generates_one_candidate_and_skips_the_classifier(monkeypatch):
-    config = tiny_config(VideoGlueConfig, filter_subgoals=False, subgoal_sampling_steps=2)
+    config = tiny_config(VideoGlueConfig, filter_subgoals=False, subgoal={"sampling_steps": 2})
     policy = VideoGluePolicy(config).eval()
     monkeypatch.setattr(policy.classifier, "score", lambda *a: pytest.fail("the classifier must not run"))
     policy.select_action(camera_batch(1))
@@ -117,7 +117,7 @@ def test_a_480x480_camera_is_resized_to_the_models_sizes(policy):
 def test_unipi_plans_are_turned_into_actions_by_inverse_dynamics():
     torch.manual_seed(0)
     policy = VideoGluePolicy(tiny_config(VideoGlueConfig, mode="unipi", num_candidates=2,
-                                         subgoal_sampling_steps=2)).eval()
+                                         subgoal={"sampling_steps": 2})).eval()
     interval = policy.config.resolved_subgoal_interval
     batch = camera_batch(2)
     actions = [policy.select_action(dict(batch))]
@@ -137,8 +137,8 @@ def test_unipi_plans_are_turned_into_actions_by_inverse_dynamics():
 def test_desynchronized_augmentation_differs_only_when_enabled():
     images = torch.rand(4, 3, SIZE, SIZE)
     for desync in (False, True):
-        low = VideoGluePolicy(tiny_config(VideoGlueConfig, desync_policy_aug=desync,
-                                          desync_classifier_aug=desync))
+        low = VideoGluePolicy(tiny_config(VideoGlueConfig, lowlevel={"desync_aug": desync},
+                                          classifier={"desync_aug": desync}))
         for part in (low.lowlevel, low.classifier):
             torch.manual_seed(0)
             obs, goal = part.augment(images, images.clone())
@@ -183,11 +183,11 @@ def test_validate_features_names_what_is_missing():
         config.validate_features()
     config = tiny_config(VideoGlueConfig)
     config.output_features = {}
-    with pytest.raises(ValueError, match="needs the dataset's `action`.*--policy.lowlevel_path"):
+    with pytest.raises(ValueError, match="needs the dataset's `action`.*--policy.lowlevel.path"):
         config.validate_features()
-    config = tiny_config(VideoGlueSubgoalConfig, subgoal_image_size=None)
+    config = tiny_config(VideoGlueSubgoalConfig, subgoal={"image_size": None})
     config.input_features = {CAMERA: PolicyFeature(FeatureType.VISUAL, (3, 30, 30))}
-    with pytest.raises(ValueError, match=r"divisible by 2 \*\* \(len\(subgoal_unet.channel_mult\) - 1\) = 4"):
+    with pytest.raises(ValueError, match=r"divisible by 2 \*\* \(len\(subgoal.unet.channel_mult\) - 1\) = 4"):
         config.validate_features()
     config = tiny_config(VideoGlueClassifierConfig)
     with pytest.raises(ValueError, match="empty task"):
@@ -206,7 +206,7 @@ def window_for(config, batch_size: int = 6) -> FrameWindow:
 
 
 def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
-    config = tiny_config(VideoGlueConfig, desync_policy_aug=False)
+    config = tiny_config(VideoGlueConfig, lowlevel={"desync_aug": False})
     policy = VideoGluePolicy(config)
     window = window_for(config)
     seen = {}
@@ -215,7 +215,7 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
     policy.subgoal.loss(window, ["a"] * 6)
     assert torch.allclose(seen["current"], torch.zeros(6, 3, 32, 32))
     assert seen["target"].shape == (6, 3, 1, 32, 32) and torch.allclose(seen["target"], torch.full_like(
-        seen["target"], 0.2 * 2 - 1))  # the frame subgoal_horizon = 20 ahead, in [-1, 1]
+        seen["target"], 0.2 * 2 - 1))  # the frame subgoal.horizon = 20 ahead, in [-1, 1]
 
     monkeypatch.setattr(policy.lowlevel, "augment", lambda obs, goal: (obs, goal))
     monkeypatch.setattr(policy.lowlevel.head, "loss", lambda obs, goal, actions, mask: seen.update(
@@ -225,7 +225,7 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
     pad[:, 3] = True
     policy.lowlevel.action_low.fill_(-2.0)
     policy.lowlevel.action_high.fill_(2.0)
-    policy.lowlevel.loss(window, actions, pad, config.strided(config.lowlevel_goal_range))
+    policy.lowlevel.loss(window, actions, pad, config.strided(config.lowlevel.goal_range))
     goal_offsets = {round(v * 100) for v in seen["goal"][:, 0, 0, 0].tolist()}
     assert goal_offsets <= {0, 4, 8, 12, 16, 20, 24}
     assert torch.equal(seen["actions"][0, 0], torch.tensor([-1.0, 0.0, 1.0, 0.5]))  # min-max to [-1, 1]
@@ -245,7 +245,7 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
     monkeypatch.setattr(parts, "build_classifier_batch", build)
     policy.classifier.model.register_forward_hook(
         lambda module, args, out: seen.update(obs=args[0], goal=args[1], text=args[2]))
-    policy.classifier.loss(window, texts, torch.arange(6), config.strided(config.classifier_goal_range))
+    policy.classifier.loss(window, texts, torch.arange(6), config.strided(config.classifier.goal_range))
     assert built["text_ids"].tolist() == [0, 1, 0, 1, 2, 3]  # equal instructions share an id
     frames = {round(v * 100) for v in torch.cat([seen["obs"], seen["goal"]])[:, 0, 0, 0].tolist()}
     assert frames <= {0, 16, 20, 24} and 0 in frames
@@ -255,7 +255,7 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
 
 def test_acting_uses_the_ema_weights_that_follow_training():
     torch.manual_seed(0)
-    policy = VideoGluePolicy(tiny_config(VideoGlueConfig, num_candidates=2, subgoal_sampling_steps=2))
+    policy = VideoGluePolicy(tiny_config(VideoGlueConfig, num_candidates=2, subgoal={"sampling_steps": 2}))
     t = len(policy.config.observation_delta_indices)
     batch = {CAMERA: torch.rand(4, t, 3, SIZE, SIZE), "task": ["a", "b", "a", "b"],
              "episode_index": torch.arange(4), "action": torch.rand(4, 4, 4) * 2 - 1}
@@ -289,7 +289,7 @@ def test_acting_uses_the_ema_weights_that_follow_training():
 
 
 def test_unipi_parts_train_on_the_video_and_consecutive_frames(monkeypatch):
-    config = tiny_config(VideoGlueConfig, mode="unipi", desync_policy_aug=False)
+    config = tiny_config(VideoGlueConfig, mode="unipi", lowlevel={"desync_aug": False})
     policy = VideoGluePolicy(config)
     window = window_for(config)
     window.is_pad[:2, 2:] = True  # rows 0 and 1: frame +1 is the last of their episodes
@@ -311,7 +311,7 @@ def test_unipi_parts_train_on_the_video_and_consecutive_frames(monkeypatch):
 
     monkeypatch.setattr(parts, "classifier_loss", lambda logits, labels, weights: seen.update(
         weights=weights) or logits.sum() * 0)
-    policy.classifier.loss(window, ["a", "b"] * 3, torch.arange(6), config.strided(config.classifier_goal_range))
+    policy.classifier.loss(window, ["a", "b"] * 3, torch.arange(6), config.strided(config.classifier.goal_range))
     assert seen["weights"].tolist() == [0.0] + [1.0] * 5  # a pair at the episode's last frame has no direction
 
 

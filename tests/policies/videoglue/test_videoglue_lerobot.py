@@ -12,6 +12,7 @@ from types import SimpleNamespace
 import huggingface_hub
 import pytest
 import torch
+from lerobot.configs import PreTrainedConfig
 from videoglue_fixtures import REPO, camera_batch, tiny_config, tiny_config_fields
 
 import lerobot_policy_videoglue  # noqa: F401
@@ -44,7 +45,7 @@ def test_tiny_videoglue_trains_with_lerobot_train_and_runs_in_lerobot_eval(mode,
         f"--config_path={REPO / f'configs/policy/videoglue_{mode}_tiny.json'}", f"--dataset.repo_id={repo_id}",
         f"--dataset.root={root}", f"--output_dir={out}", "--steps=2", "--policy.text_encoder=hashed",
         "--num_workers=0", "--batch_size=4", "--save_freq=2", "--policy.num_candidates=2",
-        "--policy.subgoal_sampling_steps=2"])
+        "--policy.subgoal.sampling_steps=2"])
     checkpoint = out / "checkpoints" / "last" / "pretrained_model"
     saved = json.loads((checkpoint / "config.json").read_text())
     assert saved["type"] == "videoglue" and saved["mode"] == mode
@@ -93,14 +94,15 @@ def test_a_composite_of_separately_trained_parts_loads_without_their_folders(tmp
         weights[name] = {k: v.clone() for k, v in policy.state_dict().items()}
 
     out = tmp_path / "assembled"
-    assemble_main(["--output_dir", str(out), *(f"--{p}_path={tmp_path / 'parts' / p}" for p in parts),
-                   "--text_encoder=hashed", "--device=cpu", "--num_candidates=2", "--subgoal_sampling_steps=2"])
+    assemble_main(["--output_dir", str(out), *(f"--{p}.path={tmp_path / 'parts' / p}" for p in parts),
+                   "--text_encoder=hashed", "--device=cpu", "--num_candidates=2", "--subgoal.sampling_steps=2"])
     shutil.rmtree(tmp_path / "parts")
     assert {"config.json", "model.safetensors", "policy_preprocessor.json", "README.md"} <= {
         p.name for p in out.iterdir()}
     saved = json.loads((out / "config.json").read_text())
-    assert saved["subgoal_path"] is None and saved["frozen_parts"] == ["subgoal", "lowlevel", "classifier"]
-    assert saved["subgoal_unet"]["base_channels"] == 16 and saved["part_sources"]["lowlevel"].endswith("lowlevel")
+    assert all(saved[part]["path"] is None for part in parts) and set(saved["part_sources"]) == set(parts)
+    assert saved["subgoal"]["unet"]["base_channels"] == 16 and saved["part_sources"]["lowlevel"].endswith("lowlevel")
+    assert PreTrainedConfig.from_pretrained(out).trained_parts == ()  # loaded parts stay frozen
 
     loaded = VideoGluePolicy.from_pretrained(out)
     state = loaded.state_dict()

@@ -13,6 +13,7 @@ REPO = Path(__file__).resolve().parents[3]
 CAMERA = "observation.images.corner2"
 SIZE, EPISODE_LENGTH, FPS = 32, 30, 10
 INSTRUCTIONS = ("push the red square right", "lift the green square")
+PARTS = ("subgoal", "lowlevel", "classifier")
 
 
 def toy_frame(t: int, episode: int) -> np.ndarray:
@@ -54,12 +55,16 @@ def tiny_config_fields(mode: str) -> dict:
 
 
 def tiny_config(cls, mode: str = "susie", **overrides):
-    """A tiny config of type `cls` (only the fields it has) with the toy dataset's camera and action."""
+    """A tiny config of type `cls` (only the fields it has) with the toy dataset's camera and action. A part's
+    overrides are dicts merged into that part's tiny fields: `subgoal={"sampling_steps": 2}`."""
     import draccus
     from lerobot.configs import FeatureType, PolicyFeature
 
     names = {f.name for f in dataclasses.fields(cls)}
-    fields = {k: v for k, v in {**tiny_config_fields(mode), **overrides}.items() if k in names}
+    fields = tiny_config_fields(mode)
+    for key, value in overrides.items():
+        fields[key] = {**fields.get(key, {}), **value} if isinstance(value, dict) and key in PARTS else value
+    fields = {k: v for k, v in fields.items() if k in names}
     config = draccus.decode(cls, fields)
     config.input_features = {CAMERA: PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE))}
     config.output_features = {"action": PolicyFeature(FeatureType.ACTION, (4,))}
