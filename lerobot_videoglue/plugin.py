@@ -1,15 +1,25 @@
 """Registers everything this plugin adds to LeRobot: the configuration modules only (cheap); model code is
 imported when a policy is built. Imported by the discovery shim `lerobot_policy_videoglue`, which LeRobot's scripts
-import before they parse their command line: a command line that spells a VideoGlue field the old flat way
-(`--policy.subgoal_lr`) stops here with the new spelling (`--policy.subgoal.lr`)."""
+import before they parse their command line.
+
+Two things change LeRobot's behaviour, both here and only here:
+- `delta_timestamps.install()` routes `lerobot.datasets.factory.resolve_delta_timestamps` through a hook that
+  lets a config with a `delta_timestamps(ds_meta)` method (AVDC's and VideoGlue's) choose the frames of each key
+  (only the camera it reads, not every depth and mask video); every other policy's config gets LeRobot's result
+  unchanged.
+- a command line that spells a VideoGlue field the old flat way (`--policy.subgoal_lr`) stops with the new
+  spelling (`--policy.subgoal.lr`); LeRobot's parser would only say "unrecognized arguments".
+"""
 
 import sys
 
 from lerobot_videoglue.envs import configuration_metaworld_rgbd  # noqa: F401  (--env.type=metaworld_rgbd)
+from lerobot_videoglue.policies import delta_timestamps
 from lerobot_videoglue.policies.avdc import configuration_avdc  # noqa: F401  (--policy.type=avdc)
 from lerobot_videoglue.policies.videoglue import configuration_videoglue  # --policy.type=videoglue*
 from lerobot_videoglue.torchcodec_notice import shorten_torchcodec_fallback_warning
 
 shorten_torchcodec_fallback_warning()
+delta_timestamps.install()
 if (_renamed := configuration_videoglue.renamed_flags_message(sys.argv[1:])) is not None:
     raise SystemExit(_renamed)

@@ -3,9 +3,9 @@
 LeRobot 0.6.1 gives every `observation.*` key the one list `observation_delta_indices`, so a policy that needs
 eight frames of one camera also decodes eight frames of every other camera and depth video. A policy config that
 defines `delta_timestamps(ds_meta) -> dict[key, list[seconds]] | None` gets exactly the offsets it returns instead:
-`install()` wraps `lerobot.datasets.factory.resolve_delta_timestamps` (which `make_dataset` looks up in its module
-at call time) and defers to that method when the config has it; every other config goes to LeRobot's function
-unchanged. Keys left out are read at the current frame only.
+`install()` (called once, by `lerobot_videoglue.plugin`) wraps `lerobot.datasets.factory.resolve_delta_timestamps`
+(which `make_dataset` looks up in its module at call time) and defers to that method when the config has it; every
+other config goes to LeRobot's function unchanged. Keys left out are read at the current frame only.
 """
 
 from typing import Any

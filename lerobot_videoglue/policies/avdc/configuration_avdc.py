@@ -23,11 +23,9 @@ from lerobot_videoglue.models.diffusion import DiffusionConfig
 from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
-from lerobot_videoglue.policies import delta_timestamps
 from lerobot_videoglue.policies.normalization import identity_normalization
 
 log = logging.getLogger(__name__)
-delta_timestamps.install()  # AVDCConfig.delta_timestamps decides which frames of which keys are decoded
 
 Variant = Literal["video", "flow", "inverse_dynamics"]
 PadFrames = Literal["hold", "mask"]
@@ -201,7 +199,7 @@ class AVDCConfig(PreTrainedConfig):
 
     @property
     def observation_delta_indices(self) -> list[int] | None:
-        """Used by LeRobot only when the plugin's per-key hook (`delta_timestamps`) is not installed."""
+        """Used by LeRobot only when the plugin's per-key hook (`policies.delta_timestamps`) is not installed."""
         return self.clip_offsets if self.frame_stride is not None else None
 
     @property

@@ -7,8 +7,6 @@ env that needs a plan, then the correspondence pipeline (`lerobot_videoglue.corr
 3-D subgoals) and one grasp/push controller per env, which asks for a replan when the hand stalls.
 """
 
-from __future__ import annotations
-
 import json
 import logging
 import time

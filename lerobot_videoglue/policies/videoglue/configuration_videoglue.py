@@ -37,11 +37,12 @@ import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import ClassVar, Literal, get_args
+from typing import Any, ClassVar, Literal, get_args
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
 from lerobot.optim import AdamWConfig, CosineDecayWithWarmupSchedulerConfig
 from lerobot.utils.constants import ACTION
+from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
 from lerobot_videoglue.envs.keys import IMAGE_PREFIX, PER_PIXEL_PREFIXES
@@ -67,6 +68,14 @@ def paper_unet() -> VideoUNetConfig:
     """The subgoal U-Net at paper scale: AVDC's Meta-World U-Net (128 channels, 5 levels, 128x128 frames);
     `num_frames` and `cond_dim` are set from the mode and the text encoder."""
     return VideoUNetConfig.avdc_metaworld(num_frames=1)
+
+
+def rgb_cameras(features: dict[str, PolicyFeature]) -> list[str]:
+    """The RGB camera keys (VISUAL, 3 channels, not depth or masks) of policy features, `observation.images.*`
+    first, otherwise in the features' order."""
+    cameras = [key for key, ft in features.items()
+               if ft.type is FeatureType.VISUAL and not key.startswith(PER_PIXEL_PREFIXES) and ft.shape[0] == 3]
+    return sorted(cameras, key=lambda key: not key.startswith(IMAGE_PREFIX))
 
 
 def _check_size(name: str, size: tuple[int, int] | None) -> tuple[int, int] | None:
@@ -350,11 +359,24 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         if "lowlevel" in self.held_parts:
             self._resolve_action()
 
+    def delta_timestamps(self, ds_meta: Any) -> dict[str, list[float]]:
+        """Per-key delta timestamps for LeRobot's dataset (`policies.delta_timestamps`): the trained parts' frame
+        offsets for the one camera the policy reads (chosen here when `camera_key` is unset, as
+        `validate_features` would), the low level's action chunk; every other key (other cameras, depth, masks,
+        state) at the current frame only."""
+        if self.camera_key is None:
+            cameras = rgb_cameras(dataset_to_policy_features(ds_meta.features))
+            self.camera_key = cameras[0] if cameras else None
+        out = {}
+        if self.camera_key is not None:
+            out[self.camera_key] = [offset / ds_meta.fps for offset in self.observation_delta_indices]
+        if self.action_delta_indices is not None and ACTION in ds_meta.features:
+            out[ACTION] = [offset / ds_meta.fps for offset in self.action_delta_indices]
+        return out
+
     def _select_camera(self) -> None:
         features = self.input_features or {}
-        cameras = [key for key, ft in features.items()
-                   if ft.type is FeatureType.VISUAL and not key.startswith(PER_PIXEL_PREFIXES) and ft.shape[0] == 3]
-        cameras.sort(key=lambda key: not key.startswith(IMAGE_PREFIX))
+        cameras = rgb_cameras(features)
         if self.camera_key is None:
             if not cameras:
                 raise ValueError(
