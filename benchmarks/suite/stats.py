@@ -28,7 +28,8 @@ def wilson(successes: int, n: int, z: float = Z95) -> Rate:
     centre = rate + z * z / (2 * n)
     half = z * math.sqrt(rate * (1 - rate) / n + z * z / (4 * n * n))
     scale = 1 + z * z / n
-    return Rate(successes, n, rate, max(0.0, (centre - half) / scale), min(1.0, (centre + half) / scale))
+    low, high = (centre - half) / scale, (centre + half) / scale
+    return Rate(successes, n, rate, max(0.0, min(rate, low)), min(1.0, max(rate, high)))  # rounding: keep p inside
 
 
 @dataclass(frozen=True)
