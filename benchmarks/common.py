@@ -1,12 +1,17 @@
 """What the benchmarks share: a fixed-width table printer, writing a result JSON with the machine's state
-(CPU count, load average at the start and the end of the run) atomically, and running a command with its log."""
+(CPU count, load average at the start and the end of the run) atomically, and running a command with its log
+within a wall-time or CPU-time budget."""
 
+import contextlib
 import json
 import os
 import signal
 import subprocess
+import time
 from pathlib import Path
 from typing import Any
+
+import psutil
 
 
 def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
@@ -29,14 +34,43 @@ def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[f
     os.replace(tmp, path)
 
 
-def run(cmd: list[str], log: Path, timeout_s: float | None = None) -> bool:
-    """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s`, stop it
-    (SIGTERM to its process group, SIGKILL a minute later) when that much wall time has passed and return True."""
+def cpu_seconds(process: psutil.Process) -> float:
+    """CPU time (user + system, seconds) used by `process`, its finished children and its live descendants."""
+    try:
+        own = process.cpu_times()
+        total = own.user + own.system + own.children_user + own.children_system
+        for child in process.children(recursive=True):
+            with contextlib.suppress(psutil.NoSuchProcess):
+                times = child.cpu_times()
+                total += times.user + times.system
+        return total
+    except psutil.NoSuchProcess:
+        return 0.0
+
+
+def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float | None) -> int | None:
+    """The exit code, or None when the wall time or the CPU time (process tree) ran out first."""
+    if cpu_budget_s is None:
+        try:
+            return proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return None
+    tree, start = psutil.Process(proc.pid), time.monotonic()
+    while proc.poll() is None:
+        if cpu_seconds(tree) >= cpu_budget_s or (timeout_s is not None and time.monotonic() - start >= timeout_s):
+            return None
+        time.sleep(2.0)
+    return proc.returncode
+
+
+def run(cmd: list[str], log: Path, timeout_s: float | None = None, cpu_budget_s: float | None = None) -> bool:
+    """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s` (wall
+    time) or `cpu_budget_s` (CPU time of its process tree: the same compute whatever else the machine runs), stop
+    it when one runs out (SIGTERM to its process group, SIGKILL a minute later) and return True."""
     with log.open("w") as f:
         proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
-        try:
-            code = proc.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:  # time is up (lerobot-train does not stop on SIGINT)
+        code = _wait(proc, timeout_s, cpu_budget_s)
+        if code is None:  # time is up (lerobot-train does not stop on SIGINT)
             os.killpg(proc.pid, signal.SIGTERM)
             try:
                 proc.wait(timeout=60)

@@ -146,11 +146,12 @@ class Trained:
 
 def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, batch_size: int, seed: int,
           num_workers: int = 1, device: str = "cpu", max_seconds: float | None = None, save_freq: int | None = None,
-          in_process: bool = False) -> Trained:
+          in_process: bool = False, max_cpu_seconds: float | None = None) -> Trained:
     """One `lerobot-train` run on the demos (log in `out`.log); reuses a finished run's checkpoint in `out`.
 
-    With `max_seconds`, the run is stopped after that much wall time and its last checkpoint (saved every
-    `save_freq` steps) is the result ("the same time" as another run); `steps` still sets LeRobot's schedule."""
+    With `max_seconds` (wall time) or `max_cpu_seconds` (CPU time of lerobot-train and its loader workers), the run
+    is stopped when that runs out and its last checkpoint (saved every `save_freq` steps) is the result ("the same
+    time" as another run); `steps` still sets LeRobot's schedule."""
     checkpoint = out / "checkpoints" / "last"
     timing = out.with_name(f"{out.name}.time.json")
     reused = (checkpoint / "pretrained_model" / "model.safetensors").exists() and timing.exists()
@@ -164,13 +165,13 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
              f"--save_freq={save_freq or steps}", f"--log_freq={max(1, min(50, steps // 4))}",
              "--wandb.enable=false", "--policy.push_to_hub=false", f"--policy.device={device}"]
         log = out.with_name(f"{out.name}.log")
-        if max_seconds is None:
+        if max_seconds is None and max_cpu_seconds is None:
             run_script("lerobot-train", args, log, in_process)
         else:
-            run([str(BIN / "lerobot-train"), *args], log, timeout_s=max_seconds)
+            run([str(BIN / "lerobot-train"), *args], log, timeout_s=max_seconds, cpu_budget_s=max_cpu_seconds)
         timing.write_text(json.dumps({"wall_s": time.perf_counter() - start}))
     if not (checkpoint / "training_state" / "training_step.json").exists():
-        raise RuntimeError(f"{out} has no checkpoint (stopped after {max_seconds} s before step {save_freq}?)")
+        raise RuntimeError(f"{out} has no checkpoint (stopped by its time budget before step {save_freq}?)")
     step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
     return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"], reused)
 

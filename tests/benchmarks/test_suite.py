@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from benchmarks.suite import blind, report
+from benchmarks.suite import blind, report, run
 from benchmarks.suite import protocol as p
 from benchmarks.suite.stats import paired_difference, wilson
 from benchmarks.suite.tasks import select_suite, success_rates
@@ -152,8 +152,8 @@ def _write_results(root: Path, runs: list[dict]) -> None:
     (root / "runs").mkdir(parents=True)
     (root / "blind.json").write_text(json.dumps(table))
     (root / "suite.json").write_text(json.dumps(select_suite(table).__dict__))
-    for i, run in enumerate(runs):
-        (root / "runs" / f"{i}.json").write_text(json.dumps(run))
+    for i, entry in enumerate(runs):
+        (root / "runs" / f"{i}.json").write_text(json.dumps(entry))
 
 
 def _run(policy: str, seed: int, wins: int) -> dict:
@@ -190,3 +190,27 @@ def test_a_run_json_without_the_interface_fields_is_refused(tmp_path: Path) -> N
 
 def test_the_committed_results_md_is_what_the_committed_jsons_give() -> None:
     assert report.main(["--check"]) == 0, "run python -m benchmarks.suite.report and commit benchmarks/RESULTS.md"
+
+
+def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
+    spec, trained = run.resolve("videoglue-unipi-k1")
+    assert trained == "videoglue-unipi" and spec.eval_options == ("--policy.filter_subgoals=false",)
+    spec, trained = run.resolve("videoglue-susie-sync")
+    assert trained == "videoglue-susie-sync" and "--policy.lowlevel.desync_aug=false" in spec.train_options
+    assert run.resolve("avdc")[0].dataset == "video"
+    for bad in ("avdc-k1", "videoglue-susie-k9", "pi0"):
+        with pytest.raises(SystemExit, match="one of"):
+            run.resolve(bad)
+
+
+def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(tmp_path: Path) -> None:
+    outs = {}
+    for policy in ("videoglue-susie", "videoglue-susie-k1", "diffusion"):
+        outs[policy] = json.loads(run.main(["--policy", policy, "--training-seed", "0", "--smoke", "--work",
+                                            str(tmp_path), "--out", str(tmp_path / f"{policy}.json")]).read_text())
+    for policy, result in outs.items():
+        assert {"policy", "training_seed", "budget", "commit", "episodes"} <= set(result) and result["policy"] == policy
+        assert result["episodes"] == [{"task": "reach-v3", "seed": 0, "success": result["episodes"][0]["success"]}]
+        assert result["training"]["samples"] == result["training"]["steps"] * result["budget"]["batch_size"]
+    assert outs["videoglue-susie-k1"]["training"]["reused"] and not outs["diffusion"]["training"]["reused"]
+    assert outs["videoglue-susie-k1"]["config"]["eval_options"] == ["--policy.filter_subgoals=false"]
