@@ -1,6 +1,6 @@
 """The README's main job: Meta-World demos -> VideoGlue trained by `lerobot-train` -> `lerobot-eval` -> a report.
 
-    python -m apps.demo [--scale tiny|paper] [--mode unipi|susie] [--tasks button-press-v3,door-open-v3]
+    python -m apps.demo [--scale tiny|paper] [--mode unipi|susie] [--tasks handle-pull-v3,push-v3]
         [--out outputs/demo] [--steps N] [--demos N] [--eval-episodes N] [--dry-run]
 
 Stages, each announced by one line and closed by one with its wall time:
@@ -33,12 +33,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-REPO = Path(__file__).resolve().parents[1]
-BIN = Path(sys.executable).parent
-DEFAULT_TASKS = ("button-press-v3", "door-open-v3")
-CAMERA = "corner2"
-DEMO_SEED = 100  # demos from env seeds 100, 101, ...; lerobot-eval --seed=0 starts its episodes at seed 0
-EVAL_SEED = 0
+from benchmarks.videoglue_runs import BIN, CAMERA, DEMO_SEED, REPO
+
+# Two of the suite's tasks (benchmarks/results/suite/suite.json): ones no blind policy solves, unlike the
+# button-press and door-open of earlier demos (a constant action pressed the button).
+DEFAULT_TASKS = ("handle-pull-v3", "push-v3")
+BLIND_TABLE = REPO / "benchmarks" / "results" / "suite" / "blind.json"
+EVAL_SEED = 0  # lerobot-eval --seed=0 starts its episodes at seed 0; the demos use seeds DEMO_SEED, ...
 MODES = ("unipi", "susie")
 # The curves drawn from lerobot-train's log lines, in this order; the composite logs each part's loss on its own.
 CURVES = ("loss", "subgoal_loss", "lowlevel_loss", "classifier_loss", "classifier_accuracy")
@@ -218,6 +219,25 @@ def eval_results(eval_dir: Path) -> dict[str, dict[str, Any]]:
     return results
 
 
+def blind_results(tasks: list[str], episodes: int, length: int) -> dict[str, dict[str, Any]]:
+    """The blind baselines (`benchmarks.suite.blind`) on exactly the evaluation's tasks and env seeds, from the
+    committed table: {task: {baseline: successes}, "episodes": n}; {} when it does not cover them (another episode
+    length, tasks or seeds beyond its own)."""
+    if not BLIND_TABLE.is_file():
+        return {}
+    table = json.loads(BLIND_TABLE.read_text())
+    seeds = set(range(EVAL_SEED, EVAL_SEED + episodes))
+    covered = {e["task"] for e in table["episodes"]}
+    if (table["config"]["episode_length"] != length or not seeds <= set(table["config"]["eval_seeds"])
+            or not set(tasks) <= covered):
+        return {}
+    results: dict[str, dict[str, Any]] = {task: {"episodes": episodes} for task in tasks}
+    for e in table["episodes"]:
+        if e["task"] in results and e["seed"] in seeds:
+            results[e["task"]][e["baseline"]] = results[e["task"]].get(e["baseline"], 0) + bool(e["success"])
+    return results
+
+
 def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: list[dict[str, Any]],
               load_start: tuple[float, float, float], start: float) -> dict[str, Any]:
     """The run's measured numbers (paths relative to `args.out`); draws loss_curves.png and demos.png."""
@@ -237,6 +257,7 @@ def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: li
         "scale": args.scale, "mode": args.mode, "config": str(plan.config.relative_to(REPO)), "tasks": tasks,
         "image_size": SCALES[args.scale].image_size, "episode_length": episode_length(args),
         "train_steps": plan.steps, "success": success, "stages": stages, "curves": curves,
+        "blind": blind_results(tasks, plan.eval_episodes, episode_length(args)),
         "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
         "decision": os.path.relpath(decisions[len(decisions) // 2], out), "decisions_saved": len(decisions),
         "cpu_count": os.cpu_count(),
@@ -261,6 +282,17 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
     ]
     for task, r in summary["success"].items():
         lines.append(f"| {task} | {r['successes']} | {r['episodes']} | {r['success_rate']:.0f}% |")
+    blind = summary["blind"]
+    if blind:
+        baselines = [b for b in next(iter(blind.values())) if b != "episodes"]
+        lines += ["", ("Blind baselines on the same tasks, env seeds and episode length (successes of "
+                  f"{next(iter(blind.values()))['episodes']}; `benchmarks/results/suite/blind.json`, see "
+                  "`benchmarks/RESULTS.md`): a success rate means something only above these."), "",
+                  "| task | " + " | ".join(baselines) + " |", "|---|" + "---|" * len(baselines)]
+        lines += [f"| {task} | " + " | ".join(str(r[b]) for b in baselines) + " |" for task, r in blind.items()]
+    else:
+        lines += ["", ("No blind baseline covers these tasks, seeds and episode length (`benchmarks.suite.blind`): "
+                  "without it these rates cannot be told from a policy that ignores the camera.")]
     lines += ["", "## The demos", "", ("Frames of every expert episode the policy trained on, read back from the "
               "dataset (`data/`)."), "", "![demos](demos.png)"]
     lines += ["", "## Stages", "", "| stage | seconds | what |", "|---|---|---|"]
@@ -293,7 +325,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m apps.demo", description=__doc__.splitlines()[0])
     parser.add_argument("--scale", choices=sorted(SCALES), default="tiny")
     parser.add_argument("--mode", choices=MODES, default="unipi",
-                        help="the generator: unipi (a video plan; the tiny one learns these tasks) or susie (an image)")
+                        help="the generator: unipi (a video plan) or susie (an image subgoal)")
     parser.add_argument("--tasks", default=",".join(DEFAULT_TASKS), help="comma list of Meta-World v3 tasks")
     parser.add_argument("--out", type=Path, default=Path("outputs/demo"))
     parser.add_argument("--steps", type=int, help="training steps (default: the config's)")

@@ -34,6 +34,7 @@ def test_demo_writes_a_report_holding_the_measured_numbers(tmp_path, monkeypatch
         assert measured["videos"] and all((out / v).stat().st_size > 0 for v in measured["videos"])
         assert all(v in report for v in measured["videos"])
     assert (out / summary["decision"]).stat().st_size > 0 and summary["decision"] in report
+    assert summary["blind"] == {} and "No blind baseline covers these tasks" in report  # 8-step episodes
 
     # The curves are lerobot-train's logged values: one line per step here, the last one in the report.
     logged = [line.split(" loss:")[1].split()[0] for line in (out / "train.log").read_text().splitlines()
@@ -72,3 +73,18 @@ def test_training_log_lines_become_curves_numbered_by_log_freq():
     curves = demo.parse_training_log(text, log_freq=500)
     assert curves == {"step": [500, 1000], "loss": [1.25, 0.75], "subgoal_loss": [0.173, 0.1],
                       "classifier_accuracy": [0.5, 0.75]}
+
+
+def test_the_default_tasks_are_suite_tasks_and_the_report_shows_their_blind_baselines(tmp_path):
+    suite = json.loads((demo.REPO / "benchmarks/results/suite/suite.json").read_text())
+    assert set(demo.DEFAULT_TASKS) <= set(suite["tasks"])
+    blind = demo.blind_results(list(demo.DEFAULT_TASKS), episodes=5, length=200)
+    table = json.loads(demo.BLIND_TABLE.read_text())
+    for task in demo.DEFAULT_TASKS:  # counted independently from the committed table, seeds 0-4
+        for baseline in ("expert", "still", "constant", "replay-mean", "replay-nearest"):
+            wins = sum(e["success"] for e in table["episodes"]
+                       if e["task"] == task and e["baseline"] == baseline and e["seed"] < 5)
+            assert blind[task][baseline] == wins
+    assert demo.blind_results(list(demo.DEFAULT_TASKS), episodes=5, length=500) == {}  # another length
+    assert demo.blind_results(list(demo.DEFAULT_TASKS), episodes=30, length=200) == {}  # seeds beyond the table
+
