@@ -3,8 +3,9 @@
 
 Part 1 times one forward + backward of the (3, 1, 1) conv on the shapes the tiny and AVDC U-Nets give it (and
 the T = 2, 64-channel one where oneDNN's bf16 kernel breaks); part 2 one training step (forward + backward) of the
-tiny video U-Net under bf16 autocast and in plain float32. Each case reports the fastest of its runs and the ratio
-bf16-kernel / ours (above 1: ours is faster).
+tiny video U-Net at two shapes with autocast's bf16 temporal kernel, with ours, and in plain float32. Each case
+reports the fastest of its runs and the ratio of the two (layer: bf16-kernel / ours, above 1: ours is faster;
+U-Net: ours / bf16-kernel, the step's cost of the fix).
 
     python benchmarks/bench_temporal_conv.py [--threads 2] [--repeats 7] \
         [--out benchmarks/results/bench_temporal_conv.json]
@@ -23,6 +24,7 @@ import torch
 if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks.common import print_table, write_result
+from lerobot_videoglue.models import video_unet
 from lerobot_videoglue.models.video_unet import FactorizedConv3d, VideoUNet, VideoUNetConfig, temporal_conv
 
 LAYER_SHAPES = ((2, 64, 2, 8, 8), (16, 32, 6, 32, 32), (8, 64, 8, 32, 32), (1, 128, 8, 64, 64))
@@ -68,29 +70,44 @@ def _layer_case(shape: tuple[int, ...], repeats: int) -> dict[str, object]:
     return row
 
 
-def _unet_case(repeats: int) -> dict[str, object]:
+UNET_CASES = ((6, 32, 16), (7, 64, 4))  # (frames, image side, batch): the tiny UniPi plan, an AVDC-like clip
+
+
+def _unet_case(frames: int, size: int, batch: int, repeats: int) -> dict[str, object]:
+    """One training step of the tiny U-Net, three ways in alternation: bf16 autocast with autocast's own bf16
+    temporal kernel (the broken one, timed for its cost only), bf16 autocast with `temporal_conv` (ours), fp32."""
     torch.manual_seed(0)
-    config = VideoUNetConfig.tiny(num_frames=6, cond_drop_prob=0.0)
+    config = VideoUNetConfig.tiny(num_frames=frames, cond_drop_prob=0.0)
     model = VideoUNet(config).train()
     g = torch.Generator().manual_seed(0)
-    inputs = {"x": torch.randn(16, config.in_channels, 6, 32, 32, generator=g),
-              "t": torch.full((16,), 50),
-              "cond_frame": torch.randn(16, config.cond_channels, 32, 32, generator=g),
-              "text": torch.randn(16, 5, config.cond_dim, generator=g)}
+    inputs = {"x": torch.randn(batch, config.in_channels, frames, size, size, generator=g),
+              "t": torch.full((batch,), 50),
+              "cond_frame": torch.randn(batch, config.cond_channels, size, size, generator=g),
+              "text": torch.randn(batch, 5, config.cond_dim, generator=g)}
+    ours = video_unet.temporal_conv
+    ways = {"bf16_kernel": (True, lambda conv, x: conv(x)), "ours": (True, ours), "fp32": (False, ours)}
 
-    def step(autocast: bool) -> None:
-        model.zero_grad()
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=autocast):
-            out = model(**inputs)
-        out.float().square().mean().backward()
+    def step(way: str) -> None:
+        autocast, temporal = ways[way]
+        video_unet.temporal_conv = temporal  # FactorizedConv3d.forward looks it up in the module at call time
+        try:
+            model.zero_grad()
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=autocast):
+                out = model(**inputs)
+            out.float().square().mean().backward()
+        finally:
+            video_unet.temporal_conv = ours
 
-    times: dict[str, list[float]] = {"bf16_autocast": [], "fp32": []}
-    step(True)
-    step(False)
+    times: dict[str, list[float]] = {way: [] for way in ways}
+    for way in ways:
+        step(way)
     for _ in range(repeats):
-        times["bf16_autocast"] += _fastest_ms(lambda: step(True), 1)
-        times["fp32"] += _fastest_ms(lambda: step(False), 1)
-    return {"case": "tiny U-Net T=6 32x32 B=16 train step", **{f"{k}_ms": round(min(v), 2) for k, v in times.items()}}
+        for way in ways:
+            times[way] += _fastest_ms(lambda w=way: step(w), 1)
+    row: dict[str, object] = {"case": f"T={frames} {size}x{size} B={batch}"}
+    row.update({f"{way}_ms": round(min(t), 1) for way, t in times.items()})
+    row["ours_over_bf16_kernel"] = round(min(times["ours"]) / min(times["bf16_kernel"]), 3)
+    return row
 
 
 def main() -> None:
@@ -106,13 +123,14 @@ def main() -> None:
                 [("shape", "shape", 18), ("bf16 kernel", "bf16_kernel_ms", 12), ("ours", "ours_ms", 8),
                  ("ratio", "ratio", 6), ("bf16 grad err", "bf16_kernel_grad_error", 14),
                  ("ours grad err", "ours_grad_error", 14)], layers)
-    unet = _unet_case(args.repeats)
+    unet = [_unet_case(*case, args.repeats) for case in UNET_CASES]
     print_table("tiny U-Net training step (ms, fastest run)",
-                [("case", "case", 40), ("bf16 autocast", "bf16_autocast_ms", 14), ("fp32", "fp32_ms", 8)], [unet])
+                [("case", "case", 20), ("bf16 kernel", "bf16_kernel_ms", 12), ("ours", "ours_ms", 8),
+                 ("fp32", "fp32_ms", 8), ("ours / bf16 kernel", "ours_over_bf16_kernel", 20)], unet)
     environment = {"torch": torch.__version__, "python": platform.python_version(), "threads": args.threads,
                    "cpu_capability": torch.backends.cpu.get_cpu_capability(), "machine": platform.machine(),
                    "commit": os.popen("git rev-parse --short HEAD").read().strip()}
-    write_result(args.out, {"environment": environment, "layers": layers, "unet_step": unet}, load)
+    write_result(args.out, {"environment": environment, "layers": layers, "unet_steps": unet}, load)
 
 
 if __name__ == "__main__":
