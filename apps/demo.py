@@ -34,6 +34,8 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.videoglue_runs import BIN, CAMERA, DEMO_SEED, REPO
+from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+from lerobot_videoglue.envs.metaworld_tasks import MUJOCO_GL_DEFAULT
 
 # Two of the suite's tasks (benchmarks/results/suite/suite.json): ones no blind policy solves, unlike the
 # button-press and door-open of earlier demos (a constant action pressed the button).
@@ -133,7 +135,7 @@ def contact_sheet(root: Path, frames_per_episode: int = 6) -> Any:
     from lerobot_videoglue.envs.keys import camera_keys
     from lerobot_videoglue.viz import image_grid
 
-    ds = LeRobotDataset("local/videoglue-demo", root=root, video_backend="pyav")
+    ds = LeRobotDataset("local/videoglue-demo", root=root, video_backend=VIDEO_BACKEND)
     rows, labels = [], []
     for ep in ds.meta.episodes:
         begin, end = ep["dataset_from_index"], ep["dataset_to_index"]
@@ -355,7 +357,7 @@ def main(argv: list[str] | None = None) -> int:
         print(shlex.join(plan.eval))
         return 0
     # One thread per process: on a shared 2-core machine PyTorch's spin-waiting threads are ~10x slower.
-    for key, value in (("MUJOCO_GL", "egl"), ("HF_HUB_OFFLINE", "1"), ("OMP_NUM_THREADS", "1")):
+    for key, value in (("MUJOCO_GL", MUJOCO_GL_DEFAULT), ("HF_HUB_OFFLINE", "1"), ("OMP_NUM_THREADS", "1")):
         os.environ.setdefault(key, value)
     # lerobot-train and lerobot-eval import the plugin from this checkout, as this process does.
     os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH")) if p)

@@ -29,7 +29,9 @@ from typing import Any
 import cv2
 import numpy as np
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
+
+use_default_mujoco_gl()
 
 if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))

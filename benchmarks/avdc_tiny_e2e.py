@@ -34,11 +34,12 @@ from typing import Any
 
 from benchmarks.common import run, write_result
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
+from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 TASKS = ("button-press-v3", "door-open-v3")
-CAMERA = "corner2"
+CAMERA = DEFAULT_CAMERA
 SIZE = 64
 DEMO_SEED = 100  # demos from env seeds 100, 101, ...: the evaluation's seeds 0..24 are unseen initial states
 # What each variant changes: (lerobot-train options, lerobot-eval options).
@@ -130,7 +131,7 @@ def main() -> None:
         parser.error("give --minutes (train) or --model (evaluate a checkpoint)")
     suffix = "" if args.variant == "full" else f"_{args.variant}"
     args.out = args.out or Path(f"benchmarks/results/avdc_tiny_e2e{suffix}.json")
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    use_default_mujoco_gl()
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("SVT_LOG", "1")
     # One thread per process: on a shared 2-core machine two OpenMP threads spin-wait and run ~10x slower.

@@ -14,7 +14,9 @@ import os
 import tempfile
 from pathlib import Path
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
+
+use_default_mujoco_gl()
 os.environ.setdefault("SVT_LOG", "1")
 
 

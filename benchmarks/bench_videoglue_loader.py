@@ -20,9 +20,11 @@ from pathlib import Path
 
 from bench_convert import dataloader_speed
 
+from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
+
 os.environ.setdefault("SVT_LOG", "1")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
-os.environ.setdefault("MUJOCO_GL", "egl")
+use_default_mujoco_gl()
 
 
 def offset_lists() -> dict[str, tuple[list[int], list[int] | None]]:

@@ -25,11 +25,12 @@ import torch
 
 from benchmarks.common import run, write_result
 from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PART_TYPES, VideoGlueBaseConfig
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
-CAMERA = "corner2"
+CAMERA = DEFAULT_CAMERA
 TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
 DEMO_SEED = 100  # demos from env seeds 100, 101, ...: evaluations use seeds 0.. (unseen initial states)
 SCRIPT_MODULES = {"videoglue-metaworld-demos": "dataset_tools.metaworld_demos",
@@ -39,7 +40,7 @@ SCRIPT_MODULES = {"videoglue-metaworld-demos": "dataset_tools.metaworld_demos",
 
 def set_run_environment() -> None:
     """Offscreen MuJoCo, no Hub, one thread per process (two OpenMP threads spin-wait on a shared 2-core machine)."""
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    use_default_mujoco_gl()
     os.environ.setdefault("HF_HUB_OFFLINE", "1")
     os.environ.setdefault("SVT_LOG", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")

@@ -21,7 +21,7 @@ from dataset_tools.options import OutputOptions
 from dataset_tools.sharding import select_shard
 from dataset_tools.summary import RunSummary, empty_shard_note
 from lerobot_videoglue.envs.keys import STATE_KEY, camera_features
-from lerobot_videoglue.envs.metaworld_tasks import META_WORLD_FPS, parse_cameras, parse_tasks
+from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, META_WORLD_FPS, parse_cameras, parse_tasks
 
 DEFAULT_SIZE = 128  # pixels: AVDC's Meta-World resolution
 STEPS_AFTER_SUCCESS = 10  # frames recorded after the expert first solves the task
@@ -60,7 +60,7 @@ def generate_demos(
     episodes: int,
     out: OutputOptions,
     *,
-    cameras: Sequence[str] = ("corner2",),
+    cameras: Sequence[str] = (DEFAULT_CAMERA,),
     seed: int = 0,
     max_attempts_factor: int = MAX_ATTEMPTS_FACTOR,
     steps_after_success: int = STEPS_AFTER_SUCCESS,
@@ -136,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--tasks", required=True, help="comma list of Meta-World v3 tasks, e.g. door-open-v3,push-v3")
     parser.add_argument("--episodes", type=int, required=True, help="successful episodes per task")
-    parser.add_argument("--cameras", default="corner2", help="comma list of cameras (default: %(default)s; AVDC "
+    parser.add_argument("--cameras", default=DEFAULT_CAMERA, help="comma list of cameras (default: %(default)s; AVDC "
                         "used corner,corner2,corner3)")
     parser.add_argument("--seed", type=int, default=0, help="first env seed; each attempt uses the next one "
                         "(default: %(default)s)")

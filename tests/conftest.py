@@ -2,6 +2,8 @@
 
 import os
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
+
+use_default_mujoco_gl()
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("SVT_LOG", "1")

@@ -10,7 +10,13 @@ from lerobot.processor import PolicyProcessorPipeline
 from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.envs.keys import camera_keys, env_key
-from lerobot_videoglue.envs.metaworld_tasks import MAX_PATH_LENGTH, META_WORLD_FPS, parse_cameras, parse_tasks
+from lerobot_videoglue.envs.metaworld_tasks import (
+    DEFAULT_CAMERA,
+    MAX_PATH_LENGTH,
+    META_WORLD_FPS,
+    parse_cameras,
+    parse_tasks,
+)
 
 GYM_ID = "lerobot_videoglue/MetaWorldRGBD-v0"
 # Registered here, the module forkserver workers import to unpickle `make_metaworld_rgbd`.
@@ -35,7 +41,7 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
     """
 
     task: str = "door-open-v3"
-    camera: str = "corner2"
+    camera: str = DEFAULT_CAMERA
     image_size: int = 128
     episode_length: int = MAX_PATH_LENGTH
     fast_render: bool = True

@@ -25,6 +25,7 @@ from gymnasium import spaces
 from lerobot_videoglue.camera import projection_matrix
 from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
+    DEFAULT_CAMERA,
     MASK_GEOMS,
     MAX_PATH_LENGTH,
     META_WORLD_FPS,
@@ -55,7 +56,7 @@ class MetaWorldRGBDEnv(gym.Env):
     def __init__(
         self,
         task: str = "door-open-v3",
-        cameras: Sequence[str] | str = ("corner2",),
+        cameras: Sequence[str] | str = (DEFAULT_CAMERA,),
         image_size: int = 128,
         episode_length: int = MAX_PATH_LENGTH,
         fast_render: bool = True,

@@ -14,6 +14,7 @@ from pathlib import Path
 META_WORLD_FPS = 80  # simulation steps per second: frame_skip 5 x timestep 2.5 ms
 MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps in one episode
 MUJOCO_GL_DEFAULT = "egl"  # offscreen rendering without a display, unless the user chose a backend
+DEFAULT_CAMERA = "corner2"  # the env's, the demos' and the benchmarks' camera unless one is chosen
 
 
 def use_default_mujoco_gl() -> None:

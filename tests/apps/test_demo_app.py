@@ -15,7 +15,8 @@ SMALLEST = ["--demos", "1", "--steps", "2", "--log-freq", "1", "--eval-episodes"
 
 
 def test_demo_writes_a_report_holding_the_measured_numbers(tmp_path, monkeypatch):
-    for key, default in (("OMP_NUM_THREADS", "1"), ("PYTHONPATH", str(demo.REPO)), ("MUJOCO_GL", "egl")):
+    for key, default in (("OMP_NUM_THREADS", "1"), ("PYTHONPATH", str(demo.REPO)),
+                         ("MUJOCO_GL", demo.MUJOCO_GL_DEFAULT)):
         monkeypatch.setenv(key, os.environ.get(key, default))  # the app sets defaults: keep them in this test
     out = tmp_path / "demo"
     assert demo.main(["--out", str(out), *SMALLEST]) == 0
