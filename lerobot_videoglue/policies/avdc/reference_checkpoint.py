@@ -16,10 +16,8 @@ loaded from the Hub or a local copy when the policy first encodes an instruction
 
 from __future__ import annotations
 
-import os
+import pickle
 import re
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +33,7 @@ from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig
 from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig
 from lerobot_videoglue.policies.avdc.modeling_avdc import AVDCPolicy
 from lerobot_videoglue.policies.avdc.processor_avdc import make_avdc_pre_post_processors
+from lerobot_videoglue.policies.staged_folder import staged_folder
 
 UNET_PREFIXES = ("ema_model.model.unet.", "online_model.model.unet.", "model.unet.", "unet.", "")
 REFERENCE_HEAD_CHANNELS = 32  # num_head_channels of every AVDC UNetModel (not visible in the weights)
@@ -90,7 +89,16 @@ def load_reference_weights(path: str | Path, weights: str = "ema") -> dict[str, 
         raise FileNotFoundError(f"AVDC checkpoint not found: {path}")
     if weights not in ("ema", "online"):
         raise ValueError(f"weights must be 'ema' or 'online', got {weights!r}")
-    loaded = torch.load(path, map_location="cpu", weights_only=True)
+    try:
+        loaded = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        if "Unsupported global" in str(exc):  # torch's weights-only unpickler met a class or function
+            raise ValueError(f"{path}: not an AVDC checkpoint: it pickles objects other than tensors and plain "
+                             "containers, which only an unrestricted (code-running) load could read") from exc
+        raise ValueError(f"{path}: not a readable PyTorch checkpoint (not a torch.save file)") from exc
+    except (RuntimeError, EOFError) as exc:
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise ValueError(f"{path}: not a readable PyTorch checkpoint (truncated, or another format: {reason})") from exc
     data = loaded if isinstance(loaded, dict) else {}
     if "ema" in data and "model" in data:  # AVDC's Trainer.save
         data = data["ema"] if weights == "ema" else data["model"]
@@ -258,15 +266,8 @@ def import_checkpoint(
     converted = convert_state_dict(state, config.unet)
     policy.model.generator.unet.load_state_dict(converted, strict=True)
     policy.model.ema.model.load_state_dict(converted, strict=True)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
-    try:
+    with staged_folder(out_dir) as tmp:
         policy.save_pretrained(tmp)
         for pipeline in make_avdc_pre_post_processors(config):
             pipeline.save_pretrained(tmp)
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        os.replace(tmp, out_dir)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
     return out_dir

@@ -10,13 +10,12 @@ folder is written beside `output_dir` and moved into place when complete.
 """
 
 import argparse
-import shutil
-import tempfile
 from pathlib import Path
 
 import draccus
 from lerobot.configs import PreTrainedConfig
 
+from lerobot_videoglue.policies.staged_folder import staged_folder
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, VideoGlueConfig, renamed_fields_message
 
 
@@ -45,19 +44,11 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
     config.output_features = dict(acting.output_features)
     policy = VideoGluePolicy(config)
     preprocessor, postprocessor = make_videoglue_pre_post_processors(config)
-    output_dir.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=f".{output_dir.name}.", dir=output_dir.parent))
-    try:
+    with staged_folder(output_dir) as staging:
         policy.save_pretrained(staging)
         preprocessor.save_pretrained(staging)
         postprocessor.save_pretrained(staging)
         policy.write_model_card(staging / "README.md")
-        if output_dir.exists():
-            shutil.rmtree(output_dir)
-        staging.rename(output_dir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
     return output_dir
 
 

@@ -1,6 +1,7 @@
 """`videoglue-import-avdc`: AVDC's checkpoints (the reference's key names and file layout) become `avdc` LeRobot
 checkpoints whose U-Net computes what the reference's does, checked against an independent functional rendering."""
 
+import os
 from pathlib import Path
 
 import pytest
@@ -114,3 +115,28 @@ def test_console_script_writes_a_checkpoint_and_refuses_an_existing_folder(tmp_p
     with pytest.raises(SystemExit):
         main([*args[:2], "--out", str(tmp_path / "unknown"), "--text-model", "local/clip-64"])
     assert "none of the released AVDC models" in capsys.readouterr().err
+
+
+class _Code:
+    def __reduce__(self):
+        return (print, ("a pickled object",))
+
+
+def test_the_importer_names_a_file_that_is_no_checkpoint_in_one_line_and_writes_a_readable_folder(tmp_path, capsys):
+    truncated, pickled, text = tmp_path / "truncated.pt", tmp_path / "object.pt", tmp_path / "notes.pt"
+    write_trainer_checkpoint(truncated)
+    truncated.write_bytes(truncated.read_bytes()[: truncated.stat().st_size // 2])
+    torch.save({"model": _Code()}, pickled)
+    text.write_text("not a checkpoint\n")
+    for path, reason in ((truncated, "not a readable PyTorch checkpoint"), (text, "not a readable PyTorch checkpoint"),
+                         (pickled, "not an AVDC checkpoint: it pickles objects other than tensors")):
+        with pytest.raises(SystemExit):
+            main(["--checkpoint", str(path), "--out", str(tmp_path / "out")])
+        err = capsys.readouterr().err
+        assert f"error: {path}: {reason}" in err and "Traceback" not in err and "weights_only=False" not in err
+    write_trainer_checkpoint(tmp_path / "model-24.pt")
+    main(["--checkpoint", str(tmp_path / "model-24.pt"), "--out", str(tmp_path / "out"), "--frames", str(FRAMES),
+          "--size", str(SIZE), str(SIZE), "--text-model", "local/clip-64"])
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (tmp_path / "out").stat().st_mode & 0o777 == 0o777 & ~umask  # as mkdir makes it, not mkdtemp's 0700
