@@ -15,6 +15,7 @@ META_WORLD_FPS = 80  # simulation steps per second: frame_skip 5 x timestep 2.5 
 MAX_PATH_LENGTH = 500  # Meta-World raises past this many steps in one episode
 MUJOCO_GL_DEFAULT = "egl"  # offscreen rendering without a display, unless the user chose a backend
 DEFAULT_CAMERA = "corner2"  # the env's, the demos' and the benchmarks' camera unless one is chosen
+ACTION_DIM = 4  # a Meta-World action: hand displacement dx, dy, dz and the gripper, each in [-1, 1]
 
 
 def use_default_mujoco_gl() -> None:

@@ -19,6 +19,7 @@ from lerobot.utils.constants import ACTION
 
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
 from lerobot_videoglue.envs.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
+from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
 from lerobot_videoglue.models.diffusion import DiffusionConfig
 from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
@@ -91,8 +92,9 @@ class AVDCConfig(PreTrainedConfig):
         guidance: classifier-free guidance weight (0 = off, the paper's Meta-World runs).
         replan: replan when the hand moved < 1 mm on 15 steps (paper); False gives AVDC (No Replan).
         max_replans: plans after the first (paper: 5).
-        action_dim: the action the policy outputs (Meta-World: dx, dy, dz, gripper), declared when the dataset has
-            no action.
+        action_dim: the action the policy outputs; None = from the data: the dataset's action width for the ID
+            variant's head, Meta-World's 4 (dx, dy, dz, gripper: what the grasp/push controller commands) for the
+            video and flow variants, which never read the dataset's actions (any width is fine for training).
         save_plans: directory; every plan made while acting writes its pictures there (imagined video as GIF,
             flow, tracked points, projected subgoals) and a line of timings to plans.jsonl.
         id_encoder_depth, id_encoder_width, id_hidden_dim: the ID variant's head, VideoGlue's `InverseDynamicsHead`
@@ -132,7 +134,7 @@ class AVDCConfig(PreTrainedConfig):
     guidance: float = 0.0
     replan: bool = True
     max_replans: int = 5
-    action_dim: int = 4
+    action_dim: int | None = None
     save_plans: str | None = None
     id_encoder_depth: int = 18
     id_encoder_width: int = 64
@@ -233,25 +235,34 @@ class AVDCConfig(PreTrainedConfig):
             )
         if self.camera is None:
             self.camera = camera_of_image_key(keys[0])
-            if len(keys) > 1:
-                log.info("avdc: cameras %s; acting with %s (set --policy.camera to choose)", keys, self.camera)
+            log.info("avdc: cameras %s; acting with %s (set --policy.camera to choose)", keys, self.camera)
         image_key = camera_keys(self.camera).image
         feature = self.input_features.get(image_key) or self.input_features[keys[0]]
         if feature.shape[0] != VIDEO_CHANNELS:
             raise ValueError(f"avdc needs RGB frames: {image_key} has shape {feature.shape}")
         self.input_features = {image_key: PolicyFeature(FeatureType.VISUAL, tuple(feature.shape))}
         action = self.output_features.get(ACTION) if self.output_features else None
-        if action is None:
-            if self.variant == "inverse_dynamics":
+        if self.variant == "inverse_dynamics":
+            if action is None:
                 raise ValueError(
                     "the inverse-dynamics variant trains its head on actions, but the dataset has no `action`; "
                     "train it on action-labelled episodes (e.g. videoglue-metaworld-demos)"
                 )
-            self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
-        elif tuple(action.shape) != (self.action_dim,):
-            raise ValueError(
-                f"avdc outputs {self.action_dim}-D actions (`policy.action_dim`), the data has {action.shape}"
-            )
+            if self.action_dim is None:
+                self.action_dim = action.shape[0]
+            elif tuple(action.shape) != (self.action_dim,):
+                raise ValueError(f"avdc's ID head outputs {self.action_dim}-D actions (`policy.action_dim`), the "
+                                 f"data has {tuple(action.shape)}; remove --policy.action_dim to take the data's")
+        else:
+            if self.action_dim not in (None, ACTION_DIM):
+                raise ValueError(f"action_dim={self.action_dim}: the {self.variant} variant's grasp/push controller "
+                                 f"commands Meta-World's {ACTION_DIM}-D actions (dx, dy, dz, gripper); remove "
+                                 "--policy.action_dim")
+            if action is not None and tuple(action.shape) != (ACTION_DIM,):
+                log.info("avdc: the dataset's %s actions are not read (the %s variant trains on video); its "
+                         "controller acts in %d-D", tuple(action.shape), self.variant, ACTION_DIM)
+            self.action_dim = ACTION_DIM
+        self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
 
     def get_optimizer_preset(self) -> AdamConfig:
         return AdamConfig(lr=self.lr, betas=self.betas, weight_decay=0.0, grad_clip_norm=self.grad_clip_norm)

@@ -136,6 +136,29 @@ def test_features_are_checked_and_the_action_is_declared() -> None:
         tiny_config(resolution=(30, 32))
 
 
+def test_any_lerobot_dataset_needs_no_flag_beyond_the_camera(caplog) -> None:
+    """6-D actions, cameras `front` and `top`, no depth: the video variant trains (it never reads actions) and its
+    controller acts in 4-D; the ID variant's head takes the data's width; the chosen camera is logged."""
+    features = {"observation.images.front": PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE)),
+                "observation.images.top": PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE)),
+                STATE_KEY: PolicyFeature(FeatureType.STATE, (6,))}
+    six = {"action": PolicyFeature(FeatureType.ACTION, (6,))}
+    with caplog.at_level("INFO", logger="lerobot_videoglue.policies.avdc.configuration_avdc"):
+        video = tiny_config(input_features=dict(features), output_features=dict(six))
+        video.validate_features()
+    assert video.camera == "front" and video.action_dim == 4 and video.output_features["action"].shape == (4,)
+    assert "acting with front" in caplog.text and "(6,) actions are not read" in caplog.text
+    head = tiny_config(variant="inverse_dynamics", frame_stride=2, input_features=dict(features),
+                       output_features=dict(six))
+    head.validate_features()
+    assert head.action_dim == 6 and head.output_features["action"].shape == (6,)
+    with pytest.raises(ValueError, match="commands Meta-World's 4-D actions"):
+        tiny_config(action_dim=6, input_features=dict(features), output_features=dict(six)).validate_features()
+    with pytest.raises(ValueError, match="ID head outputs 5-D actions"):
+        tiny_config(variant="inverse_dynamics", frame_stride=2, action_dim=5, input_features=dict(features),
+                    output_features=dict(six)).validate_features()
+
+
 def test_every_env_gets_a_plan_in_one_sampler_call_and_replans_on_its_own() -> None:
     policy = AVDCPolicy(tiny_config())
     calls = record_imagine_calls(policy)
