@@ -7,6 +7,7 @@ env that needs a plan, then the correspondence pipeline (`lerobot_videoglue.corr
 3-D subgoals) and one grasp/push controller per env, which asks for a replan when the hand stalls.
 """
 
+import copy
 import json
 import logging
 import time
@@ -234,8 +235,14 @@ class AVDCPolicy(PreTrainedPolicy):
         self._envs = []
 
     def predict_action_chunk(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
-        """One step of every env's controller as a chunk of length 1: (B, 1, action_dim)."""
-        return self.select_action(batch)[:, None]
+        """The action `select_action` would take now, as a chunk of length 1: (B, 1, action_dim). Every env's plan,
+        controller and plan count are left as they were (as LeRobot's policies leave their action queues alone
+        here): a plan it had to make is logged and then dropped, so the next `select_action` plans again."""
+        saved = copy.deepcopy(self._envs)
+        try:
+            return self.select_action(batch)[:, None]
+        finally:
+            self._envs = saved
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:

@@ -159,6 +159,21 @@ def test_any_lerobot_dataset_needs_no_flag_beyond_the_camera(caplog) -> None:
                     output_features=dict(six)).validate_features()
 
 
+def test_predict_action_chunk_leaves_the_controllers_where_they_were() -> None:
+    torch.manual_seed(0)
+    policy = AVDCPolicy(tiny_config())
+    policy.select_action(observation())  # plans, then steps each controller once
+
+    def progress() -> list[tuple[int, str]]:  # each env's plan count and its controller's every field
+        return [(env.plans, repr(vars(env.controller))) for env in policy._envs]
+
+    before = progress()
+    chunk = policy.predict_action_chunk(observation())
+    assert chunk.shape == (2, 1, 4) and progress() == before
+    assert torch.equal(policy.predict_action_chunk(observation()), chunk)  # the same step, asked again
+    assert torch.equal(policy.select_action(observation()), chunk[:, 0])  # and the step select_action then takes
+
+
 def test_every_env_gets_a_plan_in_one_sampler_call_and_replans_on_its_own() -> None:
     policy = AVDCPolicy(tiny_config())
     calls = record_imagine_calls(policy)
