@@ -4,6 +4,7 @@ video U-Net that overfits a fixed batch and is reproduced by DDIM-10 sampling.""
 import math
 import re
 
+import diffusers
 import pytest
 import torch
 from model_weights import randomize_weights
@@ -253,7 +254,6 @@ def test_ema_warms_up_then_averages_every_n_steps() -> None:
 
 # -- the maths, pinned against closed forms and diffusers' schedulers (an independent, well-kept implementation) --
 
-diffusers = pytest.importorskip("diffusers")
 PREDICTION_TYPE = {"eps": "epsilon", "v": "v_prediction", "x0": "sample"}
 BETA_SCHEDULE = {"cosine": "squaredcos_cap_v2", "linear": "linear", "scaled_linear": "scaled_linear"}
 

@@ -2,7 +2,6 @@
 Flow variant, then lerobot-eval of the checkpoint on metaworld_rgbd."""
 
 import json
-import shutil
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -47,14 +46,20 @@ def hub_uploads(monkeypatch: pytest.MonkeyPatch) -> list[dict]:
 
 
 @pytest.fixture(scope="module")
-def trained(tmp_path_factory, actionless_dataset) -> dict:
-    """Shared state of the module's runs (the first test trains, the last evaluates its checkpoint)."""
-    return {"out": tmp_path_factory.mktemp("train") / "out"}
+def trained(tmp_path_factory, actionless_dataset) -> Path:
+    """A tiny checkpoint trained by lerobot-train on the actionless clips (its own run: no test depends on
+    another having run)."""
+    out = tmp_path_factory.mktemp("train") / "out"
+    with pytest.MonkeyPatch.context() as monkeypatch:
+        run_script(monkeypatch, "lerobot_train", [
+            f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
+            f"--output_dir={out}", *FAST, "--policy.push_to_hub=false"])
+    return out / "checkpoints" / "last" / "pretrained_model"
 
 
 def test_lerobot_train_on_actionless_data_checkpoints_and_pushes(monkeypatch, hub_uploads, actionless_dataset,
-                                                                  trained):
-    out = trained["out"]
+                                                                  tmp_path):
+    out = tmp_path / "out"
     run_script(monkeypatch, "lerobot_train", [
         f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
         f"--output_dir={out}", *FAST, "--policy.push_to_hub=true", "--policy.repo_id=user/avdc-tiny",
@@ -88,12 +93,9 @@ def test_flow_variant_trains_on_flow_from_the_dataset_frames(monkeypatch, action
 
 
 def test_lerobot_eval_runs_the_trained_checkpoint_on_metaworld_rgbd(monkeypatch, trained, tmp_path):
-    model = trained["out"] / "checkpoints" / "last" / "pretrained_model"
-    if not model.exists():
-        pytest.skip("needs the checkpoint of test_lerobot_train_on_actionless_data_checkpoints_and_pushes")
     plans = tmp_path / "plans"
     run_script(monkeypatch, "lerobot_eval", [
-        f"--policy.path={model}", "--env.type=metaworld_rgbd", "--env.image_size=64", "--env.task=button-press-v3",
+        f"--policy.path={trained}", "--env.type=metaworld_rgbd", "--env.image_size=64", "--env.task=button-press-v3",
         "--env.episode_length=6", "--eval.n_episodes=1", "--eval.batch_size=1", "--policy.sampling_steps=2",
         f"--policy.save_plans={plans}", f"--output_dir={tmp_path / 'eval'}",
     ])
@@ -101,7 +103,6 @@ def test_lerobot_eval_runs_the_trained_checkpoint_on_metaworld_rgbd(monkeypatch,
     assert info["overall"]["n_episodes"] == 1
     records = [json.loads(line) for line in (plans / "plans.jsonl").read_text().splitlines()]
     assert records and records[0]["task"] == "Press a button" and records[0]["sample_s"] > 0
-    shutil.rmtree(trained["out"])
 
 
 def test_id_variant_trains_its_head_on_the_episodes_actions(monkeypatch, action_dataset, actionless_dataset, tmp_path):
