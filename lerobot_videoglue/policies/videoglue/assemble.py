@@ -15,13 +15,13 @@ from pathlib import Path
 import draccus
 from lerobot.configs import PreTrainedConfig
 
+from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
 from lerobot_videoglue.policies.staged_folder import staged_folder
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, VideoGlueConfig, renamed_fields_message
 
 
 def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) -> Path:
     """Build the composite from `--<part>.path=...` and other `VideoGlueConfig` overrides; save it to output_dir."""
-    import lerobot_videoglue.plugin  # noqa: F401  (registers the part types for from_pretrained)
     from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
     from lerobot_videoglue.policies.videoglue.processor_videoglue import make_videoglue_pre_post_processors
 
@@ -35,6 +35,10 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
     missing = [part for part in PARTS if config.part(part).path is None]
     if missing:
         raise ValueError(f"videoglue-assemble needs every part; missing {', '.join(f'--{p}.path' for p in missing)}")
+    for part in PARTS:
+        problem = checkpoint_path_problem(config.part(part).path)
+        if problem is not None:
+            raise ValueError(f"--{part}.path={config.part(part).path!r}: {problem}")
     try:
         acting = PreTrainedConfig.from_pretrained(config.lowlevel.path)  # the low level's camera is the robot's
     except (OSError, ValueError) as exc:
@@ -59,7 +63,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--output_dir", type=Path, required=True, help="checkpoint folder to write")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing output_dir")
     args, overrides = parser.parse_known_args(argv)
-    path = assemble(args.output_dir, overrides, overwrite=args.overwrite)
+    try:
+        path = assemble(args.output_dir, overrides, overwrite=args.overwrite)
+    except (ValueError, FileExistsError) as err:  # bad parts or flags: one line naming them, no traceback
+        parser.error(str(err))
     print(f"videoglue policy written to {path}; run it with lerobot-eval --policy.path={path}")
 
 

@@ -28,6 +28,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     PART_TYPES,
@@ -316,6 +317,9 @@ def load_part(part: Part, config: VideoGlueConfig) -> PreTrainedPolicy:
             message names the path and what it holds.
     """
     path = config.part(part).path
+    problem = checkpoint_path_problem(path)
+    if problem is not None:
+        raise ValueError(f"{part}.path={path!r}: {problem}")
     try:
         part_config = PreTrainedConfig.from_pretrained(path)
     except (OSError, ValueError) as exc:

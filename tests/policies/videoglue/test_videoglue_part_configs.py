@@ -52,7 +52,7 @@ def test_a_part_type_refuses_a_path_and_a_loaded_part_is_not_trained_or_decoded(
 
 def test_a_bad_part_path_names_the_path_and_what_it_holds(tmp_path: Path):
     missing = tiny_config(VideoGlueConfig, subgoal={"path": str(tmp_path / "nowhere")})
-    with pytest.raises(ValueError, match=r"subgoal.path='.*nowhere': not a LeRobot checkpoint folder or Hub repo"):
+    with pytest.raises(ValueError, match=r"subgoal.path=.*nowhere.: no such folder"):
         VideoGluePolicy(missing)
     classifier = VideoGlueClassifierPolicy(tiny_config(VideoGlueClassifierConfig))
     classifier.save_pretrained(tmp_path / "classifier")
@@ -96,3 +96,22 @@ def test_lerobot_train_stops_on_an_old_spelling_with_the_new_one():
                             capture_output=True, text=True, timeout=300, check=False)
     assert result.returncode != 0
     assert "--policy.classifier_lr -> --policy.classifier.lr" in result.stderr
+
+
+def test_assemble_and_the_composite_say_what_a_bad_path_is(tmp_path: Path, capsys):
+    from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
+    from lerobot_videoglue.policies.videoglue.assemble import main as assemble_main
+
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "file.txt").write_text("x")
+    assert checkpoint_path_problem(str(tmp_path / "missing")).startswith("no such folder")
+    assert checkpoint_path_problem(str(tmp_path / "empty")).startswith("a folder without config.json")
+    assert checkpoint_path_problem(str(tmp_path / "file.txt")) == "a file, not a checkpoint folder"
+    assert checkpoint_path_problem("someone/videoglue-subgoal") is None  # a Hub repo id: LeRobot downloads it
+    parts = [f"--{p}.path={tmp_path / 'missing'}" for p in PARTS_ALL]
+    with pytest.raises(SystemExit):
+        assemble_main(["--output_dir", str(tmp_path / "out"), *parts])
+    err = capsys.readouterr().err
+    assert f"--subgoal.path='{tmp_path / 'missing'}': no such folder" in err and "Traceback" not in err
+    with pytest.raises(ValueError, match=r"lowlevel.path='.*empty': a folder without config.json"):
+        VideoGluePolicy(tiny_config(VideoGlueConfig, lowlevel={"path": str(tmp_path / "empty")}))
