@@ -8,6 +8,7 @@ Importing this module is cheap (no LeRobot), so every tool answers `--help` at o
 import argparse
 import logging
 import os
+import signal
 from collections.abc import Callable
 
 from tqdm.contrib.logging import logging_redirect_tqdm
@@ -120,16 +121,36 @@ def run(name: str, work: Callable[[OutputOptions], RunSummary], args: argparse.N
             if executor is not None:
                 print(run_sharded(name, work, out, executor).line(name))
                 return 0
-            summary = work(out)
+            summary = _work_until_terminated(work, out)
     except ConversionError as exc:
         log.error("%s", exc)
         return 1
+    except KeyboardInterrupt:
+        from dataset_tools.staging import stop_requested
+
+        if not stop_requested():
+            raise  # Ctrl-C: Python's own message and exit status
+        log.error("stopped by SIGTERM; the complete episodes are kept: rerun with --resume to continue")
+        return 128 + signal.SIGTERM
     print(summary.line(name))
     if out.push_to_hub is not None and summary.written:
         from dataset_tools.writer import push_to_hub
 
         push_to_hub(summary.root, out.push_to_hub)
     return 0
+
+
+def _work_until_terminated(work: Callable[[OutputOptions], RunSummary], out: OutputOptions) -> RunSummary:
+    """`work(out)` with SIGTERM (what `timeout`, `docker stop` and Slurm send) handled like Ctrl-C: the run stops
+    before its next episode, the staged dataset is finalized and `--resume` continues it."""
+    from dataset_tools.staging import clear_stop_request, request_stop  # LeRobot: not for --help
+
+    clear_stop_request()
+    previous = signal.signal(signal.SIGTERM, request_stop)
+    try:
+        return work(out)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _shard(spec: str) -> tuple[int, int]:
