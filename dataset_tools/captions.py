@@ -205,31 +205,70 @@ def _ssv2_labels(labels: Path) -> _Ssv2Labels:
 
 
 def _ssv2_clips(videos: Path, labels_path: Path, caption_by: CaptionBy, templates: set[str]) -> list[Clip | Skipped]:
+    """The clips under `videos` (searched recursively, `<id>.<video extension>`) that the labels name.
+
+    A labelled clip becomes a `Clip`; a clip of another template than those chosen, or of the test split (an id
+    without label), is filtered; a video whose name is no id of any labels file is a problem (never dropped
+    silently). Clips the labels list but `videos` lacks are expected when converting a subset: they are counted in
+    one filtered entry, not listed one by one.
+
+    Raises:
+        ConversionError: no video under `videos` is an id of the labels (naming an example of each), or two videos
+            share an id.
+    """
     labels = _ssv2_labels(labels_path)
     _check_templates(templates, labels, labels_path)
+    present = _ssv2_index(videos)
+    labelled_ids = {str(e["id"]) for e in labels.labelled}
+    known = labelled_ids | set(labels.unlabelled)
+    if present and not known & set(present):
+        example_id = min(known, key=natural_key) if known else "?"
+        example = next(iter(present.values())).relative_to(videos)
+        raise ConversionError(f"{videos}: none of its {len(present)} videos (e.g. {example}) is an id of "
+                              f"{labels_path} ({len(known)} ids, e.g. {example_id!r}); --videos must hold SSv2's "
+                              f"<id>.webm clips")
     entries: list[Clip | Skipped] = []
     for entry in labels.labelled:
+        video = present.get(str(entry["id"]))
+        if video is None:
+            continue
+        relative = video.relative_to(videos).as_posix()
         template = str(entry["template"])
         if templates and _normalise_template(template) not in templates:
-            continue
-        video_id = str(entry["id"])
-        video = _ssv2_video(videos, video_id)
-        if not video.is_file():
-            entries.append(Skipped(video.name, str(video), f"listed in {labels_path} but the video is missing"))
+            entries.append(Skipped(relative, str(video), f"template {template!r} not chosen (--template)",
+                                   filtered=True))
             continue
         caption = _strip_brackets(template) if caption_by == "template" else str(entry.get("label", ""))
-        entries.append(_clip(video.name, video, caption))
+        entries.append(_clip(relative, video, caption))
     for video_id in labels.unlabelled:
-        video = _ssv2_video(videos, video_id)
-        entries.append(Skipped(video.name, str(video), "unlabelled (test split: an id without label or template)",
-                               filtered=True))
+        if video_id in present and video_id not in labelled_ids:
+            video = present[video_id]
+            entries.append(Skipped(video.relative_to(videos).as_posix(), str(video),
+                                   "unlabelled (test split: an id without label or template)", filtered=True))
+    for video_id, video in present.items():
+        if video_id not in known:
+            entries.append(Skipped(video.relative_to(videos).as_posix(), str(video),
+                                   f"its name is no id of any labels file in {labels_path}"))
+    absent = len(known - set(present))
+    if absent:
+        entries.append(Skipped(f"{labels_path.name} ({absent} clips)", str(labels_path),
+                               f"{absent} clips the labels list are not under {videos} (converting a subset: left "
+                               f"out)", filtered=True))
     return entries
 
 
-def _ssv2_video(videos: Path, video_id: str) -> Path:
-    """The video file of an SSv2 id (`<id>.webm` as released, or another video extension)."""
-    found = (videos / f"{video_id}{ext}" for ext in VIDEO_EXTENSIONS)
-    return next((path for path in found if path.is_file()), videos / f"{video_id}.webm")
+def _ssv2_index(videos: Path) -> dict[str, Path]:
+    """{id: video file} of every video under `videos` (recursively), the id being the file name's stem.
+
+    Raises:
+        ConversionError: two videos with the same id.
+    """
+    index: dict[str, Path] = {}
+    for video in list_videos(videos):
+        if video.stem in index:
+            raise ConversionError(f"{videos}: two videos for id {video.stem!r}: {index[video.stem]} and {video}")
+        index[video.stem] = video
+    return index
 
 
 def _check_templates(templates: set[str], labels: _Ssv2Labels, labels_path: Path) -> None:

@@ -83,11 +83,34 @@ def test_ssv2_labels_as_released_caption_by_label_or_template_and_list_test_clip
     by_label = list_clips(videos, labels)
     assert captions_of(by_label) == {"1.webm": "pushing a pen from left to right", "2.webm": "putting a cup on a box"}
     problems = {e.source_id: e for e in by_label if isinstance(e, Skipped)}
-    assert not problems["9.webm"].filtered and "video is missing" in problems["9.webm"].reason
     assert problems["3.webm"].filtered and "unlabelled" in problems["3.webm"].reason  # test.json: ids only
+    absent = problems["labels (1 clips)"]  # 9.webm is listed but not here: a subset converts, counted once
+    assert absent.filtered and "1 clips the labels list are not under" in absent.reason
     by_template = list_clips(videos, labels, caption_by="template", templates=["putting something on something"])
     assert captions_of(by_template) == {"2.webm": "Putting something on something"}
     assert captions_of(list_clips(videos, labels / "validation.json")) == {"2.webm": "putting a cup on a box"}
+
+
+def test_ssv2_clips_in_subfolders_a_subset_and_unlabelled_files_are_each_accounted_for(tmp_path):
+    videos = touch_videos(tmp_path / "clips", "part1/1.webm", "part2/2.webm", "extra.webm", "77.webm")
+    labels = ssv2_labels(tmp_path / "labels")
+    entries = {e.source_id: e for e in list_clips(videos, labels)}
+    assert captions_of(list(entries.values())) == {"part1/1.webm": "pushing a pen from left to right",
+                                                   "part2/2.webm": "putting a cup on a box"}  # found in subfolders
+    for name in ("extra.webm", "77.webm"):  # present but no id of the labels: problems, never silently dropped
+        assert not entries[name].filtered and "no id of any labels file" in entries[name].reason
+    absent = entries["labels (2 clips)"]  # 9 (train) and 3 (test) are listed but absent: one filtered count
+    assert absent.filtered and "2 clips the labels list are not under" in absent.reason
+    assert len(entries) == 5
+    by_template = {e.source_id: e for e in list_clips(videos, labels, templates=["moving something up"])}
+    assert by_template["part1/1.webm"].filtered and "not chosen" in by_template["part1/1.webm"].reason
+
+
+def test_ssv2_videos_that_match_no_id_are_refused_with_an_example_of_each(tmp_path):
+    videos = touch_videos(tmp_path / "clips", "a.webm", "b.webm")
+    with pytest.raises(ConversionError, match=r"none of its 2 videos \(e.g. a.webm\) is an id of .*labels \(4 ids, "
+                                              r"e.g. '1'\); --videos must hold SSv2's <id>.webm clips"):
+        list_clips(videos, ssv2_labels(tmp_path / "labels"))
 
 
 def test_ssv2_template_index_alone_and_unknown_templates_are_errors(tmp_path):
