@@ -98,6 +98,14 @@ def suite_section(suite: dict[str, Any]) -> list[str]:
             f"**Suite ({len(suite['tasks'])} tasks): {', '.join(suite['tasks'])}.**"]
 
 
+def _budget(budget: str | dict[str, Any]) -> str:
+    """A run's budget in words: its name, and the training CPU time when it has one."""
+    if isinstance(budget, str):
+        return budget
+    cpu = budget.get("train_cpu_seconds")
+    return f"{budget['name']} ({cpu / 60:.0f} CPU-min training)" if cpu else str(budget["name"])
+
+
 def run_outcomes(runs: list[dict]) -> dict[str, dict[int, dict[Episode, bool]]]:
     """outcomes[policy][training_seed][(task, seed)]."""
     outcomes: dict[str, dict[int, dict[Episode, bool]]] = defaultdict(dict)
@@ -130,15 +138,17 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
     lines = ["## Policies on the suite", ""]
     if not runs:
         return [*lines, "No policy run is committed yet (`benchmarks/results/suite/runs/` is empty)."]
-    header = "| policy | training seeds | budget | " + " | ".join(tasks) + " | mean |"
+    header = "| policy | training seeds | budget | steps trained | " + " | ".join(tasks) + " | mean |"
     lines += [("Success over every training seed's episodes (Wilson 95 %), beside the blind baselines on exactly the "
-              "same (task, env seed) episodes."), "", header, "|---|---|---|" + "---|" * (len(tasks) + 1)]
+              "same (task, env seed) episodes."), "", header, "|---|---|---|---|" + "---|" * (len(tasks) + 1)]
     for policy, per_seed in sorted(outcomes.items()):
         rates = policy_rates(per_seed, tasks)
-        budget = {run["budget"] if isinstance(run["budget"], str) else json.dumps(run["budget"], sort_keys=True)
-                  for run in runs if run["policy"] == policy}
+        mine = [run for run in runs if run["policy"] == policy]
+        budget = {_budget(run["budget"]) for run in mine}
+        steps = ", ".join(str(run.get("training", {}).get("steps", "?")) for run in mine)
         cells = [_fmt(rates[t]) if t in rates else "-" for t in [*tasks, "mean"]]
-        lines.append(f"| {policy} | {len(per_seed)} | {', '.join(sorted(budget))} | " + " | ".join(cells) + " |")
+        lines.append(f"| {policy} | {len(per_seed)} | {', '.join(sorted(budget))} | {steps} | " + " | ".join(cells)
+                     + " |")
         episodes = sorted({e for runs_ in per_seed.values() for e in runs_})
         for baseline in p.BASELINES:
             if all(e in blind_by[baseline] for e in episodes):
@@ -146,7 +156,7 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
                            if any(e[0] == t for e in episodes)}
                 blind_cells = [_fmt(by_task[t]) if t in by_task else "-" for t in tasks]
                 mean = _fmt(_rate([blind_by[baseline][e] for e in episodes]))
-                lines.append(f"| &nbsp; {baseline}, same episodes | | | " + " | ".join(blind_cells) + f" | {mean} |")
+                lines.append(f"| &nbsp; {baseline}, same episodes | | | | " + " | ".join(blind_cells) + f" | {mean} |")
     lines += ["", ("Paired differences (the policy minus its variant, or minus the best blind baseline, over the same "
               "episodes; each episode's success averaged over training seeds; 95 % t interval):"), ""]
     for policy, per_seed in sorted(outcomes.items()):

@@ -170,7 +170,7 @@ def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(t
     assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 0
     text = out.read_text()
     susie = next(line for line in text.splitlines() if line.startswith("| videoglue-susie |"))
-    assert f"| 2 | cpu | {'- | ' * 3}70% [" in susie  # 14 of 20 on push-v3, over both training seeds
+    assert f"| 2 | cpu | ?, ? | {'- | ' * 3}70% [" in susie  # 14 of 20 on push-v3, over both training seeds
     same = stats.binomtest(1, 10).proportion_ci(method="wilson")  # constant: seed 0 of 0..9 succeeds
     assert "| &nbsp; constant, same episodes |" in text and f"10% [{same.low:.0%}, {same.high:.0%}]" in text
     assert "videoglue-susie - videoglue-susie-k1: +50.0% [" in text  # (0.7 mean per episode) - 0.2
