@@ -8,15 +8,13 @@ env that needs a plan, then the correspondence pipeline (`lerobot_videoglue.corr
 """
 
 import copy
-import json
 import logging
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import cv2
 import numpy as np
 import torch
 from einops import rearrange
@@ -41,7 +39,8 @@ from lerobot_videoglue.policies.avdc.frames import (
     to_resolution,
     to_uint8_video,
 )
-from lerobot_videoglue.viz import draw_plan, flow_to_color, image_grid, plan_frames, save_animation, save_image
+from lerobot_videoglue.policies.avdc.model_card import model_card_section
+from lerobot_videoglue.policies.avdc.plan_pictures import PlanLog, save_plan_pictures
 
 log = logging.getLogger(__name__)
 
@@ -122,25 +121,6 @@ class _Observation:
     task: str
 
 
-@dataclass
-class _PlanLog:
-    """Timings (seconds) and outcome of plans, written to `save_plans`/plans.jsonl."""
-
-    directory: Path | None
-    count: int = 0
-    records: list[dict[str, Any]] = field(default_factory=list)
-
-    def add(self, record: dict[str, Any]) -> int:
-        self.count += 1
-        record = {"plan": self.count, **record}
-        self.records.append(record)
-        if self.directory is not None:
-            self.directory.mkdir(parents=True, exist_ok=True)
-            with (self.directory / "plans.jsonl").open("a") as f:
-                f.write(json.dumps(record) + "\n")
-        return self.count
-
-
 class AVDCPolicy(PreTrainedPolicy):
     """AVDC in LeRobot's factory (`--policy.type=avdc`); see `AVDCConfig` for what it reads and its fields."""
 
@@ -153,7 +133,7 @@ class AVDCPolicy(PreTrainedPolicy):
         self.config = config
         self.model = AVDCModel(config)
         self._flow: FlowEstimator | None = None
-        self.plan_log = _PlanLog(Path(config.save_plans) if config.save_plans else None)
+        self.plan_log = PlanLog(Path(config.save_plans) if config.save_plans else None)
         self._envs: list[_EnvState] = []
         self._recent_losses: deque[float] = deque(maxlen=100)  # for the model card
 
@@ -394,73 +374,3 @@ class AVDCPolicy(PreTrainedPolicy):
             env.controller.set_plan(plan)
             return env.controller.step(obs.hand).action
         return env.controller.replan(plan, obs.hand).action
-
-
-def save_plan_pictures(stem: Path, frames: np.ndarray, plan: ObjectPlan) -> None:
-    """A plan's pictures: `<stem>.gif`, the video with the tracked points and the subgoal of each frame beside the
-    flow out of it, and `<stem>.png`, rows of the imagined frames, the flows (colour) and the plan (tracks and the
-    projected 3-D subgoals) on the current frame. frames: (T, h, w, 3) uint8 (only the current frame for the flow
-    variant, whose video is its flows)."""
-    video = frames if len(frames) == plan.num_frames else np.repeat(frames[:1], plan.num_frames, axis=0)
-    save_animation(stem.with_suffix(".gif"), plan_frames(video, plan))
-    overview = draw_plan(video[0], plan)
-    size = (overview.shape[1], overview.shape[0])
-    flows = plan.flows if plan.flows is not None else np.zeros((plan.num_frames - 1, *frames.shape[1:3], 2))
-    top = float(np.linalg.norm(flows, axis=-1).max())
-    rows = [[cv2.resize(f, size, interpolation=cv2.INTER_NEAREST) for f in video],
-            [cv2.resize(flow_to_color(f, top), size, interpolation=cv2.INTER_NEAREST) for f in flows],
-            [overview]]
-    save_image(stem.with_suffix(".png"), image_grid(rows, ["video", "flow", "plan"]))
-
-
-VARIANT_NAMES = {
-    "video": "AVDC: imagined video, then optical flow between its frames",
-    "flow": "AVDC (Flow): the flow fields are generated directly",
-    "inverse_dynamics": "AVDC (ID): an inverse-dynamics head acts on the imagined video",
-}
-CARD_TEMPLATE = """
-## AVDC
-
-Actions from Video Dense Correspondences (Ko et al., ICLR 2024, arXiv:2310.08576), in LeRobot through the
-`lerobot_policy_videoglue` plugin: a text-conditioned video diffusion model trained on actionless videos imagines
-the task from the current frame; optical flow between the imagined frames, the current depth and the object mask
-give the object's rigid motion, and a grasp/push controller follows its 3-D path, replanning when the arm stalls.
-
-- Variant: {variant}.
-- Data: {data}; {actions}.
-- Video model: {frames} frames ({imagined} imagined) at {height}x{width}, frame stride {stride}, {params:.2f} M
-  parameters, text encoder `{text}`, {steps} diffusion steps ({schedule} schedule, {objective}-prediction).
-- Acting: {sampler}-{sampling_steps}, flow `{flow}`, rigid fit `{fit}`, {replanning}.
-{measured}
-Evaluate:
-```bash
-lerobot-eval --policy.path=<this repo> --env.type=metaworld_rgbd --env.image_size={height} --env.camera={camera}
-```
-"""
-
-
-def model_card_section(policy: AVDCPolicy, dataset_repo_id: str, cfg: Any, dataset_meta: Any) -> str:
-    """Markdown describing the method, the data, the configuration and the measured training loss."""
-    c = policy.config
-    data = f"`{dataset_repo_id}`"
-    if dataset_meta is not None:
-        data += (f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at "
-                 f"{dataset_meta.fps} fps)")
-    measured = []
-    if cfg is not None:
-        measured.append(f"- Training: {cfg.steps} steps, batch size {cfg.batch_size}.")
-    if policy._recent_losses:
-        recent = list(policy._recent_losses)
-        measured.append(f"- Measured: final training loss {sum(recent) / len(recent):.4f} (mean of the last "
-                        f"{len(recent)} steps).")
-    return CARD_TEMPLATE.format(
-        variant=VARIANT_NAMES[c.variant], data=data,
-        actions="its actions train the ID head" if c.variant == "inverse_dynamics" else "trained without actions",
-        frames=c.num_frames, imagined=c.num_frames - 1, height=c.resolution[0], width=c.resolution[1],
-        stride=c.frame_stride, params=sum(p.numel() for p in policy.model.generator.parameters()) / 1e6,
-        text=c.text_encoder, steps=c.diffusion.num_train_timesteps, schedule=c.diffusion.schedule,
-        objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,
-        flow=c.flow_backend, fit=c.fit_solver,
-        replanning=f"replanning up to {c.max_replans} times" if c.replan else "no replanning",
-        measured="\n".join(measured) + ("\n" if measured else ""), camera=c.camera,
-    )

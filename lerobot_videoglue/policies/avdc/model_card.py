@@ -1,0 +1,58 @@
+"""The AVDC section of a pushed checkpoint's model card: the method, the variant, the data, the configuration and
+the training loss measured in the run (LeRobot's card template adds the generic parts)."""
+
+from typing import Any
+
+from torch import nn
+
+VARIANT_NAMES = {
+    "video": "AVDC: imagined video, then optical flow between its frames",
+    "flow": "AVDC (Flow): the flow fields are generated directly",
+    "inverse_dynamics": "AVDC (ID): an inverse-dynamics head acts on the imagined video",
+}
+CARD_TEMPLATE = """
+## AVDC
+
+Actions from Video Dense Correspondences (Ko et al., ICLR 2024, arXiv:2310.08576), in LeRobot through the
+`lerobot_policy_videoglue` plugin: a text-conditioned video diffusion model trained on actionless videos imagines
+the task from the current frame; optical flow between the imagined frames, the current depth and the object mask
+give the object's rigid motion, and a grasp/push controller follows its 3-D path, replanning when the arm stalls.
+
+- Variant: {variant}.
+- Data: {data}; {actions}.
+- Video model: {frames} frames ({imagined} imagined) at {height}x{width}, frame stride {stride}, {params:.2f} M
+  parameters, text encoder `{text}`, {steps} diffusion steps ({schedule} schedule, {objective}-prediction).
+- Acting: {sampler}-{sampling_steps}, flow `{flow}`, rigid fit `{fit}`, {replanning}.
+{measured}
+Evaluate:
+```bash
+lerobot-eval --policy.path=<this repo> --env.type=metaworld_rgbd --env.image_size={height} --env.camera={camera}
+```
+"""
+
+
+def model_card_section(policy: nn.Module, dataset_repo_id: str, cfg: Any, dataset_meta: Any) -> str:
+    """Markdown describing the method, the data, the configuration and the measured training loss."""
+    c = policy.config
+    data = f"`{dataset_repo_id}`"
+    if dataset_meta is not None:
+        data += (f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at "
+                 f"{dataset_meta.fps} fps)")
+    measured = []
+    if cfg is not None:
+        measured.append(f"- Training: {cfg.steps} steps, batch size {cfg.batch_size}.")
+    if policy._recent_losses:
+        recent = list(policy._recent_losses)
+        measured.append(f"- Measured: final training loss {sum(recent) / len(recent):.4f} (mean of the last "
+                        f"{len(recent)} steps).")
+    return CARD_TEMPLATE.format(
+        variant=VARIANT_NAMES[c.variant], data=data,
+        actions="its actions train the ID head" if c.variant == "inverse_dynamics" else "trained without actions",
+        frames=c.num_frames, imagined=c.num_frames - 1, height=c.resolution[0], width=c.resolution[1],
+        stride=c.frame_stride, params=sum(p.numel() for p in policy.model.generator.parameters()) / 1e6,
+        text=c.text_encoder, steps=c.diffusion.num_train_timesteps, schedule=c.diffusion.schedule,
+        objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,
+        flow=c.flow_backend, fit=c.fit_solver,
+        replanning=f"replanning up to {c.max_replans} times" if c.replan else "no replanning",
+        measured="\n".join(measured) + ("\n" if measured else ""), camera=c.camera,
+    )
