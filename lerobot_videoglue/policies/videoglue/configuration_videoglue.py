@@ -1,29 +1,29 @@
 """Configs of the VideoGlue (GHIL-Glue) policy: the composite `videoglue` and its three trainable parts.
 
 Types (each `lerobot-train --policy.type=<type>`):
-    videoglue_subgoal     the language-conditioned subgoal generator: an image `subgoal_horizon` steps ahead
-                          (mode 'susie', SuSIE) or a `video_frames`-frame video (mode 'unipi', UniPi). Needs a
-                          camera and `task`; no actions (trains on actionless video).
+    videoglue_subgoal     the language-conditioned subgoal generator: an image `subgoal.horizon` steps ahead
+                          (mode 'susie', SuSIE) or a `subgoal.video_frames`-frame video (mode 'unipi', UniPi).
+                          Needs a camera and `task`; no actions (trains on actionless video).
     videoglue_lowlevel    the goal-conditioned low level: SuSIE's diffusion policy over chunks of actions ('susie')
                           or inverse dynamics between consecutive frames ('unipi'). Needs a camera and actions.
     videoglue_classifier  the progress classifier f(s, g, l) that ranks candidate subgoals. Needs a camera and
                           language-labelled episodes.
-    videoglue             all three: trains every part that is not loaded frozen from `*_path`, acts by
+    videoglue             all three: trains every part that is not loaded frozen from its `path`, acts by
                           generating `num_candidates` subgoals, keeping the classifier's best, and following it.
 
-Fields are grouped by the part that owns them (`SubgoalFields`, `LowLevelFields`, `ClassifierFields`); a part's
-config and the composite share those fields, so a part loaded from `*_path` brings its own values into the
-composite's config (which is how the composite's checkpoint embeds it). Defaults are the papers' values; the
-`configs/policy/*_tiny.json` train configs hold CPU-sized ones.
+Each part has one nested config (`SubgoalConfig`, `LowLevelConfig`, `ClassifierConfig`: `--policy.subgoal.lr`,
+`--policy.classifier.path`); a type holds the configs of its parts in fields named like them, so a part trained
+alone is the composite's part of the same config, and a part loaded from a `path` brings its config into the
+composite when the policy is built (`VideoGlueConfig.embed_part`). The flat names of earlier versions are in
+`RENAMED_FIELDS`. Defaults are the papers' values; the `configs/policy/*_tiny.json` train configs hold CPU-sized ones.
 
-Deviation forced by LeRobot: one `observation_delta_indices` list is decoded for every `observation.*` key of the
-dataset (every camera, depth and mask, at every offset). The composite decodes the union of what its training
-parts need: offset 0, `subgoal_horizon` (or 0..`video_frames` - 1), the low level's goal offsets 0..24 and the
-classifier's positives 16..24, all 25 offsets 0..24 at the paper's `goal_offset_stride=1`. Goals and positives are
-drawn uniformly among the decoded offsets, so `goal_offset_stride=4` (the tiny configs) trains on the goals
-{0, 4, ..., 24} and the positives {16, 20, 24} with 7 decoded frames instead of 25 (measured: 1.7x more samples/s
-on RGB-only demos, 1.7x with depth and masks; `benchmarks/bench_videoglue_loader.py`). Drop cameras, depth and
-masks the policy does not read from the training dataset (`lerobot-edit-dataset remove_feature`): 3x faster.
+Frames decoded for training: with the plugin's delta-timestamps hook (`policies.delta_timestamps`, installed by
+`lerobot_videoglue.plugin`) only the camera the policy reads is decoded, at the union of its training parts' offsets:
+offset 0, `subgoal.horizon` (or 0..`subgoal.video_frames` - 1), the low level's goal offsets 0..24 and the
+classifier's positives 16..24, all 25 offsets 0..24 at the paper's `goal_offset_stride=1` (without the hook, LeRobot
+decodes that list for every `observation.*` key). Goals and positives are drawn uniformly among the decoded offsets,
+so `goal_offset_stride=4` (the tiny configs) trains on the goals {0, 4, ..., 24} and the positives {16, 20, 24} with 7
+decoded frames instead of 25 (`benchmarks/bench_videoglue_loader.py` measures the loader at each stride).
 
 Other deviations from the papers, all forced by running offline on our data: the subgoal generator is the project's
 pixel-space video U-Net (AVDC's recipe: v-prediction, cosine, min-SNR 5) instead of SuSIE's latent InstructPix2Pix
