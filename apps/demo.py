@@ -53,7 +53,7 @@ class Scale:
     """What one `--scale` runs.
 
     config_suffix: appended to `videoglue_<mode>` to name the train config in configs/policy/.
-    image_size: demo and env image side, pixels (each part resizes to its own `*_image_size`).
+    image_size: demo and env image side, pixels (each part resizes to its own `<part>.image_size`).
     demos_per_task: successful expert episodes per task.
     eval_episodes: lerobot-eval episodes per task (seeds 0..N-1); eval_batch of them step together.
     episode_length: env steps before an eval episode is cut (the experts need about 70 on these tasks).
