@@ -484,3 +484,37 @@ def test_ema_defaults_are_avdcs_and_its_counters_are_integers() -> None:
     assert (ema.decay, ema.update_every, ema.update_after_step) == (0.999, 10, 0)
     assert ema.step.dtype == ema.num_updates.dtype == torch.long
     assert ema.train().training and not ema.model.training
+
+
+class ExactGaussianDenoiser(nn.Module):
+    """The optimal v-prediction for data x0 ~ N(mu, s^2) per pixel: E[x0 | x_t] = mu + alpha s^2 / (alpha^2 s^2 +
+    sigma^2) (x_t - alpha mu), and v = (alpha x_t - x0) / sigma."""
+
+    def __init__(self, diffusion: GaussianDiffusion, mu: float, s: float) -> None:
+        super().__init__()
+        self.diffusion, self.mu, self.s = diffusion, mu, s
+
+    def forward(self, x: Tensor, t: Tensor, **kwargs: object) -> Tensor:
+        alpha, sigma = (v.view(-1, *[1] * (x.dim() - 1)) for v in self.diffusion._alpha_sigma(t))
+        x0 = self.mu + alpha * self.s**2 / (alpha**2 * self.s**2 + sigma**2) * (x - alpha * self.mu)
+        return (alpha * x - x0) / sigma
+
+
+def test_samplers_with_the_exact_denoiser_reach_the_data_distribution_and_ddim_sharpens_with_steps() -> None:
+    """With the optimal denoiser, DDPM draws close to N(mu, s^2) (its posterior variance, exact for point-mass data,
+    leaves Gaussian data a few percent narrow); deterministic DDIM keeps the mean at every step count and its spread
+    grows towards s with more steps (few steps under-disperse: a mean-like, smooth sample). So samples of a trained
+    model that get grainier with more DDIM steps show the model's own per-pixel variance, not a sampler that fails
+    to converge."""
+    mu, s = 0.3, 0.2
+    diffusion = GaussianDiffusion(DiffusionConfig(clip_sample=False))
+    model = ExactGaussianDenoiser(diffusion, mu, s)
+    draw = torch.Generator().manual_seed(0)
+    ddpm = diffusion.sample(model, (4000, 1, 4, 4), sampler="ddpm", generator=draw)
+    assert abs(ddpm.mean().item() - mu) < 0.01 and abs(ddpm.std().item() - s) < 0.1 * s
+    spreads = []
+    for steps in (5, 10, 20, 50, 100):
+        x = diffusion.sample(model, (4000, 1, 4, 4), steps=steps, generator=torch.Generator().manual_seed(0))
+        assert abs(x.mean().item() - mu) < 0.01
+        spreads.append(x.std().item())
+    assert spreads == sorted(spreads) and spreads[0] < 0.6 * s and abs(spreads[-1] - s) < 0.015
