@@ -425,9 +425,12 @@ class VideoGlueBaseConfig(PreTrainedConfig):
 
 
 class PartTypeMixin:
-    """A part type trains its own part and never loads one from `path` (only the composite does)."""
+    """A part type trains its own part (its one `held_parts`) and never loads one from `path` (only the composite
+    does)."""
 
-    def _refuse_path(self, part: Part) -> None:
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        (part,) = self.held_parts
         if self.part(part).path is not None:
             raise ValueError(f"{part}.path plugs a trained {part} into --policy.type=videoglue; "
                              f"{self.type} trains its {part} itself (remove --policy.{part}.path)")
@@ -441,10 +444,6 @@ class VideoGlueSubgoalConfig(PartTypeMixin, VideoGlueBaseConfig):
     held_parts: ClassVar[tuple[Part, ...]] = ("subgoal",)
     subgoal: SubgoalConfig = field(default_factory=SubgoalConfig)
 
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        self._refuse_path("subgoal")
-
 
 @PreTrainedConfig.register_subclass("videoglue_lowlevel")
 @dataclass
@@ -455,10 +454,6 @@ class VideoGlueLowLevelConfig(PartTypeMixin, VideoGlueBaseConfig):
     held_parts: ClassVar[tuple[Part, ...]] = ("lowlevel",)
     lowlevel: LowLevelConfig = field(default_factory=LowLevelConfig)
 
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        self._refuse_path("lowlevel")
-
 
 @PreTrainedConfig.register_subclass("videoglue_classifier")
 @dataclass
@@ -467,10 +462,6 @@ class VideoGlueClassifierConfig(PartTypeMixin, VideoGlueBaseConfig):
 
     held_parts: ClassVar[tuple[Part, ...]] = ("classifier",)
     classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        self._refuse_path("classifier")
 
 
 @PreTrainedConfig.register_subclass("videoglue")
