@@ -1,4 +1,5 @@
-"""Conversion throughput of both converters, and dataloader speed on what they wrote.
+"""Conversion throughput of both converters, dataloader speed on what they wrote, and the camera videos' quality
+per encoder setting.
 
 Part 1 writes synthetic inputs with the real layouts and realistic frame sizes (clips 240 x 320 h264 at 12 fps ->
 128 x 128; Bridge 480 x 640 JPEGs -> 128 x 128; CALVIN npz frames 200 x 200 + 84 x 84 with both depth cameras,
@@ -12,7 +13,13 @@ Part 2 reads two results the way `lerobot-train` does, with the policies' delta 
 (`observation.*` offsets [0, 16, 20, 24]: current frame, subgoal horizon 20 and the classifier's k in [16, 24];
 `action` offsets 0..3: SuSIE's chunk of 4), through a shuffled `torch.utils.data.DataLoader` (batch 8, 2 workers).
 
-    python benchmarks/bench_convert.py [--scale 1] [--out benchmarks/results/bench_convert.json]
+Part 3 (`--part quality`) writes 64 x 64 and 128 x 128 frames of four Meta-World expert episodes (corner2) through the
+converters' writer with each setting of `QUALITY_SETTINGS` (codec, pixel format, CRF) and measures the decoded frames'
+PSNR against the originals (all frames, and the worst frame), bytes per frame, encoding and decoding speed: the
+evidence behind the converters' default encoding (`dataset_tools.options.VideoEncoding`).
+
+    python -m benchmarks.bench_convert [--scale 1] [--out benchmarks/results/bench_convert.json]
+    python -m benchmarks.bench_convert --part quality
 """
 
 import argparse
@@ -24,6 +31,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from benchmarks.common import print_table, write_result
 
 os.environ.setdefault("SVT_LOG", "1")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -171,6 +180,93 @@ def dataloader_speed(root: Path, observation: list[int], action: list[int] | Non
     }
 
 
+# ---------------------------------------------------------------------------------------------------- video quality
+QUALITY_SETTINGS: tuple[tuple[str, str, int, dict], ...] = (
+    ("libsvtav1", "yuv420p", 30, {}),  # LeRobot 0.6.1's default
+    ("libsvtav1", "yuv420p", 10, {}),
+    ("h264", "yuv420p", 18, {}),
+    ("h264", "yuv444p", 18, {}),
+    ("h264", "yuv444p", 12, {}),
+    ("h264", "yuv444p", 10, {}),  # the converters' default (`dataset_tools.options.VideoEncoding`)
+    ("h264", "yuv444p", 8, {}),
+    ("hevc", "yuv444p", 12, {}),
+    ("libaom-av1", "yuv444p", 20, {"cpu-used": "8"}),
+    ("libaom-av1", "yuv444p", 30, {"cpu-used": "8"}),
+)
+
+
+def metaworld_frames(size: int, tasks: tuple[str, ...], steps: int) -> list[np.ndarray]:
+    """Camera frames (size, size, 3) uint8 of Meta-World's scripted experts (corner2), `steps` per task."""
+    from lerobot_videoglue.envs.metaworld_experts import expert_action
+    from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+
+    frames = []
+    for task in tasks:
+        env = MetaWorldRGBDEnv(task, cameras=("corner2",), image_size=size)
+        try:
+            obs, _ = env.reset(seed=0)
+            for _ in range(steps):
+                frames.append(obs["pixels"]["corner2"])
+                obs, *_ = env.step(expert_action(task, env.raw_observation))
+        finally:
+            env.close()
+    return frames
+
+
+def decoded_frames(root: Path, key: str) -> np.ndarray:
+    """Every frame of a dataset's videos of `key`, in file order, (N, H, W, 3) uint8 (PyAV, as LeRobot reads)."""
+    import av
+
+    frames = []
+    for path in sorted((root / "videos" / key).rglob("*.mp4")):
+        with av.open(str(path)) as container:
+            frames += [frame.to_ndarray(format="rgb24") for frame in container.decode(video=0)]
+    return np.stack(frames)
+
+
+def psnr(a: np.ndarray, b: np.ndarray) -> float:
+    """Peak signal-to-noise ratio in dB of two uint8 arrays."""
+    mse = float(np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2))
+    return float("inf") if mse == 0 else 10 * np.log10(255.0**2 / mse)
+
+
+def video_quality(sizes: tuple[int, ...], steps: int) -> list[dict]:
+    """Write Meta-World expert frames through the converters' writer (`StagedDataset`, 4 episodes) with each encoder
+    setting of `QUALITY_SETTINGS`, and measure PSNR of the decoded frames against the originals, bytes per frame and
+    encoding time."""
+    from lerobot.configs.video import RGBEncoderConfig
+
+    from dataset_tools.staging import StagedDataset
+
+    key = "observation.images.corner2"
+    tasks = ("push-v3", "door-open-v3", "drawer-close-v3", "button-press-v3")
+    rows = []
+    for size in sizes:
+        frames = metaworld_frames(size, tasks, steps)
+        features = {key: {"dtype": "video", "shape": (size, size, 3), "names": ["height", "width", "channels"]}}
+        for vcodec, pix_fmt, crf, extra in QUALITY_SETTINGS:
+            with tempfile.TemporaryDirectory() as tmp:
+                root = Path(tmp) / "ds"
+                start = time.perf_counter()
+                encoder = RGBEncoderConfig(vcodec=vcodec, pix_fmt=pix_fmt, crf=crf, extra_options=extra)
+                with StagedDataset(root, "local/quality", 80, features, rgb_encoder=encoder) as staged:
+                    for episode in range(len(tasks)):
+                        staged.add_episode(f"episode-{episode}", ({key: frame, "task": "t"} for frame in
+                                                                  frames[episode * steps:(episode + 1) * steps]))
+                seconds = time.perf_counter() - start
+                decode_start = time.perf_counter()
+                decoded = decoded_frames(root, key)
+                decode_s = time.perf_counter() - decode_start
+                size_bytes = sum(p.stat().st_size for p in (root / "videos").rglob("*.mp4"))
+            rows.append({"size": size, "vcodec": vcodec, "pix_fmt": pix_fmt, "crf": crf, "options": extra,
+                         "psnr_db": round(psnr(decoded, np.stack(frames)), 2),
+                         "min_frame_psnr_db": round(min(psnr(d, f) for d, f in zip(decoded, frames, strict=True)), 2),
+                         "bytes_per_frame": round(size_bytes / len(frames), 1), "encode_s": round(seconds, 2),
+                         "decode_frames_per_s": round(len(frames) / decode_s, 1)})
+            print(rows[-1], flush=True)
+    return rows
+
+
 def main() -> None:
     from dataset_tools.convert_episodes import convert_episodes
     from dataset_tools.convert_videos import convert_videos
@@ -181,7 +277,21 @@ def main() -> None:
     parser.add_argument("--scale", type=float, default=1.0, help="multiply the number of clips and episodes")
     parser.add_argument("--batches", type=int, default=30, help="dataloader batches timed per dataset")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/bench_convert.json"))
+    parser.add_argument("--part", choices=("throughput", "quality"), default="throughput",
+                        help="throughput: parts 1 and 2; quality: part 3 (writes --quality-out)")
+    parser.add_argument("--quality-out", type=Path, default=Path("benchmarks/results/bench_convert_quality.json"))
+    parser.add_argument("--quality-steps", type=int, default=60, help="frames per task of the quality part")
     args = parser.parse_args()
+    if args.part == "quality":
+        load = os.getloadavg()
+        rows = video_quality((64, 128), args.quality_steps)
+        print_table("camera video encoding (4 Meta-World expert episodes, corner2)", [
+            ("size", "size", 5), ("vcodec", "vcodec", 10), ("pix_fmt", "pix_fmt", 8), ("crf", "crf", 4),
+            ("PSNR dB", "psnr_db", 8), ("worst frame", "min_frame_psnr_db", 11),
+            ("bytes/frame", "bytes_per_frame", 11), ("encode s", "encode_s", 8),
+            ("decode fps", "decode_frames_per_s", 10)], rows)
+        write_result(args.quality_out, {"rows": rows, "frames_per_task": args.quality_steps}, load)
+        return
 
     def n(count: int) -> int:
         return max(2, round(count * args.scale))

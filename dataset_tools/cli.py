@@ -17,7 +17,7 @@ from dataset_tools.distributed import run_sharded
 from dataset_tools.errors import ConversionError
 from dataset_tools.executors import EXECUTORS, ExecutorOptions
 from dataset_tools.frames import RESIZE_MODES
-from dataset_tools.options import DEFAULT_WORKERS, ON_ERROR_CHOICES, OutputOptions
+from dataset_tools.options import DEFAULT_WORKERS, ON_ERROR_CHOICES, VCODECS, OutputOptions, VideoEncoding
 from dataset_tools.sharding import parse_shard
 from dataset_tools.summary import RunSummary
 from lerobot_videoglue.torchcodec_notice import shorten_torchcodec_fallback_warning
@@ -26,8 +26,9 @@ log = logging.getLogger("dataset_tools")
 
 
 def add_output_arguments(parser: argparse.ArgumentParser, *, reads_inputs: bool = True) -> None:
-    """Add the shared flags: --root, --repo-id, --size, --resume/--overwrite, --shard, --workers, --push-to-hub, the
-    executor flags, and, for tools that read inputs (`reads_inputs`), --resize, --fps and --on-error."""
+    """Add the shared flags: --root, --repo-id, --size, --resume/--overwrite, --shard, --workers, --push-to-hub,
+    --vcodec/--pix-fmt/--crf, the executor flags, and, for tools that read inputs (`reads_inputs`), --resize, --fps
+    and --on-error."""
     out = parser.add_argument_group("output")
     out.add_argument("--root", required=True, help="folder of the dataset to write (must not exist, unless "
                      "--resume or --overwrite)")
@@ -50,6 +51,13 @@ def add_output_arguments(parser: argparse.ArgumentParser, *, reads_inputs: bool 
                      f"and writes; 0 reads in the main process (default: CPU cores - 2, here {DEFAULT_WORKERS}; "
                      "with --executor local: 0, the shards run in parallel)")
     out.add_argument("--push-to-hub", metavar="REPO", help="upload the finished dataset to this Hub dataset repo")
+    video = VideoEncoding()
+    out.add_argument("--vcodec", choices=VCODECS, default=video.vcodec, help="video codec of the camera images "
+                     "(default: %(default)s; LeRobot's own default is libsvtav1)")
+    out.add_argument("--pix-fmt", default=video.pix_fmt, help="pixel format (default: %(default)s, full colour "
+                     "resolution; yuv420p for browsers)")
+    out.add_argument("--crf", type=int, default=video.crf, help="constant rate factor, lower is better and larger "
+                     "(default: %(default)s)")
     run = parser.add_argument_group("many processes or machines (datatrove)")
     run.add_argument("--executor", choices=EXECUTORS, help="write --shards shards with datatrove's local or Slurm "
                      "executor, then merge them into --root")
@@ -74,7 +82,8 @@ def output_options(args: argparse.Namespace) -> OutputOptions:
         root=args.root, repo_id=args.repo_id, size=_frame_size(args.size),
         resize_mode=getattr(args, "resize", "crop"), fps=getattr(args, "fps", None),
         on_error=getattr(args, "on_error", "fail"), resume=args.resume, overwrite=args.overwrite, shard=args.shard,
-        workers=workers, push_to_hub=args.push_to_hub)
+        workers=workers, push_to_hub=args.push_to_hub,
+        video=VideoEncoding(vcodec=args.vcodec, pix_fmt=args.pix_fmt, crf=args.crf))
 
 
 def executor_options(args: argparse.Namespace) -> ExecutorOptions | None:

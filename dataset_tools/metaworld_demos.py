@@ -96,7 +96,7 @@ def generate_demos(
     cameras, image_size = list(cameras), size[0]
     report = DemoReport(out.root.resolve())
     with StagedDataset(out.root, out.repo_id, META_WORLD_FPS, demo_features(cameras, image_size),
-                       overwrite=out.overwrite, resume=out.resume, robot_type="sawyer") as staged:
+                       overwrite=out.overwrite, resume=out.resume, video=out.video, robot_type="sawyer") as staged:
         bar = tqdm(total=episodes * len(mine), desc="demos", unit="ep")
         with ExpertRollouts(cameras, image_size, steps_after_success, out.workers) as experts:
             for task in mine:

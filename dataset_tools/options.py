@@ -1,4 +1,5 @@
-"""What every dataset tool writes, as one options object: destination, size, rate, error policy, shard, workers.
+"""What every dataset tool writes, as one options object: destination, size, rate, error policy, shard, workers,
+video encoding.
 
 `OutputOptions` is shared by `videoglue-metaworld-demos`, `videoglue-convert-videos` and `videoglue-convert-episodes`
 (the console scripts build it with `cli.add_output_arguments`), and by the functions behind them. Cheap to import:
@@ -20,6 +21,36 @@ ON_ERROR_CHOICES: tuple[str, ...] = get_args(OnError)
 DEFAULT_WORKERS = max(0, (os.cpu_count() or 1) - 2)
 
 
+VCODECS: tuple[str, ...] = ("h264", "hevc", "libsvtav1", "libaom-av1")  # LeRobot 0.6.1's software encoders
+
+
+@dataclass(frozen=True)
+class VideoEncoding:
+    """How camera images are encoded into the dataset's videos (the fields of LeRobot's `RGBEncoderConfig`).
+
+    The default, H.264 with full-resolution colour (4:4:4) at CRF 10, keeps small frames faithful: on 64 x 64
+    Meta-World frames LeRobot's own default (AV1, 4:2:0, CRF 30) loses detail to colour subsampling, and more bits
+    at 4:2:0 do not win it back (`benchmarks/bench_convert.py --part quality` measures PSNR, bytes and speed of each
+    setting; RESULTS.md and docs/datasets.md hold the numbers). Browsers (the Hub's dataset viewer) seldom play 4:4:4
+    video: `--vcodec libsvtav1 --pix-fmt yuv420p --crf 30` writes LeRobot's default instead.
+
+    Attributes:
+        vcodec: one of `VCODECS`.
+        pix_fmt: pixel format, e.g. "yuv444p" or "yuv420p" (the codec must support it).
+        crf: constant rate factor, lower is better and larger (h264/hevc 0-51, AV1 0-63).
+    """
+
+    vcodec: str = "h264"
+    pix_fmt: str = "yuv444p"
+    crf: int = 10
+
+    def __post_init__(self) -> None:
+        if self.vcodec not in VCODECS:
+            raise ConversionError(f"--vcodec {self.vcodec!r}: choose from {VCODECS}")
+        if not 0 <= self.crf <= 63:
+            raise ConversionError(f"--crf {self.crf}: must be in [0, 63] (lower is better and larger)")
+
+
 @dataclass(frozen=True)
 class OutputOptions:
     """The dataset a tool writes and how.
@@ -38,6 +69,7 @@ class OutputOptions:
         shard: (I, N): write only the I-th (from 0) of N contiguous slices of the sorted inputs.
         workers: reader (demos: renderer) processes besides the main one, which encodes and writes.
         push_to_hub: Hub dataset repo id to upload the finished dataset to (None: no upload).
+        video: how camera images are encoded (`VideoEncoding`).
     """
 
     root: Path
@@ -51,6 +83,7 @@ class OutputOptions:
     shard: tuple[int, int] | None = None
     workers: int = 0
     push_to_hub: str | None = None
+    video: VideoEncoding = VideoEncoding()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "root", Path(self.root))

@@ -17,9 +17,11 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Self
 
-from lerobot.configs.video import DepthEncoderConfig
+from lerobot.configs.video import DepthEncoderConfig, RGBEncoderConfig
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from dataset_tools.errors import ConversionError
+from dataset_tools.options import VideoEncoding
 from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
@@ -75,6 +77,18 @@ def move_into_place(staging: Path, root: Path) -> None:
         shutil.rmtree(old)
 
 
+def rgb_encoder_config(video: VideoEncoding) -> RGBEncoderConfig:
+    """LeRobot's encoder config of `video`.
+
+    Raises:
+        ConversionError: the codec cannot encode that pixel format here (LeRobot's reason, with the flags).
+    """
+    try:
+        return RGBEncoderConfig(vcodec=video.vcodec, pix_fmt=video.pix_fmt, crf=video.crf)
+    except ValueError as exc:
+        raise ConversionError(f"--vcodec {video.vcodec} --pix-fmt {video.pix_fmt}: {exc}") from None
+
+
 class StagedDataset:
     """A LeRobotDataset written under a staging folder and moved to `root` when the `with` block succeeds.
 
@@ -85,6 +99,7 @@ class StagedDataset:
         features: LeRobot features dict (without the automatic index/timestamp features).
         overwrite: replace an existing dataset at `root` once the new one is complete.
         resume: continue an interrupted run from its staging folder, or append to the finished dataset at `root`.
+        video: how camera images are encoded (`options.VideoEncoding`; None: its default).
         create_kwargs: passed on to `LeRobotDataset.create` (e.g. `robot_type`, `use_videos`), and those it also
             takes (e.g. `streaming_encoding`) to `LeRobotDataset.resume`.
 
@@ -101,6 +116,7 @@ class StagedDataset:
         *,
         overwrite: bool = False,
         resume: bool = False,
+        video: VideoEncoding | None = None,
         **create_kwargs: Any,
     ) -> None:
         self.root = Path(root).resolve()
@@ -111,6 +127,7 @@ class StagedDataset:
         self.create_kwargs.setdefault(
             "depth_encoder", DepthEncoderConfig(extra_options={"x265-params": "lossless=1:log-level=error"})
         )
+        self.create_kwargs.setdefault("rgb_encoder", rgb_encoder_config(video or VideoEncoding()))
         self.create_kwargs.setdefault("video_backend", VIDEO_BACKEND)
         # Streaming encoding (frames go to the encoder as they are added, no PNG round trip) is faster here. Its queue
         # must be unbounded: when a bounded one is full, LeRobot drops the frame (it was made for live capture).

@@ -75,7 +75,7 @@ def write_dataset(
     for problem in problems:
         _handle(problem, summary, out.on_error)
     with StagedDataset(out.root, out.repo_id, fps, copy.deepcopy(features), overwrite=out.overwrite,
-                       resume=out.resume, robot_type=robot_type) as staged:
+                       resume=out.resume, video=out.video, robot_type=robot_type) as staged:
         _check_same_dataset(staged, features, fps)
         todo = [source for source in sources if not staged.has(source.source_id)]
         summary.already_present = len(sources) - len(todo)

@@ -15,7 +15,7 @@ from typing import Any, Literal, get_args
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
 from lerobot.optim.optimizers import AdamConfig
-from lerobot.utils.constants import ACTION
+from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
 from lerobot_videoglue.envs.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
@@ -95,6 +95,9 @@ class AVDCConfig(PreTrainedConfig):
         action_dim: the action the policy outputs; None = from the data: the dataset's action width for the ID
             variant's head, Meta-World's 4 (dx, dy, dz, gripper: what the grasp/push controller commands) for the
             video and flow variants, which never read the dataset's actions (any width is fine for training).
+        camera_view: the training camera's view (its projection, normalised: `policies.camera_view`), recorded
+            from the dataset at training when it has a fixed camera matrix (None = unknown, not checked).
+        check_view: when acting, refuse an env whose camera matrix is not `camera_view`.
         save_plans: directory; every plan made while acting writes its pictures there (imagined video as GIF,
             flow, tracked points, projected subgoals) and a line of timings to plans.jsonl.
         id_encoder_depth, id_encoder_width, id_hidden_dim: the ID variant's head, VideoGlue's `InverseDynamicsHead`
@@ -135,6 +138,8 @@ class AVDCConfig(PreTrainedConfig):
     replan: bool = True
     max_replans: int = 5
     action_dim: int | None = None
+    camera_view: list[list[float]] | None = None
+    check_view: bool = True
     save_plans: str | None = None
     id_encoder_depth: int = 18
     id_encoder_width: int = 64
@@ -263,6 +268,29 @@ class AVDCConfig(PreTrainedConfig):
                          "controller acts in %d-D", tuple(action.shape), self.variant, ACTION_DIM)
             self.action_dim = ACTION_DIM
         self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
+
+    def acting_keys(self) -> list[str]:
+        """The observation keys acting reads: the camera's image, and for the video and flow variants its depth,
+        object mask and camera matrix and the state (hand position)."""
+        keys = camera_keys(self.camera)
+        if self.variant == "inverse_dynamics":
+            return [keys.image]
+        return [keys.image, *keys.geometry, OBS_STATE]
+
+    def check_env_features(self, features: dict[str, Any]) -> None:
+        """Refuse, when `lerobot-eval` builds the policy, an env that lacks a key acting reads
+        (`policies.env_features`).
+
+        Raises:
+            ValueError: naming the missing keys, the env's keys and the env that provides them.
+        """
+        missing = [key for key in self.acting_keys() if key not in features]
+        if missing:
+            raise ValueError(
+                f"avdc acts from {self.acting_keys()}; this env gives {sorted(features)}, without {missing}. "
+                f"--env.type=metaworld_rgbd --env.camera={self.camera} provides them (LeRobot's own `metaworld` env "
+                "renders RGB only)."
+            )
 
     def get_optimizer_preset(self) -> AdamConfig:
         return AdamConfig(lr=self.lr, betas=self.betas, weight_decay=0.0, grad_clip_norm=self.grad_clip_norm)

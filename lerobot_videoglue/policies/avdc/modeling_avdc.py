@@ -41,6 +41,7 @@ from lerobot_videoglue.policies.avdc.frames import (
 )
 from lerobot_videoglue.policies.avdc.model_card import model_card_section
 from lerobot_videoglue.policies.avdc.plan_pictures import PlanLog, save_plan_pictures
+from lerobot_videoglue.policies.camera_view import check_view, training_view
 
 log = logging.getLogger(__name__)
 
@@ -130,6 +131,9 @@ class AVDCPolicy(PreTrainedPolicy):
     def __init__(self, config: AVDCConfig, dataset_stats: Any = None, dataset_meta: Any = None, **kwargs: Any):
         super().__init__(config)
         config.validate_features()
+        if config.camera_view is None:
+            config.camera_view = training_view(dataset_meta, config.camera,
+                                               *config.input_features[camera_keys(config.camera).image].shape[1:])
         self.config = config
         self.model = AVDCModel(config)
         self._flow: FlowEstimator | None = None
@@ -259,6 +263,7 @@ class AVDCPolicy(PreTrainedPolicy):
         key = self._image_key
         if key not in batch:
             raise KeyError(f"the inverse-dynamics variant acts from {key}, which the observation lacks")
+        check_view(c.camera_view, c.check_view, batch, c.camera)
         current = to_resolution(center_crop(batch[key], c.center_crop), None, c.resolution)
         tasks = list(batch.get("task") or [""] * current.shape[0])
         if len(self._envs) != current.shape[0]:
@@ -297,7 +302,8 @@ class AVDCPolicy(PreTrainedPolicy):
     def _observations(self, batch: dict[str, Any]) -> list[_Observation]:
         """Per-env observations from a LeRobot batch; a missing key raises a KeyError naming it."""
         keys = camera_keys(self.config.camera)
-        wanted = [keys.image, *keys.geometry, OBS_STATE]
+        check_view(self.config.camera_view, self.config.check_view, batch, self.config.camera)
+        wanted = self.config.acting_keys()
         missing = [k for k in wanted if k not in batch]
         if missing:
             raise KeyError(

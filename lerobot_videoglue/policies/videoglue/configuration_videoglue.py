@@ -261,6 +261,9 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     warmup_steps, decay_steps: learning-rate schedule, linear warm-up then cosine decay to 0 (GHIL-Glue: 2000
         warm-up steps; LeRobot scales both down when `--steps` is shorter than `decay_steps`).
     grad_clip_norm: clipping of the global gradient norm over all trained parameters (LeRobot clips once per step).
+    camera_view: the training camera's view (its projection, normalised: `policies.camera_view`), recorded from
+        the dataset at training when the dataset has a fixed camera matrix (None = unknown, not checked).
+    check_view: when acting, refuse an env whose camera matrix is not `camera_view` or is missing.
     training_metrics: filled while training: a running mean (weight 0.05 per step) of every value a step logged
         (`subgoal_loss`, `lowlevel_loss`, `classifier_loss`, `classifier_accuracy`, ...) and `<part>_steps`; saved
         with the checkpoint, carried along when a part is plugged into a composite, shown in the model card.
@@ -275,6 +278,8 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     warmup_steps: int = 2000
     decay_steps: int = 1_000_000
     grad_clip_norm: float = 10.0
+    camera_view: list[list[float]] | None = None
+    check_view: bool = True
     training_metrics: dict[str, float] = field(default_factory=dict)
 
     normalization_mapping: dict[str, NormalizationMode] = field(default_factory=identity_normalization)
@@ -532,6 +537,8 @@ class VideoGlueConfig(VideoGlueBaseConfig):
                     f"{name}={getattr(self, name)!r}; set --policy.{name}={getattr(loaded, name)}"
                 )
         setattr(self, part, dataclasses.replace(loaded.part(part), path=path))
+        if self.camera_view is None and self.camera_key in (None, loaded.camera_key):
+            self.camera_view = loaded.camera_view
         self.training_metrics.update({k: v for k, v in loaded.training_metrics.items() if k.startswith(f"{part}_")})
 
     @property

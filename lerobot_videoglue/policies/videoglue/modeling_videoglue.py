@@ -28,6 +28,8 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_videoglue.envs.keys import camera_of_image_key
+from lerobot_videoglue.policies.camera_view import check_view, training_view
 from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
@@ -71,9 +73,13 @@ class VideoGluePolicyMixin:
     config: VideoGlueBaseConfig
 
     def _setup(self, dataset_meta: Any) -> None:
-        self.config.validate_features()
+        c = self.config
+        c.validate_features()
         if dataset_meta is not None:
-            self.config.validate_dataset([str(task) for task in dataset_meta.tasks.index])
+            c.validate_dataset([str(task) for task in dataset_meta.tasks.index])
+        if c.camera_view is None:
+            c.camera_view = training_view(dataset_meta, camera_of_image_key(c.camera_key),
+                                          *c.input_features[c.camera_key].shape[1:])
         self.text_encoder = shared_text_encoder(self.config.text_encoder)
 
     def parts(self) -> dict[Part, nn.Module]:
@@ -102,6 +108,12 @@ class VideoGluePolicyMixin:
                 f"camera name pass e.g. --rename_map='{{\"observation.image\": \"{key}\"}}' to lerobot-eval."
             )
         return batch[key]
+
+    def acting_camera(self, batch: dict[str, Any]) -> Tensor:
+        """The camera frames (B, 3, H, W) of an env batch, once its view is checked against the training view
+        (`policies.camera_view`)."""
+        check_view(self.config.camera_view, self.config.check_view, batch, camera_of_image_key(self.config.camera_key))
+        return self.camera(batch)
 
     @staticmethod
     def texts(batch: dict[str, Any], batch_size: int) -> list[str]:
@@ -302,11 +314,11 @@ class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        return self.acting.step(self.camera(batch), self.goals(batch))
+        return self.acting.step(self.acting_camera(batch), self.goals(batch))
 
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        return self.acting.chunk(self.camera(batch), self.goals(batch))
+        return self.acting.chunk(self.acting_camera(batch), self.goals(batch))
 
 
 def load_part(part: Part, config: VideoGlueConfig) -> PreTrainedPolicy:
@@ -431,7 +443,7 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
         """(B, A) actions in env units for a batch of B env observations (see the module docstring)."""
-        obs = self.camera(batch)
+        obs = self.acting_camera(batch)
         self._ensure_state(obs.shape[0], obs.device)
         if SUBGOAL_KEY in batch:
             action = self.acting.step(obs, batch[SUBGOAL_KEY])
@@ -449,7 +461,7 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
         """The low level's chunk towards the current subgoals (susie, (B, chunk, A)) or the plan's action for the
         current step (unipi, (B, 1, A)); makes the decisions that are due, without advancing the step counters."""
-        obs = self.camera(batch)
+        obs = self.acting_camera(batch)
         self._ensure_state(obs.shape[0], obs.device)
         if SUBGOAL_KEY in batch:
             return self.acting.chunk(obs, batch[SUBGOAL_KEY])
