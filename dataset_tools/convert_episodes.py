@@ -1,7 +1,8 @@
 """`videoglue-convert-episodes`: language-labelled robot episodes -> a LeRobotDataset v3 (D_l,a and D_a).
 
 Layouts (`layouts/`): Bridge V2 raw recordings, BridgeData's numpy format (AVDC's Bridge data), CALVIN, AVDC's
-Meta-World and iTHOR data as released, and a generic npz/HDF5 + mapping layout. A tree of another shape is refused
+Meta-World and iTHOR data as released, RLDS (Open-X-Embodiment TFRecord shards), and a generic npz/HDF5 + mapping
+layout. A tree of another shape is refused
 with what was expected. Output: cameras as video (`observation.images.<camera>`, depth as
 `observation.depth.<camera>`), `observation.state`, `action`, and `task` (the instruction; "" for action-only data).
 
@@ -47,11 +48,11 @@ def convert_episodes(
     """Convert the episodes of `input_dir` in `layout` into the LeRobotDataset at `out.root`.
 
     Args:
-        layout: one of `LAYOUTS` ("bridge", "bridge-numpy", "calvin", "avdc", "avdc-thor", "generic").
+        layout: one of `LAYOUTS` ("bridge", "bridge-numpy", "calvin", "avdc", "avdc-thor", "rlds", "generic").
         input_dir: the layout's top folder (Bridge: any folder above the trajectories; CALVIN: one split folder).
         out: destination and writing options. `out.size` (height, width) applies to every camera (None keeps each
             camera's size in the first episode); `out.fps` defaults to the layout's rate (Bridge 5, CALVIN 30, AVDC
-            Meta-World 80, iTHOR 1 frame per step, generic: the mapping's).
+            Meta-World 80, iTHOR 1 frame per step, RLDS: known datasets' rates, generic: the mapping's).
         options: what to read (cameras, actions, unlabelled data, depth, layout specifics); None: defaults.
         mapping: generic layout: the JSON / YAML mapping file (overrides `options.mapping`).
 
@@ -74,7 +75,8 @@ def convert_episodes(
     listing = LAYOUTS[layout](Path(input_dir), options)
     fps = out.fps or listing.fps
     if not fps:
-        raise ConversionError(f"{layout}: no frame rate; pass --fps or put 'fps' in the mapping")
+        where = " or put 'fps' in the mapping" if layout == "generic" else ""
+        raise ConversionError(f"{layout}: the input records no frame rate; pass --fps{where}")
     mine = select_shard(listing.entries, out.shard)
     if not mine:
         return empty_shard(out.root, out.shard, len(listing.entries))
