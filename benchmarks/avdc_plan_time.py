@@ -47,7 +47,7 @@ def make_policy(settings: dict[str, Any], device: str) -> Any:
     from lerobot_videoglue.policies.avdc.modeling_avdc import AVDCPolicy
 
     config = draccus.decode(AVDCConfig, {**settings, "device": device, "frame_stride": 4})
-    size = config.resolution[0]
+    size = config.image_size[0]
     config.input_features = {"observation.images.corner2": PolicyFeature(FeatureType.VISUAL, (3, size, size))}
     return AVDCPolicy(config).to(device).eval()
 
@@ -73,8 +73,9 @@ def time_sampling(policy: Any, scene: dict[str, Any], steps: int, repeats: int) 
 
     c = policy.config
     c.sampling_steps = steps
+    c.sampler = "ddpm" if steps == c.diffusion.num_train_timesteps else "ddim"
     current = torch.from_numpy(scene["frames"][0]).permute(2, 0, 1)[None].float().div(255)
-    current = torch.nn.functional.interpolate(current, size=c.resolution, mode="bilinear", antialias=True)
+    current = torch.nn.functional.interpolate(current, size=c.image_size, mode="bilinear", antialias=True)
     current = current.to(next(policy.parameters()).device)
     times = []
     for _ in range(repeats + 1):  # the first call warms up (text encoder, kernels)
@@ -93,7 +94,7 @@ def time_plan(policy: Any, scene: dict[str, Any], repeats: int) -> dict[str, flo
     from lerobot_videoglue.correspondence.rigid import solver_options
 
     c = policy.config
-    frames = np.stack([cv2.resize(f, c.resolution[::-1], interpolation=cv2.INTER_AREA) for f in scene["frames"]])
+    frames = np.stack([cv2.resize(f, c.image_size[::-1], interpolation=cv2.INTER_AREA) for f in scene["frames"]])
     runs = []
     for seed in range(repeats):
         plan = plan_object_motion(frames, scene["depth"], scene["mask"], scene["camera_matrix"], policy.flow,
@@ -108,7 +109,7 @@ def time_training(policy: Any, batch_size: int, steps: int) -> float:
 
     c = policy.config
     device = next(policy.parameters()).device
-    batch = {"observation.images.corner2": torch.rand(batch_size, c.num_frames, 3, *c.resolution, device=device),
+    batch = {"observation.images.corner2": torch.rand(batch_size, c.num_frames, 3, *c.image_size, device=device),
              "task": ["Press a button"] * batch_size}
     policy.train()
     optimizer = torch.optim.Adam(policy.get_optim_params(), lr=1e-4)
@@ -134,7 +135,7 @@ def run_config(name: str, device: str, full_ddpm: bool) -> dict[str, Any]:
     settings = tiny_config() if name == "tiny" else {}
     print(f"[{name} on {device}] building the policy and the oracle scene", flush=True)
     policy = make_policy(settings, device)
-    size = policy.config.resolution[0]
+    size = policy.config.image_size[0]
     scene = oracle_scene(size)
     cpu_paper = name == "paper" and device == "cpu"
     ddim = time_sampling(policy, scene, 10, repeats=1 if cpu_paper else 3)

@@ -7,7 +7,7 @@
 3. `lerobot-train --config_path=configs/policy/avdc_tiny.json` for `--minutes` of wall time (stopped then; the last
    checkpoint, saved every `--save-freq` steps, is used).
 4. `lerobot-eval --env.type=metaworld_rgbd --env.image_size=64` on `--seeds` seeds (0..N-1) per task, every plan's
-   timings and pictures saved (`--policy.save_plans`).
+   timings and pictures saved (`--policy.save_decisions`).
 5. beside it, `benchmarks/avdc_oracle.py` on the same tasks, camera, seeds and image size: the same pipeline driven
    by the true future frames (the ceiling for any video model), with the same flow settings, grasp/push table and
    controller (`ControllerThresholds.tuned()`).
@@ -91,7 +91,7 @@ def evaluate(work: Path, model: Path, seeds: int, batch: int, variant: str) -> d
     shutil.rmtree(plans, ignore_errors=True)
     run([str(BIN / "lerobot-eval"), f"--policy.path={model}", "--env.type=metaworld_rgbd", f"--env.image_size={SIZE}",
          f"--env.camera={CAMERA}", f"--env.task={','.join(TASKS)}", f"--eval.n_episodes={seeds}",
-         f"--eval.batch_size={batch}", "--seed=0", f"--output_dir={out}", f"--policy.save_plans={plans}",
+         f"--eval.batch_size={batch}", "--seed=0", f"--output_dir={out}", f"--policy.save_decisions={plans}",
          f"--policy.flow_options={json.dumps(AVDC_FLOW_OPTIONS)}",  # the oracle's flow, whatever the checkpoint says
          "--policy.grasp_mode=table", "--policy.tuned_controller=true",
          *VARIANTS[variant][1]], work / f"eval_{variant}.log")

@@ -11,20 +11,24 @@ Three things change LeRobot's behaviour, both here and only here:
   that first asks a config with `check_env_features(features)` (AVDC's) whether an env has what it acts from, so
   `lerobot-eval` on an env without depth or camera matrix stops at load with the missing keys; LeRobot's own check
   follows unchanged, and nothing changes when the features come from a dataset.
-- a command line that spells a VideoGlue field the old flat way (`--policy.subgoal_lr`) stops with the new
-  spelling (`--policy.subgoal.lr`); LeRobot's parser would only say "unrecognized arguments".
+- a command line (flags, `--config_path` JSON or `--policy.path` checkpoint) that spells a field the old way
+  (`--policy.subgoal_lr`, AVDC's `--policy.resolution`) stops with the new spelling (`--policy.subgoal.lr`,
+  `--policy.image_size`); LeRobot's parser would only say "unrecognized arguments" (`policies.renamed_fields`).
 """
 
 import sys
 
 from lerobot_videoglue.envs import configuration_metaworld_rgbd  # noqa: F401  (--env.type=metaworld_rgbd)
 from lerobot_videoglue.policies import delta_timestamps, env_features
-from lerobot_videoglue.policies.avdc import configuration_avdc  # noqa: F401  (--policy.type=avdc)
+from lerobot_videoglue.policies.avdc import configuration_avdc  # --policy.type=avdc
+from lerobot_videoglue.policies.renamed_fields import renamed_flags_message
 from lerobot_videoglue.policies.videoglue import configuration_videoglue  # --policy.type=videoglue*
 from lerobot_videoglue.torchcodec_notice import shorten_torchcodec_fallback_warning
 
 shorten_torchcodec_fallback_warning()
 delta_timestamps.install()
 env_features.install()
-if (_renamed := configuration_videoglue.renamed_flags_message(sys.argv[1:])) is not None:
+RENAMED_FIELDS_BY_TYPE = {"videoglue": configuration_videoglue.RENAMED_FIELDS,
+                          "avdc": configuration_avdc.RENAMED_FIELDS}
+if (_renamed := renamed_flags_message(sys.argv[1:], RENAMED_FIELDS_BY_TYPE)) is not None:
     raise SystemExit(_renamed)

@@ -31,6 +31,23 @@ Objective = Literal["v", "eps", "x0"]
 Sampler = Literal["ddpm", "ddim"]
 
 
+def check_sampling(sampler: str, steps: int, num_train_timesteps: int, prefix: str) -> None:
+    """Refuse sampler settings that cannot mean what they say: 'ddpm' runs every one of the `num_train_timesteps`
+    ancestral steps, so fewer `steps` need 'ddim'. `prefix` names the config fields in the message.
+
+    Raises:
+        ValueError: an unknown sampler, steps outside [1, num_train_timesteps], or 'ddpm' with fewer steps.
+    """
+    if sampler not in ("ddpm", "ddim"):
+        raise ValueError(f"{prefix}sampler must be 'ddpm' or 'ddim', got {sampler!r}")
+    if not 1 <= steps <= num_train_timesteps:
+        raise ValueError(f"{prefix}sampling_steps must be in [1, diffusion.num_train_timesteps="
+                         f"{num_train_timesteps}], got {steps}")
+    if sampler == "ddpm" and steps != num_train_timesteps:
+        raise ValueError(f"{prefix}sampler='ddpm' runs all {num_train_timesteps} steps; for "
+                         f"{prefix}sampling_steps={steps} set {prefix}sampler=ddim")
+
+
 @dataclass
 class DiffusionConfig:
     """num_train_timesteps: N discrete noise levels (AVDC: 100; the SuSIE low-level action head: 20).

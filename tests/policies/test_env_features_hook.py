@@ -21,7 +21,7 @@ KEYS = camera_keys("corner2")
 
 @pytest.fixture(scope="module")
 def avdc_checkpoint(tmp_path_factory) -> str:
-    config = AVDCConfig(device="cpu", text_encoder="hashed", resolution=(32, 32), sampling_steps=2,
+    config = AVDCConfig(device="cpu", text_encoder="hashed", image_size=(32, 32), sampler="ddim", sampling_steps=2,
                         unet=VideoUNetConfig.tiny(attention_norm="frame"),
                         input_features={KEYS.image: PolicyFeature(FeatureType.VISUAL, (3, 64, 64))})
     path = tmp_path_factory.mktemp("avdc") / "pretrained_model"

@@ -20,7 +20,7 @@ from lerobot.utils.constants import ACTION, OBS_STATE
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
 from lerobot_videoglue.envs.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
 from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
-from lerobot_videoglue.models.diffusion import DiffusionConfig
+from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
@@ -50,7 +50,7 @@ class AVDCConfig(PreTrainedConfig):
         camera: the camera the policy acts with; None = the dataset's only camera (with several: the first, sorted).
             `input_features` declares only this camera's image, so LeRobot's feature check passes on an env that has
             this camera (its depth and masks count as images there).
-        resolution: (H, W) pixels of the video model (paper, Meta-World: 128 x 128). Frames are resized to it.
+        image_size: (H, W) pixels of the video model (paper, Meta-World: 128 x 128). Frames are resized to it.
         center_crop: (H, W) centre crop taken from every frame (and, when acting, from depth, mask and camera
             matrix) before resizing; None = none. AVDC's Meta-World model saw the centre 128 x 128 of 320 x 240
             renders: render 240 x 240 and crop 128 x 128 to show a released checkpoint the same view.
@@ -87,9 +87,10 @@ class AVDCConfig(PreTrainedConfig):
             (`ControllerThresholds.tuned()`); False keeps the reference's.
         lr, betas, grad_clip_norm: Adam 1e-4, (0.9, 0.99), gradient norm clipped at 1.0 (paper).
         ema_decay, ema_update_every: EMA of the U-Net, 0.999 every 10 steps (paper); sampling uses the EMA weights.
-        sampling_steps: denoising steps when acting; the training steps (100, the paper's Meta-World runs) mean
-            ancestral DDPM, fewer mean DDIM (the paper's 10-step DDIM reached 37.5 % instead of 43.1 %).
-        guidance: classifier-free guidance weight (0 = off, the paper's Meta-World runs).
+        sampler, sampling_steps: how acting denoises: 'ddpm' with all the diffusion's 100 steps (the paper's
+            Meta-World runs), or 'ddim' with fewer (the paper's 10-step DDIM reached 37.5 % instead of 43.1 %).
+        guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); None = off
+            (the paper's Meta-World runs).
         replan: replan when the hand moved < 1 mm on 15 steps (paper); False gives AVDC (No Replan).
         max_replans: plans after the first (paper: 5).
         action_dim: the action the policy outputs; None = from the data: the dataset's action width for the ID
@@ -98,7 +99,7 @@ class AVDCConfig(PreTrainedConfig):
         camera_view: the training camera's view (its projection, normalised: `policies.camera_view`), recorded
             from the dataset at training when it has a fixed camera matrix (None = unknown, not checked).
         check_view: when acting, refuse an env whose camera matrix is not `camera_view`.
-        save_plans: directory; every plan made while acting writes its pictures there (imagined video as GIF,
+        save_decisions: directory; every plan made while acting writes its pictures there (imagined video as GIF,
             flow, tracked points, projected subgoals) and a line of timings to plans.jsonl.
         id_encoder_depth, id_encoder_width, id_hidden_dim: the ID variant's head, VideoGlue's `InverseDynamicsHead`
             (`models/action_heads.py`): a ResNet-18/34 of that base width over (frame t || frame t + stride), then an
@@ -108,7 +109,7 @@ class AVDCConfig(PreTrainedConfig):
     """
 
     camera: str | None = None
-    resolution: tuple[int, int] = (128, 128)
+    image_size: tuple[int, int] = (128, 128)
     center_crop: tuple[int, int] | None = None
     num_frames: int = 8
     frame_stride: int | None = None
@@ -133,14 +134,15 @@ class AVDCConfig(PreTrainedConfig):
     grad_clip_norm: float = 1.0
     ema_decay: float = 0.999
     ema_update_every: int = 10
+    sampler: Sampler = "ddpm"
     sampling_steps: int = 100
-    guidance: float = 0.0
+    guidance_weight: float | None = None
     replan: bool = True
     max_replans: int = 5
     action_dim: int | None = None
     camera_view: list[list[float]] | None = None
     check_view: bool = True
-    save_plans: str | None = None
+    save_decisions: str | None = None
     id_encoder_depth: int = 18
     id_encoder_width: int = 64
     id_hidden_dim: int = 256
@@ -149,7 +151,7 @@ class AVDCConfig(PreTrainedConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        self.resolution = tuple(self.resolution)
+        self.image_size = tuple(self.image_size)
         self.betas = tuple(self.betas)
         if self.center_crop is not None:
             self.center_crop = tuple(self.center_crop)
@@ -171,18 +173,12 @@ class AVDCConfig(PreTrainedConfig):
             self.unet.cond_dim = TEXT_WIDTHS[self.text_encoder]
         self.unet.__post_init__()
         factor = self.unet.downsample_factor
-        if len(self.resolution) != 2 or any(s < 1 or s % factor for s in self.resolution):
+        if len(self.image_size) != 2 or any(s < 1 or s % factor for s in self.image_size):
             raise ValueError(
-                f"`policy.resolution` {self.resolution} must be (H, W) with both divisible by the U-Net's "
+                f"`policy.image_size` {self.image_size} must be (H, W) with both divisible by the U-Net's "
                 f"downsampling 2 ** (len(unet.channel_mult) - 1) = {factor}"
             )
-        if not 1 <= self.sampling_steps <= self.diffusion.num_train_timesteps:
-            raise ValueError(
-                f"`policy.sampling_steps` must be in [1, diffusion.num_train_timesteps="
-                f"{self.diffusion.num_train_timesteps}], got {self.sampling_steps}"
-            )
-        if self.guidance < 0:
-            raise ValueError(f"`policy.guidance` must be >= 0 (0 = no guidance), got {self.guidance}")
+        check_sampling(self.sampler, self.sampling_steps, self.diffusion.num_train_timesteps, "policy.")
         if self.max_replans < 0:
             raise ValueError(f"`policy.max_replans` must be >= 0, got {self.max_replans}")
         if self.flow_scale <= 0:
@@ -191,11 +187,6 @@ class AVDCConfig(PreTrainedConfig):
             raise ValueError(f"`policy.grasp_mode` must be 'grasp', 'push', 'table' or None, got {self.grasp_mode!r}")
 
     # ---- what the dataset must give -------------------------------------------------------------------------
-
-    @property
-    def sampler(self) -> str:
-        """'ddpm' when acting runs every training step, 'ddim' below (the reference's rule)."""
-        return "ddpm" if self.sampling_steps == self.diffusion.num_train_timesteps else "ddim"
 
     @property
     def clip_offsets(self) -> list[int]:
@@ -297,6 +288,11 @@ class AVDCConfig(PreTrainedConfig):
 
     def get_scheduler_preset(self) -> None:
         return None
+
+
+# Fields renamed to VideoGlue's spelling (one vocabulary for both policies): old -> new (`policies.renamed_fields`).
+RENAMED_FIELDS: dict[str, str] = {"resolution": "image_size", "save_plans": "save_decisions",
+                                  "guidance": "guidance_weight"}
 
 
 def image_keys(features: dict) -> list[str]:

@@ -1,12 +1,13 @@
 """Frame geometry shared by AVDC's training and acting: centre crops (of images, depth, masks and the camera matrix)
-and resizing to the video model's resolution."""
+and resizing to the video model's size."""
 
 from __future__ import annotations
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 from torch import Tensor
+
+from lerobot_videoglue.policies.resize import resize
 
 
 def crop_box(height: int, width: int, crop: tuple[int, int] | None) -> tuple[int, int, int, int]:
@@ -35,16 +36,10 @@ def crop_camera_matrix(proj: np.ndarray, top: int, left: int) -> np.ndarray:
     return shift @ np.asarray(proj, dtype=np.float64)
 
 
-def to_resolution(frames: Tensor, crop: tuple[int, int] | None, resolution: tuple[int, int]) -> Tensor:
-    """(N, C, H, W) or (N, T, C, H, W) frames in [0, 1] -> centre-cropped, then resized (bilinear, antialiased)
-    to `resolution` = (h, w)."""
-    frames = center_crop(frames, crop)
-    if tuple(frames.shape[-2:]) == tuple(resolution):
-        return frames
-    lead = frames.shape[:-3]
-    flat = frames.reshape(-1, *frames.shape[-3:])
-    resized = F.interpolate(flat.float(), size=resolution, mode="bilinear", antialias=True, align_corners=False)
-    return resized.clamp(0.0, 1.0).reshape(*lead, *resized.shape[-3:])
+def to_resolution(frames: Tensor, crop: tuple[int, int] | None, size: tuple[int, int]) -> Tensor:
+    """(N, C, H, W) or (N, T, C, H, W) frames in [0, 1] -> centre-cropped, then resized to `size` = (h, w)
+    (`policies.resize`)."""
+    return resize(center_crop(frames, crop), size)
 
 
 def to_uint8_video(frames: Tensor) -> np.ndarray:

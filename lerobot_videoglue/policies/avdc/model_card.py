@@ -48,7 +48,7 @@ def model_card_section(policy: nn.Module, dataset_repo_id: str, cfg: Any, datase
     return CARD_TEMPLATE.format(
         variant=VARIANT_NAMES[c.variant], data=data,
         actions="its actions train the ID head" if c.variant == "inverse_dynamics" else "trained without actions",
-        frames=c.num_frames, imagined=c.num_frames - 1, height=c.resolution[0], width=c.resolution[1],
+        frames=c.num_frames, imagined=c.num_frames - 1, height=c.image_size[0], width=c.image_size[1],
         stride=c.frame_stride, params=sum(p.numel() for p in policy.model.generator.parameters()) / 1e6,
         text=c.text_encoder, steps=c.diffusion.num_train_timesteps, schedule=c.diffusion.schedule,
         objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,

@@ -80,7 +80,7 @@ class AVDCModel(nn.Module):
         c = self.config
         out = self.generator.sample(
             current, self.prompts(tasks), sampler=c.sampler, steps=c.sampling_steps,
-            guidance_weight=c.guidance or None, denoiser=self.ema.model,
+            guidance_weight=c.guidance_weight, denoiser=self.ema.model,
         )
         return out * c.flow_scale if c.variant == "flow" else from_diffusion_space(out)
 
@@ -137,7 +137,7 @@ class AVDCPolicy(PreTrainedPolicy):
         self.config = config
         self.model = AVDCModel(config)
         self._flow: FlowEstimator | None = None
-        self.plan_log = PlanLog(Path(config.save_plans) if config.save_plans else None)
+        self.plan_log = PlanLog(Path(config.save_decisions) if config.save_decisions else None)
         self._envs: list[_EnvState] = []
         self._recent_losses: deque[float] = deque(maxlen=100)  # for the model card
 
@@ -174,7 +174,7 @@ class AVDCPolicy(PreTrainedPolicy):
             batch.get(f"{k}_is_pad", torch.zeros(frames.shape[:2], dtype=torch.bool)) for k in keys
         ]).to(frames.device)
         tasks = list(batch["task"]) * len(keys)
-        return to_resolution(frames, c.center_crop, c.resolution), is_pad, tasks
+        return to_resolution(frames, c.center_crop, c.image_size), is_pad, tasks
 
     def flow_targets(self, frames: Tensor) -> Tensor:
         """Flow between consecutive frames (N, T, 3, h, w) by the flow backend -> (N, 2, T-1, h, w) pixels."""
@@ -264,7 +264,7 @@ class AVDCPolicy(PreTrainedPolicy):
         if key not in batch:
             raise KeyError(f"the inverse-dynamics variant acts from {key}, which the observation lacks")
         check_view(c.camera_view, c.check_view, batch, c.camera)
-        current = to_resolution(center_crop(batch[key], c.center_crop), None, c.resolution)
+        current = to_resolution(center_crop(batch[key], c.center_crop), None, c.image_size)
         tasks = list(batch.get("task") or [""] * current.shape[0])
         if len(self._envs) != current.shape[0]:
             self._envs = [_EnvState() for _ in range(current.shape[0])]
@@ -329,7 +329,7 @@ class AVDCPolicy(PreTrainedPolicy):
         """New plans for the given envs: one batched sampler call, then the correspondence pipeline per env.
         A plan that cannot be made (no object pixels in the mask) is None."""
         c = self.config
-        current = to_resolution(torch.stack([o.image for o in observations]), None, c.resolution)
+        current = to_resolution(torch.stack([o.image for o in observations]), None, c.image_size)
         start = time.perf_counter()
         future = self.model.imagine(current, [o.task for o in observations])
         sample_s = (time.perf_counter() - start) / len(observations)

@@ -1,4 +1,4 @@
-"""What AVDC's acting leaves for a person to look at (`--policy.save_plans=<dir>`): every plan's timings and outcome
+"""What AVDC's acting leaves for a person to look at (`--policy.save_decisions=<dir>`): every plan's timings and outcome
 as a line of `plans.jsonl`, and its pictures (the imagined video with the tracked points and subgoals, the flows,
 the projected 3-D path)."""
 
@@ -16,7 +16,7 @@ from lerobot_videoglue.viz import draw_plan, flow_to_color, image_grid, plan_fra
 
 @dataclass
 class PlanLog:
-    """Timings (seconds) and outcome of plans, written to `save_plans`/plans.jsonl."""
+    """Timings (seconds) and outcome of plans, written to `save_decisions`/plans.jsonl."""
 
     directory: Path | None
     count: int = 0

@@ -255,7 +255,7 @@ def import_checkpoint(
         )
     render = chosen.render_size if chosen else max(size)
     config = AVDCConfig(
-        device="cpu", camera=camera, resolution=size, center_crop=chosen.center_crop if chosen else None,
+        device="cpu", camera=camera, image_size=size, center_crop=chosen.center_crop if chosen else None,
         num_frames=frames, variant="flow" if unet.in_channels == 2 else "video", unet=unet, text_encoder="clip",
         text_model=text_model, cond_range="unit", sampling_steps=100,
         prompt_map=metaworld_prompts() if chosen is not None and chosen.metaworld else {},

@@ -16,8 +16,13 @@ import draccus
 from lerobot.configs import PreTrainedConfig
 
 from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
+from lerobot_videoglue.policies.renamed_fields import renamed_fields_message
 from lerobot_videoglue.policies.staged_folder import staged_folder
-from lerobot_videoglue.policies.videoglue.configuration_videoglue import PARTS, VideoGlueConfig, renamed_fields_message
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
+    PARTS,
+    RENAMED_FIELDS,
+    VideoGlueConfig,
+)
 
 
 def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) -> Path:
@@ -28,7 +33,8 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
     output_dir = Path(output_dir)
     if output_dir.exists() and not overwrite:
         raise FileExistsError(f"{output_dir} exists; pass --overwrite to replace it")
-    renamed = renamed_fields_message([arg.removeprefix("--").split("=", 1)[0] for arg in overrides], prefix="--")
+    renamed = renamed_fields_message([arg.removeprefix("--").split("=", 1)[0] for arg in overrides], RENAMED_FIELDS,
+                                     prefix="--")
     if renamed is not None:
         raise ValueError(renamed)
     config = draccus.parse(VideoGlueConfig, args=overrides)

@@ -33,10 +33,7 @@ condition); the text is MiniLM instead of MUSE; actions are min-max normalised t
 """
 
 import dataclasses
-import json
-from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, ClassVar, Literal, get_args
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
@@ -47,7 +44,7 @@ from lerobot.utils.feature_utils import dataset_to_policy_features
 from lerobot_videoglue.augment import AugmentConfig
 from lerobot_videoglue.envs.keys import IMAGE_PREFIX, PER_PIXEL_PREFIXES
 from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
-from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler
+from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig
 from lerobot_videoglue.models.text import TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
@@ -114,7 +111,7 @@ class SubgoalConfig:
     diffusion: schedule and objective (AVDC's: 100 steps, cosine, v-prediction, min-SNR 5).
     cond_range: the current frame enters the U-Net in [-1, 1] ('symmetric') or [0, 1] ('unit', AVDC).
     ema_decay: EMA of the U-Net's weights, used for sampling (SuSIE: 0.999).
-    sampler, sampling_steps: DDIM with 50 steps (SuSIE, GHIL-Glue), or 'ddpm' (all steps).
+    sampler, sampling_steps: DDIM with 50 steps (SuSIE, GHIL-Glue), or 'ddpm' with all the diffusion's steps.
     guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); SuSIE's prompt
         weight 7.5 in the eps_u + s (eps_c - eps_u) convention is w = 6.5. None = no guidance (half the cost).
     lr, weight_decay: AdamW (SuSIE: 1e-4, 0.01).
@@ -143,8 +140,7 @@ class SubgoalConfig:
                              f"got {self.video_frames}")
         self.image_size = _check_size("subgoal.image_size", self.image_size)
         self.unet.num_frames = 1 if mode == "susie" else self.video_frames - 1
-        if self.sampling_steps < 1:
-            raise ValueError(f"subgoal.sampling_steps must be >= 1, got {self.sampling_steps}")
+        check_sampling(self.sampler, self.sampling_steps, self.diffusion.num_train_timesteps, "subgoal.")
         if not 0.0 <= self.ema_decay < 1.0:
             raise ValueError(f"subgoal.ema_decay must be in [0, 1), got {self.ema_decay}")
 
@@ -570,32 +566,3 @@ RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls)
 }
-
-
-def renamed_fields_message(names: Iterable[str], prefix: str = "--policy.") -> str | None:
-    """A message naming the new spelling of every old flat field among `names` (None if there is none)."""
-    old = [name for name in names if name in RENAMED_FIELDS]
-    if not old:
-        return None
-    renames = ", ".join(f"{prefix}{name} -> {prefix}{RENAMED_FIELDS[name]}" for name in old)
-    return f"VideoGlue's part fields are nested now: {renames}"
-
-
-def renamed_flags_message(argv: Sequence[str]) -> str | None:
-    """For a `lerobot-train`/`lerobot-eval` command line of a VideoGlue type (`--policy.type=videoglue*`, or a
-    `--config_path` JSON whose policy is one): the message naming the new spelling of every old flat field it uses,
-    as flags or as the JSON's keys (None if none). LeRobot's parser would only say "unrecognized arguments"."""
-    flags = dict(arg.removeprefix("--").split("=", 1) for arg in argv if arg.startswith("--") and "=" in arg)
-    names = [key.removeprefix("policy.") for key in flags if key.startswith("policy.")]
-    policy_type = flags.get("policy.type", "")
-    if "config_path" in flags and Path(flags["config_path"]).is_file():
-        try:
-            policy = json.loads(Path(flags["config_path"]).read_text()).get("policy", {})
-        except (OSError, ValueError, AttributeError):
-            policy = {}
-        if isinstance(policy, dict):
-            policy_type = policy_type or str(policy.get("type", ""))
-            names += list(policy)
-    if not policy_type.startswith("videoglue"):
-        return None
-    return renamed_fields_message(names)

@@ -1,4 +1,4 @@
-"""The camera frames of a training batch at the policy's observation offsets, and image resizing.
+"""The camera frames of a training batch at the policy's observation offsets.
 
 LeRobot decodes one list of offsets (`observation_delta_indices`) for every camera; a batch holds the camera as
 (B, T, 3, H, W) in [0, 1] with `<camera>_is_pad` (B, T), True where the offset fell past the episode's end (the
@@ -10,15 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import torch
-import torch.nn.functional as F
 from torch import Tensor
-
-
-def fit(images: Tensor, size: Sequence[int]) -> Tensor:
-    """(B, C, H, W) -> (B, C, size[0], size[1]); bilinear with antialiasing when the size differs."""
-    if tuple(images.shape[-2:]) == tuple(size):
-        return images
-    return F.interpolate(images, size=tuple(size), mode="bilinear", antialias=True, align_corners=False)
 
 
 class FrameWindow:

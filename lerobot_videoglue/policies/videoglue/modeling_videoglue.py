@@ -31,6 +31,7 @@ from torch import Tensor, nn
 from lerobot_videoglue.envs.keys import camera_of_image_key
 from lerobot_videoglue.policies.camera_view import check_view, training_view
 from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
+from lerobot_videoglue.policies.resize import resize
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     PART_TYPES,
@@ -42,7 +43,7 @@ from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     VideoGlueLowLevelConfig,
     VideoGlueSubgoalConfig,
 )
-from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow
 from lerobot_videoglue.policies.videoglue.model_card import videoglue_card_section
 from lerobot_videoglue.policies.videoglue.parts import ClassifierPart, LowLevelPart, SubgoalPart, shared_text_encoder
 from lerobot_videoglue.viz import ranked_candidates_grid, save_image
@@ -410,7 +411,7 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
 
     def _save_decision(self, decision: Decision, texts: list[str]) -> None:
         last = decision.candidates[:, :, :, -1]
-        current = fit(decision.current, last.shape[-2:])
+        current = resize(decision.current, last.shape[-2:])
         scores = None if decision.scores is None else decision.scores.float().cpu().numpy()
         labels = [f"env {int(r)}: {t[:40]}" for r, t in zip(decision.rows.tolist(), texts, strict=True)]
         grid = ranked_candidates_grid(current.float().cpu().numpy(), last.float().cpu().numpy(), scores,
@@ -431,7 +432,7 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
                 self._subgoals = torch.zeros(obs.shape[0], *chosen.shape[1:2], *chosen.shape[3:], device=obs.device)
             self._subgoals[due] = chosen[:, :, 0]
             return
-        frames = torch.cat([fit(obs[due], chosen.shape[-2:]).unsqueeze(2), chosen], dim=2)
+        frames = torch.cat([resize(obs[due], chosen.shape[-2:]).unsqueeze(2), chosen], dim=2)
         n, _, t = frames.shape[:3]
         before = frames[:, :, :-1].transpose(1, 2).flatten(0, 1)
         after = frames[:, :, 1:].transpose(1, 2).flatten(0, 1)

@@ -25,13 +25,14 @@ from lerobot_videoglue.models.progress_classifier import (
 )
 from lerobot_videoglue.models.text import TextEncoder, make_text_encoder
 from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space
+from lerobot_videoglue.policies.resize import resize
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     ClassifierConfig,
     LowLevelConfig,
     Mode,
     SubgoalConfig,
 )
-from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow
 
 Logs = dict[str, float]
 
@@ -90,13 +91,13 @@ class SubgoalPart(PartModule):
 
     def loss(self, window: FrameWindow, texts: Sequence[str]) -> tuple[Tensor, Logs]:
         c = self.config
-        current = fit(window.at(0), self.image_size)
+        current = resize(window.at(0), self.image_size)
         if self.mode == "susie":
-            target = fit(window.at(c.horizon), self.image_size).unsqueeze(2)
+            target = resize(window.at(c.horizon), self.image_size).unsqueeze(2)
         else:
             future = window.span(range(1, c.video_frames))
             b, t = future.shape[:2]
-            target = fit(future.flatten(0, 1), self.image_size).unflatten(0, (b, t)).transpose(1, 2)
+            target = resize(future.flatten(0, 1), self.image_size).unflatten(0, (b, t)).transpose(1, 2)
         loss = self.generator.loss(current, to_diffusion_space(target), texts)
         return loss, {"subgoal_loss": loss.item()}
 
@@ -106,7 +107,7 @@ class SubgoalPart(PartModule):
         """K = num_samples candidates per row in one batched sampler call: (B, K, 3, T, h, w) in [0, 1], T = 1
         (susie) or video_frames - 1 (unipi), at the generator's image size."""
         c = self.config
-        samples = self.generator.sample(fit(current, self.image_size), texts, num_samples=num_samples,
+        samples = self.generator.sample(resize(current, self.image_size), texts, num_samples=num_samples,
                                         sampler=c.sampler, steps=c.sampling_steps,
                                         guidance_weight=c.guidance_weight, denoiser=self.ema.model,
                                         generator=generator)
@@ -154,7 +155,7 @@ class LowLevelPart(PartModule):
 
     def augment(self, obs: Tensor, goal: Tensor) -> tuple[Tensor, Tensor]:
         c = self.config
-        return augment_pair(fit(obs, self.image_size), fit(goal, self.image_size), c.augment, desync=c.desync_aug)
+        return augment_pair(resize(obs, self.image_size), resize(goal, self.image_size), c.augment, desync=c.desync_aug)
 
     def loss(self, window: FrameWindow, actions: Tensor, action_is_pad: Tensor | None,
              goal_offsets: Sequence[int]) -> tuple[Tensor, Logs]:
@@ -173,13 +174,13 @@ class LowLevelPart(PartModule):
     @torch.no_grad()
     def act_chunk(self, obs: Tensor, goal: Tensor) -> Tensor:
         """Mode susie: (B, chunk, A) actions in env units towards goal images (B, 3, h, w) in [0, 1]."""
-        obs, goal = fit(obs, self.image_size), fit(goal, self.image_size)
+        obs, goal = resize(obs, self.image_size), resize(goal, self.image_size)
         return self.unnormalize(self.head.sample(obs, goal, denoiser=self.ema.model))
 
     @torch.no_grad()
     def act_inverse(self, obs: Tensor, next_obs: Tensor) -> Tensor:
         """Mode unipi: (B, A) actions in env units taking frames obs to next_obs (B, 3, h, w) in [0, 1]."""
-        return self.unnormalize(self.ema.model.predict(fit(obs, self.image_size), fit(next_obs, self.image_size)))
+        return self.unnormalize(self.ema.model.predict(resize(obs, self.image_size), resize(next_obs, self.image_size)))
 
 
 class ClassifierPart(PartModule):
@@ -208,9 +209,9 @@ class ClassifierPart(PartModule):
         """Positives (s_t, s_{t+k}, l), k drawn from `goal_offsets`, and in-batch negatives. Rows sampled at an
         episode's last frame carry no direction (every goal is the frame itself) and are not counted."""
         c = self.config
-        obs = fit(window.at(0), self.image_size)
+        obs = resize(window.at(0), self.image_size)
         goal, _ = window.random_among(goal_offsets)
-        goal = fit(goal, self.image_size)
+        goal = resize(goal, self.image_size)
         episodes = torch.arange(window.batch_size) if episode_ids is None else episode_ids.cpu()
         batch = build_classifier_batch(obs, goal, index_texts(texts), episodes, c.negatives)
         obs, goal = self.augment(batch.obs, batch.goal)
@@ -230,5 +231,5 @@ class ClassifierPart(PartModule):
     @torch.no_grad()
     def score(self, obs: Tensor, goals: Tensor, texts: Sequence[str]) -> Tensor:
         """(N,) progress logits of obs (N, 3, H, W) towards goals (N, 3, h, w), both in [0, 1], for N strings."""
-        obs, goals = fit(obs, self.image_size), fit(goals, self.image_size)
+        obs, goals = resize(obs, self.image_size), resize(goals, self.image_size)
         return self.model(obs, goals, self.text_vectors(texts, obs.device))

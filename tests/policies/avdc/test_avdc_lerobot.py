@@ -14,7 +14,7 @@ REPO = Path(__file__).resolve().parents[3]
 TINY = REPO / "configs" / "policy" / "avdc_tiny.json"
 # The tiny CPU config, smaller still for a test: a few-second run of LeRobot's real training loop.
 FAST = ["--steps=2", "--batch_size=2", "--num_workers=0", "--save_freq=2", "--log_freq=1",
-        "--policy.text_encoder=hashed", "--policy.resolution=[32,32]"]
+        "--policy.text_encoder=hashed", "--policy.image_size=[32,32]"]
 
 
 def run_script(monkeypatch: pytest.MonkeyPatch, module: str, args: list[str]) -> None:
@@ -96,8 +96,9 @@ def test_lerobot_eval_runs_the_trained_checkpoint_on_metaworld_rgbd(monkeypatch,
     plans = tmp_path / "plans"
     run_script(monkeypatch, "lerobot_eval", [
         f"--policy.path={trained}", "--env.type=metaworld_rgbd", "--env.image_size=64", "--env.task=button-press-v3",
-        "--env.episode_length=6", "--eval.n_episodes=1", "--eval.batch_size=1", "--policy.sampling_steps=2",
-        f"--policy.save_plans={plans}", f"--output_dir={tmp_path / 'eval'}",
+        "--env.episode_length=6", "--eval.n_episodes=1", "--eval.batch_size=1", "--policy.sampler=ddim",
+        "--policy.sampling_steps=2",
+        f"--policy.save_decisions={plans}", f"--output_dir={tmp_path / 'eval'}",
     ])
     info = json.loads((tmp_path / "eval" / "eval_info.json").read_text())
     assert info["overall"]["n_episodes"] == 1

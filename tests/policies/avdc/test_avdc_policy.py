@@ -22,7 +22,8 @@ KEYS = camera_keys(CAMERA)
 
 def tiny_config(**overrides) -> AVDCConfig:
     settings = {
-        "device": "cpu", "text_encoder": "hashed", "resolution": (32, 32), "frame_stride": 4, "sampling_steps": 2,
+        "device": "cpu", "text_encoder": "hashed", "image_size": (32, 32), "frame_stride": 4, "sampler": "ddim",
+        "sampling_steps": 2,
         "unet": VideoUNetConfig.tiny(attention_norm="frame"),
         "input_features": {KEYS.image: PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE))},
     }
@@ -133,7 +134,7 @@ def test_features_are_checked_and_the_action_is_declared() -> None:
     with pytest.raises(ValueError, match="avdc needs a camera"):
         AVDCPolicy(tiny_config(input_features={STATE_KEY: PolicyFeature(FeatureType.STATE, (4,))}))
     with pytest.raises(ValueError, match="divisible"):
-        tiny_config(resolution=(30, 32))
+        tiny_config(image_size=(30, 32))
 
 
 def test_any_lerobot_dataset_needs_no_flag_beyond_the_camera(caplog) -> None:
@@ -259,3 +260,17 @@ def test_controller_takes_the_reference_or_the_oracle_tuned_thresholds(tuned: bo
     policy.select_action(observation(batch_size=1))
     thresholds = policy._envs[0].controller.thresholds
     assert thresholds.push_backoff_3d == tuned and thresholds.max_replans == 3
+
+
+def test_one_sampler_rule_for_both_policies_ddpm_runs_every_step_fewer_steps_need_ddim():
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import SubgoalConfig, VideoGlueSubgoalConfig
+
+    assert AVDCConfig().sampler == "ddpm" and AVDCConfig().sampling_steps == 100  # the paper's acting
+    with pytest.raises(ValueError, match="policy.sampler='ddpm' runs all 100 steps; for policy.sampling_steps=10 set "
+                                         "policy.sampler=ddim"):
+        AVDCConfig(sampling_steps=10)
+    assert AVDCConfig(sampler="ddim", sampling_steps=10).sampling_steps == 10
+    with pytest.raises(ValueError, match="subgoal.sampler='ddpm' runs all 100 steps"):
+        VideoGlueSubgoalConfig(subgoal=SubgoalConfig(sampler="ddpm", sampling_steps=50))
+    with pytest.raises(ValueError, match="must be in \\[1, diffusion.num_train_timesteps=100\\], got 0"):
+        AVDCConfig(sampler="ddim", sampling_steps=0)

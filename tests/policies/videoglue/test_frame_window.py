@@ -9,7 +9,8 @@ import pytest
 import torch
 from PIL import Image
 
-from lerobot_videoglue.policies.videoglue.frames import FrameWindow, fit
+from lerobot_videoglue.policies.resize import resize
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow
 
 OFFSETS = [0, 1, 4, 8]
 
@@ -94,16 +95,16 @@ def pil_resize(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
 
 
 @pytest.mark.parametrize("size", [(12, 20), (48, 30), (5, 7)])
-def test_fit_resizes_like_pils_antialiased_bilinear(size):
+def test_resize_resizes_like_pils_antialiased_bilinear(size):
     images = torch.rand(2, 3, 24, 40, generator=torch.Generator().manual_seed(0))
-    out = fit(images, size)
+    out = resize(images, size)
     assert out.shape == (2, 3, *size)
     torch.testing.assert_close(out, pil_resize(images, size), rtol=0, atol=1e-5)
 
 
-def test_fit_returns_frames_of_the_right_size_untouched():
+def test_resize_returns_frames_of_the_right_size_untouched():
     images = torch.rand(2, 3, 24, 40)
-    assert fit(images, [24, 40]) is images
+    assert resize(images, [24, 40]) is images
 
 
 def test_padding_and_episode_ends_stay_on_the_frames_device():

@@ -11,6 +11,8 @@ import pytest
 from videoglue_fixtures import REPO, tiny_config
 
 import lerobot_policy_videoglue  # noqa: F401
+from lerobot_videoglue.plugin import RENAMED_FIELDS_BY_TYPE as BY_TYPE
+from lerobot_videoglue.policies.renamed_fields import renamed_flags_message
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     RENAMED_FIELDS,
     ClassifierConfig,
@@ -20,7 +22,6 @@ from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     VideoGlueConfig,
     VideoGlueLowLevelConfig,
     VideoGlueSubgoalConfig,
-    renamed_flags_message,
 )
 from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueClassifierPolicy, VideoGluePolicy
 
@@ -78,16 +79,24 @@ def test_every_old_flat_spelling_maps_to_a_nested_field():
 
 
 def test_old_spellings_on_the_command_line_or_in_a_config_file_name_the_new_one(tmp_path: Path):
-    message = renamed_flags_message(["--policy.type=videoglue", "--policy.subgoal_lr=1e-4", "--steps=2"])
-    assert message == "VideoGlue's part fields are nested now: --policy.subgoal_lr -> --policy.subgoal.lr"
-    assert renamed_flags_message(["--policy.type=avdc", "--policy.action_dim=6"]) is None  # AVDC's own field
-    assert renamed_flags_message(["--policy.type=videoglue", "--policy.subgoal.lr=1e-4"]) is None
+    message = renamed_flags_message(["--policy.type=videoglue", "--policy.subgoal_lr=1e-4", "--steps=2"], BY_TYPE)
+    assert message == "renamed config fields: --policy.subgoal_lr -> --policy.subgoal.lr"
+    assert renamed_flags_message(["--policy.type=avdc", "--policy.action_dim=6"], BY_TYPE) is None  # AVDC's own
+    assert renamed_flags_message(["--policy.type=videoglue", "--policy.subgoal.lr=1e-4"], BY_TYPE) is None
+    assert renamed_flags_message(["--policy.type=avdc", "--policy.resolution=[32,32]"], BY_TYPE) == (
+        "renamed config fields: --policy.resolution -> --policy.image_size")
+    checkpoint = tmp_path / "ckpt"
+    checkpoint.mkdir()
+    (checkpoint / "config.json").write_text(json.dumps({"type": "avdc", "save_plans": None, "camera": "corner"}))
+    assert renamed_flags_message([f"--policy.path={checkpoint}"], BY_TYPE) == (
+        f"renamed config fields: --policy.save_plans -> --policy.save_decisions (in {checkpoint / 'config.json'}: "
+        "edit its keys)")
     old = tmp_path / "old.json"
     old.write_text(json.dumps({"policy": {"type": "videoglue_lowlevel", "desync_policy_aug": False}}))
     assert "--policy.desync_policy_aug -> --policy.lowlevel.desync_aug" in renamed_flags_message(
-        [f"--config_path={old}"])
-    for config in (REPO / "configs" / "policy").glob("videoglue*.json"):
-        assert renamed_flags_message([f"--config_path={config}"]) is None, config
+        [f"--config_path={old}"], BY_TYPE)
+    for config in (REPO / "configs" / "policy").glob("*.json"):
+        assert renamed_flags_message([f"--config_path={config}"], BY_TYPE) is None, config
 
 
 def test_lerobot_train_stops_on_an_old_spelling_with_the_new_one():
