@@ -56,7 +56,7 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) 
         if step % SUBGOAL_INTERVAL == 0:
             video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
             goal = to_images(video.views["rgb"])
-        batch = {policy.config.camera_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text]}
+        batch = {policy.config.image_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text]}
         with torch.no_grad():
             action = policy.select_action(batch)[0].cpu().numpy()
         obs, _, _, _, info = env.step(action)

@@ -58,12 +58,18 @@ def test_every_lerobot_policy_gets_lerobots_own_delta_timestamps():
             config.type)
 
 
-@pytest.mark.parametrize("camera_key", [None, OTHER])
-def test_videoglue_decodes_only_its_camera_at_its_offsets_and_the_action_chunk(camera_key):
-    config = VideoGlueConfig(device="cpu", goal_offset_stride=4, camera_key=camera_key)
+@pytest.mark.parametrize(("camera", "chosen"), [(None, OTHER), ("corner2", CAMERA)])  # None: the first RGB camera
+def test_videoglue_decodes_only_its_camera_at_its_offsets_and_the_action_chunk(camera, chosen):
+    config = VideoGlueConfig(device="cpu", goal_offset_stride=4, camera=camera)
     timestamps = factory.resolve_delta_timestamps(config, META)
-    chosen = camera_key or OTHER  # the first RGB camera in the dataset's order, as validate_features picks it
-    assert config.camera_key == chosen
+    assert config.image_key == chosen and config.camera == chosen.removeprefix("observation.images.")
     assert timestamps == {chosen: [k * 4 / 80 for k in range(7)], "action": [k / 80 for k in range(4)]}
     subgoal = factory.resolve_delta_timestamps(VideoGlueSubgoalConfig(device="cpu"), META)
     assert subgoal == {OTHER: [0.0, 20 / 80]}  # the generator reads no action
+
+
+def test_a_datasets_unnamed_camera_is_named_by_its_full_key():
+    features = {"observation.image": FEATURES[CAMERA], "action": FEATURES["action"]}
+    config = VideoGlueConfig(device="cpu", goal_offset_stride=4)
+    timestamps = factory.resolve_delta_timestamps(config, SimpleNamespace(features=features, fps=10))
+    assert config.camera == config.image_key == "observation.image" and "observation.image" in timestamps

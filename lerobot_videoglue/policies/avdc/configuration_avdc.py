@@ -260,6 +260,11 @@ class AVDCConfig(PreTrainedConfig):
             self.action_dim = ACTION_DIM
         self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (self.action_dim,))}
 
+    @property
+    def image_key(self) -> str:
+        """The batch key of `camera`'s image, `observation.images.<camera>`."""
+        return camera_keys(self.camera).image
+
     def acting_keys(self) -> list[str]:
         """The observation keys acting reads: the camera's image, and for the video and flow variants its depth,
         object mask and camera matrix and the state (hand position)."""

@@ -254,13 +254,13 @@ class AVDCPolicy(PreTrainedPolicy):
         if need:
             for i, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
                 actions[i] = self._take_plan(self._envs[i], plan, observations[i])
-        return torch.from_numpy(np.stack(actions)).to(batch[self._image_key].device)
+        return torch.from_numpy(np.stack(actions)).to(batch[self.config.image_key].device)
 
     def _select_action_inverse_dynamics(self, batch: dict[str, Any]) -> Tensor:
         """AVDC (ID): the head steers each env toward its imagined frame k, `frame_stride` steps per frame; envs
         without a video, or whose video is used up while replans remain, get one from one batched sampler call."""
         c = self.config
-        key = self._image_key
+        key = self.config.image_key
         if key not in batch:
             raise KeyError(f"the inverse-dynamics variant acts from {key}, which the observation lacks")
         check_view(c.camera_view, c.check_view, batch, c.camera)
@@ -294,10 +294,6 @@ class AVDCPolicy(PreTrainedPolicy):
     def _plan_budget(self) -> int:
         """Plans an env may ask for: the first and `max_replans` more (only the first without replanning)."""
         return 1 + (self.config.max_replans if self.config.replan else 0)
-
-    @property
-    def _image_key(self) -> str:
-        return camera_keys(self.config.camera).image
 
     def _observations(self, batch: dict[str, Any]) -> list[_Observation]:
         """Per-env observations from a LeRobot batch; a missing key raises a KeyError naming it."""

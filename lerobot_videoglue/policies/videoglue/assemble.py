@@ -49,7 +49,7 @@ def assemble(output_dir: Path, overrides: list[str], overwrite: bool = False) ->
         acting = PreTrainedConfig.from_pretrained(config.lowlevel.path)  # the low level's camera is the robot's
     except (OSError, ValueError) as exc:
         raise ValueError(f"lowlevel.path={config.lowlevel.path!r}: not a LeRobot checkpoint ({exc})") from exc
-    config.camera_key = acting.camera_key
+    config.camera = acting.camera
     config.input_features = dict(acting.input_features)
     config.output_features = dict(acting.output_features)
     policy = VideoGluePolicy(config)

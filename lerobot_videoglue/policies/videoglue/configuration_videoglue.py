@@ -42,7 +42,7 @@ from lerobot.utils.constants import ACTION
 from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
-from lerobot_videoglue.envs.keys import IMAGE_PREFIX, PER_PIXEL_PREFIXES
+from lerobot_videoglue.envs.keys import IMAGE_PREFIX, OBS_PREFIX, PER_PIXEL_PREFIXES, camera_keys, camera_of_image_key
 from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig
@@ -65,6 +65,11 @@ def paper_unet() -> VideoUNetConfig:
     """The subgoal U-Net at paper scale: AVDC's Meta-World U-Net (128 channels, 5 levels, 128x128 frames);
     `num_frames` and `cond_dim` are set from the mode and the text encoder."""
     return VideoUNetConfig.avdc_metaworld(num_frames=1)
+
+
+def camera_name(key: str) -> str:
+    """The `camera` field's value for an image key: the name of `observation.images.<name>`, else the key."""
+    return camera_of_image_key(key) if key.startswith(IMAGE_PREFIX) else key
 
 
 def rgb_cameras(features: dict[str, PolicyFeature]) -> list[str]:
@@ -246,8 +251,10 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     in fields named like the part (`subgoal`, `lowlevel`, `classifier`; `held_parts` lists them).
 
     mode: 'susie' (image subgoals, diffusion low level) or 'unipi' (video plans, inverse dynamics).
-    camera_key: the RGB camera the policy reads; None = the first RGB camera of the dataset (depth and masks are
-        never read). Every other input feature is dropped from `input_features`.
+    camera: the RGB camera the policy reads, by name as in AVDC and `--env.camera` (`corner2` reads
+        `observation.images.corner2`), or a dataset's unnamed camera by its full key (LeRobot's `observation.image`);
+        None = the first RGB camera of the dataset (depth and masks are never read). Every other input feature is
+        dropped from `input_features`.
     text_encoder: frozen sentence encoder for the instructions: 'minilm' (default, ships in a PyPI wheel, works
         offline), 'clip' (needs the Hub), 'hashed' (weight-free, for tests). Embeddings are cached per string and
         not saved with the weights.
@@ -268,7 +275,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     held_parts: ClassVar[tuple[Part, ...]] = ()
 
     mode: Mode = "susie"
-    camera_key: str | None = None
+    camera: str | None = None
     text_encoder: TextEncoderName = "minilm"
     goal_offset_stride: int = 1
     warmup_steps: int = 2000
@@ -337,11 +344,18 @@ class VideoGlueBaseConfig(PreTrainedConfig):
                                                     num_decay_steps=self.decay_steps, peak_lr=1.0, decay_lr=0.0)
 
     # ------------------------------------------------------------------ features
+    @property
+    def image_key(self) -> str:
+        """The batch key of `camera`: `observation.images.<camera>`, or `camera` itself when it is a full key."""
+        if self.camera is None:
+            raise ValueError(f"{self.type}: no camera chosen yet (validate_features picks the dataset's first)")
+        return self.camera if self.camera.startswith(OBS_PREFIX) else camera_keys(self.camera).image
+
     def validate_features(self) -> None:
         """Pick the camera (every other input is dropped), resolve image sizes and the action width, and reject
         inputs the trained parts cannot use, naming what is missing and what to change."""
         self._select_camera()
-        camera_size = tuple(self.input_features[self.camera_key].shape[1:])
+        camera_size = tuple(self.input_features[self.image_key].shape[1:])
         for part in self.held_parts:
             if self.part(part).image_size is None:
                 self.part(part).image_size = camera_size
@@ -350,7 +364,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
             h, w = self.subgoal.image_size
             if h % factor or w % factor:
                 raise ValueError(
-                    f"the subgoal generator works at {h}x{w} ({self.camera_key} is "
+                    f"the subgoal generator works at {h}x{w} ({self.image_key} is "
                     f"{camera_size[0]}x{camera_size[1]}), which its U-Net cannot downsample "
                     f"{len(self.subgoal.unet.channel_mult) - 1} times: H and W must be divisible by "
                     f"2 ** (len(subgoal.unet.channel_mult) - 1) = {factor}. Set --policy.subgoal.image_size to a "
@@ -362,15 +376,15 @@ class VideoGlueBaseConfig(PreTrainedConfig):
 
     def delta_timestamps(self, ds_meta: Any) -> dict[str, list[float]]:
         """Per-key delta timestamps for LeRobot's dataset (`policies.delta_timestamps`): the trained parts' frame
-        offsets for the one camera the policy reads (chosen here when `camera_key` is unset, as
+        offsets for the one camera the policy reads (chosen here when `camera` is unset, as
         `validate_features` would), the low level's action chunk; every other key (other cameras, depth, masks,
         state) at the current frame only."""
-        if self.camera_key is None:
+        if self.camera is None:
             cameras = rgb_cameras(dataset_to_policy_features(ds_meta.features))
-            self.camera_key = cameras[0] if cameras else None
+            self.camera = camera_name(cameras[0]) if cameras else None
         out = {}
-        if self.camera_key is not None:
-            out[self.camera_key] = [offset / ds_meta.fps for offset in self.observation_delta_indices]
+        if self.camera is not None:
+            out[self.image_key] = [offset / ds_meta.fps for offset in self.observation_delta_indices]
         if self.action_delta_indices is not None and ACTION in ds_meta.features:
             out[ACTION] = [offset / ds_meta.fps for offset in self.action_delta_indices]
         return out
@@ -378,19 +392,20 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     def _select_camera(self) -> None:
         features = self.input_features or {}
         cameras = rgb_cameras(features)
-        if self.camera_key is None:
+        if self.camera is None:
             if not cameras:
                 raise ValueError(
                     f"{self.type} needs an RGB camera ({IMAGE_PREFIX}<camera>, shape (3, H, W)); the inputs are "
                     f"{ {k: (ft.type.name, ft.shape) for k, ft in features.items()} }"
                 )
-            self.camera_key = cameras[0]
-        elif self.camera_key not in features:
-            raise ValueError(f"camera_key={self.camera_key!r} is not an input; the RGB cameras are {cameras}")
-        elif self.camera_key not in cameras:
-            raise ValueError(f"camera_key={self.camera_key!r} is not an RGB camera (3, H, W): "
-                             f"{features[self.camera_key]}")
-        self.input_features = {self.camera_key: features[self.camera_key]}
+            self.camera = camera_name(cameras[0])
+        elif self.image_key not in features:
+            raise ValueError(f"camera={self.camera!r} ({self.image_key}) is not an input; the RGB cameras are "
+                             f"{cameras}")
+        elif self.image_key not in cameras:
+            raise ValueError(f"camera={self.camera!r} ({self.image_key}) is not an RGB camera (3, H, W): "
+                             f"{features[self.image_key]}")
+        self.input_features = {self.image_key: features[self.image_key]}
 
     def _resolve_action(self) -> None:
         action = (self.output_features or {}).get(ACTION)
@@ -533,7 +548,7 @@ class VideoGlueConfig(VideoGlueBaseConfig):
                     f"{name}={getattr(self, name)!r}; set --policy.{name}={getattr(loaded, name)}"
                 )
         setattr(self, part, dataclasses.replace(loaded.part(part), path=path))
-        if self.camera_view is None and self.camera_key in (None, loaded.camera_key):
+        if self.camera_view is None and self.camera in (None, loaded.camera):
             self.camera_view = loaded.camera_view
         self.training_metrics.update({k: v for k, v in loaded.training_metrics.items() if k.startswith(f"{part}_")})
 
@@ -556,7 +571,8 @@ class VideoGlueConfig(VideoGlueBaseConfig):
         return self.num_candidates if self.filter_subgoals else 1
 
 
-# Flat field names of the VideoGlue configs before the parts became nested configs, and their new spelling.
+# Field names of the VideoGlue configs before the parts became nested configs (and the camera was named as in
+# AVDC), and their new spelling.
 _OLD_SPECIAL: dict[tuple[Part, str], str] = {
     ("subgoal", "video_frames"): "video_frames", ("lowlevel", "desync_aug"): "desync_policy_aug",
     ("classifier", "desync_aug"): "desync_classifier_aug", ("lowlevel", "temporal_ensembling"): "temporal_ensembling",
@@ -565,4 +581,4 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls)
-}
+} | {"camera_key": "camera"}  # AVDC's word for the same field

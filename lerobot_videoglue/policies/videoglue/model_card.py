@@ -40,7 +40,7 @@ def method_text(config: Any) -> str:
     if switches:
         lines.append("Augmentation (random resized crop + colour jitter): " + "; ".join(switches) + ".")
     lines.append(f"Text encoder: `{config.text_encoder}` (frozen, not part of the weights). Camera: "
-                 f"`{config.camera_key}`.")
+                 f"`{config.camera}`.")
     return "\n\n".join(lines)
 
 
@@ -79,7 +79,7 @@ def metrics_text(metrics: dict[str, float]) -> str:
 
 
 def eval_command(config: Any) -> str:
-    camera = str(config.camera_key).rsplit(".", 1)[-1]
+    camera = str(config.camera).rsplit(".", 1)[-1]
     return (f"lerobot-eval --policy.path={config.repo_id or '<this repo>'} --env.type=metaworld_rgbd "
             f"--env.camera={camera} --eval.n_episodes=25 --eval.batch_size=5")
 

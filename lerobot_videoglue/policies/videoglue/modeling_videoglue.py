@@ -28,7 +28,6 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
-from lerobot_videoglue.envs.keys import camera_of_image_key
 from lerobot_videoglue.policies.camera_view import check_view, training_view
 from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
 from lerobot_videoglue.policies.resize import resize
@@ -79,8 +78,7 @@ class VideoGluePolicyMixin:
         if dataset_meta is not None:
             c.validate_dataset([str(task) for task in dataset_meta.tasks.index])
         if c.camera_view is None:
-            c.camera_view = training_view(dataset_meta, camera_of_image_key(c.camera_key),
-                                          *c.input_features[c.camera_key].shape[1:])
+            c.camera_view = training_view(dataset_meta, c.camera, *c.input_features[c.image_key].shape[1:])
         self.text_encoder = shared_text_encoder(self.config.text_encoder)
 
     def parts(self) -> dict[Part, nn.Module]:
@@ -101,7 +99,7 @@ class VideoGluePolicyMixin:
         return self
 
     def camera(self, batch: dict[str, Any]) -> Tensor:
-        key = self.config.camera_key
+        key = self.config.image_key
         if key not in batch:
             images = [k for k in batch if k.startswith("observation.") and not k.endswith("_is_pad")]
             raise KeyError(
@@ -113,7 +111,7 @@ class VideoGluePolicyMixin:
     def acting_camera(self, batch: dict[str, Any]) -> Tensor:
         """The camera frames (B, 3, H, W) of an env batch, once its view is checked against the training view
         (`policies.camera_view`)."""
-        check_view(self.config.camera_view, self.config.check_view, batch, camera_of_image_key(self.config.camera_key))
+        check_view(self.config.camera_view, self.config.check_view, batch, self.config.camera)
         return self.camera(batch)
 
     @staticmethod
@@ -134,7 +132,7 @@ class VideoGluePolicyMixin:
         if not c.trained_parts:
             raise RuntimeError(f"every part is frozen (frozen_parts={list(self.frozen())}): nothing to train; "
                                "set --policy.frozen_parts='[]' or --policy.freeze_loaded_parts=false")
-        key = c.camera_key
+        key = c.image_key
         window = FrameWindow(self.camera(batch), batch.get(f"{key}_is_pad"), c.observation_delta_indices, key)
         losses, logs = [], {}
         texts = None

@@ -67,7 +67,7 @@ def train_one_step(policy, batch_size: int = 4) -> None:
     """One optimiser step on a random batch shaped like lerobot-train's, so the weights differ from an init."""
     c = policy.config
     t = len(c.observation_delta_indices)
-    batch = {c.camera_key: torch.rand(batch_size, t, 3, 32, 32), "task": ["push the red square right", "lift"] * 2,
+    batch = {c.image_key: torch.rand(batch_size, t, 3, 32, 32), "task": ["push the red square right", "lift"] * 2,
              "episode_index": torch.arange(batch_size), "action": torch.rand(batch_size, 4, 4) * 2 - 1}
     optimizer = torch.optim.Adam(policy.get_optim_params(), lr=1e-2)
     loss, _ = policy.forward(batch)

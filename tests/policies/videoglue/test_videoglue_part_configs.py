@@ -72,10 +72,11 @@ def test_a_bad_part_path_names_the_path_and_what_it_holds(tmp_path: Path):
 def test_every_old_flat_spelling_maps_to_a_nested_field():
     assert RENAMED_FIELDS["subgoal_lr"] == "subgoal.lr" and RENAMED_FIELDS["desync_policy_aug"] == "lowlevel.desync_aug"
     assert RENAMED_FIELDS["desync_classifier_aug"] == "classifier.desync_aug"
-    assert RENAMED_FIELDS["video_frames"] == "subgoal.video_frames" and len(RENAMED_FIELDS) == 35
+    assert RENAMED_FIELDS["video_frames"] == "subgoal.video_frames" and len(RENAMED_FIELDS) == 36
+    assert RENAMED_FIELDS["camera_key"] == "camera"  # AVDC's word
     for new in RENAMED_FIELDS.values():
-        part, name = new.split(".")
-        assert hasattr(VideoGlueConfig(device="cpu").part(part), name)
+        *part, name = new.split(".")
+        assert hasattr(VideoGlueConfig(device="cpu").part(part[0]) if part else VideoGlueConfig(device="cpu"), name)
 
 
 def test_old_spellings_on_the_command_line_or_in_a_config_file_name_the_new_one(tmp_path: Path):
