@@ -89,7 +89,7 @@ def merge_shards(out: OutputOptions, count: int) -> None:
     if staging.exists():
         shutil.rmtree(staging)
     aggregate_datasets([shard.repo_id for shard in written], out.repo_id, roots=[shard.root for shard in written],
-                       aggr_root=staging)
+                       aggr_root=staging, concatenate_videos=False, concatenate_data=False)  # as each shard has it
     write_json_atomic(staging / SOURCES_FILE, {"episodes": [s for shard in written for s in read_sources(shard.root)]})
     reports = [_report(shard.root) for shard in written]
     write_json_atomic(staging / SKIPPED_FILE, {kind: [entry for report in reports for entry in report[kind]]

@@ -7,7 +7,6 @@ logs it and lists it in `meta/videoglue_skipped.json` of the dataset. Inputs fil
 too but never fail a run. It returns a `ConversionSummary` whose `line()` is the closing summary.
 """
 
-import copy
 import logging
 import time
 from collections.abc import Sequence
@@ -74,7 +73,7 @@ def write_dataset(
                               f"{listed}{more}")
     for problem in problems:
         _handle(problem, summary, out.on_error)
-    with StagedDataset(out.root, out.repo_id, fps, copy.deepcopy(features), overwrite=out.overwrite,
+    with StagedDataset(out.root, out.repo_id, fps, features, overwrite=out.overwrite,
                        resume=out.resume, video=out.video, robot_type=robot_type) as staged:
         _check_same_dataset(staged, features, fps)
         todo = [source for source in sources if not staged.has(source.source_id)]
@@ -130,8 +129,9 @@ def _handle(skipped: Skipped, summary: ConversionSummary, on_error: OnError) -> 
 
 def _check_same_dataset(staged: StagedDataset, features: dict[str, dict[str, Any]], fps: int) -> None:
     """A resumed or appended dataset must have the features and fps this run would write."""
-    assert staged.dataset is not None
-    meta = staged.dataset.meta
+    meta = staged.meta
+    if meta is None:  # nothing written yet
+        return
     have = {key: (ft["dtype"], tuple(ft["shape"])) for key, ft in meta.features.items() if key not in _AUTOMATIC}
     want = {key: (ft["dtype"], tuple(ft["shape"])) for key, ft in features.items()}
     if have != want or meta.fps != fps:

@@ -249,8 +249,8 @@ def test_nan_values_are_an_error_naming_the_file_and_frames(tmp_path):
 
 
 def test_unknown_layouts_and_empty_inputs_are_errors_before_anything_is_written(tmp_path, caplog):
-    with pytest.raises(ConversionError, match="unknown layout 'rlds'"):
-        convert_episodes("rlds", tmp_path, out(tmp_path / "out"))
+    with pytest.raises(ConversionError, match="unknown layout 'droid'"):
+        convert_episodes("droid", tmp_path, out(tmp_path / "out"))
     assert cli.main(["--layout", "bridge", "--input", str(tmp_path), "--root", str(tmp_path / "out")]) == 1
     assert "no Bridge trajectories" in caplog.text and not (tmp_path / "out").exists()
 
