@@ -33,6 +33,7 @@ condition); the text is MiniLM instead of MUSE; actions are min-max normalised t
 """
 
 import dataclasses
+import logging
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, get_args
 
@@ -50,6 +51,8 @@ from lerobot_videoglue.models.text import TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
 from lerobot_videoglue.policies.normalization import identity_normalization
+
+log = logging.getLogger(__name__)
 
 Mode = Literal["susie", "unipi"]
 MODES: tuple[Mode, ...] = get_args(Mode)
@@ -399,6 +402,8 @@ class VideoGlueBaseConfig(PreTrainedConfig):
                     f"{ {k: (ft.type.name, ft.shape) for k, ft in features.items()} }"
                 )
             self.camera = camera_name(cameras[0])
+            log.info("%s: RGB cameras %s; reading %s (set --policy.camera to choose)", self.type, cameras,
+                     self.image_key)
         elif self.image_key not in features:
             raise ValueError(f"camera={self.camera!r} ({self.image_key}) is not an input; the RGB cameras are "
                              f"{cameras}")

@@ -1,5 +1,5 @@
 """`avdc` through LeRobot's own scripts: lerobot-train on an actionless dataset (with the Hub push mocked), the
-Flow variant, then lerobot-eval of the checkpoint on metaworld_rgbd."""
+Flow variant, a resumed run against an uninterrupted one, then lerobot-eval of the checkpoint on metaworld_rgbd."""
 
 import json
 import sys
@@ -8,7 +8,9 @@ from types import SimpleNamespace
 
 import huggingface_hub
 import pytest
+import torch
 from huggingface_hub.repocard import RepoCard
+from safetensors.torch import load_file
 
 REPO = Path(__file__).resolve().parents[3]
 TINY = REPO / "configs" / "policy" / "avdc_tiny.json"
@@ -120,3 +122,30 @@ def test_id_variant_trains_its_head_on_the_episodes_actions(monkeypatch, action_
             f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
             f"--output_dir={tmp_path / 'refused'}", *FAST, *small_head,
         ])
+
+
+def test_two_steps_and_a_resume_to_four_equal_four_steps(monkeypatch, actionless_dataset, tmp_path):
+    """`--resume=true` gives the step, the EMA's counters and Adam's per-parameter steps of an uninterrupted run
+    (AVDC has no scheduler); the weights keep training from the saved ones."""
+
+    common = [f"--config_path={TINY}", "--dataset.repo_id=local/clips", f"--dataset.root={actionless_dataset}",
+              *[flag for flag in FAST if not flag.startswith("--steps")], "--policy.push_to_hub=false", "--seed=3"]
+    run_script(monkeypatch, "lerobot_train", [*common, f"--output_dir={tmp_path / 'straight'}", "--steps=4"])
+    run_script(monkeypatch, "lerobot_train", [*common, f"--output_dir={tmp_path / 'resumed'}", "--steps=2"])
+    config = tmp_path / "resumed" / "checkpoints" / "last" / "pretrained_model" / "train_config.json"
+    run_script(monkeypatch, "lerobot_train", [f"--config_path={config}", "--resume=true", "--steps=4"])
+
+    def state(run: str) -> tuple[int, dict, dict]:
+        last = tmp_path / run / "checkpoints" / "last"
+        step = json.loads((last / "training_state" / "training_step.json").read_text())["step"]
+        return (step, load_file(last / "pretrained_model" / "model.safetensors"),
+                load_file(last / "training_state" / "optimizer_state.safetensors"))
+
+    (s_step, s_weights, s_adam), (r_step, r_weights, r_adam) = state("straight"), state("resumed")
+    assert s_step == r_step == 4 and s_weights.keys() == r_weights.keys() and s_adam.keys() == r_adam.keys()
+    counters = [k for k in r_weights if k.endswith((".step", ".num_updates"))]
+    assert counters and all(int(s_weights[k]) == int(r_weights[k]) for k in counters)
+    adam_steps = [k for k in r_adam if k.endswith("/step")]
+    assert adam_steps and all(float(r_adam[k]) == float(s_adam[k]) == 4 for k in adam_steps)
+    halfway = load_file(tmp_path / "resumed" / "checkpoints" / "000002" / "pretrained_model" / "model.safetensors")
+    assert any(halfway[k].is_floating_point() and not torch.equal(halfway[k], r_weights[k]) for k in halfway)
