@@ -1,15 +1,15 @@
-"""The shared generative and vision core (pure PyTorch, no LeRobot): video U-Net, diffusion, text, ResNet.
+"""The shared generative and vision core (pure PyTorch, no LeRobot): video U-Net, diffusion, text, Perceiver, ResNet.
 
 Importing this package does not import `transformers`; the text encoders load it when constructed.
 """
 
 from lerobot_videoglue.models.diffusion import EMA, DiffusionConfig, GaussianDiffusion
+from lerobot_videoglue.models.perceiver import PerceiverResampler
 from lerobot_videoglue.models.resnet import ResNet, ResNetConfig
 from lerobot_videoglue.models.text import (
     CLIPTextEncoder,
     HashedWordTextEncoder,
     MiniLMTextEncoder,
-    PerceiverResampler,
     TextEmbedding,
     TextEncoder,
     make_text_encoder,

@@ -35,7 +35,7 @@ from einops import rearrange, repeat
 from torch import Tensor, nn
 from torch.utils.checkpoint import checkpoint
 
-from lerobot_videoglue.models.text import PerceiverLayout, PerceiverResampler
+from lerobot_videoglue.models.perceiver import PerceiverLayout, PerceiverResampler
 
 TextPooling = Literal["perceiver", "vector", "none"]
 AttentionNorm = Literal["joint", "frame"]

@@ -6,12 +6,12 @@ import pytest
 import torch
 from torch import nn
 
+from lerobot_videoglue.models.perceiver import PerceiverResampler
 from lerobot_videoglue.models.text import (
     CLIPTextEncoder,
     HashedWordTextEncoder,
     LazyTextEncoder,
     MiniLMTextEncoder,
-    PerceiverResampler,
     make_text_encoder,
 )
 

@@ -8,7 +8,8 @@ import torch
 from model_weights import randomize_weights
 from torch import nn
 
-from lerobot_videoglue.models.text import PerceiverAttention, PerceiverResampler, masked_mean
+from lerobot_videoglue.models.perceiver import PerceiverAttention, PerceiverResampler
+from lerobot_videoglue.models.text import masked_mean
 
 
 def test_masked_mean_is_the_mean_of_the_kept_tokens_and_zero_for_none():
