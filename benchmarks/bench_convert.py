@@ -293,6 +293,8 @@ def main() -> None:
         write_result(args.quality_out, {"rows": rows, "frames_per_task": args.quality_steps}, load)
         return
 
+    load = os.getloadavg()
+
     def n(count: int) -> int:
         return max(2, round(count * args.scale))
 
@@ -360,10 +362,7 @@ def main() -> None:
             f"{name:<36} {result['observation_offsets']!s:>16} {result['action_offsets']!s:>8} "
             f"{result['samples_per_s']:>10}"
         )
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(
-        json.dumps({"rows": rows, "dataloader": loaders, "cpu_count": os.cpu_count(), "scale": args.scale}, indent=1)
-    )
+    write_result(args.out, {"rows": rows, "dataloader": loaders, "scale": args.scale}, load)
 
 
 if __name__ == "__main__":
