@@ -148,7 +148,7 @@ def dataloader_speed(root: Path, observation: list[int], action: list[int] | Non
     import torch
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+    from lerobot_videoglue.keys import VIDEO_BACKEND
 
     meta = LeRobotDataset("local/bench", root=root, video_backend=VIDEO_BACKEND).meta
     delta = {k: [o / meta.fps for o in observation] for k in meta.features if k.startswith("observation.")}

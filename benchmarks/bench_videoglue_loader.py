@@ -46,7 +46,7 @@ def main() -> None:
 
     from dataset_tools.metaworld_demos import generate_demos
     from dataset_tools.options import OutputOptions
-    from lerobot_videoglue.envs.keys import camera_keys
+    from lerobot_videoglue.keys import camera_keys
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=4, help="demos per task (2 tasks)")

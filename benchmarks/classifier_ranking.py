@@ -45,7 +45,7 @@ from benchmarks.videoglue_runs import (
 )
 from lerobot_videoglue.augment import hsv_to_rgb, rgb_to_hsv
 from lerobot_videoglue.camera import project
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 
 DISTRACTORS = ("other_task", "reversed", "far", "colour_shift", "blur", "cutout", "second_gripper")
 HORIZON = (16, 24)  # k of the true subgoal: the classifier's positive range (classifier_goal_range)

@@ -47,7 +47,7 @@ VARIANTS = ("desync", "sync")  # --policy.lowlevel.desync_aug true / false
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
     """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
     from benchmarks.metaworld_oracle import expert_video
-    from lerobot_videoglue.policies.videoglue.modeling_videoglue import SUBGOAL_KEY
+    from lerobot_videoglue.keys import SUBGOAL_KEY
 
     obs, _ = env.reset(seed=seed)
     policy.reset()

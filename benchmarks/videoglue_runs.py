@@ -24,8 +24,8 @@ import numpy as np
 import torch
 
 from benchmarks.common import run, write_result
-from lerobot_videoglue.envs.keys import camera_keys
 from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
+from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PART_TYPES, VideoGlueBaseConfig
 
 REPO = Path(__file__).resolve().parents[1]

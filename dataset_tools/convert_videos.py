@@ -21,7 +21,7 @@ from dataset_tools.options import OnError, OutputOptions
 from dataset_tools.sharding import select_shard
 from dataset_tools.summary import ConversionSummary, empty_shard
 from dataset_tools.video_io import probe_video
-from lerobot_videoglue.envs.keys import MAIN_CAMERA, camera_features, camera_keys
+from lerobot_videoglue.keys import MAIN_CAMERA, camera_features, camera_keys
 
 
 def convert_videos(

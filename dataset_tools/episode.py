@@ -20,7 +20,7 @@ import numpy as np
 
 from dataset_tools.errors import Filtered, SourceError
 from dataset_tools.frames import ResizeMode, fit_stack
-from lerobot_videoglue.envs.keys import DEPTH_PREFIX, IMAGE_PREFIX, camera_features, camera_stream_of_key
+from lerobot_videoglue.keys import DEPTH_PREFIX, IMAGE_PREFIX, camera_features, camera_stream_of_key
 
 
 @dataclass

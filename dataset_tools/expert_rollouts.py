@@ -15,9 +15,9 @@ from typing import Any, Self
 
 import numpy as np
 
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+from lerobot_videoglue.keys import STATE_KEY, camera_keys, env_key
 
 Frame = dict[str, Any]
 Rollout = tuple[int, list[Frame], bool]  # seed, frames, solved

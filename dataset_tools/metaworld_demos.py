@@ -20,8 +20,8 @@ from dataset_tools.errors import ConversionError
 from dataset_tools.options import OutputOptions
 from dataset_tools.sharding import select_shard
 from dataset_tools.summary import RunSummary, empty_shard_note
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_features
 from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, META_WORLD_FPS, parse_cameras, parse_tasks
+from lerobot_videoglue.keys import STATE_KEY, camera_features
 
 DEFAULT_SIZE = 128  # pixels: AVDC's Meta-World resolution
 STEPS_AFTER_SUCCESS = 10  # frames recorded after the expert first solves the task

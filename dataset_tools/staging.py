@@ -26,7 +26,7 @@ from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import VideoEncoding
-from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+from lerobot_videoglue.keys import VIDEO_BACKEND
 
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
 EPISODES_DIR, WRITING_DIR, BASE_DIR, MERGED_DIR, SIDE_DIR = "episodes", ".writing", "base", "merged", "side"

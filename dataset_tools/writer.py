@@ -22,7 +22,7 @@ from dataset_tools.loading import Reader, Skipped, Source, iter_loaded
 from dataset_tools.options import OnError, OutputOptions
 from dataset_tools.staging import StagedDataset
 from dataset_tools.summary import SKIPPED_FILE, ConversionSummary
-from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+from lerobot_videoglue.keys import VIDEO_BACKEND
 
 _AUTOMATIC = ("timestamp", "frame_index", "episode_index", "index", "task_index")
 # Smallest (height, width) pixels LeRobot's encoders take. Measured: SVT-AV1 (colour) kills the whole process with a

@@ -36,8 +36,8 @@ from dataset_tools.layouts.files import (
 from dataset_tools.loading import Skipped, Source
 from dataset_tools.safe_pickle import load_pickle
 from dataset_tools.sharding import natural_key
-from lerobot_videoglue.envs.keys import MAIN_CAMERA, camera_keys
 from lerobot_videoglue.envs.metaworld_tasks import META_WORLD_FPS
+from lerobot_videoglue.keys import MAIN_CAMERA, camera_keys
 
 EXPECTED = "<task>/<camera>/<episode>/<frame>.png (AVDC's Meta-World data, e.g. door-open/corner/000/00.png)"
 FRAME_PATTERN = r"(\d+)\.png"

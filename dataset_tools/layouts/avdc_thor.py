@@ -16,7 +16,7 @@ from dataset_tools.layouts.avdc import FRAME_PATTERN
 from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.layouts.files import first_file, numbered_files, read_rgb_sequence, subfolders
 from dataset_tools.loading import Skipped, Source
-from lerobot_videoglue.envs.keys import MAIN_CAMERA, camera_keys
+from lerobot_videoglue.keys import MAIN_CAMERA, camera_keys
 
 THOR_FPS = 1
 EXPECTED = "<target>/<episode>/frames/<frame>.png (AVDC's iTHOR data, e.g. Bread/000/frames/00.png)"

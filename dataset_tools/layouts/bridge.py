@@ -34,7 +34,7 @@ from dataset_tools.layouts.files import as_matrix, first_file, numbered_files, r
 from dataset_tools.loading import Skipped, Source
 from dataset_tools.safe_pickle import load_pickle
 from dataset_tools.sharding import natural_key
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 
 BRIDGE_FPS = 5
 LATENCY_FIXED_ON = datetime(2021, 7, 23)

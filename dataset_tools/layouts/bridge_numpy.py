@@ -28,7 +28,7 @@ from dataset_tools.layouts.files import as_matrix, first_file
 from dataset_tools.loading import Source
 from dataset_tools.safe_pickle import load_npy, npy_header
 from dataset_tools.sharding import natural_key
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 
 EXPECTED = "<task>/<train|val>/out.npy (BridgeData's numpy format, e.g. put_banana_in_pot_or_pan/val/out.npy)"
 SPLITS = ("train", "val")

@@ -24,7 +24,7 @@ from dataset_tools.errors import ConversionError, SourceError, reading
 from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.loading import Skipped, Source
 from dataset_tools.safe_pickle import load_npy
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 
 CALVIN_FPS = 30
 CAMERAS = ("static", "gripper")

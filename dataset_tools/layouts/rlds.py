@@ -30,7 +30,7 @@ from dataset_tools.layouts.base import LayoutOptions, Listing
 from dataset_tools.loading import Skipped, Source
 from dataset_tools.sharding import natural_key
 from dataset_tools.tfrecord import parse_example, read_record, record_offsets
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 
 EXPECTED = "<name>/<version>/ with features.json and <name>-<split>.tfrecord-<i>-of-<n> shards (TFDS / RLDS)"
 FPS: dict[str, int] = {"bridge_dataset": 5, "bridge": 5, "fractal20220817_data": 3}  # control rates (Hz)

@@ -9,7 +9,6 @@ from lerobot.envs.configs import EnvConfig
 from lerobot.processor import PolicyProcessorPipeline
 from lerobot.utils.constants import ACTION, OBS_STATE
 
-from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
     DEFAULT_CAMERA,
     MAX_PATH_LENGTH,
@@ -17,6 +16,7 @@ from lerobot_videoglue.envs.metaworld_tasks import (
     parse_cameras,
     parse_tasks,
 )
+from lerobot_videoglue.keys import camera_keys, env_key
 
 GYM_ID = "lerobot_videoglue/MetaWorldRGBD-v0"
 # Registered here, the module forkserver workers import to unpickle `make_metaworld_rgbd`.

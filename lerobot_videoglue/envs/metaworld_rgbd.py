@@ -23,7 +23,6 @@ import numpy as np
 from gymnasium import spaces
 
 from lerobot_videoglue.camera import projection_matrix
-from lerobot_videoglue.envs.keys import camera_keys, env_key
 from lerobot_videoglue.envs.metaworld_tasks import (
     DEFAULT_CAMERA,
     MASK_GEOMS,
@@ -36,6 +35,7 @@ from lerobot_videoglue.envs.metaworld_tasks import (
     task_descriptions,
     use_default_mujoco_gl,
 )
+from lerobot_videoglue.keys import camera_keys, env_key
 
 use_default_mujoco_gl()
 

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 from lerobot.configs import PipelineFeatureType, PolicyFeature
 from lerobot.processor import ObservationProcessorStep, ProcessorStepRegistry
 
-from lerobot_videoglue.envs.keys import PER_PIXEL_PREFIXES
+from lerobot_videoglue.keys import PER_PIXEL_PREFIXES
 
 
 @dataclass

@@ -19,7 +19,7 @@ import numpy as np
 import pyarrow.parquet as pq
 
 from lerobot_videoglue.camera import resize_camera_matrix
-from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.keys import camera_keys
 
 VIEW_TOLERANCE = 1e-3  # largest difference of two normalised views (a fraction of the image width or height)
 LEROBOT_METAWORLD_NOTE = (

@@ -7,7 +7,7 @@ import numpy as np
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from dataset_tools.staging import read_sources
-from lerobot_videoglue.envs.keys import VIDEO_BACKEND
+from lerobot_videoglue.keys import VIDEO_BACKEND
 
 
 @dataclass

@@ -12,9 +12,9 @@ from dataset_tools.errors import ConversionError
 from dataset_tools.expert_rollouts import record_episode
 from dataset_tools.metaworld_demos import generate_demos, main
 from dataset_tools.options import OutputOptions
-from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
+from lerobot_videoglue.keys import VIDEO_BACKEND
 
 TASK, CAMERAS, SIZE, OFFSETS = "button-press-v3", ["corner2", "corner3"], 64, [0, 4, 8]
 

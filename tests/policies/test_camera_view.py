@@ -13,8 +13,8 @@ from lerobot.policies.factory import get_policy_class, make_policy_config
 
 import lerobot_policy_videoglue  # noqa: F401  (registers the types)
 from lerobot_videoglue.camera import projection_matrix
-from lerobot_videoglue.envs.keys import camera_keys
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.policies.camera_view import VIEW_TOLERANCE, check_view, normalized_view, training_view
 
 CAMERA = "corner2"

@@ -10,7 +10,7 @@ from lerobot.policies.act.configuration_act import ACTConfig
 
 import lerobot_policy_videoglue  # noqa: F401  (installs the hook)
 from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
-from lerobot_videoglue.envs.keys import camera_keys
+from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
 from lerobot_videoglue.policies import env_features
 from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig

@@ -18,8 +18,8 @@ from lerobot.optim.optimizers import AdamConfig
 from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
-from lerobot_videoglue.envs.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
 from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
+from lerobot_videoglue.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange

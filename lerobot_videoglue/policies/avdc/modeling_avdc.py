@@ -26,8 +26,8 @@ from lerobot_videoglue.correspondence.controller import AVDCController, Controll
 from lerobot_videoglue.correspondence.flow import FlowEstimator, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
-from lerobot_videoglue.envs.keys import camera_keys
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, task_descriptions
+from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.models.diffusion import EMA
 from lerobot_videoglue.models.text import LazyTextEncoder
 from lerobot_videoglue.models.video_generator import VideoGenerator, from_diffusion_space, to_diffusion_space

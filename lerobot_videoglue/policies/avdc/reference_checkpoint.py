@@ -26,8 +26,8 @@ from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.utils.constants import ACTION
 from torch import Tensor
 
-from lerobot_videoglue.envs.keys import camera_keys
 from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
+from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.models.text import CLIP_DIM
 from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig
 from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig

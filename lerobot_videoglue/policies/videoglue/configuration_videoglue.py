@@ -43,7 +43,7 @@ from lerobot.utils.constants import ACTION
 from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
-from lerobot_videoglue.envs.keys import IMAGE_PREFIX, OBS_PREFIX, PER_PIXEL_PREFIXES, camera_keys, camera_of_image_key
+from lerobot_videoglue.keys import IMAGE_PREFIX, OBS_PREFIX, PER_PIXEL_PREFIXES, camera_keys, camera_of_image_key
 from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig

@@ -28,6 +28,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_videoglue.keys import SUBGOAL_KEY
 from lerobot_videoglue.policies.camera_view import check_view, training_view
 from lerobot_videoglue.policies.checkpoint_path import checkpoint_path_problem
 from lerobot_videoglue.policies.resize import resize
@@ -49,7 +50,6 @@ from lerobot_videoglue.viz import ranked_candidates_grid, save_image
 
 logger = logging.getLogger(__name__)
 
-SUBGOAL_KEY = "observation.subgoal"
 METRIC_WEIGHT = 0.05  # running-mean weight of the latest training step in config.training_metrics
 
 

@@ -12,7 +12,7 @@ from lerobot.datasets import factory
 from lerobot.policies.act.configuration_act import ACTConfig
 
 from lerobot_videoglue.camera import projection_matrix
-from lerobot_videoglue.envs.keys import STATE_KEY, camera_keys
+from lerobot_videoglue.keys import STATE_KEY, camera_keys
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
 from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig, stride_for_episodes
 from lerobot_videoglue.policies.avdc.modeling_avdc import AVDCPolicy

@@ -7,6 +7,7 @@ import torch
 from videoglue_fixtures import CAMERA, SIZE, camera_batch, tiny_config
 
 import lerobot_policy_videoglue  # noqa: F401
+from lerobot_videoglue.keys import SUBGOAL_KEY
 from lerobot_videoglue.models.progress_classifier import build_classifier_batch
 from lerobot_videoglue.policies.videoglue import parts
 from lerobot_videoglue.policies.videoglue.acting import ChunkEnsembler, ChunkQueue, select_candidates
@@ -17,7 +18,7 @@ from lerobot_videoglue.policies.videoglue.configuration_videoglue import (
     VideoGlueSubgoalConfig,
 )
 from lerobot_videoglue.policies.videoglue.frames import FrameWindow
-from lerobot_videoglue.policies.videoglue.modeling_videoglue import SUBGOAL_KEY, VideoGluePolicy
+from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
 
 
 @pytest.fixture(scope="module")

@@ -1,5 +1,5 @@
-"""The per-camera observation key scheme, shared by the env, its LeRobot feature maps, the demo generator, the
-converters and the policies (so that a dataset and the env agree without a rename map).
+"""The observation key scheme, shared by the env, its LeRobot feature maps, the demo generator, the converters and the
+policies (so that a dataset and the env agree without a rename map).
 
 For a camera `<cam>` a policy sees:
     observation.images.<cam>         (B, 3, H, W) RGB in [0, 1]
@@ -24,6 +24,7 @@ DEPTH_PREFIX = "observation.depth."
 MASK_PREFIX = "observation.object_mask."
 CAMERA_MATRIX_PREFIX = "observation.camera_matrix."
 STATE_KEY = "observation.state"
+SUBGOAL_KEY = "observation.subgoal"  # a goal image given to VideoGlue's low level (oracle-subgoal runs), (B, 3, H, W)
 PER_PIXEL_PREFIXES = (DEPTH_PREFIX, MASK_PREFIX)
 MAIN_CAMERA = "main"
 VIDEO_BACKEND = "pyav"
