@@ -34,8 +34,8 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.videoglue_runs import BIN, CAMERA, DEMO_SEED, REPO
-from lerobot_videoglue.envs.keys import VIDEO_BACKEND
 from lerobot_videoglue.envs.metaworld_tasks import MUJOCO_GL_DEFAULT
+from lerobot_videoglue.keys import VIDEO_BACKEND
 
 # Two of the suite's tasks (benchmarks/results/suite/suite.json): ones no blind policy solves, unlike the
 # button-press and door-open of earlier demos (a constant action pressed the button).
@@ -132,7 +132,7 @@ def contact_sheet(root: Path, frames_per_episode: int = 6) -> Any:
     import numpy as np
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from lerobot_videoglue.envs.keys import camera_keys
+    from lerobot_videoglue.keys import camera_keys
     from lerobot_videoglue.viz import image_grid
 
     ds = LeRobotDataset("local/videoglue-demo", root=root, video_backend=VIDEO_BACKEND)
