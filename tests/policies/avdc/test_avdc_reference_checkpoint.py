@@ -8,8 +8,8 @@ import pytest
 import torch
 from avdc_reference_unet import Arch, reference_forward, reference_state_dict
 
-from dataset_tools.import_avdc import main
 from lerobot_videoglue.models.video_unet import VideoUNet, count_parameters
+from lerobot_videoglue.policies.avdc.import_checkpoint import main
 from lerobot_videoglue.policies.avdc.modeling_avdc import AVDCPolicy
 from lerobot_videoglue.policies.avdc.reference_checkpoint import (
     convert_state_dict,
