@@ -215,13 +215,9 @@ def metaworld_frames(size: int, tasks: tuple[str, ...], steps: int) -> list[np.n
 
 def decoded_frames(root: Path, key: str) -> np.ndarray:
     """Every frame of a dataset's videos of `key`, in file order, (N, H, W, 3) uint8 (PyAV, as LeRobot reads)."""
-    import av
+    from dataset_tools.video_io import read_frames
 
-    frames = []
-    for path in sorted((root / "videos" / key).rglob("*.mp4")):
-        with av.open(str(path)) as container:
-            frames += [frame.to_ndarray(format="rgb24") for frame in container.decode(video=0)]
-    return np.stack(frames)
+    return np.concatenate([read_frames(path) for path in sorted((root / "videos" / key).rglob("*.mp4"))])
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:

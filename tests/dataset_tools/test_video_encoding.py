@@ -4,7 +4,6 @@ default does not, the flags reach the dataset's metadata, and settings a codec c
 import argparse
 import json
 
-import av
 import numpy as np
 import pytest
 
@@ -12,6 +11,7 @@ from dataset_tools.cli import add_output_arguments, output_options
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import VideoEncoding
 from dataset_tools.staging import StagedDataset, rgb_encoder_config
+from dataset_tools.video_io import read_frames
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
@@ -39,11 +39,7 @@ def write(root, frames: np.ndarray, video: VideoEncoding | None) -> np.ndarray:
     features = {KEY: {"dtype": "video", "shape": (64, 64, 3), "names": ["height", "width", "channels"]}}
     with StagedDataset(root, "local/encoding", 80, features, video=video) as staged:
         staged.add_episode("e0", ({KEY: frame, "task": "push"} for frame in frames))
-    decoded = []
-    for path in sorted((root / "videos" / KEY).rglob("*.mp4")):
-        with av.open(str(path)) as container:
-            decoded += [frame.to_ndarray(format="rgb24") for frame in container.decode(video=0)]
-    return np.stack(decoded)
+    return np.concatenate([read_frames(path) for path in sorted((root / "videos" / KEY).rglob("*.mp4"))])
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:
