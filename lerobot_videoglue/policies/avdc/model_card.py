@@ -5,6 +5,8 @@ from typing import Any
 
 from torch import nn
 
+from lerobot_videoglue.policies.model_card import data_text, eval_command
+
 VARIANT_NAMES = {
     "video": "AVDC: imagined video, then optical flow between its frames",
     "flow": "AVDC (Flow): the flow fields are generated directly",
@@ -26,7 +28,7 @@ give the object's rigid motion, and a grasp/push controller follows its 3-D path
 {measured}
 Evaluate:
 ```bash
-lerobot-eval --policy.path=<this repo> --env.type=metaworld_rgbd --env.image_size={height} --env.camera={camera}
+{evaluate}
 ```
 """
 
@@ -34,10 +36,7 @@ lerobot-eval --policy.path=<this repo> --env.type=metaworld_rgbd --env.image_siz
 def model_card_section(policy: nn.Module, dataset_repo_id: str, cfg: Any, dataset_meta: Any) -> str:
     """Markdown describing the method, the data, the configuration and the measured training loss."""
     c = policy.config
-    data = f"`{dataset_repo_id}`"
-    if dataset_meta is not None:
-        data += (f" ({dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames at "
-                 f"{dataset_meta.fps} fps)")
+    data = data_text(dataset_meta, dataset_repo_id).rstrip(".")
     measured = []
     if cfg is not None:
         measured.append(f"- Training: {cfg.steps} steps, batch size {cfg.batch_size}.")
@@ -54,5 +53,5 @@ def model_card_section(policy: nn.Module, dataset_repo_id: str, cfg: Any, datase
         objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,
         flow=c.flow_backend, fit=c.fit_solver,
         replanning=f"replanning up to {c.max_replans} times" if c.replan else "no replanning",
-        measured="\n".join(measured) + ("\n" if measured else ""), camera=c.camera,
+        measured="\n".join(measured) + ("\n" if measured else ""), evaluate=eval_command(c),
     )

@@ -5,6 +5,8 @@ from typing import Any
 
 from torch import nn
 
+from lerobot_videoglue.policies.model_card import data_text, eval_command
+
 PAPER = "[GHIL-Glue / Video Glue](https://arxiv.org/abs/2410.20018) (Hatch et al., 2024)"
 PART_ROLES = {
     "subgoal": "subgoal generator",
@@ -58,15 +60,6 @@ def parts_table(policy: nn.Module, config: Any) -> str:
     return "\n".join(rows)
 
 
-def data_text(dataset_meta: Any) -> str:
-    if dataset_meta is None:
-        return "Not recorded."
-    tasks = [str(t) for t in dataset_meta.tasks.index]
-    shown = ", ".join(f"\"{t}\"" for t in tasks[:10]) + (" ..." if len(tasks) > 10 else "")
-    return (f"`{dataset_meta.repo_id}`: {dataset_meta.total_episodes} episodes, {dataset_meta.total_frames} frames "
-            f"at {dataset_meta.fps} fps, {len(tasks)} instructions ({shown}).")
-
-
 def metrics_text(metrics: dict[str, float]) -> str:
     if not metrics:
         return "No training step was recorded."
@@ -76,12 +69,6 @@ def metrics_text(metrics: dict[str, float]) -> str:
     rows += [f"| {name} | {value:.0f} |" if name.endswith("_steps") else f"| {name} | {value:.4f} |"
              for name, value in sorted(metrics.items())]
     return "\n".join(rows)
-
-
-def eval_command(config: Any) -> str:
-    camera = str(config.camera).rsplit(".", 1)[-1]
-    return (f"lerobot-eval --policy.path={config.repo_id or '<this repo>'} --env.type=metaworld_rgbd "
-            f"--env.camera={camera} --eval.n_episodes=25 --eval.batch_size=5")
 
 
 def videoglue_card_section(policy: nn.Module, config: Any, dataset_meta: Any) -> str:
