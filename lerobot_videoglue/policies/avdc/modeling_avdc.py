@@ -22,7 +22,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import OBS_STATE
 from torch import Tensor, nn
 
-from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
+from lerobot_videoglue.correspondence.controller_bank import ControllerBank
 from lerobot_videoglue.correspondence.flow import FlowEstimator, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
@@ -97,13 +97,11 @@ def inverse_dynamics_head(config: AVDCConfig) -> nn.Module:
 
 
 @dataclass
-class _EnvState:
-    """What one env of the batch carries between steps: its controller and how many plans it asked for; for the
-    ID variant its imagined video (T-1, 3, h, w), the frame it steers toward and the steps spent on it."""
+class _VideoState:
+    """What one env carries between steps in the ID variant: its imagined video (T-1, 3, h, w), how many it asked
+    for, the frame it steers toward and the steps spent on it."""
 
-    controller: AVDCController | None = None
     plans: int = 0
-    failed_plans: int = 0
     video: Tensor | None = None
     frame: int = 0
     steps_on_frame: int = 0
@@ -138,7 +136,8 @@ class AVDCPolicy(PreTrainedPolicy):
         self.model = AVDCModel(config)
         self._flow: FlowEstimator | None = None
         self.plan_log = PlanLog(Path(config.save_decisions) if config.save_decisions else None)
-        self._envs: list[_EnvState] = []
+        self.controllers = ControllerBank(self._plan_budget, config.action_dim, tuned=config.tuned_controller)
+        self._videos: list[_VideoState] = []
         self._recent_losses: deque[float] = deque(maxlen=100)  # for the model card
 
     # ---- training ---------------------------------------------------------------------------------------
@@ -216,17 +215,18 @@ class AVDCPolicy(PreTrainedPolicy):
 
     def reset(self) -> None:
         """Forget every env's plan and controller (LeRobot calls this before each batch of rollouts)."""
-        self._envs = []
+        self.controllers.reset()
+        self._videos = []
 
     def predict_action_chunk(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
         """The action `select_action` would take now, as a chunk of length 1: (B, 1, action_dim). Every env's plan,
         controller and plan count are left as they were (as LeRobot's policies leave their action queues alone
         here): a plan it had to make is logged and then dropped, so the next `select_action` plans again."""
-        saved = copy.deepcopy(self._envs)
+        saved = copy.deepcopy((self.controllers.envs, self._videos))
         try:
             return self.select_action(batch)[:, None]
         finally:
-            self._envs = saved
+            self.controllers.envs, self._videos = saved
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Any], **kwargs: Any) -> Tensor:
@@ -235,25 +235,11 @@ class AVDCPolicy(PreTrainedPolicy):
         if self.config.variant == "inverse_dynamics":
             return self._select_action_inverse_dynamics(batch)
         observations = self._observations(batch)
-        if len(self._envs) != len(observations):
-            self._envs = [_EnvState() for _ in observations]
-        actions: list[np.ndarray | None] = [None] * len(observations)
-        need: list[int] = []
-        for i, (env, obs) in enumerate(zip(self._envs, observations, strict=True)):
-            if env.controller is None:
-                if env.plans < self._plan_budget:
-                    need.append(i)
-                else:  # every plan failed (the object was never found): hold still
-                    actions[i] = np.zeros(self.config.action_dim, np.float32)
-                continue
-            out = env.controller.step(obs.hand)
-            if out.replan_due:
-                need.append(i)
-            else:
-                actions[i] = out.action
+        actions, need = self.controllers.step([obs.hand for obs in observations])
         if need:
-            for i, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
-                actions[i] = self._take_plan(self._envs[i], plan, observations[i])
+            for row, plan in zip(need, self._plan([observations[i] for i in need], need), strict=True):
+                actions[row] = self.controllers.take_plan(row, plan, observations[row].hand,
+                                                          self._mode(observations[row].task))
         return torch.from_numpy(np.stack(actions)).to(batch[self.config.image_key].device)
 
     def _select_action_inverse_dynamics(self, batch: dict[str, Any]) -> Tensor:
@@ -266,25 +252,25 @@ class AVDCPolicy(PreTrainedPolicy):
         check_view(c.camera_view, c.check_view, batch, c.camera)
         current = to_resolution(center_crop(batch[key], c.center_crop), None, c.image_size)
         tasks = list(batch.get("task") or [""] * current.shape[0])
-        if len(self._envs) != current.shape[0]:
-            self._envs = [_EnvState() for _ in range(current.shape[0])]
+        if len(self._videos) != current.shape[0]:
+            self._videos = [_VideoState() for _ in range(current.shape[0])]
         frames = c.num_frames - 1
-        need = [i for i, env in enumerate(self._envs)
+        need = [i for i, env in enumerate(self._videos)
                 if (env.video is None or env.frame >= frames) and env.plans < self._plan_budget]
         if need:
             start = time.perf_counter()
             videos = self.model.imagine(current[need], [tasks[i] for i in need])
             sample_s = (time.perf_counter() - start) / len(need)
             for i, video in zip(need, videos, strict=True):
-                env = self._envs[i]
+                env = self._videos[i]
                 env.video = rearrange(video, "c t h w -> t c h w")
                 env.frame = env.steps_on_frame = 0
                 env.plans += 1
                 self.plan_log.add({"row": i, "task": tasks[i], "sample_s": round(sample_s, 4),
                                    "plan_total_s": round(sample_s, 4)})
-        goals = torch.stack([env.video[min(env.frame, frames - 1)] for env in self._envs])
+        goals = torch.stack([env.video[min(env.frame, frames - 1)] for env in self._videos])
         actions = self.model.inverse_dynamics.predict(current, goals)
-        for env in self._envs:
+        for env in self._videos:
             env.steps_on_frame += 1
             if env.steps_on_frame >= c.frame_stride:
                 env.frame, env.steps_on_frame = env.frame + 1, 0
@@ -360,19 +346,3 @@ class AVDCPolicy(PreTrainedPolicy):
         if names.get(task) not in AVDC_MODES:
             raise ValueError(f"`policy.grasp_mode='table'` knows the AVDC Meta-World tasks only, not {task!r}")
         return AVDC_MODES[names[task]]
-
-    def _take_plan(self, env: _EnvState, plan: ObjectPlan | None, obs: _Observation) -> np.ndarray:
-        """Give an env its new plan and return this step's action; an env that never got a plan holds still."""
-        c = self.config
-        env.plans += 1
-        if plan is None:
-            env.failed_plans += 1
-        if env.controller is None:
-            if plan is None:
-                return np.zeros(c.action_dim, np.float32)
-            budget = {"max_replans": self._plan_budget - env.plans}
-            thresholds = ControllerThresholds.tuned(**budget) if c.tuned_controller else ControllerThresholds(**budget)
-            env.controller = AVDCController(thresholds, mode=self._mode(obs.task))
-            env.controller.set_plan(plan)
-            return env.controller.step(obs.hand).action
-        return env.controller.replan(plan, obs.hand).action

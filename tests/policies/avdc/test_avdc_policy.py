@@ -166,7 +166,7 @@ def test_predict_action_chunk_leaves_the_controllers_where_they_were() -> None:
     policy.select_action(observation())  # plans, then steps each controller once
 
     def progress() -> list[tuple[int, str]]:  # each env's plan count and its controller's every field
-        return [(env.plans, repr(vars(env.controller))) for env in policy._envs]
+        return [(env.plans, repr(vars(env.controller))) for env in policy.controllers.envs]
 
     before = progress()
     chunk = policy.predict_action_chunk(observation())
@@ -241,7 +241,7 @@ def test_id_variant_steers_to_each_imagined_frame_for_a_stride_then_replans() ->
     predict = policy.model.inverse_dynamics.predict
 
     def recording(obs, goal):
-        goals.append(policy._envs[0].frame)
+        goals.append(policy._videos[0].frame)
         return predict(obs, goal)
 
     policy.model.inverse_dynamics.predict = recording
@@ -258,7 +258,7 @@ def test_id_variant_steers_to_each_imagined_frame_for_a_stride_then_replans() ->
 def test_controller_takes_the_reference_or_the_oracle_tuned_thresholds(tuned: bool) -> None:
     policy = AVDCPolicy(tiny_config(tuned_controller=tuned, max_replans=3))
     policy.select_action(observation(batch_size=1))
-    thresholds = policy._envs[0].controller.thresholds
+    thresholds = policy.controllers.envs[0].controller.thresholds
     assert thresholds.push_backoff_3d == tuned and thresholds.max_replans == 3
 
 
