@@ -31,8 +31,9 @@ class VideoEncoding:
     The default, H.264 with full-resolution colour (4:4:4) at CRF 10, keeps small frames faithful: on 64 x 64
     Meta-World frames LeRobot's own default (AV1, 4:2:0, CRF 30) loses detail to colour subsampling, and more bits
     at 4:2:0 do not win it back (`benchmarks/bench_convert.py --part quality` measures PSNR, bytes and speed of each
-    setting; RESULTS.md and docs/datasets.md hold the numbers). Browsers (the Hub's dataset viewer) seldom play 4:4:4
-    video: `--vcodec libsvtav1 --pix-fmt yuv420p --crf 30` writes LeRobot's default instead.
+    setting into `benchmarks/results/bench_convert_quality.json`; docs/datasets.md quotes it). Browsers (the Hub's
+    dataset viewer) seldom play 4:4:4 video: `--vcodec libsvtav1 --pix-fmt yuv420p --crf 30` writes LeRobot's
+    default instead.
 
     Attributes:
         vcodec: one of `VCODECS`.

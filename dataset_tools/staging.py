@@ -280,9 +280,6 @@ class StagedDataset:
             dataset.finalize()
             raise
         dataset.finalize()
-        images = folder / "images"  # LeRobot's frame staging area, empty once the episode is encoded
-        if images.is_dir() and not any(p.is_file() for p in images.rglob("*")):
-            shutil.rmtree(images)
         write_json_atomic(folder / SOURCES_FILE, {"episodes": [source_id]})
         _fsync_tree(folder)
         return count

@@ -36,19 +36,18 @@ def renamed_flags_message(argv: Sequence[str], renamed_by_type: Mapping[str, Map
     (from `--policy.type`, the `--config_path` JSON or the `--policy.path` checkpoint's config.json): the message
     naming every renamed field it uses, as flags or JSON keys (None if none)."""
     flags = dict(arg.removeprefix("--").split("=", 1) for arg in argv if arg.startswith("--") and "=" in arg)
-    names = [key.removeprefix("policy.") for key in flags if key.startswith("policy.")]
+    sources: list[tuple[str, list[str]]] = [("", [key.removeprefix("policy.") for key in flags
+                                                  if key.startswith("policy.")])]
     policy_type = flags.get("policy.type", "")
-    where = ""
     for flag, relative, nested in (("config_path", "", True), ("policy.path", "config.json", False)):
         path = Path(flags.get(flag, "")) / relative
         if flag in flags and path.is_file():
             policy = _json_policy(path, nested)
             policy_type = policy_type or str(policy.get("type", ""))
-            old = [key for key in policy if key not in names]
-            names += old
-            where = where or (f" (in {path}: edit its keys)" if old else "")
+            sources.append((f" (in {path}: edit its keys)", list(policy)))
     for prefix, renamed in renamed_by_type.items():
         if policy_type.startswith(prefix):
-            message = renamed_fields_message(names, renamed)
-            return None if message is None else message + (where if any(n in renamed for n in names) else "")
+            message = renamed_fields_message(dict.fromkeys(n for _, names in sources for n in names), renamed)
+            files = "".join(where for where, names in sources if where and any(n in renamed for n in names))
+            return None if message is None else message + files
     return None

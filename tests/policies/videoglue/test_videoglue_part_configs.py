@@ -96,6 +96,9 @@ def test_old_spellings_on_the_command_line_or_in_a_config_file_name_the_new_one(
     old.write_text(json.dumps({"policy": {"type": "videoglue_lowlevel", "desync_policy_aug": False}}))
     assert "--policy.desync_policy_aug -> --policy.lowlevel.desync_aug" in renamed_flags_message(
         [f"--config_path={old}"], BY_TYPE)
+    tiny = REPO / "configs" / "policy" / "avdc_tiny.json"  # no old key in it: the flag alone is named
+    assert renamed_flags_message([f"--config_path={tiny}", "--policy.resolution=[8,8]"], BY_TYPE) == (
+        "renamed config fields: --policy.resolution -> --policy.image_size")
     for config in (REPO / "configs" / "policy").glob("*.json"):
         assert renamed_flags_message([f"--config_path={config}"], BY_TYPE) is None, config
 
