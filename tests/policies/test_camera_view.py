@@ -40,6 +40,11 @@ def test_one_camera_at_two_resolutions_has_one_view_and_projects_a_point_to_the_
     assert abs((u / w + 0.5) * 128 - 0.5 - full[0] / full[2]) < 1e-9  # the 1 x 1 image's u, as a 128-px pixel
 
 
+def test_a_projection_known_up_to_scale_is_the_same_view():
+    np.testing.assert_allclose(normalized_view(2.5 * overhead(64), 64, 64), normalized_view(overhead(64), 64, 64),
+                               atol=1e-12)
+
+
 def test_a_camera_moved_by_a_centimetre_or_turned_is_another_view():
     base = normalized_view(overhead(64), 64, 64)
     moved = normalized_view(projection_matrix(np.array([0.01, 0.0, 1.2]), np.eye(3), 45.0, 64, 64), 64, 64)
