@@ -38,7 +38,8 @@ class VideoEncoding:
     Attributes:
         vcodec: one of `VCODECS`.
         pix_fmt: pixel format, e.g. "yuv444p" or "yuv420p" (the codec must support it).
-        crf: constant rate factor, lower is better and larger (h264/hevc 0-51, AV1 0-63).
+        crf: constant rate factor, lower is better and larger (h264/hevc 0-51, AV1 0-63); h264 at 0 with 4:4:4 is
+            lossless (frames come back within 2 levels of the source, from the RGB <-> YUV rounding).
     """
 
     vcodec: str = "h264"

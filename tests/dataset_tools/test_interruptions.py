@@ -19,7 +19,10 @@ from dataset_tools import staging
 from dataset_tools.errors import ConversionError
 from dataset_tools.staging import EPISODES_DIR, StagedDataset, staging_path
 
-ARGS = ["--tasks", "reach-v3", "--episodes", "4", "--size", "32", "--steps-after-success", "0"]
+# Lossless video (h264 4:4:4 at CRF 0: frames come back within 2 levels of the render): through a lossy codec a
+# one-level difference in one rendered pixel can move decoded pixels by 20 or more, so only a lossless comparison
+# tells a resumed dataset from a wrong one without depending on the renderer being bit-exact across processes.
+ARGS = ["--tasks", "reach-v3", "--episodes", "4", "--size", "32", "--steps-after-success", "0", "--crf", "0"]
 
 
 def _demos(root: Path, *extra: str) -> subprocess.Popen:
