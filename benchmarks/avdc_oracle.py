@@ -37,11 +37,11 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.common import write_result
-from benchmarks.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
+from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MAX_PATH_LENGTH, MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse_cameras, parse_tasks
 

@@ -54,7 +54,7 @@ def make_policy(settings: dict[str, Any], device: str) -> Any:
 
 def oracle_scene(size: int) -> dict[str, Any]:
     """A reset of button-press-v3 at `size` pixels and the expert's future as AVDC's 8 frames."""
-    from benchmarks.metaworld_oracle import avdc_frame_steps, expert_video
+    from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
     from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
     from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
 

@@ -30,8 +30,8 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.common import print_table, write_result
-from benchmarks.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.correspondence.flow import make_flow_estimator
+from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_tasks
 

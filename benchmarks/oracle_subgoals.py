@@ -7,9 +7,10 @@ level's quality from the generator's.
    (`--policy.lowlevel.desync_aug=true|false`), same data, steps and seed.
 3. Held-out env seeds 0..N-1 per task: every SUBGOAL_INTERVAL = 20 steps (VideoGlue's decision interval in
    'susie') the subgoal is the true frame HORIZON = 20 steps ahead, rendered by Meta-World's scripted expert
-   rolled forward from the same simulator state and put back (`benchmarks.metaworld_oracle.expert_video`; the expert's
-   last frame when it finishes sooner). The low level gets it as `observation.subgoal` and acts (chunks,
-   temporal ensembling, EMA weights) until the task is solved or `--max-steps` pass.
+   rolled forward from the same simulator state and put back
+   (`lerobot_videoglue.envs.metaworld_oracle.expert_video`; the expert's last frame when it finishes sooner). The
+   low level gets it as `observation.subgoal` and acts (chunks, temporal ensembling, EMA weights) until the task is
+   solved or `--max-steps` pass.
 
     PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
         [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
@@ -46,7 +47,7 @@ VARIANTS = ("desync", "sync")  # --policy.lowlevel.desync_aug true / false
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
     """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
-    from benchmarks.metaworld_oracle import expert_video
+    from lerobot_videoglue.envs.metaworld_oracle import expert_video
     from lerobot_videoglue.keys import SUBGOAL_KEY
 
     obs, _ = env.reset(seed=seed)

@@ -39,5 +39,5 @@ Public API (stable; the AVDC policy builds on it):
 Resolution: the video may be smaller than the depth/mask image (a 64x64 or 128x128 generated video, the env's
 image at its own size); `plan_object_motion` moves between the two with `camera.resize_camera_matrix` and
 `camera.resize_pixels`. Per-task Meta-World facts (mask geoms, the grasp/push table) live in
-`envs.metaworld_tasks`; the benchmarks' oracle rollouts in `benchmarks.metaworld_oracle`; pictures in `viz`.
+`envs.metaworld_tasks`; the benchmarks' oracle rollouts in `lerobot_videoglue.envs.metaworld_oracle`; pictures in `viz`.
 """

@@ -4,8 +4,8 @@ as it was; AVDC's tasks mask the part to grasp or push, chosen by name."""
 import numpy as np
 import pytest
 
-from benchmarks.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_experts import expert_action
+from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv, select_geoms
 
 
