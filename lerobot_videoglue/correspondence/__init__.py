@@ -1,4 +1,4 @@
-"""AVDC's action-from-video pipeline as plain NumPy / OpenCV (torch only for the optional RAFT flow); no LeRobot.
+"""AVDC's action-from-video pipeline as plain NumPy / OpenCV (torch only for the RAFT and learned flow); no LeRobot.
 
 Video (T, h, w, 3) uint8 + the first frame's depth (H, W) metres, object mask (H, W) bool and camera matrix (3, 4)
 -> flow -> tracked object points -> one rigid motion per frame pair -> 3-D subgoals -> Meta-World actions.
@@ -9,8 +9,15 @@ Public API (stable; the AVDC policy builds on it):
         FlowEstimator                 protocol: estimator(frames (T, H, W, 3) uint8) -> flows (T-1, H, W, 2)
                                       float32, pixels (du, dv) from frame k to k+1; has a `name`.
         make_flow_estimator(name="dis", **options)   "dis" (preset="medium", upsample=1.0, patch_size, ...),
-                                      "farneback", "raft" (weights=PATH required; nothing is downloaded).
-        FLOW_BACKENDS, DEFAULT_FLOW_BACKEND, resize_flow(flow, (h, w)), rigid_flow(...) (true flow of rigid parts).
+                                      "farneback", "raft" (weights=PATH required; nothing is downloaded),
+                                      "learned" (RAFT-small, weights=PATH or the shipped LEARNED_FLOW_WEIGHTS).
+        FLOW_BACKENDS, DEFAULT_FLOW_BACKEND, resize_flow(flow, (h, w)), rigid_flow(...) (true flow of rigid parts),
+        rigid_flow_and_depth(...), visible_after_motion(flow, moved_depth, next_depth) (occlusion mask).
+    flow_pairs.py
+        generate_pairs(folder, tasks, seeds, image_size, cameras, perturb) -> one .npz of ScenePairs per task
+        (frames, exact flows, visibility, object masks of perturbed expert scenes); load_scene_pairs(path).
+    train_flow.py
+        `videoglue-train-flow`: RAFT-small from scratch on those pairs (RAFT's recipe), resumable; HELD_OUT_TASKS.
     rigid.py
         fit_object_motion(points_world (N, 3) m, pixels_next (N, 2) px, camera_matrix (3, 4), *, options=None,
                           rng=0, **option_overrides) -> RigidFit(rotation (3, 3), translation (3,) m,
@@ -39,5 +46,6 @@ Public API (stable; the AVDC policy builds on it):
 Resolution: the video may be smaller than the depth/mask image (a 64x64 or 128x128 generated video, the env's
 image at its own size); `plan_object_motion` moves between the two with `camera.resize_camera_matrix` and
 `camera.resize_pixels`. Per-task Meta-World facts (mask geoms, the grasp/push table) live in
-`envs.metaworld_tasks`; the benchmarks' oracle rollouts in `lerobot_videoglue.envs.metaworld_oracle`; pictures in `viz`.
+`envs.metaworld_tasks`; the oracle rollouts (and their true flow) in `lerobot_videoglue.envs.metaworld_oracle`;
+pictures in `viz`.
 """

@@ -7,26 +7,33 @@ Backends (`make_flow_estimator(name, **options)`):
     "dis"        OpenCV's DIS (default), a preset plus optional overrides of its parameters.
     "farneback"  OpenCV's Farneback.
     "raft"       torchvision's RAFT (small or large); needs a weights file, since nothing is downloaded here.
+    "learned"    RAFT-small trained from scratch on Meta-World renders with exact flow (`videoglue-train-flow`);
+                 loads the shipped `LEARNED_FLOW_WEIGHTS` unless given `weights`.
 Every backend takes `upsample`: the AVDC trick of computing flow on frames resized by that factor (the reference
 resized its 128x128 / 320x240 frames to 640x480 for GMFlow), then resizing the flow back and scaling it.
-`rigid_flow` computes the true flow of a scene of rigid bodies from depth and their motions (diagnostics, tests).
+`rigid_flow` computes the true flow of a scene of rigid bodies from depth and their motions (diagnostics, tests,
+the learned backend's training data), `visible_after_motion` which of its pixels the next frame still shows.
 """
 
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import pairwise
 from pathlib import Path
-from typing import Any, Literal, Protocol, get_args, runtime_checkable
+from typing import TYPE_CHECKING, Any, Literal, Protocol, get_args, runtime_checkable
 
 import cv2
 import numpy as np
 
 from lerobot_videoglue.camera import backproject, project
 
-FlowBackend = Literal["dis", "farneback", "raft"]
+if TYPE_CHECKING:
+    import torch
+
+FlowBackend = Literal["dis", "farneback", "raft", "learned"]
 FLOW_BACKENDS: tuple[str, ...] = get_args(FlowBackend)
 DEFAULT_FLOW_BACKEND: FlowBackend = "dis"
 RAFT_MIN_SIDE = 128
+LEARNED_FLOW_WEIGHTS = Path(__file__).parent / "weights" / "raft_small_metaworld.pt"
 DISPreset = Literal["ultrafast", "fast", "medium"]
 _DIS_PRESETS = {
     "ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST,
@@ -177,7 +184,7 @@ def raft_flow(
             size = (round(w * scale), round(h * scale))
             a, b = (cv2.resize(x, size, interpolation=cv2.INTER_LINEAR) for x in (a, b))
         big_h, big_w = a.shape[:2]
-        x = torch.from_numpy(np.stack([a, b])).permute(0, 3, 1, 2).float().to(device) / 127.5 - 1.0
+        x = raft_input(torch.from_numpy(np.stack([a, b])).to(device))
         x = torch.nn.functional.pad(x, (0, -big_w % 8, 0, -big_h % 8), mode="replicate")
         with torch.inference_mode():
             flow = net(x[:1], x[1:], num_flow_updates=num_flow_updates)[-1][0]
@@ -186,11 +193,36 @@ def raft_flow(
     return _PairwiseFlow(f"raft-{model}", pair, upsample)
 
 
-_FACTORIES: dict[str, Callable[..., FlowEstimator]] = {"dis": dis_flow, "farneback": farneback_flow, "raft": raft_flow}
+def raft_input(frames: "torch.Tensor") -> "torch.Tensor":
+    """(N, H, W, 3) uint8 RGB -> (N, 3, H, W) float32 in [-1, 1], what RAFT takes (inference and training)."""
+    return frames.permute(0, 3, 1, 2).float() / 127.5 - 1.0
+
+
+def learned_flow(
+    weights: str | Path | None = None, upsample: float = 1.0, num_flow_updates: int = 12, device: str = "cpu"
+) -> FlowEstimator:
+    """RAFT-small with the weights `videoglue-train-flow` wrote (default: the shipped `LEARNED_FLOW_WEIGHTS`).
+
+    Raises:
+        FileNotFoundError: no weights file (neither given nor shipped), with how to train one.
+    """
+    path = Path(weights) if weights is not None else LEARNED_FLOW_WEIGHTS
+    if not path.is_file():
+        raise FileNotFoundError(f"learned flow weights not found at {path}: train them with `videoglue-train-flow "
+                                "--out DIR` and pass weights=DIR/flow_weights.pt")
+    estimator = raft_flow(path, "small", upsample, num_flow_updates, device)
+    estimator.name = "learned"
+    return estimator
+
+
+_FACTORIES: dict[str, Callable[..., FlowEstimator]] = {
+    "dis": dis_flow, "farneback": farneback_flow, "raft": raft_flow, "learned": learned_flow,
+}
 
 
 def make_flow_estimator(name: str = DEFAULT_FLOW_BACKEND, **options: object) -> FlowEstimator:
-    """The flow backend `name` ('dis', 'farneback' or 'raft') built with its keyword options (see each factory).
+    """The flow backend `name` ('dis', 'farneback', 'raft' or 'learned') built with its keyword options (see each
+    factory).
 
     Raises:
         ValueError: unknown backend (lists the valid names) or option.
@@ -215,16 +247,50 @@ def rigid_flow(
         rotations, translations: (K, 3, 3) and (K, 3): part k moves world points X to R_k X + t_k.
     Returns:
         (H, W, 2) float32 flow in pixels, zero on static pixels. Occlusions are not modelled: a pixel's flow is
-        where its surface point goes, visible or not.
+        where its surface point goes, visible or not (`rigid_flow_and_depth` gives what `visible_after_motion`
+        needs to tell).
     """
+    return rigid_flow_and_depth(depth, camera_matrix, labels, rotations, translations)[0]
+
+
+def rigid_flow_and_depth(
+    depth: np.ndarray, camera_matrix: np.ndarray, labels: np.ndarray, rotations: np.ndarray, translations: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """`rigid_flow`, and the planar depth (H, W) float32 metres of every pixel's surface point after its motion
+    (a static pixel keeps its depth)."""
     h, w = depth.shape
     flow = np.zeros((h, w, 2), np.float32)
+    moved_depth = depth.astype(np.float32, copy=True)
     v, u = np.nonzero(labels >= 0)
     if len(u) == 0:
-        return flow
+        return flow, moved_depth
     pixels = np.stack([u, v], 1).astype(np.float64)
     points = backproject(camera_matrix, pixels, depth[v, u])
     k = labels[v, u]
     moved = np.einsum("nij,nj->ni", rotations[k], points) + translations[k]
-    flow[v, u] = project(camera_matrix, moved)[0] - pixels
-    return flow
+    landed, landed_depth = project(camera_matrix, moved)
+    flow[v, u] = landed - pixels
+    moved_depth[v, u] = landed_depth
+    return flow, moved_depth
+
+
+def visible_after_motion(
+    flow: np.ndarray, moved_depth: np.ndarray, next_depth: np.ndarray, tolerance_m: float = 0.01,
+    relative: float = 0.02,
+) -> np.ndarray:
+    """(H, W) bool: the pixels whose surface point is seen in the next frame where the flow puts it.
+
+    A pixel counts when its flow lands inside the frame (nearest pixel) and the next frame's depth there matches
+    the point's moved depth within `tolerance_m + relative * depth`; otherwise the point left the frame or is
+    hidden behind something (the arm passing in front of the object), and a flow loss or error must skip it.
+
+    Args:
+        flow: (H, W, 2) pixels; moved_depth: (H, W) metres, both from `rigid_flow_and_depth`.
+        next_depth: (H, W) planar depth of the next frame, metres.
+    """
+    h, w = moved_depth.shape
+    v, u = np.mgrid[0:h, 0:w]
+    lu, lv = np.rint(u + flow[..., 0]).astype(np.int64), np.rint(v + flow[..., 1]).astype(np.int64)
+    inside = (lu >= 0) & (lu < w) & (lv >= 0) & (lv < h)
+    seen = next_depth[np.clip(lv, 0, h - 1), np.clip(lu, 0, w - 1)]
+    return inside & (np.abs(seen - moved_depth) <= tolerance_m + relative * np.abs(moved_depth))

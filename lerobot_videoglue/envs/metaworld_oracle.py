@@ -16,7 +16,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
-from lerobot_videoglue.correspondence.flow import rigid_flow
+from lerobot_videoglue.correspondence.flow import rigid_flow_and_depth, visible_after_motion
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MAX_PATH_LENGTH, MetaWorldRGBDEnv
 
@@ -66,9 +66,14 @@ class ExpertVideo:
         Every rendered body moves rigidly (arm, fingers, the object); static geoms have zero flow. Needs a video
         made with views "depth" and "segmentation" and `poses=True`.
         """
+        return self.true_flows_and_visibility()[0]
+
+    def true_flows_and_visibility(self) -> tuple[np.ndarray, np.ndarray]:
+        """`true_flows`, and (K-1, H, W) bool: which pixels the next kept frame still shows where their flow lands
+        (`visible_after_motion`: inside the frame, not hidden by another surface)."""
         if self.body_poses is None or self.geom_bodies is None or not {"depth", "segmentation"} <= set(self.views):
             raise ValueError("true_flows needs views 'depth' and 'segmentation' and poses=True")
-        flows = []
+        flows, visible = [], []
         for k in range(len(self.steps) - 1):
             r0, p0 = self.body_poses[k, :, :, :3], self.body_poses[k, :, :, 3]
             r1, p1 = self.body_poses[k + 1, :, :, :3], self.body_poses[k + 1, :, :, 3]
@@ -76,8 +81,11 @@ class ExpertVideo:
             translations = p1 - np.einsum("bij,bj->bi", rotations, p0)
             seg = self.views["segmentation"][k]
             labels = np.where(seg >= 0, self.geom_bodies[np.maximum(seg, 0)], -1)
-            flows.append(rigid_flow(self.views["depth"][k], self.camera_matrix, labels, rotations, translations))
-        return np.stack(flows)
+            flow, moved_depth = rigid_flow_and_depth(self.views["depth"][k], self.camera_matrix, labels, rotations,
+                                                     translations)
+            flows.append(flow)
+            visible.append(visible_after_motion(flow, moved_depth, self.views["depth"][k + 1]))
+        return np.stack(flows), np.stack(visible)
 
 
 def expert_video(

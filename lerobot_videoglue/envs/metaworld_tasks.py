@@ -108,6 +108,7 @@ AVDC_MODES: dict[str, str] = {
 # Cameras of the Meta-World model, and those whose xyaxes make them render upside-down (rotated 180 degrees).
 CAMERAS: tuple[str, ...] = ("corner", "corner2", "corner3", "topview", "behindGripper", "gripperPOV")
 UPSIDE_DOWN_CAMERAS: frozenset[str] = frozenset({"corner", "corner2", "corner3"})
+FIXED_CAMERAS: tuple[str, ...] = ("corner", "corner2", "corner3", "topview")  # the others ride on the hand
 
 
 @cache

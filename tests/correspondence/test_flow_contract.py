@@ -170,7 +170,7 @@ def test_upsample_must_be_positive(backend):
 
 
 def test_bad_backend_names_and_options_are_refused_with_the_valid_ones():
-    with pytest.raises(ValueError, match=r"^unknown flow backend 'gmflow'; valid: dis, farneback, raft$"):
+    with pytest.raises(ValueError, match=r"^unknown flow backend 'gmflow'; valid: dis, farneback, raft, learned$"):
         make_flow_estimator("gmflow")
     with pytest.raises(ValueError, match=re.escape("DIS preset must be one of ['fast', 'medium', 'ultrafast'], "
                                                    "got 'slow'")):

@@ -17,7 +17,7 @@ from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTr
 from lerobot.optim.optimizers import AdamConfig
 from lerobot.utils.constants import ACTION, OBS_STATE
 
-from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
+from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS, FLOW_BACKENDS
 from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
 from lerobot_videoglue.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
@@ -76,8 +76,10 @@ class AVDCConfig(PreTrainedConfig):
         cond_range: the current frame fed in [0, 1] ('unit', AVDC) or [-1, 1] ('symmetric').
         flow_scale: pixels per unit of the flow variant's diffusion targets (the reference divides flow by 128).
         flow_backend, flow_options: optical flow (`correspondence.flow.make_flow_estimator`): 'dis' (default),
-            'farneback', 'raft' (needs flow_options {"weights": PATH}); flow_options are passed to the backend (default:
-            `AVDC_FLOW_OPTIONS`, DIS tuned for small objects on 4x upsampled frames, the oracle run's choice).
+            'farneback', 'raft' (needs flow_options {"weights": PATH}) or 'learned' (RAFT-small trained on
+            Meta-World renders, `videoglue-train-flow`); flow_options are passed to the backend (default:
+            `AVDC_FLOW_OPTIONS`, DIS tuned for small objects on 4x upsampled frames, the oracle run's choice; left at
+            that default with another backend, they become {}, that backend's own defaults).
         fit_solver: rigid-fit preset (`correspondence.rigid.SOLVER_PRESETS`); num_points: object points (500).
         max_color_change: drop a tracked point whose colour changes by more than this (RGB distance; the gripper
             covers it); None: no check (the reference).
@@ -183,6 +185,10 @@ class AVDCConfig(PreTrainedConfig):
             raise ValueError(f"`policy.max_replans` must be >= 0, got {self.max_replans}")
         if self.flow_scale <= 0:
             raise ValueError(f"`policy.flow_scale` must be positive (pixels), got {self.flow_scale}")
+        if self.flow_backend not in FLOW_BACKENDS:
+            raise ValueError(f"`policy.flow_backend` must be one of {FLOW_BACKENDS}, got {self.flow_backend!r}")
+        if self.flow_backend != "dis" and self.flow_options == AVDC_FLOW_OPTIONS:
+            self.flow_options = {}  # the default options tune DIS; another backend starts from its own defaults
         if self.grasp_mode not in (None, "grasp", "push", "table"):
             raise ValueError(f"`policy.grasp_mode` must be 'grasp', 'push', 'table' or None, got {self.grasp_mode!r}")
 

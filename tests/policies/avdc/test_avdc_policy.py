@@ -274,3 +274,15 @@ def test_one_sampler_rule_for_both_policies_ddpm_runs_every_step_fewer_steps_nee
         VideoGlueSubgoalConfig(subgoal=SubgoalConfig(sampler="ddpm", sampling_steps=50))
     with pytest.raises(ValueError, match="must be in \\[1, diffusion.num_train_timesteps=100\\], got 0"):
         AVDCConfig(sampler="ddim", sampling_steps=0)
+
+
+def test_flow_options_follow_the_flow_backend_and_unknown_backends_are_refused():
+    from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
+
+    assert AVDCConfig().flow_options == AVDC_FLOW_OPTIONS  # DIS tuned for small objects
+    assert AVDCConfig(flow_backend="learned").flow_options == {}  # the DIS tuning would not fit RAFT
+    assert AVDCConfig(flow_backend="raft", flow_options={"weights": "w.pt"}).flow_options == {"weights": "w.pt"}
+    assert AVDCConfig(flow_options={"preset": "fast"}).flow_options == {"preset": "fast"}
+    with pytest.raises(ValueError, match=r"`policy.flow_backend` must be one of \('dis', 'farneback', 'raft', "
+                                         r"'learned'\), got 'gmflow'"):
+        AVDCConfig(flow_backend="gmflow")

@@ -1,0 +1,258 @@
+"""The learned flow backend: exact training flow with its visibility, the trainer's loss and resume, the backend."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+from lerobot_videoglue.correspondence import flow as flow_module
+from lerobot_videoglue.correspondence import train_flow as tf
+from lerobot_videoglue.correspondence.flow import make_flow_estimator, rigid_flow_and_depth, visible_after_motion
+from lerobot_videoglue.correspondence.flow_pairs import (
+    generate_pairs,
+    load_scene_pairs,
+    save_scene_pairs,
+    scene_pairs,
+)
+from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+
+F, SIZE = 10.0, 12  # focal length (px) and side of the synthetic camera's image
+
+
+def synthetic_camera() -> np.ndarray:
+    c = (SIZE - 1) / 2.0
+    return np.array([[F, 0.0, c], [0.0, F, c], [0.0, 0.0, 1.0]]) @ np.concatenate([np.eye(3), np.zeros((3, 1))], 1)
+
+
+def test_visibility_hides_what_a_moving_patch_covers_and_what_leaves_the_frame():
+    """A wall at 2 m; a patch at 1 m (columns 2-4) moves 3 px right, another (columns 10-11) moves out of frame."""
+    depth = np.full((SIZE, SIZE), 2.0)
+    labels = np.full((SIZE, SIZE), -1)
+    labels[4:8, 2:5] = 0
+    labels[4:8, 10:12] = 0
+    depth[labels == 0] = 1.0
+    shift = np.array([[3.0 * 1.0 / F, 0.0, 0.0]])  # 0.3 m at 1 m depth is 3 px
+    flow, moved_depth = rigid_flow_and_depth(depth, synthetic_camera(), labels, np.eye(3)[None], shift)
+    np.testing.assert_allclose(flow[labels == 0], np.tile([3.0, 0.0], ((labels == 0).sum(), 1)), atol=1e-9)
+    assert not flow[labels == -1].any() and np.allclose(moved_depth, depth)
+    next_depth = np.full((SIZE, SIZE), 2.0)
+    next_depth[4:8, 5:8] = 1.0  # the first patch, moved; the second is out of the frame
+    visible = visible_after_motion(flow, moved_depth, next_depth)
+    hidden = np.zeros((SIZE, SIZE), bool)
+    hidden[4:8, 5:8] = True  # the wall behind the patch's new place
+    hidden[4:8, 10:12] = True  # the patch that left
+    assert np.array_equal(visible, ~hidden)
+
+
+def test_a_point_moving_away_from_the_camera_stays_visible_at_its_new_depth():
+    depth = np.full((SIZE, SIZE), 2.0)
+    labels = np.zeros((SIZE, SIZE), int)
+    flow, moved_depth = rigid_flow_and_depth(depth, synthetic_camera(), labels, np.eye(3)[None],
+                                             np.array([[0.0, 0.0, 0.5]]))
+    np.testing.assert_allclose(moved_depth, 2.5)
+    assert visible_after_motion(flow, moved_depth, np.full((SIZE, SIZE), 2.5)).all()
+    assert not visible_after_motion(flow, moved_depth, np.full((SIZE, SIZE), 2.0)).any()  # something in front
+
+
+@pytest.fixture(scope="module")
+def door_scenes() -> "object":
+    env = MetaWorldRGBDEnv("door-open-v3", cameras=["corner2"], image_size=64)
+    try:
+        return scene_pairs(env, ["corner2"], [0], perturb=True, rng=np.random.default_rng(0))
+    finally:
+        env.close()
+
+
+def test_the_true_flow_warps_the_next_render_onto_the_first_where_it_is_visible(door_scenes):
+    """An independent check of flow and visibility: sampling frame k+1 where the flow says each pixel went gives
+    frame k back on visible moving pixels (up to shading), far better than no flow, and not on hidden ones."""
+    s = door_scenes
+    assert s.frames.shape == (1, 8, 64, 64, 3) and s.flows.shape == (1, 7, 64, 64, 2) and s.num_pairs == 7
+    gy, gx = np.mgrid[0:64, 0:64].astype(np.float32)
+    warped_error, still_error, hidden_error = [], [], []
+    for k in range(7):
+        a, b = s.frames[0, k].astype(np.float32), s.frames[0, k + 1].astype(np.float32)
+        flow = s.flows[0, k]
+        warped = cv2.remap(b, gx + flow[..., 0], gy + flow[..., 1], cv2.INTER_LINEAR)
+        moving = np.linalg.norm(flow, axis=-1) > 0.5
+        error = np.abs(warped - a).mean(-1)
+        warped_error.append(error[moving & s.visible[0, k]])
+        still_error.append(np.abs(b - a).mean(-1)[moving & s.visible[0, k]])
+        hidden_error.append(error[moving & ~s.visible[0, k]])
+    warped_error, still_error, hidden_error = (np.concatenate(x).mean() for x in (warped_error, still_error,
+                                                                                   hidden_error))
+    assert warped_error < 0.5 * still_error and hidden_error > 2 * warped_error
+
+
+def test_generation_resumes_to_what_an_uninterrupted_run_writes_and_files_are_read_without_pickle(tmp_path):
+    kwargs = {"seeds": [0], "image_size": 32, "cameras": ["corner2"]}
+    first = generate_pairs(tmp_path / "a", ["reach-v3", "push-v3"], **kwargs)
+    stamp = first[0].stat().st_mtime_ns
+    first[1].unlink()  # as if stopped after the first task
+    again = generate_pairs(tmp_path / "a", ["reach-v3", "push-v3"], **kwargs)
+    assert again[0].stat().st_mtime_ns == stamp  # not redone
+    whole = generate_pairs(tmp_path / "b", ["reach-v3", "push-v3"], **kwargs)
+    for x, y in zip(again, whole, strict=True):
+        a, b = load_scene_pairs(x), load_scene_pairs(y)
+        assert np.array_equal(a.frames, b.frames) and np.array_equal(a.flows, b.flows)
+        assert list(a.cameras) == ["corner2"] and list(a.seeds) == [0]
+    pairs = load_scene_pairs(whole[1])
+    save_scene_pairs(tmp_path / "copy.npz", pairs)
+    assert np.array_equal(load_scene_pairs(tmp_path / "copy.npz").visible, pairs.visible)
+    np.savez(tmp_path / "evil.npz", **{name: np.array([object()], dtype=object) for name in
+                                      ("frames", "flows", "visible", "object_mask", "cameras", "seeds")})
+    with pytest.raises(ValueError, match="allow_pickle"):
+        load_scene_pairs(tmp_path / "evil.npz")
+    np.savez(tmp_path / "other.npz", frames=np.zeros(1))
+    with pytest.raises(ValueError, match=r"other\.npz: not a flow-pairs file \(missing \['flows'"):
+        load_scene_pairs(tmp_path / "other.npz")
+
+
+# The trainer.
+
+
+def _target(h: int = 8, w: int = 8) -> tuple[torch.Tensor, torch.Tensor]:
+    """A batch of one: the top quarter of rows moves 2 px right, the rest is static; every pixel visible."""
+    target = torch.zeros(1, 2, h, w)
+    target[:, 0, : h // 4] = 2.0
+    return target, torch.ones(1, h, w, dtype=torch.bool)
+
+
+def test_the_loss_averages_moving_and_static_pixels_separately_and_weights_later_updates_more():
+    target, visible = _target()
+    assert tf.sequence_loss([target.clone()], target, visible, 0.8) == 0
+    off = target.clone()
+    off[:, 0, :2] += 1.0  # moving pixels 1 px off
+    off[:, 1, 2:] += 0.5  # static pixels 0.5 px off
+    assert tf.sequence_loss([off], target, visible, 0.8).item() == pytest.approx(1.5)  # a plain mean: 0.625
+    assert tf.sequence_loss([off, target], target, visible, 0.8).item() == pytest.approx(0.8 * 1.5)
+    assert tf.sequence_loss([target, off], target, visible, 0.8).item() == pytest.approx(1.5)
+    assert tf.sequence_loss([off, off, target], target, visible, 0.5).item() == pytest.approx(0.25 * 1.5 + 0.5 * 1.5)
+
+
+def test_the_loss_skips_hidden_pixels_and_flows_beyond_rafts_limit():
+    target, visible = _target()
+    wrong = target.clone()
+    wrong[:, :, 0, 0] += 100.0
+    visible[:, 0, 0] = False
+    assert tf.sequence_loss([wrong], target, visible, 0.8) == 0
+    far = target.clone()
+    far[:, 0, 1, 1] = 500.0
+    assert tf.sequence_loss([target], far, torch.ones_like(visible), 0.8) == 0
+
+
+def test_end_point_errors_are_on_visible_object_pixels_and_on_visible_moving_pixels():
+    flow = np.zeros((4, 4, 2), np.float32)
+    flow[:2] = (1.0, 0.0)
+    obj, visible = np.zeros((4, 4), bool), np.ones((4, 4), bool)
+    obj[0, :2] = True
+    visible[1, 0] = False
+    predicted = flow.copy()
+    predicted[0] += (3.0, 4.0)  # row 0: 5 px off
+    errors = tf.end_point_errors(predicted[None], [{"flow": flow, "visible": visible, "object_mask": obj}])
+    assert errors["epe_object_px"] == pytest.approx(5.0)
+    assert errors["epe_moving_px"] == pytest.approx(5.0 * 4 / 7)  # 7 visible moving pixels, 4 of them 5 px off
+
+
+def test_photometric_jitter_changes_both_frames_of_a_pair_alike_and_pairs_differently():
+    frames = torch.rand(3, 1, 3, 6, 6) * 1.6 - 0.8
+    pairs = torch.cat([frames, frames], dim=1)
+    out = tf.photometric_jitter(pairs, torch.Generator().manual_seed(0))
+    assert torch.equal(out[:, 0], out[:, 1]) and out.abs().max() <= 1.0
+    change = (out[:, 0] - pairs[:, 0]).flatten(1).mean(1)
+    assert not torch.allclose(change[0], change[1])
+
+
+def _shift_pairs(count: int) -> list[dict[str, np.ndarray]]:
+    rng = np.random.default_rng(0)
+    pairs = []
+    for _ in range(count):
+        a = cv2.GaussianBlur(rng.integers(0, 255, (128, 128, 3), dtype=np.uint8), (5, 5), 0)
+        flow = np.zeros((128, 128, 2), np.float32)
+        flow[..., 0] = 2.0
+        pairs.append({"frames": np.stack([a, np.roll(a, 2, axis=1)]), "flow": flow,
+                      "visible": np.ones((128, 128), bool), "object_mask": np.ones((128, 128), bool)})
+    return pairs
+
+
+@pytest.fixture
+def one_thread():
+    """Training runs single-threaded (bit-exact resumes, no oversubscription); the session's setting comes back."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+CONFIG = tf.FlowTrainConfig(steps=6, batch_size=2, num_flow_updates=2, eval_every=3, checkpoint_every=3,
+                            eval_pairs=2)
+
+
+@pytest.mark.slow
+def test_a_stopped_training_continues_to_the_same_weights_as_an_uninterrupted_one(tmp_path, monkeypatch, one_thread):
+    pairs = _shift_pairs(3)
+    tf.train_flow(pairs, pairs, tmp_path / "whole", CONFIG)
+    calls = {"n": 0}
+    real = tf.sequence_loss
+
+    def stopping_loss(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 5:  # inside step 5: the checkpoint holds step 3
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(tf, "sequence_loss", stopping_loss)
+    with pytest.raises(KeyboardInterrupt):
+        tf.train_flow(pairs, pairs, tmp_path / "stopped", CONFIG)
+    monkeypatch.setattr(tf, "sequence_loss", real)
+    assert torch.load(tmp_path / "stopped" / tf.CHECKPOINT_FILE, weights_only=True)["step"] == 3
+    tf.train_flow(pairs, pairs, tmp_path / "stopped", CONFIG)
+    whole = torch.load(tmp_path / "whole" / tf.WEIGHTS_FILE, weights_only=True)
+    resumed = torch.load(tmp_path / "stopped" / tf.WEIGHTS_FILE, weights_only=True)
+    assert all(torch.equal(whole[k], resumed[k]) for k in whole)
+    curve = json.loads((tmp_path / "stopped" / tf.CURVE_FILE).read_text())
+    assert [e["step"] for e in curve["eval"]] == [3, 6] and curve["config"]["steps"] == 6
+
+
+@pytest.mark.slow
+def test_training_lowers_the_end_point_error_and_the_learned_backend_runs_its_weights(tmp_path, monkeypatch,
+                                                                                      one_thread):
+    pairs = _shift_pairs(2)
+    config = tf.FlowTrainConfig(steps=24, batch_size=2, num_flow_updates=3, eval_every=4, checkpoint_every=24,
+                                eval_pairs=2, lr=1e-3)
+    curve = tf.train_flow(pairs, pairs, tmp_path, config)
+    errors = [e["epe_moving_px"] for e in curve["eval"]]
+    assert errors[-1] < 0.5 * errors[0], errors
+    weights = tmp_path / tf.WEIGHTS_FILE
+    frames = np.stack([cv2.resize(p, (64, 64)) for p in pairs[0]["frames"]])
+    learned = make_flow_estimator("learned", weights=weights, num_flow_updates=3)
+    assert learned.name == "learned"
+    flows = learned(frames)
+    assert flows.shape == (1, 64, 64, 2) and flows.dtype == np.float32
+    np.testing.assert_array_equal(flows, make_flow_estimator("raft", weights=weights, num_flow_updates=3)(frames))
+    monkeypatch.setattr(flow_module, "LEARNED_FLOW_WEIGHTS", weights)  # as if shipped
+    np.testing.assert_array_equal(make_flow_estimator("learned", num_flow_updates=3)(frames), flows)
+
+
+def test_the_learned_backend_without_weights_says_how_to_train_them(tmp_path, monkeypatch):
+    monkeypatch.setattr(flow_module, "LEARNED_FLOW_WEIGHTS", tmp_path / "none.pt")
+    with pytest.raises(FileNotFoundError, match=r"none\.pt: train them with `videoglue-train-flow --out DIR`"):
+        make_flow_estimator("learned")
+
+
+def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, capsys, one_thread):
+    out = tmp_path / "run"
+    args = ["--out", str(out), "--tasks", "reach-v3", "--seeds", "1", "--val-seeds", "1", "--cameras", "corner2",
+            "--steps", "1", "--batch-size", "1", "--num-flow-updates", "1", "--eval-every", "1", "--threads", "1"]
+    assert tf.main(args) == 0
+    assert sorted(p.name for p in (out / "pairs" / "val").iterdir()) == [f"{t}.npz" for t in tf.HELD_OUT_TASKS]
+    assert (out / tf.WEIGHTS_FILE).is_file() and "validation EPE" in capsys.readouterr().out
+    for bad, message in ((["--tasks", "window-open-v3"], "held out for validation"),
+                         (["--cameras", "gripperPOV"], "move with the hand"),
+                         (["--image-size", "64"], "needs >= 128 pixels"),
+                         (["--tasks", "no-such-v3"], "unknown")):
+        with pytest.raises(SystemExit):
+            tf.main([*args, *bad])
+        assert message in capsys.readouterr().err
