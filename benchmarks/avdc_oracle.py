@@ -7,8 +7,9 @@ until success + 10 steps or 500 steps; 8 frames are kept as AVDC's video model w
 of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success within 500 steps.
 
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
-        [--flow dis|dis-tuned|farneback|true] [--solver prior|reference|pnp|pnp-prior] [--image-size 128]
-        [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0] [--compare PATH]
+        [--flow dis|dis-tuned|farneback|learned|true] [--flow-weights PATH] [--solver prior|reference|pnp|pnp-prior]
+        [--image-size 128] [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0]
+        [--compare PATH]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
 separates flow error from geometry and control error. Prints a task x camera table whose last line is
@@ -47,7 +48,7 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, AVDC_TASKS, parse
 
 CAMERAS = ("corner", "corner2", "corner3")
 EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
-FLOWS = ("dis", "dis-tuned", "farneback", "true")
+FLOWS = ("dis", "dis-tuned", "farneback", "learned", "true")
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
@@ -58,7 +59,8 @@ class OracleSettings:
 
     image_size: int = 128  # the env's render size: depth, mask, camera matrix
     video_size: int | None = None  # the oracle frames resized to this (a video model's size); None: image_size
-    flow: str = "dis"  # "dis" (medium preset), "dis-tuned", "farneback", "true" (the simulator's)
+    flow: str = "dis"  # "dis" (medium preset), "dis-tuned", "farneback", "learned", "true" (the simulator's)
+    flow_weights: str | None = None  # the learned flow's weights file (None: the shipped ones)
     upsample: float = 4.0  # flow computed on frames resized by this factor
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
@@ -76,6 +78,8 @@ class OracleSettings:
             return make_flow_estimator("dis", preset="medium", upsample=self.upsample, **DIS_SMALL_OBJECTS)
         if self.flow == "farneback":
             return make_flow_estimator("farneback", upsample=self.upsample)
+        if self.flow == "learned":  # trained on 128x128 renders: no upsampling
+            return make_flow_estimator("learned", weights=self.flow_weights)
         return None
 
 
@@ -306,7 +310,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=0)
     parser.add_argument("--flow", choices=FLOWS, default="dis")
-    parser.add_argument("--upsample", type=float, default=4.0)
+    parser.add_argument("--flow-weights", default=None, help="--flow learned: weights file (default: shipped)")
+    parser.add_argument("--upsample", type=float, default=4.0, help="DIS / Farneback: frames resized by this")
     parser.add_argument("--solver", choices=sorted(SOLVER_PRESETS), default="prior")
     parser.add_argument("--image-size", type=int, default=128)
     parser.add_argument("--video-size", type=int, default=None)
@@ -325,7 +330,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     args = parser.parse_args(argv)
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
-        image_size=args.image_size, video_size=args.video_size, flow=args.flow, upsample=args.upsample,
+        image_size=args.image_size, video_size=args.video_size, flow=args.flow, flow_weights=args.flow_weights,
+        upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
         carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
         thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,

@@ -21,6 +21,7 @@ from typing import Any
 
 import cv2
 import numpy as np
+import torch
 
 from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
 
@@ -30,7 +31,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.common import print_table, write_result
-from lerobot_videoglue.correspondence.flow import make_flow_estimator
+from lerobot_videoglue.correspondence.flow import LEARNED_FLOW_WEIGHTS, make_flow_estimator
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_tasks
@@ -50,6 +51,7 @@ SETTINGS: dict[str, tuple[str, dict[str, Any]]] = {
     "dis-tuned-fast x4": ("dis", {**TUNED_FAST, "upsample": 4.0}),
     "farneback": ("farneback", {}),
     "farneback x2": ("farneback", {"upsample": 2.0}),
+    "learned": ("learned", {}),  # RAFT-small trained by videoglue-train-flow (skipped without weights)
 }
 MAX_PIXELS = 640 * 480  # settings whose upsampled frames exceed this many pixels are skipped (minutes per run)
 
@@ -125,10 +127,13 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--sizes", default="64,128,320x240")
     parser.add_argument("--settings", default=",".join(SETTINGS))
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--threads", type=int, default=1, help="OpenCV threads")
+    parser.add_argument("--threads", type=int, default=1, help="OpenCV and torch threads")
+    parser.add_argument("--learned-weights", type=Path, default=LEARNED_FLOW_WEIGHTS,
+                        help="weights of the 'learned' setting (default: the shipped ones)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/bench_flow.json"))
     args = parser.parse_args(argv)
     cv2.setNumThreads(args.threads)
+    torch.set_num_threads(args.threads)
     tasks = parse_tasks(args.tasks, "--tasks")
     names = [s.strip() for s in args.settings.split(",")]
     unknown = [n for n in names if n not in SETTINGS]
@@ -143,6 +148,11 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
             backend, options = SETTINGS[name]
             if size[0] * size[1] * options.get("upsample", 1.0) ** 2 > MAX_PIXELS:
                 continue
+            if backend == "learned":
+                if not args.learned_weights.is_file():
+                    print(f"skipping {name}: no weights at {args.learned_weights}")
+                    continue
+                options = {**options, "weights": args.learned_weights}
             row = {"size": f"{size[1]}x{size[0]}", "pairs": len(pairs), **evaluate(name, backend, options, pairs,
                                                                                     args.repeats)}
             rows.append(row)
@@ -152,7 +162,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         ("EPE obj px", "epe_object_px", 10), ("median px", "epe_object_median_px", 9),
         ("obj <1px", "object_within_1px", 8), ("EPE moving px", "epe_moving_px", 13)], rows)
     result = {"rows": rows, "tasks": tasks, "seeds": args.seeds, "threads": args.threads,
-              "raft": "not measured: needs a weights file (nothing can be downloaded here)"}
+              "raft": "not measured: needs a weights file (nothing can be downloaded here)",
+              "learned_weights": str(args.learned_weights) if "learned" in names else None}
     write_result(args.json, result, load_start)
     return result
 

@@ -14,6 +14,7 @@ into place, and read back without pickle), so an interrupted generation resumes 
 
 import logging
 import os
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -116,18 +117,19 @@ def generate_pairs(folder: Path, tasks: Sequence[str], seeds: Sequence[int], ima
                    cameras: Sequence[str] = FIXED_CAMERAS, perturb: bool = True, rng_seed: int = 0) -> list[Path]:
     """Write `<folder>/<task>.npz` for every task that does not have one yet; returns every task's file.
 
-    Each task's perturbations draw from `np.random.default_rng([rng_seed, task index])`, so a resumed generation
-    writes what an uninterrupted one would.
+    Each task's perturbations draw from `np.random.default_rng([rng_seed, crc32(task name)])`: a task's file is the
+    same whatever else is generated with it, and a resumed generation writes what an uninterrupted one would.
     """
     folder.mkdir(parents=True, exist_ok=True)
     paths = [folder / f"{task}.npz" for task in tasks]
     todo = [(i, task) for i, (task, path) in enumerate(zip(tasks, paths, strict=True)) if not path.is_file()]
+    seeds_of = {task: np.random.default_rng([rng_seed, zlib.crc32(task.encode())]) for _, task in todo}
     if len(todo) < len(tasks):
         log.info("flow pairs: %d of %d tasks already in %s", len(tasks) - len(todo), len(tasks), folder)
     for i, task in tqdm(todo, desc="flow pairs", unit="task"):
         env = MetaWorldRGBDEnv(task, cameras=list(cameras), image_size=image_size)
         try:
-            pairs = scene_pairs(env, cameras, seeds, perturb, np.random.default_rng([rng_seed, i]))
+            pairs = scene_pairs(env, cameras, seeds, perturb, seeds_of[task])
         finally:
             env.close()
         save_scene_pairs(paths[i], pairs)

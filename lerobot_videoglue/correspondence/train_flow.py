@@ -40,8 +40,9 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, FIXED_CAMERAS, pa
 
 log = logging.getLogger(__name__)
 
-# Validation tasks, never trained on; none of them is one of AVDC's tasks, which the oracle run measures.
-HELD_OUT_TASKS: tuple[str, ...] = ("bin-picking-v3", "drawer-open-v3", "peg-insert-side-v3", "pick-place-v3",
+# Validation tasks, never trained on; none of them is one of AVDC's tasks (the oracle run's) or the suite's
+# (benchmarks/results/suite/suite.json; a test checks), where the learned flow is used.
+HELD_OUT_TASKS: tuple[str, ...] = ("coffee-push-v3", "drawer-open-v3", "lever-pull-v3", "peg-insert-side-v3",
                                    "window-open-v3")
 MOVING_PX = 0.5  # a pixel whose true flow is longer than this is "moving" (the loss's second half, the metric)
 MAX_FLOW_PX = 400.0  # RAFT's: longer true flows are left out of the loss

@@ -214,3 +214,11 @@ def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(
         assert result["training"]["samples"] == result["training"]["steps"] * result["budget"]["batch_size"]
     assert outs["videoglue-susie-k1"]["training"]["reused"] and not outs["diffusion"]["training"]["reused"]
     assert outs["videoglue-susie-k1"]["config"]["eval_options"] == ["--policy.filter_subgoals=false"]
+
+
+def test_the_learned_flow_is_validated_on_tasks_outside_the_suite_and_avdcs() -> None:
+    """The flow network's held-out tasks are never trained on, so they must not be where AVDC is measured."""
+    from lerobot_videoglue.correspondence.train_flow import HELD_OUT_TASKS
+
+    _, suite, _ = report.load_results()
+    assert suite is not None and not set(HELD_OUT_TASKS) & (set(suite["tasks"]) | set(AVDC_TASKS))

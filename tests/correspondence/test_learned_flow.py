@@ -98,6 +98,8 @@ def test_generation_resumes_to_what_an_uninterrupted_run_writes_and_files_are_re
         a, b = load_scene_pairs(x), load_scene_pairs(y)
         assert np.array_equal(a.frames, b.frames) and np.array_equal(a.flows, b.flows)
         assert list(a.cameras) == ["corner2"] and list(a.seeds) == [0]
+    (alone,) = generate_pairs(tmp_path / "c", ["push-v3"], **kwargs)  # a task's file does not depend on the others
+    assert np.array_equal(load_scene_pairs(alone).frames, load_scene_pairs(whole[1]).frames)
     pairs = load_scene_pairs(whole[1])
     save_scene_pairs(tmp_path / "copy.npz", pairs)
     assert np.array_equal(load_scene_pairs(tmp_path / "copy.npz").visible, pairs.visible)
