@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import print_table, write_result
+from benchmarks.image_metrics import psnr
 
 os.environ.setdefault("SVT_LOG", "1")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -218,12 +219,6 @@ def decoded_frames(root: Path, key: str) -> np.ndarray:
     from dataset_tools.video_io import read_frames
 
     return np.concatenate([read_frames(path) for path in sorted((root / "videos" / key).rglob("*.mp4"))])
-
-
-def psnr(a: np.ndarray, b: np.ndarray) -> float:
-    """Peak signal-to-noise ratio in dB of two uint8 arrays."""
-    mse = float(np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2))
-    return float("inf") if mse == 0 else 10 * np.log10(255.0**2 / mse)
 
 
 def video_quality(sizes: tuple[int, ...], steps: int) -> list[dict]:

@@ -24,6 +24,15 @@ def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict
         print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
 
 
+def git_commit() -> str:
+    """The short commit of the checkout the benchmark runs from ("unknown" outside git)."""
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
 def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[float, float, float]) -> None:
     """Write `result` plus cpu_count and load averages as JSON to `path` (a temporary file moved into place)."""
     result = {**result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,

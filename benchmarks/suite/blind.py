@@ -25,7 +25,6 @@ import json
 import multiprocessing
 import os
 import platform
-import subprocess
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -35,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from benchmarks.common import write_result
+from benchmarks.common import git_commit, write_result
 from benchmarks.suite import protocol as p
 from benchmarks.suite.tasks import select_suite
 from lerobot_videoglue.envs.metaworld_experts import expert_action
@@ -161,14 +160,6 @@ def evaluate_task(task: str, eval_seeds: list[int], demos_per_task: int, length:
             "episodes": episodes, "seconds": round(time.perf_counter() - start, 1)}
 
 
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
 def _config(args: argparse.Namespace) -> dict[str, Any]:
     return {"camera": p.CAMERA, "image_size": p.IMAGE_SIZE, "episode_length": args.episode_length,
             "eval_seeds": list(range(args.seeds)), "demos_per_task": args.demos, "demo_seed": p.DEMO_SEED,
@@ -217,7 +208,7 @@ def main(argv: list[str] | None = None) -> None:
     done = _load_previous(args.out, config) if args.resume else {}
     if not args.resume and args.out.exists():
         raise SystemExit(f"{args.out} exists: pass --resume to continue it, or remove it")
-    started = {"commit": _commit(), "load_average_start": os.getloadavg(),
+    started = {"commit": git_commit(), "load_average_start": os.getloadavg(),
                "machine": {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine(),
                            "python": platform.python_version()}}
     todo = [t for t in tasks if t not in done]

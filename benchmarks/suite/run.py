@@ -20,12 +20,12 @@ import json
 import os
 import platform
 import shutil
-import subprocess
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from benchmarks.common import git_commit
 from benchmarks.suite import protocol as p
 from benchmarks.videoglue_ablation import CPU_DIFFUSION
 from benchmarks.videoglue_runs import REPO, Demos, make_demos, run_script, set_run_environment, train
@@ -146,11 +146,6 @@ def _episodes(group: dict[str, Any]) -> list[dict[str, Any]]:
     return [{"seed": i, "success": s} for i, s in enumerate(successes)]
 
 
-def _commit() -> str:
-    result = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False)
-    return result.stdout.strip() or "unknown"
-
-
 def main(argv: list[str] | None = None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--policy", required=True, help=f"{', '.join(POLICIES)}, or videoglue-*-k1 / -sync")
@@ -179,7 +174,7 @@ def main(argv: list[str] | None = None) -> Path:
     episodes = [e for task in tasks
                 for e in evaluate_task(trained.model, task, budget, spec, eval_dir / task, args.smoke)]
     result = {
-        "policy": args.policy, "training_seed": args.training_seed, "budget": asdict(budget), "commit": _commit(),
+        "policy": args.policy, "training_seed": args.training_seed, "budget": asdict(budget), "commit": git_commit(),
         "machine": {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine()},
         "load_average_start": load_start, "load_average_end": os.getloadavg(),
         "config": {"train_options": list(spec.train_options), "eval_options": list(spec.eval_options),

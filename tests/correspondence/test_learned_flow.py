@@ -179,15 +179,6 @@ def _shift_pairs(count: int) -> list[dict[str, np.ndarray]]:
     return pairs
 
 
-@pytest.fixture
-def one_thread():
-    """Training runs single-threaded (bit-exact resumes, no oversubscription); the session's setting comes back."""
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
-
-
 CONFIG = tf.FlowTrainConfig(steps=6, batch_size=2, num_flow_updates=2, eval_every=3, checkpoint_every=3,
                             eval_pairs=2)
 

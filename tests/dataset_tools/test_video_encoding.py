@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from benchmarks.image_metrics import psnr
 from dataset_tools.cli import add_output_arguments, output_options
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import VideoEncoding
@@ -40,10 +41,6 @@ def write(root, frames: np.ndarray, video: VideoEncoding | None) -> np.ndarray:
     with StagedDataset(root, "local/encoding", 80, features, video=video) as staged:
         staged.add_episode("e0", ({KEY: frame, "task": "push"} for frame in frames))
     return np.concatenate([read_frames(path) for path in sorted((root / "videos" / KEY).rglob("*.mp4"))])
-
-
-def psnr(a: np.ndarray, b: np.ndarray) -> float:
-    return float(10 * np.log10(255.0**2 / np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2)))
 
 
 def test_the_default_keeps_small_frames_above_35_db_where_lerobots_default_does_not(tmp_path, frames):

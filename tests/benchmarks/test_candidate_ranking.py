@@ -1,0 +1,77 @@
+"""Candidate ranking: the summary's shares and correlations in closed form, and one judged decision on a real state
+with a tiny untrained VideoGlue."""
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from benchmarks import candidate_ranking as cr
+
+FIXTURES = Path(__file__).resolve().parents[1] / "policies" / "videoglue" / "videoglue_fixtures.py"
+
+
+def _decision(pick: float, random: float, rewards: list[float], logits: list[float] | None = None) -> dict:
+    return {"pick": {"progress": pick, "similarity": pick}, "random": {"progress": random, "similarity": random},
+            "candidates": [{"reward": r, "ssim": r, "success": 0.0} for r in rewards],
+            "logits": logits if logits is not None else list(range(len(rewards)))}
+
+
+def test_the_pick_beats_random_share_counts_ties_half_and_skips_decisions_whose_candidates_agree():
+    decisions = [_decision(2.0, 1.0, [1.0, 2.0]), _decision(1.0, 2.0, [1.0, 2.0]), _decision(2.0, 2.0, [2.0, 1.0]),
+                 _decision(3.0, 3.0, [3.0, 3.0])]  # the last: all candidates alike, left out
+    share = cr.beats_share(decisions, "progress")
+    assert share["share"] == pytest.approx((1 + 0 + 0.5) / 3) and share["decisions"] == 3
+    assert share["ci"][0] <= share["share"] <= share["ci"][1]
+    assert cr.beats_share([_decision(1.0, 1.0, [1.0, 1.0])], "progress")["share"] is None
+
+
+def test_rank_correlation_is_one_when_the_logits_order_the_candidates_as_their_quality():
+    assert cr.rank_correlation([_decision(0, 0, [0.1, 0.5, 0.9], [1.0, 2.0, 3.0])], "reward") == pytest.approx(1.0)
+    assert cr.rank_correlation([_decision(0, 0, [0.1, 0.5, 0.9], [3.0, 2.0, 1.0])], "reward") == pytest.approx(-1.0)
+    assert cr.rank_correlation([_decision(0, 0, [0.5, 0.5, 0.5], [3.0, 2.0, 1.0])], "reward") is None
+
+
+def test_similarity_of_the_true_frame_is_perfect_and_a_copy_of_now_is_penalised_where_things_move():
+    true = np.zeros((8, 8, 3), np.uint8)
+    true[2:5, 2:5] = 200
+    region = np.zeros((8, 8), bool)
+    region[2:5, 2:5] = True
+    assert cr.similarity(true, true, region) == {"ssim": pytest.approx(1.0), "region_mae": 0.0}
+    assert cr.similarity(np.zeros_like(true), true, region)["region_mae"] == pytest.approx(200.0)
+
+
+@pytest.fixture(scope="module")
+def tiny_policy():
+    spec = importlib.util.spec_from_file_location("videoglue_fixtures", FIXTURES)
+    fixtures = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fixtures)
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueConfig
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
+
+    torch.manual_seed(0)
+    return VideoGluePolicy(fixtures.tiny_config(VideoGlueConfig, subgoal={"sampling_steps": 2})).eval()
+
+
+def test_a_decision_judges_every_candidate_from_a_copy_of_the_state_and_puts_it_back(tiny_policy, one_thread):
+    from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+
+    env = MetaWorldRGBDEnv("reach-v3", cameras=["corner2"], image_size=64)
+    try:
+        env.reset(seed=cr.RANKING_SEED)
+        before = env.sim.data.qpos.copy()
+        d = cr.judge_decision(tiny_policy, env, "reach the goal", 2, torch.Generator().manual_seed(0),
+                              np.random.default_rng(0))
+        assert np.array_equal(env.sim.data.qpos, before)
+    finally:
+        env.close()
+    assert len(d["candidates"]) == 2 and d["pick_index"] == int(np.argmax(d["logits"]))
+    assert d["pick"] == {"progress": d["candidates"][d["pick_index"]]["reward"],
+                         "similarity": d["candidates"][d["pick_index"]]["ssim"]}
+    assert d["best"]["progress"] == max(c["reward"] for c in d["candidates"])
+    assert d["best"]["similarity"] == max(c["ssim"] for c in d["candidates"])
+    now, true, candidates = d["pictures"]
+    assert candidates.shape[0] == 2 and now.shape == true.shape == candidates.shape[1:]
+    assert 0 <= d["ssim_to_current"] <= 1 and d["diversity"] >= 0 and set(d["true_subgoal"]) == {"reward", "success"}
