@@ -19,11 +19,12 @@ from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS, FLOW_BACKENDS
 from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
-from lerobot_videoglue.keys import IMAGE_PREFIX, camera_keys, camera_of_image_key
+from lerobot_videoglue.keys import IMAGE_PREFIX, camera_keys
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.text import CLIP_DIM, MINILM_DIM, TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
+from lerobot_videoglue.policies.camera_choice import camera_name, choose_camera, image_key_of
 from lerobot_videoglue.policies.normalization import identity_normalization
 
 log = logging.getLogger(__name__)
@@ -47,7 +48,8 @@ class AVDCConfig(PreTrainedConfig):
     `observation.state[:3]` (metres), which `--env.type=metaworld_rgbd` provides. Nothing is normalised.
 
     Fields:
-        camera: the camera the policy acts with; None = the dataset's only camera (with several: the first, sorted).
+        camera: the camera the policy acts with (`policies.camera_choice`), by name; None = the dataset's only
+            camera (with several: the first, sorted).
             `input_features` declares only this camera's image, so LeRobot's feature check passes on an env that has
             this camera (its depth and masks count as images there).
         image_size: (H, W) pixels of the video model (paper, Meta-World: 128 x 128). Frames are resized to it.
@@ -228,20 +230,11 @@ class AVDCConfig(PreTrainedConfig):
 
     def validate_features(self) -> None:
         """Pick the acting camera, keep only its image in `input_features`, declare the action output."""
-        keys = image_keys(self.input_features)
-        if not keys:
-            raise ValueError(
-                "avdc needs a camera: no `observation.images.<camera>` feature among the inputs "
-                f"{sorted(self.input_features)}. Train on a dataset with a camera video (videoglue-convert-videos, "
-                "videoglue-metaworld-demos) or rename the dataset's camera key."
-            )
-        if self.camera is None:
-            self.camera = camera_of_image_key(keys[0])
-            log.info("avdc: cameras %s; acting with %s (set --policy.camera to choose)", keys, self.camera)
-        image_key = camera_keys(self.camera).image
-        feature = self.input_features.get(image_key) or self.input_features[keys[0]]
-        if feature.shape[0] != VIDEO_CHANNELS:
-            raise ValueError(f"avdc needs RGB frames: {image_key} has shape {feature.shape}")
+        image_key = choose_camera(self.type, self.camera, self.input_features, named_only=True, hint=(
+            "Train on a dataset with a camera video (videoglue-convert-videos, videoglue-metaworld-demos) or rename "
+            "the dataset's camera key"))
+        self.camera = camera_name(image_key)
+        feature = self.input_features[image_key]
         self.input_features = {image_key: PolicyFeature(FeatureType.VISUAL, tuple(feature.shape))}
         action = self.output_features.get(ACTION) if self.output_features else None
         if self.variant == "inverse_dynamics":
@@ -269,7 +262,7 @@ class AVDCConfig(PreTrainedConfig):
     @property
     def image_key(self) -> str:
         """The batch key of `camera`'s image, `observation.images.<camera>`."""
-        return camera_keys(self.camera).image
+        return image_key_of(self.camera)
 
     def acting_keys(self) -> list[str]:
         """The observation keys acting reads: the camera's image, and for the video and flow variants its depth,

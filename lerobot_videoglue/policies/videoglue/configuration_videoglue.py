@@ -43,13 +43,13 @@ from lerobot.utils.constants import ACTION
 from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
-from lerobot_videoglue.keys import IMAGE_PREFIX, OBS_PREFIX, PER_PIXEL_PREFIXES, camera_keys, camera_of_image_key
 from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig
 from lerobot_videoglue.models.text import TextEncoderName
 from lerobot_videoglue.models.video_generator import CondRange
 from lerobot_videoglue.models.video_unet import VideoUNetConfig
+from lerobot_videoglue.policies.camera_choice import camera_name, choose_camera, image_key_of, rgb_cameras
 from lerobot_videoglue.policies.normalization import identity_normalization
 
 log = logging.getLogger(__name__)
@@ -68,19 +68,6 @@ def paper_unet() -> VideoUNetConfig:
     """The subgoal U-Net at paper scale: AVDC's Meta-World U-Net (128 channels, 5 levels, 128x128 frames);
     `num_frames` and `cond_dim` are set from the mode and the text encoder."""
     return VideoUNetConfig.avdc_metaworld(num_frames=1)
-
-
-def camera_name(key: str) -> str:
-    """The `camera` field's value for an image key: the name of `observation.images.<name>`, else the key."""
-    return camera_of_image_key(key) if key.startswith(IMAGE_PREFIX) else key
-
-
-def rgb_cameras(features: dict[str, PolicyFeature]) -> list[str]:
-    """The RGB camera keys (VISUAL, 3 channels, not depth or masks) of policy features, `observation.images.*`
-    first, otherwise in the features' order."""
-    cameras = [key for key, ft in features.items()
-               if ft.type is FeatureType.VISUAL and not key.startswith(PER_PIXEL_PREFIXES) and ft.shape[0] == 3]
-    return sorted(cameras, key=lambda key: not key.startswith(IMAGE_PREFIX))
 
 
 def _check_size(name: str, size: tuple[int, int] | None) -> tuple[int, int] | None:
@@ -352,7 +339,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         """The batch key of `camera`: `observation.images.<camera>`, or `camera` itself when it is a full key."""
         if self.camera is None:
             raise ValueError(f"{self.type}: no camera chosen yet (validate_features picks the dataset's first)")
-        return self.camera if self.camera.startswith(OBS_PREFIX) else camera_keys(self.camera).image
+        return image_key_of(self.camera)
 
     def validate_features(self) -> None:
         """Pick the camera (every other input is dropped), resolve image sizes and the action width, and reject
@@ -394,23 +381,9 @@ class VideoGlueBaseConfig(PreTrainedConfig):
 
     def _select_camera(self) -> None:
         features = self.input_features or {}
-        cameras = rgb_cameras(features)
-        if self.camera is None:
-            if not cameras:
-                raise ValueError(
-                    f"{self.type} needs an RGB camera ({IMAGE_PREFIX}<camera>, shape (3, H, W)); the inputs are "
-                    f"{ {k: (ft.type.name, ft.shape) for k, ft in features.items()} }"
-                )
-            self.camera = camera_name(cameras[0])
-            log.info("%s: RGB cameras %s; reading %s (set --policy.camera to choose)", self.type, cameras,
-                     self.image_key)
-        elif self.image_key not in features:
-            raise ValueError(f"camera={self.camera!r} ({self.image_key}) is not an input; the RGB cameras are "
-                             f"{cameras}")
-        elif self.image_key not in cameras:
-            raise ValueError(f"camera={self.camera!r} ({self.image_key}) is not an RGB camera (3, H, W): "
-                             f"{features[self.image_key]}")
-        self.input_features = {self.image_key: features[self.image_key]}
+        key = choose_camera(self.type, self.camera, features)
+        self.camera = camera_name(key)
+        self.input_features = {key: features[key]}
 
     def _resolve_action(self) -> None:
         action = (self.output_features or {}).get(ACTION)

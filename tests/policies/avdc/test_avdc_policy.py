@@ -131,7 +131,7 @@ def test_features_are_checked_and_the_action_is_declared() -> None:
     config = tiny_config()
     AVDCPolicy(config)
     assert config.output_features["action"].shape == (4,) and config.camera == CAMERA
-    with pytest.raises(ValueError, match="avdc needs a camera"):
+    with pytest.raises(ValueError, match=r"avdc needs an RGB camera \(observation.images.<camera>.*or rename the dataset"):
         AVDCPolicy(tiny_config(input_features={STATE_KEY: PolicyFeature(FeatureType.STATE, (4,))}))
     with pytest.raises(ValueError, match="divisible"):
         tiny_config(image_size=(30, 32))
@@ -144,11 +144,11 @@ def test_any_lerobot_dataset_needs_no_flag_beyond_the_camera(caplog) -> None:
                 "observation.images.top": PolicyFeature(FeatureType.VISUAL, (3, SIZE, SIZE)),
                 STATE_KEY: PolicyFeature(FeatureType.STATE, (6,))}
     six = {"action": PolicyFeature(FeatureType.ACTION, (6,))}
-    with caplog.at_level("INFO", logger="lerobot_videoglue.policies.avdc.configuration_avdc"):
+    with caplog.at_level("INFO"):
         video = tiny_config(input_features=dict(features), output_features=dict(six))
         video.validate_features()
     assert video.camera == "front" and video.action_dim == 4 and video.output_features["action"].shape == (4,)
-    assert "acting with front" in caplog.text and "(6,) actions are not read" in caplog.text
+    assert "reading observation.images.front" in caplog.text and "(6,) actions are not read" in caplog.text
     head = tiny_config(variant="inverse_dynamics", frame_stride=2, input_features=dict(features),
                        output_features=dict(six))
     head.validate_features()
