@@ -131,7 +131,7 @@ def test_features_are_checked_and_the_action_is_declared() -> None:
     config = tiny_config()
     AVDCPolicy(config)
     assert config.output_features["action"].shape == (4,) and config.camera == CAMERA
-    with pytest.raises(ValueError, match=r"avdc needs an RGB camera \(observation.images.<camera>.*or rename the dataset"):
+    with pytest.raises(ValueError, match=r"avdc needs an RGB camera \(observation.images.<camera>.*or rename the "):
         AVDCPolicy(tiny_config(input_features={STATE_KEY: PolicyFeature(FeatureType.STATE, (4,))}))
     with pytest.raises(ValueError, match="divisible"):
         tiny_config(image_size=(30, 32))
