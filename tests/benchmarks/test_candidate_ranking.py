@@ -75,3 +75,37 @@ def test_a_decision_judges_every_candidate_from_a_copy_of_the_state_and_puts_it_
     now, true, candidates = d["pictures"]
     assert candidates.shape[0] == 2 and now.shape == true.shape == candidates.shape[1:]
     assert 0 <= d["ssim_to_current"] <= 1 and d["diversity"] >= 0 and set(d["true_subgoal"]) == {"reward", "success"}
+
+
+def _summary(share: float, ci: list[float]) -> dict:
+    return {"decisions": 4, "pick_beats_random": share, "pick_beats_random_ci": ci,
+            "decisions_with_differing_progress": 4, "pick_beats_random_similarity": 0.5,
+            "pick_beats_random_similarity_ci": [0.2, 0.8], "rank_correlation_logit_progress": 0.1,
+            "rank_correlation_logit_similarity": None,
+            "mean_progress": {"pick": 2.0, "random": 1.5, "best": 3.0, "true_subgoal": 2.5},
+            "mean_similarity": {"pick": 0.9, "random": 0.8, "best": 0.95}, "candidate_diversity": 3.0,
+            "candidate_ssim_to_current": 0.92, "logit_spread": 0.5}
+
+
+@pytest.mark.parametrize(("share", "ci", "verdict"), [(0.8, [0.66, 0.9], "met"), (0.8, [0.45, 0.9], "missed"),
+                                                      (0.6, [0.55, 0.7], "missed")])
+def test_the_results_section_says_whether_the_pick_goal_is_met(share, ci, verdict):
+    from benchmarks.part_results import candidate_section
+
+    result = {"commit": "abc", "k": 8, "seeds": [200, 201], "decision_steps": [0, 20], "tasks": ["push-v3"],
+              "model": "m", "horizon": 20, "summary": _summary(share, ci)}
+    text = "\n".join(candidate_section(result))
+    assert f"{share:.0%} [{ci[0]:.0%}, {ci[1]:.0%}] of the 4 decisions" in text and f": {verdict});" in text
+    assert "| progress (reward, 0-10) | 2.00 | 1.50 | 3.00 | 2.50 |" in text and "similarity n/a" in text
+
+
+def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
+    from benchmarks.part_results import flow_section
+
+    row = {"size": "128x128", "setting": "learned", "ms_per_pair": 200.0, "epe_object_px": 0.41,
+           "epe_object_median_px": 0.2, "object_within_1px": 0.9}
+    bench = {"tasks": ["drawer-open-v3"], "seeds": 1, "rows": [row, {**row, "setting": "dis-medium",
+                                                                      "epe_object_px": 1.7}]}
+    text = "\n".join(flow_section(None, bench))
+    assert "EPE < 0.5 px on the object at 128x128: met (0.41 px)." in text and "| 128x128 | dis-medium |" in text
+    assert flow_section(None, None) == []

@@ -1,0 +1,85 @@
+"""RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
+VideoGlue's candidates (`candidate_ranking.json`) and the learned flow (`learned_flow_curve.json`, written by
+`videoglue-train-flow`, and `bench_flow_held_out.json`). A section whose JSON is not there is left out."""
+
+import json
+from pathlib import Path
+from typing import Any
+
+PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
+EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
+
+
+def _load(path: Path) -> dict[str, Any] | None:
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def _share(value: float | None, ci: list[float] | None) -> str:
+    return "n/a" if value is None else f"{value:.0%} [{ci[0]:.0%}, {ci[1]:.0%}]"
+
+
+def candidate_section(result: dict[str, Any]) -> list[str]:
+    s = result["summary"]
+    progress, similarity = s["mean_progress"], s["mean_similarity"]
+    met = (s["pick_beats_random"] is not None and s["pick_beats_random"] >= PICK_GOAL
+           and s["pick_beats_random_ci"][0] > PICK_LOWER)
+    corr = {k: "n/a" if s[k] is None else f"{s[k]:+.2f}" for k in ("rank_correlation_logit_progress",
+                                                                      "rank_correlation_logit_similarity")}
+    return [
+        "## VideoGlue's candidates",
+        "",
+        (f"`benchmarks/candidate_ranking.py` (commit {result['commit']}): K = {result['k']} candidates at "
+         f"{s['decisions']} held-out states (env seeds {result['seeds'][0]}-{result['seeds'][-1]}, expert steps "
+         f"{', '.join(map(str, result['decision_steps']))}) of {', '.join(result['tasks'])}; checkpoint "
+         f"`{result['model']}`. Progress: Meta-World's reward after the low level drove {result['horizon']} steps "
+         "towards the candidate from a copy of the state; similarity: SSIM to the true frame "
+         f"{result['horizon']} steps ahead."),
+        "",
+        "| | classifier's pick | random candidate | best candidate | true future as the subgoal |",
+        "|---|---|---|---|---|",
+        (f"| progress (reward, 0-10) | {progress['pick']:.2f} | {progress['random']:.2f} | {progress['best']:.2f} | "
+         f"{progress['true_subgoal']:.2f} |"),
+        f"| similarity (SSIM) | {similarity['pick']:.3f} | {similarity['random']:.3f} | {similarity['best']:.3f} | 1 |",
+        "",
+        ("- The pick beats a random candidate on progress in "
+         f"{_share(s['pick_beats_random'], s['pick_beats_random_ci'])} of the "
+         f"{s['decisions_with_differing_progress']} decisions whose candidates differ (goal >= "
+         f"{PICK_GOAL:.0%} with the interval above {PICK_LOWER:.0%}: {'met' if met else 'missed'}); on similarity in "
+         f"{_share(s['pick_beats_random_similarity'], s['pick_beats_random_similarity_ci'])}."),
+        (f"- Rank correlation of the logits with progress {corr['rank_correlation_logit_progress']}, with similarity "
+         f"{corr['rank_correlation_logit_similarity']} (Spearman, mean over decisions)."),
+        (f"- The candidates: mean pairwise difference {s['candidate_diversity']:.1f} (0-255), SSIM to the current "
+         f"frame {s['candidate_ssim_to_current']:.3f}, logits spread over {s['logit_spread']:.3f} within a decision."),
+        "",
+    ]
+
+
+def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> list[str]:
+    lines = ["## Learned flow", ""]
+    if curve is not None:
+        c, last = curve["config"], curve["eval"][-1]
+        lines += [(f"`videoglue-train-flow` (RAFT-small from scratch on exact-flow Meta-World renders): {last['step']} "
+                   f"steps of batch {c['batch_size']}, {c['num_flow_updates']} flow updates; validation on the "
+                   f"held-out tasks: EPE {last['epe_object_px']:.2f} px on the object, {last['epe_moving_px']:.2f} px "
+                   "on all moving pixels (`learned_flow_curve.json`)."), ""]
+    if bench is not None:
+        lines += [(f"`benchmarks/bench_flow.py` on {', '.join(bench['tasks'])} (seeds 0-{bench['seeds'] - 1}, "
+                   "consecutive AVDC oracle frames, corner2; error on the object pixels still visible next):"), "",
+                  "| size | setting | ms per pair | EPE object px (mean / median) | object pixels < 1 px |",
+                  "|---|---|---|---|---|"]
+        lines += [f"| {r['size']} | {r['setting']} | {r['ms_per_pair']} | {r['epe_object_px']:.2f} / "
+                  f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} |" for r in bench["rows"]]
+        learned = [r["epe_object_px"] for r in bench["rows"] if r["setting"] == "learned" and r["size"] == "128x128"]
+        if learned:
+            verdict = "met" if learned[0] < EPE_GOAL_PX else "missed"
+            lines += ["", f"EPE < {EPE_GOAL_PX} px on the object at 128x128: {verdict} ({learned[0]:.2f} px)."]
+    return [*lines, ""] if len(lines) > 2 else []
+
+
+def part_sections(root: Path) -> list[str]:
+    """The sections for the JSONs present under `root` (benchmarks/results)."""
+    lines: list[str] = []
+    ranking = _load(root / "candidate_ranking.json")
+    if ranking is not None:
+        lines += candidate_section(ranking)
+    return lines + flow_section(_load(root / "learned_flow_curve.json"), _load(root / "bench_flow_held_out.json"))
