@@ -1,11 +1,13 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
 VideoGlue's candidates (`candidate_ranking.json`) and the learned flow (`learned_flow_curve.json`, written by
-`videoglue-train-flow`, and `bench_flow_held_out.json`). A section whose JSON is not there is left out."""
+`videoglue-train-flow`, `bench_flow_held_out.json`, and `avdc_oracle_learned_flow.json` against the true-flow and
+DIS oracle runs on the same episodes). A section whose JSON is not there is left out."""
 
 import json
 from pathlib import Path
 from typing import Any
 
+TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 
@@ -76,10 +78,43 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
     return [*lines, ""] if len(lines) > 2 else []
 
 
+def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]) -> list[str]:
+    """The learned flow's oracle run against other flows' runs on the episodes they share (task, camera, seed),
+    as paired differences of success."""
+    from benchmarks.suite.stats import paired_difference
+
+    def outcomes(run: dict[str, Any]) -> dict[tuple, float]:
+        return {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
+
+    mine = outcomes(learned)
+    lines = [(f"`benchmarks/avdc_oracle.py --flow learned` (AVDC's pipeline on the true future, 128x128): "
+              f"{learned['summary']['mean_success']:.1f} % over {len(mine)} episodes "
+              "(`avdc_oracle_learned_flow.json`).")]
+    for name, run in others.items():
+        theirs = outcomes(run)
+        shared = sorted(set(mine) & set(theirs))
+        if len(shared) < 2:
+            continue
+        d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
+        verdict = ""
+        if name == "true flow":
+            verdict = f" (goal: within {TRUE_FLOW_GAP:.0%}: {'met' if d.low >= -TRUE_FLOW_GAP else 'missed'})"
+        lines.append(f"- learned - {name}: {d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] over {d.n} shared episodes"
+                     + verdict + ".")
+    return lines
+
+
 def part_sections(root: Path) -> list[str]:
     """The sections for the JSONs present under `root` (benchmarks/results)."""
     lines: list[str] = []
     ranking = _load(root / "candidate_ranking.json")
     if ranking is not None:
         lines += candidate_section(ranking)
-    return lines + flow_section(_load(root / "learned_flow_curve.json"), _load(root / "bench_flow_held_out.json"))
+    lines += flow_section(_load(root / "learned_flow_curve.json"), _load(root / "bench_flow_held_out.json"))
+    learned = _load(root / "avdc_oracle_learned_flow.json")
+    if learned is not None:
+        others = {name: run for name, run in (("true flow", _load(root / "avdc_oracle_true_flow.json")),
+                                              ("DIS (the oracle's default)", _load(root / "avdc_oracle.json")))
+                  if run is not None}
+        lines += [*oracle_flow_lines(learned, others), ""]
+    return lines

@@ -109,3 +109,20 @@ def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
     text = "\n".join(flow_section(None, bench))
     assert "EPE < 0.5 px on the object at 128x128: met (0.41 px)." in text and "| 128x128 | dis-medium |" in text
     assert flow_section(None, None) == []
+
+
+def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_five_point_goal():
+    from benchmarks.part_results import oracle_flow_lines
+
+    def run(successes: list[bool], seeds: range) -> dict:
+        return {"summary": {"mean_success": 100.0 * sum(successes) / len(successes)},
+                "episodes": [{"task": "t", "camera": "c", "seed": s, "success": ok} for s, ok in zip(seeds, successes,
+                                                                                                   strict=True)]}
+
+    learned = run([True, True, False, False], range(4))
+    true = run([True, True, True, False, True, True], range(6))  # seeds 4, 5 are not shared
+    lines = oracle_flow_lines(learned, {"true flow": true})
+    assert lines[0].startswith("`benchmarks/avdc_oracle.py --flow learned`") and "50.0 % over 4 episodes" in lines[0]
+    assert lines[1].startswith("- learned - true flow: -25.0% [") and "over 4 shared episodes (goal: within 5%: missed)" \
+        in lines[1]
+    assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
