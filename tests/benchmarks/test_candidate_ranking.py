@@ -123,6 +123,6 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     true = run([True, True, True, False, True, True], range(6))  # seeds 4, 5 are not shared
     lines = oracle_flow_lines(learned, {"true flow": true})
     assert lines[0].startswith("`benchmarks/avdc_oracle.py --flow learned`") and "50.0 % over 4 episodes" in lines[0]
-    assert lines[1].startswith("- learned - true flow: -25.0% [") and "over 4 shared episodes (goal: within 5%: missed)" \
-        in lines[1]
+    assert lines[1].startswith("- learned - true flow: -25.0% [")
+    assert "over 4 shared episodes (goal: within 5%: missed)" in lines[1]
     assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
