@@ -3,7 +3,8 @@
 A policy reads one RGB camera (VISUAL, 3 channels; depth and masks are never read as images). `camera` names it as
 `--env.camera` does (`corner2` is `observation.images.corner2`), or gives a dataset's unnamed camera by its full
 key (LeRobot's `observation.image`) where the policy allows that; unset, the first RGB camera is taken
-(`observation.images.*` first, sorted) and the choice is logged.
+(`observation.images.*` first, in the dataset's order, as LeRobot's own policies take `image_features`) and the
+choice is logged.
 """
 
 import logging
@@ -28,12 +29,11 @@ def image_key_of(camera: str) -> str:
 
 def rgb_cameras(features: dict[str, PolicyFeature], named_only: bool = False) -> list[str]:
     """The RGB camera keys (VISUAL, 3 channels, not depth or masks) of policy features, `observation.images.*`
-    first (sorted), then the others in the features' order; `named_only`: only `observation.images.*`."""
+    first, each group in the features' order; `named_only`: only `observation.images.*`."""
     cameras = [key for key, ft in features.items()
                if ft.type is FeatureType.VISUAL and not key.startswith(PER_PIXEL_PREFIXES) and ft.shape[0] == 3
                and (key.startswith(IMAGE_PREFIX) or not named_only)]
-    return sorted(cameras, key=lambda key: (not key.startswith(IMAGE_PREFIX), key if key.startswith(IMAGE_PREFIX)
-                                            else ""))
+    return sorted(cameras, key=lambda key: not key.startswith(IMAGE_PREFIX))  # stable: the features' order
 
 
 def choose_camera(policy_type: str, camera: str | None, features: dict[str, PolicyFeature], named_only: bool = False,

@@ -13,9 +13,9 @@ FEATURES = {"observation.image": RGB, "observation.images.top": RGB, "observatio
             "observation.state": PolicyFeature(FeatureType.STATE, (4,))}
 
 
-def test_rgb_cameras_put_named_cameras_first_sorted_and_leave_out_depth_and_gray():
-    assert rgb_cameras(FEATURES) == ["observation.images.front", "observation.images.top", "observation.image"]
-    assert rgb_cameras(FEATURES, named_only=True) == ["observation.images.front", "observation.images.top"]
+def test_rgb_cameras_put_named_cameras_first_in_the_datasets_order_and_leave_out_depth_and_gray():
+    assert rgb_cameras(FEATURES) == ["observation.images.top", "observation.images.front", "observation.image"]
+    assert rgb_cameras(FEATURES, named_only=True) == ["observation.images.top", "observation.images.front"]
 
 
 def test_camera_values_and_keys_map_both_ways():
@@ -26,15 +26,15 @@ def test_camera_values_and_keys_map_both_ways():
 
 def test_the_first_rgb_camera_is_chosen_and_logged_a_named_one_is_kept(caplog):
     with caplog.at_level(logging.INFO):
-        assert choose_camera("videoglue", None, FEATURES) == "observation.images.front"
-    assert "videoglue: RGB cameras" in caplog.text and "reading observation.images.front" in caplog.text
-    assert choose_camera("videoglue", "top", FEATURES) == "observation.images.top"
+        assert choose_camera("videoglue", None, FEATURES) == "observation.images.top"
+    assert "videoglue: RGB cameras" in caplog.text and "reading observation.images.top" in caplog.text
+    assert choose_camera("videoglue", "front", FEATURES) == "observation.images.front"
     assert choose_camera("videoglue", "observation.image", FEATURES) == "observation.image"
 
 
 def test_a_missing_or_gray_camera_is_refused_naming_the_rgb_ones():
     with pytest.raises(ValueError, match=r"^avdc: camera='side' \(observation.images.side\) is not an input; the "
-                                         r"RGB cameras are \['observation.images.front', 'observation.images.top'\]"):
+                                         r"RGB cameras are \['observation.images.top', 'observation.images.front'\]"):
         choose_camera("avdc", "side", FEATURES, named_only=True)
     with pytest.raises(ValueError, match=r"camera='gray' \(observation.images.gray\) is not an RGB camera"):
         choose_camera("avdc", "gray", FEATURES)

@@ -49,7 +49,7 @@ class AVDCConfig(PreTrainedConfig):
 
     Fields:
         camera: the camera the policy acts with (`policies.camera_choice`), by name; None = the dataset's only
-            camera (with several: the first, sorted).
+            camera (with several: the first in the dataset's order).
             `input_features` declares only this camera's image, so LeRobot's feature check passes on an env that has
             this camera (its depth and masks count as images there).
         image_size: (H, W) pixels of the video model (paper, Meta-World: 128 x 128). Frames are resized to it.
