@@ -63,14 +63,19 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
         lines += [(f"`videoglue-train-flow` (RAFT-small from scratch on exact-flow Meta-World renders): {last['step']} "
                    f"steps of batch {c['batch_size']}, {c['num_flow_updates']} flow updates; validation on the "
                    f"held-out tasks: EPE {last['epe_object_px']:.2f} px on the object, {last['epe_moving_px']:.2f} px "
-                   "on all moving pixels (`learned_flow_curve.json`)."), ""]
+                   "on all moving pixels (`learned_flow_curve.json`; object / moving EPE at each evaluation: "
+                   + ", ".join(f"{e['step']}: {e['epe_object_px']:.2f} / {e['epe_moving_px']:.2f}"
+                               for e in curve["eval"]) + ")."), ""]
     if bench is not None:
-        lines += [(f"`benchmarks/bench_flow.py` on {', '.join(bench['tasks'])} (seeds 0-{bench['seeds'] - 1}, "
-                   "consecutive AVDC oracle frames, corner2; error on the object pixels still visible next):"), "",
-                  "| size | setting | ms per pair | EPE object px (mean / median) | object pixels < 1 px |",
-                  "|---|---|---|---|---|"]
+        seeds = "seed 0" if bench["seeds"] == 1 else f"seeds 0-{bench['seeds'] - 1}"
+        lines += [(f"`benchmarks/bench_flow.py` on {', '.join(bench['tasks'])} ({seeds}, consecutive AVDC oracle "
+                   "frames, corner2; error on the object pixels still visible next, and on every moving pixel):"), "",
+                  ("| size | setting | ms per pair | EPE object px (mean / median) | object pixels < 1 px | "
+                   "EPE moving px |"),
+                  "|---|---|---|---|---|---|"]
         lines += [f"| {r['size']} | {r['setting']} | {r['ms_per_pair']} | {r['epe_object_px']:.2f} / "
-                  f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} |" for r in bench["rows"]]
+                  f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} | {r['epe_moving_px']:.2f} |"
+                  for r in bench["rows"]]
         learned = [r["epe_object_px"] for r in bench["rows"] if r["setting"] == "learned" and r["size"] == "128x128"]
         if learned:
             verdict = "met" if learned[0] < EPE_GOAL_PX else "missed"

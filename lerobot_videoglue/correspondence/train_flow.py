@@ -150,15 +150,19 @@ def predict(net: nn.Module, pairs: list[dict[str, np.ndarray]], num_flow_updates
 
 
 def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarray]], out: Path,
-               config: FlowTrainConfig, device: str = "cpu") -> dict[str, Any]:
-    """Train (or continue `<out>/checkpoint.pt`) and write the weights and the curve; returns the curve."""
+               config: FlowTrainConfig, device: str = "cpu", about: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Train (or continue `<out>/checkpoint.pt`) and write the weights and the curve; returns the curve. `about`
+    (the data the pairs came from) is recorded in the curve beside the config and the machine."""
     out.mkdir(parents=True, exist_ok=True)
     torch.manual_seed(config.seed)
     net = build_flow_net().to(device).train()
     optimizer = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay, eps=1e-8)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimizer, config.lr, total_steps=config.steps + 100,
                                                    pct_start=0.05, cycle_momentum=False, anneal_strategy="linear")
-    curve: dict[str, Any] = {"config": asdict(config), "train": [], "eval": []}
+    curve: dict[str, Any] = {"config": asdict(config), "data": about or {}, "train": [], "eval": [],
+                             "machine": {"cpu_count": os.cpu_count(), "device": device,
+                                         "torch_threads": torch.get_num_threads()},
+                             "load_average_start": os.getloadavg()}
     step = 0
     checkpoint = out / CHECKPOINT_FILE
     if checkpoint.is_file():
@@ -208,6 +212,7 @@ def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarra
         if step % config.checkpoint_every == 0 or step == config.steps:
             save(final=False)
     bar.close()
+    curve["load_average_end"] = os.getloadavg()
     save(final=True)
     return curve
 
@@ -269,7 +274,10 @@ def main(argv: list[str] | None = None) -> int:
                      args.image_size, perturb=False)
     log.info("%d training pairs from %d tasks, %d validation pairs from %s", len(train), len(train_tasks),
              len(val), ", ".join(HELD_OUT_TASKS))
-    curve = train_flow(train, val, args.out, config, args.device)
+    about = {"train_tasks": train_tasks, "train_seeds": args.seeds, "train_pairs": len(train),
+             "val_tasks": list(HELD_OUT_TASKS), "val_pairs": len(val), "cameras": cameras,
+             "image_size": args.image_size}
+    curve = train_flow(train, val, args.out, config, args.device, about)
     last = curve["eval"][-1] if curve["eval"] else {}
     print(f"videoglue-train-flow: {config.steps} steps -> {args.out / WEIGHTS_FILE} (validation EPE "
           f"{last.get('epe_object_px', float('nan')):.3f} px on the object)")

@@ -103,7 +103,7 @@ def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
     from benchmarks.part_results import flow_section
 
     row = {"size": "128x128", "setting": "learned", "ms_per_pair": 200.0, "epe_object_px": 0.41,
-           "epe_object_median_px": 0.2, "object_within_1px": 0.9}
+           "epe_object_median_px": 0.2, "object_within_1px": 0.9, "epe_moving_px": 1.0}
     bench = {"tasks": ["drawer-open-v3"], "seeds": 1, "rows": [row, {**row, "setting": "dis-medium",
                                                                       "epe_object_px": 1.7}]}
     text = "\n".join(flow_section(None, bench))

@@ -242,6 +242,9 @@ def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, caps
     assert tf.main(args) == 0
     assert sorted(p.name for p in (out / "pairs" / "val").iterdir()) == [f"{t}.npz" for t in tf.HELD_OUT_TASKS]
     assert (out / tf.WEIGHTS_FILE).is_file() and "validation EPE" in capsys.readouterr().out
+    curve = json.loads((out / tf.CURVE_FILE).read_text())
+    assert curve["data"]["train_tasks"] == ["reach-v3"] and curve["data"]["train_pairs"] == 7
+    assert curve["machine"]["torch_threads"] == 1 and len(curve["load_average_end"]) == 3
     for bad, message in ((["--tasks", "window-open-v3"], "held out for validation"),
                          (["--cameras", "gripperPOV"], "move with the hand"),
                          (["--image-size", "64"], "needs >= 128 pixels"),
