@@ -14,6 +14,9 @@ level's quality from the generator's.
 
     PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
         [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
+
+The JSON's top-level `episodes` ({task, seed, success} of the de-synchronized low level, the paper's) is the
+interface other checks read; each variant's episodes, with the steps used, are under `variants`.
 """
 
 import argparse
@@ -121,7 +124,11 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     print_table(f"low level towards oracle subgoals ({HORIZON} steps ahead, new one every {SUBGOAL_INTERVAL} steps): "
                 f"success over {args.seeds} env seeds per task, at most {args.max_steps} steps",
                 [("task", "task", 18), ("de-sync aug", "desync", 11), ("sync aug", "sync", 9)], rows)
-    result = {"smoke": args.smoke, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
+    # The interface a check outside the tests reads (issue 20): the default low level's (de-synchronized
+    # augmentation, the paper's) episodes, flat; every variant's stay under "variants".
+    flat = [{"task": task, "seed": e["seed"], "success": e["success"]}
+            for task, eps in results["desync"]["episodes"].items() for e in eps]
+    result = {"smoke": args.smoke, "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
               "train_episodes_per_task": args.episodes, "eval_seeds": seeds, "max_steps": args.max_steps,
               "horizon": HORIZON, "subgoal_interval": SUBGOAL_INTERVAL, "steps": args.steps,
               "batch_size": args.batch_size, "seed": args.seed, "variants": results}

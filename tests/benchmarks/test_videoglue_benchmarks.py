@@ -51,6 +51,9 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
         episodes = result["variants"][name]["episodes"]
         assert set(episodes) == set(TASKS.split(",")) and all(len(e) == 1 for e in episodes.values())
         assert all(0 < e[0]["steps"] <= 25 for e in episodes.values())
+    desync = result["variants"]["desync"]["episodes"]
+    assert result["episodes"] == [{"task": t, "seed": e["seed"], "success": e["success"]} for t in TASKS.split(",")
+                                  for e in desync[t]]
 
 
 def test_videoglue_ablation_smoke_fills_its_rows(demos_folder, tmp_path):
