@@ -91,8 +91,8 @@ def judge_decision(policy: Any, env: Any, text: str, k: int, generator: torch.Ge
     now, future = video.views["rgb"]
     current = to_images(now[None])
     with torch.no_grad():
-        candidates = policy.subgoal.sample(current, [text], k, generator=generator)[0, :, :, -1]  # (K, 3, h, w)
-        logits = policy.classifier.score(current.repeat(k, 1, 1, 1), candidates, [text] * k)
+        sampled, scores = policy.sample_and_score(current, [text], k, generator=generator)  # as acting does
+        candidates, logits = sampled[0, :, :, -1], scores[0]  # (K, 3, h, w), (K,)
     size = candidates.shape[-2:]
     true = F.interpolate(to_images(future[None]), size=size, mode="area")
     true_u8, now_u8, cand_u8 = _uint8(true)[0], _uint8(F.interpolate(current, size=size, mode="area"))[0], \

@@ -1,8 +1,8 @@
 """Training pairs for a flow network: Meta-World renders whose flow is exact.
 
-A scene is one (task, camera, seed): the env reset from the seed, optionally perturbed (the object's free joint
-moved up to `object_shift_m` in x and y, then a few random arm actions), and the scripted expert rolled forward
-from there; the frames kept are AVDC's 8 (`avdc_frame_steps`), so consecutive pairs have the strides a video
+A scene is one (task, camera, seed): the env reset from the seed, optionally perturbed (every free joint, the loose
+objects, moved up to `OBJECT_SHIFT_M` in x and y, then a few random arm actions), and the scripted expert rolled
+forward from there; the frames kept are AVDC's 8 (`avdc_frame_steps`), so consecutive pairs have the strides a video
 model's frames have. The flow between them is the simulator's (`ExpertVideo.true_flows_and_visibility`: depth,
 segmentation and every body's pose), with the pixels the next frame does not show (out of frame, or hidden behind
 another surface) marked not visible. Only cameras fixed in the world (`FIXED_CAMERAS`) are used: the flow of a
@@ -29,7 +29,7 @@ from lerobot_videoglue.envs.metaworld_tasks import FIXED_CAMERAS
 log = logging.getLogger(__name__)
 
 ARM_STEPS_MAX = 15  # random arm actions before the expert takes over, at most
-OBJECT_SHIFT_M = 0.02  # the object's free joint moves up to this far in x and y
+OBJECT_SHIFT_M = 0.02  # each free joint (a loose object) moves up to this far in x and y
 _ARRAYS = ("frames", "flows", "visible", "object_mask", "cameras", "seeds")
 
 
@@ -61,8 +61,9 @@ class ScenePairs:
 
 
 def perturb_scene(env: MetaWorldRGBDEnv, rng: np.random.Generator) -> None:
-    """Move the task object's free joint up to `OBJECT_SHIFT_M` in x and y, then take 1-`ARM_STEPS_MAX` random arm
-    actions (the physics stays consistent: the object settles, the arm leaves its start pose)."""
+    """Move every free joint (the scene's loose objects) up to `OBJECT_SHIFT_M` in x and y, then take
+    1-`ARM_STEPS_MAX` random arm actions (the physics stays consistent: objects settle, the arm leaves its start
+    pose)."""
     import mujoco
 
     model, data = env.sim.model, env.sim.data

@@ -389,18 +389,24 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
             self.reset()
             self._steps = torch.zeros(batch_size, dtype=torch.long, device=device)
 
+    def sample_and_score(self, current: Tensor, texts: list[str], k: int, score: bool = True,
+                         generator: torch.Generator | None = None) -> tuple[Tensor, Tensor | None]:
+        """K candidates per row of `current` (N, 3, H, W) in [0, 1] in one sampler call, (N, K, 3, T, h, w), and the
+        classifier's logits (N, K) of their last frames in one call (None when `score` is False)."""
+        candidates = self.subgoal.sample(current, texts, k, generator=generator)
+        if not score:
+            return candidates, None
+        last = candidates[:, :, :, -1].flatten(0, 1)
+        logits = self.classifier.score(current.repeat_interleave(k, dim=0), last, [t for t in texts for _ in range(k)])
+        return candidates, logits.view(-1, k)
+
     def _decide(self, current: Tensor, texts: list[str], rows: Tensor) -> Tensor:
         """K candidates for the N rows in one sampler call, scored in one classifier call; returns the chosen
         (N, 3, T, h, w) in [0, 1]."""
         c = self.config
         start = time.perf_counter()
         k = c.candidates_per_decision
-        candidates = self.subgoal.sample(current, texts, k)
-        scores = None
-        if c.filter_subgoals and k > 1:
-            last = candidates[:, :, :, -1].flatten(0, 1)
-            scores = self.classifier.score(current.repeat_interleave(k, dim=0), last,
-                                           [t for t in texts for _ in range(k)]).view(-1, k)
+        candidates, scores = self.sample_and_score(current, texts, k, score=c.filter_subgoals and k > 1)
         chosen, index = select_candidates(candidates, scores)
         self.last_decision = Decision(rows, current, candidates, scores, index, time.perf_counter() - start)
         if c.save_decisions:
