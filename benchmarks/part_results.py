@@ -1,7 +1,8 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
-VideoGlue's candidates (`candidate_ranking.json`) and the learned flow (`learned_flow_curve.json`, written by
-`videoglue-train-flow`, `bench_flow_held_out.json`, and `avdc_oracle_learned_flow.json` against the true-flow and
-DIS oracle runs on the same episodes). A section whose JSON is not there is left out."""
+VideoGlue's low level (`lowlevel_fit.json`), its candidates (`candidate_ranking.json`) and the learned flow
+(`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
+`avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes). A section whose
+JSON is not there is left out."""
 
 import json
 from pathlib import Path
@@ -54,6 +55,31 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
          f"frame {s['candidate_ssim_to_current']:.3f}, logits spread over {s['logit_spread']:.3f} within a decision."),
         "",
     ]
+
+
+def lowlevel_fit_section(result: dict[str, Any]) -> list[str]:
+    """Each head's fit of the suite demos' x, y, z actions at each evaluation, with the three goals."""
+    def xyz(errors: list[float]) -> str:
+        return f"{sum(errors[:3]) / 3:.3f}"
+
+    lines = ["## VideoGlue's low level", "",
+             (f"`benchmarks/lowlevel_fit.py` (commit {result['commit']}): the tiny low level trained on the suite's "
+              f"demos ({result['episodes']} episodes, each task's last held out), batch {result['batch_size']}; "
+              "mean squared error of the sampled chunk's x, y, z against the demo's (actions normalised to "
+              f"[-1, 1]) on {result['eval_frames']} fixed frames, with the true goal {result['horizon']} steps ahead, "
+              "the current frame, or another frame's goal as the goal; the last column is the error of predicting the "
+              "mean action on the held-out frames."), "",
+             ("| head | step | loss | train: true / current / other goal | held-out: true / current / other | "
+              "held-out: mean |"),
+             "|---|---|---|---|---|---|"]
+    for run in result["runs"]:
+        for point in run["curve"]:
+            fit = point["fit"]
+            cells = [" / ".join(xyz(fit[split][g]) for g in ("true", "current", "other"))
+                     for split in ("train", "held_out")]
+            lines.append(f"| {run['head']} | {point['step']} | {point['loss']:.3f} | {cells[0]} | {cells[1]} | "
+                         f"{xyz(fit['held_out']['mean'])} |")
+    return [*lines, ""]
 
 
 def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> list[str]:
@@ -112,6 +138,9 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
 def part_sections(root: Path) -> list[str]:
     """The sections for the JSONs present under `root` (benchmarks/results)."""
     lines: list[str] = []
+    fit = _load(root / "lowlevel_fit.json")
+    if fit is not None:
+        lines += lowlevel_fit_section(fit)
     ranking = _load(root / "candidate_ranking.json")
     if ranking is not None:
         lines += candidate_section(ranking)

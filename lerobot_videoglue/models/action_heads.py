@@ -11,8 +11,13 @@ Linear to the chunk's noise. The diffusion itself (20 DDPM steps, cosine schedul
 clipped to the action box) is the shared `GaussianDiffusion`; the head follows its denoiser protocol and encodes
 the images once per sampling call (`encode_condition`).
 
-`InverseDynamicsHead` (UniPi's low level): (s_t, s_{t+1}) -> a_t by regression (MSE), for plans made of
-consecutive frames.
+`RegressionActionHead`: the same encoder and an MLP-ResNet regressing the chunk directly (masked MSE), with the
+diffusion head's `loss` / `sample` interface. Not SuSIE's: a measured deviation for small compute
+(`benchmarks/lowlevel_fit.py`: on the suite's demos it fits its training actions in far fewer steps); a
+deterministic expert's demos are unimodal, which is where a mean-squared error loses nothing.
+
+`InverseDynamicsHead` (UniPi's low level): the regression head with a chunk of one, (s_t, s_{t+1}) -> a_t, for
+plans made of consecutive frames.
 """
 
 from __future__ import annotations
@@ -86,6 +91,19 @@ class InverseDynamicsConfig:
             raise ValueError(f"hidden_dim and num_blocks must be >= 1, got {self.hidden_dim}, {self.num_blocks}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
+
+
+@dataclass
+class RegressionActionHeadConfig(InverseDynamicsConfig):
+    """The goal-conditioned regression head: `InverseDynamicsConfig`'s encoder and MLP-ResNet, and chunk_size
+    actions predicted per call (4, as SuSIE's diffusion head)."""
+
+    chunk_size: int = 4
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.chunk_size < 1:
+            raise ValueError(f"chunk_size must be >= 1, got {self.chunk_size}")
 
 
 def stack_images(obs: Tensor, goal: Tensor) -> Tensor:
@@ -187,20 +205,52 @@ class DiffusionActionHead(nn.Module):
                                      sampler="ddpm", generator=generator)
 
 
-class InverseDynamicsHead(nn.Module):
+class RegressionActionHead(nn.Module):
+    """(obs, goal) images (B, 3, H, W) in [0, 1] -> a chunk of normalised actions (B, chunk_size, A) by MSE."""
+
+    def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int):
+        super().__init__()
+        if action_dim < 1 or chunk_size < 1:
+            raise ValueError(f"action_dim and chunk_size must be >= 1, got {action_dim} and {chunk_size}")
+        self.config = config
+        self.action_dim = action_dim
+        self.chunk_size = chunk_size
+        self.encoder = ResNet(config.encoder)
+        self.mlp = MLPResNet(self.encoder.out_dim, chunk_size * action_dim, config.hidden_dim, config.num_blocks,
+                             config.dropout)
+
+    def chunk(self, obs: Tensor, goal: Tensor) -> Tensor:
+        """(B, chunk_size, A), unclamped."""
+        return self.mlp(self.encoder(stack_images(obs, goal))).view(-1, self.chunk_size, self.action_dim)
+
+    def forward(self, obs: Tensor, goal: Tensor) -> Tensor:
+        return self.chunk(obs, goal)
+
+    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None) -> Tensor:
+        """Scalar MSE. actions: (B, chunk, A) normalised; mask: optional (B, chunk) bool, True where the action
+        is real; each row's error is averaged over its real actions, as the diffusion head's."""
+        errors = (self.chunk(obs, goal) - actions).pow(2).mean(dim=-1)
+        if mask is None:
+            return errors.mean()
+        weights = mask.to(errors.dtype)
+        return ((errors * weights).sum(dim=1) / weights.sum(dim=1).clamp(min=1.0)).mean()
+
+    @torch.no_grad()
+    def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,
+               generator: torch.Generator | None = None) -> Tensor:
+        """(B, chunk, A) normalised actions clamped to [-1, 1]; `denoiser` replaces this head (pass the EMA copy),
+        `generator` is unused (the head is deterministic), both as in `DiffusionActionHead.sample`."""
+        return (self if denoiser is None else denoiser).chunk(obs, goal).clamp(-1.0, 1.0)
+
+
+class InverseDynamicsHead(RegressionActionHead):
     """(s_t, s_{t+1}) images (B, 3, H, W) in [0, 1] -> a_t (B, action_dim), normalised to [-1, 1]."""
 
     def __init__(self, config: InverseDynamicsConfig, action_dim: int):
-        super().__init__()
-        if action_dim < 1:
-            raise ValueError(f"action_dim must be >= 1, got {action_dim}")
-        self.config = config
-        self.action_dim = action_dim
-        self.encoder = ResNet(config.encoder)
-        self.mlp = MLPResNet(self.encoder.out_dim, action_dim, config.hidden_dim, config.num_blocks, config.dropout)
+        super().__init__(config, action_dim, chunk_size=1)
 
     def forward(self, obs: Tensor, next_obs: Tensor) -> Tensor:
-        return self.mlp(self.encoder(stack_images(obs, next_obs)))
+        return self.chunk(obs, next_obs)[:, 0]
 
     def loss(self, obs: Tensor, next_obs: Tensor, action: Tensor, mask: Tensor | None = None) -> Tensor:
         """Scalar MSE. action: (B, A) normalised; mask: optional (B,) bool, True where next_obs is a real frame."""

@@ -1,5 +1,6 @@
 """The low-level heads: the diffusion head memorises a fixed batch and samples it back, inverse dynamics fits it,
-padded actions do not count, and the head follows the diffusion core's denoiser protocol."""
+the regression head learns to read its goal image, padded actions do not count, and the head follows the
+diffusion core's denoiser protocol."""
 
 import torch
 
@@ -8,6 +9,8 @@ from lerobot_videoglue.models.action_heads import (
     DiffusionActionHeadConfig,
     InverseDynamicsConfig,
     InverseDynamicsHead,
+    RegressionActionHead,
+    RegressionActionHeadConfig,
     stack_images,
 )
 from lerobot_videoglue.models.resnet import ResNetConfig
@@ -87,3 +90,62 @@ def test_inverse_dynamics_fits_a_fixed_batch():
     masked = head.loss(obs, nxt, actions[:, 0] + torch.tensor([[0.0], [0.0], [5.0], [5.0]]),
                        torch.tensor([True, True, False, False]))
     assert masked < 0.01
+
+
+def square_goals(n: int, generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor]:
+    """Goal images (n, 3, 32, 32) of a white 6x6 square on black at a random place, and its centre (n, 2) in
+    [-1, 1] image coordinates (x, y)."""
+    corners = torch.randint(0, 27, (n, 2), generator=generator)
+    images = torch.zeros(n, 3, 32, 32)
+    for image, (x, y) in zip(images, corners.tolist(), strict=True):
+        image[:, y:y + 6, x:x + 6] = 1.0
+    return images, (corners.float() + 2.5) / 15.5 - 1
+
+
+def test_regression_head_learns_to_read_its_goal():
+    """The chunk to predict is the goal square's centre, the observation is noise: only a head that reads the
+    goal image gets below the error of predicting the mean, and its predictions follow the goal on new images."""
+    torch.manual_seed(0)
+    generator = torch.Generator().manual_seed(0)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=64, num_blocks=1, dropout=0.0, chunk_size=3)
+    head = RegressionActionHead(config, action_dim=2, chunk_size=3)
+    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
+    for _ in range(300):
+        goal, centre = square_goals(32, generator)
+        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, centre[:, None].expand(-1, 3, -1))
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    head.eval()
+    goal, centre = square_goals(64, generator)
+    predicted = head.sample(torch.rand(64, 3, 32, 32, generator=generator), goal)
+    assert predicted.shape == (64, 3, 2) and predicted.abs().max() <= 1.0
+    error = (predicted - centre[:, None]).pow(2).mean()
+    mean_error = (centre - centre.mean(0)).pow(2).mean()
+    assert error < 0.1 * mean_error, (error, mean_error)
+
+
+def test_regression_loss_is_the_mean_over_each_rows_real_actions():
+    obs, goal, actions = fixed_batch()
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, chunk_size=4)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=4).eval()
+    real = torch.ones(4, 4, dtype=torch.bool)
+    real[1:, 2:] = False
+    with torch.no_grad():
+        error = (head(obs, goal) - actions).pow(2).mean(-1)
+        expected = torch.stack([error[0].mean()] + [error[i, :2].mean() for i in range(1, 4)]).mean()
+        moved = actions.clone()
+        moved[1:, 2:] += 7.0  # padding: whatever it holds does not count
+        assert torch.allclose(head.loss(obs, goal, moved, real), expected, atol=1e-6)
+        assert torch.allclose(head.loss(obs, goal, actions), error.mean(), atol=1e-6)
+
+
+def test_regression_head_samples_with_the_given_copy_clamped_to_the_action_box():
+    obs, goal, _ = fixed_batch(b=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, chunk_size=2)
+    head, copy = (RegressionActionHead(config, action_dim=3, chunk_size=2).eval() for _ in range(2))
+    with torch.no_grad():
+        copy.mlp.net[-1].bias.fill_(5.0)
+        copy.mlp.net[-1].weight.zero_()
+        assert torch.equal(head.sample(obs, goal, denoiser=copy), torch.ones(2, 2, 3))
+        assert torch.equal(head.sample(obs, goal), head(obs, goal).clamp(-1, 1))

@@ -43,7 +43,11 @@ from lerobot.utils.constants import ACTION
 from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
-from lerobot_videoglue.models.action_heads import DiffusionActionHeadConfig, InverseDynamicsConfig
+from lerobot_videoglue.models.action_heads import (
+    DiffusionActionHeadConfig,
+    InverseDynamicsConfig,
+    RegressionActionHeadConfig,
+)
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
 from lerobot_videoglue.models.progress_classifier import NegativeSamplingConfig, ProgressClassifierConfig
 from lerobot_videoglue.models.text import TextEncoderName
@@ -60,6 +64,8 @@ Part = Literal["subgoal", "lowlevel", "classifier"]
 PARTS: tuple[Part, ...] = get_args(Part)
 ActionNormalization = Literal["min_max", "none"]
 ACTION_NORMALIZATIONS: tuple[ActionNormalization, ...] = get_args(ActionNormalization)
+ActionHead = Literal["diffusion", "regression"]
+ACTION_HEADS: tuple[ActionHead, ...] = get_args(ActionHead)
 PART_TYPES: dict[Part, str] = {"subgoal": "videoglue_subgoal", "lowlevel": "videoglue_lowlevel",
                                "classifier": "videoglue_classifier"}
 
@@ -149,8 +155,12 @@ class LowLevelConfig:
     """The goal-conditioned low level; `--policy.lowlevel.<field>`.
 
     image_size: (H, W) the low level works at; None = the camera's size.
-    diffusion_head: SuSIE's diffusion policy (mode 'susie'): ResNet-34 on obs || goal with coordinate channels,
-        MLP-ResNet denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
+    action_head: mode 'susie''s head: 'diffusion' (SuSIE's diffusion policy, `diffusion_head`) or 'regression'
+        (`regression_head`: the same encoder regressing the chunk by MSE; a deviation for small compute, see
+        `RegressionActionHead`).
+    diffusion_head: SuSIE's diffusion policy: ResNet-34 on obs || goal with coordinate channels, MLP-ResNet
+        denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
+    regression_head: the regression head's encoder, MLP-ResNet and chunk.
     inverse_dynamics: (s_t, s_{t+1}) -> a_t (mode 'unipi').
     goal_range: (low, high) frames ahead of the observation its goal is drawn from, uniformly, both ends included
         (SuSIE: 0..24). Goals past the episode's end are its last frame (hindsight).
@@ -168,7 +178,9 @@ class LowLevelConfig:
     """
 
     image_size: tuple[int, int] | None = None
+    action_head: ActionHead = "diffusion"
     diffusion_head: DiffusionActionHeadConfig = field(default_factory=DiffusionActionHeadConfig)
+    regression_head: RegressionActionHeadConfig = field(default_factory=RegressionActionHeadConfig)
     inverse_dynamics: InverseDynamicsConfig = field(default_factory=InverseDynamicsConfig)
     goal_range: tuple[int, int] = (0, 24)
     desync_aug: bool = True
@@ -184,6 +196,8 @@ class LowLevelConfig:
     def check(self, mode: Mode) -> None:
         self.image_size = _check_size("lowlevel.image_size", self.image_size)
         self.goal_range = _check_range("lowlevel.goal_range", self.goal_range, 0)
+        if self.action_head not in ACTION_HEADS:
+            raise ValueError(f"lowlevel.action_head must be one of {ACTION_HEADS}, got {self.action_head!r}")
         if self.action_normalization not in ACTION_NORMALIZATIONS:
             raise ValueError(f"lowlevel.action_normalization must be one of {ACTION_NORMALIZATIONS}, "
                              f"got {self.action_normalization!r}")
@@ -194,8 +208,14 @@ class LowLevelConfig:
         """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
         return sorted({0, *strided(self.goal_range, stride)}) if mode == "susie" else [0, 1]
 
+    @property
+    def chunk_size(self) -> int:
+        """Actions per chunk of mode 'susie''s head (`action_head`)."""
+        head = self.diffusion_head if self.action_head == "diffusion" else self.regression_head
+        return head.chunk_size
+
     def action_offsets(self, mode: Mode) -> list[int]:
-        return list(range(self.diffusion_head.chunk_size)) if mode == "susie" else [0]
+        return list(range(self.chunk_size)) if mode == "susie" else [0]
 
 
 @dataclass

@@ -24,8 +24,9 @@ def method_text(config: Any) -> str:
         ranking = (f"samples {config.num_candidates} candidates in one batched call, ranks them with the "
                    "progress classifier f(s, g, l) and follows the best" if config.filter_subgoals
                    else "follows one unranked sample (subgoal filtering off)")
-        low = ("a goal-conditioned diffusion policy (chunks of "
-               f"{config.lowlevel.diffusion_head.chunk_size}, uniform temporal ensembling)" if config.mode == "susie"
+        head = "diffusion policy" if config.lowlevel.action_head == "diffusion" else "regression policy (MSE)"
+        low = (f"a goal-conditioned {head} (chunks of {config.lowlevel.chunk_size}, uniform temporal ensembling)"
+               if config.mode == "susie"
                else "inverse dynamics between consecutive frames, open loop")
         lines.append(f"Hierarchical policy after {PAPER}, mode `{config.mode}`: every "
                      f"{config.resolved_subgoal_interval} steps it generates {subgoal} from the current image and "

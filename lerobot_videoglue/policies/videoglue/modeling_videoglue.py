@@ -281,7 +281,7 @@ class LowLevelActing:
             return self.lowlevel.act_inverse(obs, goals)
         if self.lowlevel.config.temporal_ensembling:
             return self.ensembler.step(self.lowlevel.act_chunk(obs, goals))
-        rows = self.queue.rows_needing_chunk(obs.shape[0], self.lowlevel.config.diffusion_head.chunk_size,
+        rows = self.queue.rows_needing_chunk(obs.shape[0], self.lowlevel.config.chunk_size,
                                              obs.device)
         new = self.lowlevel.act_chunk(obs[rows], goals[rows]) if rows.any() else None
         return self.queue.step(new, rows)

@@ -14,7 +14,7 @@ import torch
 from torch import Tensor, nn
 
 from lerobot_videoglue.augment import augment_pair
-from lerobot_videoglue.models.action_heads import DiffusionActionHead, InverseDynamicsHead
+from lerobot_videoglue.models.action_heads import DiffusionActionHead, InverseDynamicsHead, RegressionActionHead
 from lerobot_videoglue.models.diffusion import EMA
 from lerobot_videoglue.models.progress_classifier import (
     PAIR_KINDS,
@@ -115,8 +115,8 @@ class SubgoalPart(PartModule):
 
 
 class LowLevelPart(PartModule):
-    """The goal-conditioned low level with its action normalisation: SuSIE's diffusion head over chunks
-    (susie) or inverse dynamics (unipi); acts with the EMA weights.
+    """The goal-conditioned low level with its action normalisation: SuSIE's diffusion head (or the regression
+    head, `action_head`) over chunks (susie) or inverse dynamics (unipi); acts with the EMA weights.
 
     action_low, action_high: (A,) buffers, the training actions' per-dimension min and max ('min_max'; saved with
     the weights) or -1 and 1 ('none'); normalised = 2 (a - low) / (high - low) - 1.
@@ -128,8 +128,10 @@ class LowLevelPart(PartModule):
             raise ValueError("the low level needs lowlevel.action_dim: train it on a dataset with `action`")
         self.config, self.mode = config, mode
         dim = config.action_dim
-        if mode == "susie":
+        if mode == "susie" and config.action_head == "diffusion":
             self.head: nn.Module = DiffusionActionHead(config.diffusion_head, dim)
+        elif mode == "susie":
+            self.head = RegressionActionHead(config.regression_head, dim, config.regression_head.chunk_size)
         else:
             self.head = InverseDynamicsHead(config.inverse_dynamics, dim)
         self.ema = EMA(self.head, decay=config.ema_decay, update_every=1)

@@ -330,3 +330,50 @@ def test_ranked_candidates_grid_orders_by_score_and_frames_the_chosen():
     chosen_left_edge = grid[pad + 50, pad + 1 * (tile + pad)]
     assert tuple(chosen_left_edge) == CHOSEN_COLOUR
     assert tuple(grid[pad + 50, pad + 2 * (tile + pad)]) != CHOSEN_COLOUR
+
+
+def test_the_regression_low_level_trains_acts_and_round_trips(tmp_path):
+    """`lowlevel.action_head=regression`: LeRobot decodes its own chunk (regression_head.chunk_size), its loss
+    falls on a fixed batch, it acts with the EMA copy, deterministically, and a saved policy acts the same."""
+    from lerobot_videoglue.models.action_heads import RegressionActionHead
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+
+    torch.manual_seed(0)
+    config = tiny_config(VideoGlueLowLevelConfig, lowlevel={"action_head": "regression",
+                                                            "regression_head": {"chunk_size": 3}})
+    policy = VideoGlueLowLevelPolicy(config)
+    assert isinstance(policy.lowlevel.head, RegressionActionHead)
+    assert config.action_delta_indices == [0, 1, 2] and config.lowlevel.chunk_size == 3
+    t = len(config.observation_delta_indices)
+    batch = {CAMERA: torch.rand(4, t, 3, SIZE, SIZE), "action": torch.rand(4, 3, 4) * 2 - 1}
+    for group in (groups := policy.get_optim_params()):
+        group["lr"] = 3e-3
+    optimizer = torch.optim.Adam(groups)
+    policy.train()
+    losses = []
+    for _ in range(40):
+        loss = policy.forward(batch)[0]
+        losses.append(loss.item())
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        policy.update()
+    assert sum(losses[-5:]) < 0.5 * sum(losses[:5]), losses
+    policy.eval()
+    acting = {CAMERA: camera_batch(2)[CAMERA], SUBGOAL_KEY: camera_batch(2)[CAMERA].flip(-1)}
+    chunk = policy.predict_action_chunk(acting)
+    assert chunk.shape == (2, 3, 4) and torch.equal(policy.predict_action_chunk(acting), chunk)
+    with torch.no_grad():
+        policy.lowlevel.head.mlp.net[-1].bias.add_(1.0)  # the online weights do not act
+    assert torch.equal(policy.predict_action_chunk(acting), chunk)
+    policy.save_pretrained(tmp_path)
+    loaded = VideoGlueLowLevelPolicy.from_pretrained(tmp_path).eval()
+    assert loaded.config.lowlevel.action_head == "regression"
+    assert torch.allclose(loaded.predict_action_chunk(acting), chunk, atol=1e-6)
+
+
+def test_an_unknown_low_level_head_is_refused_by_name():
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig
+
+    with pytest.raises(ValueError, match="lowlevel.action_head must be one of"):
+        LowLevelConfig(action_head="flow").check("susie")

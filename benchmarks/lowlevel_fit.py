@@ -1,0 +1,223 @@
+"""What limits VideoGlue's low level at CPU scale: how well each head fits the suite demos' actions after the same
+training steps, and whether it reads its goal.
+
+The low level (the tiny config's, `configs/policy/videoglue_susie_tiny.json`) trains on the suite's demos
+(`benchmarks.suite`, 10 per task) through `VideoGlueLowLevelPolicy.forward`, its own loss, augmentation and
+EMA, with batches built in memory the way `lerobot-train` builds them from the policy's delta timestamps (every
+frame decoded once: `lerobot-train` spends about two thirds of its CPU decoding video at this size). The last
+demo of every task is held out. Every `--eval-every` steps the EMA head acts on fixed frames of the training and
+the held-out episodes, towards three goals: the true frame HORIZON steps ahead, the current frame, and another
+frame's true goal; the score is the mean squared error per action dimension, normalised to [-1, 1], of the
+sampled chunk against the demo's, beside the error of always predicting the mean action. A head that ignores its
+goal scores the same on all three; one that has not learnt the motion scores near the mean's error.
+
+    PYTHONPATH=. python benchmarks/lowlevel_fit.py [--heads diffusion,regression] [--steps 5000]
+        [--eval-every 1000] [--demos outputs/suite/cpu/demos/demos] [--out benchmarks/results/lowlevel_fit.json]
+"""
+
+import argparse
+import dataclasses
+import os
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+from tqdm import tqdm
+
+from benchmarks.common import print_table, write_result
+from benchmarks.videoglue_runs import part_options, set_run_environment
+
+HORIZON = 20  # the subgoal's steps ahead (SuSIE / VideoGlue subgoal horizon)
+EVAL_FRAMES = 256  # fixed frames per split the fit is measured on
+GOALS = ("true", "current", "other")
+
+
+@dataclass
+class Demos:
+    """Every frame of one camera decoded once: frames (N, 3, H, W) uint8, actions (N, A), episode (N,) int and
+    the index of each frame's episode's last frame `last` (N,), in dataset order."""
+
+    frames: torch.Tensor
+    actions: torch.Tensor
+    episode: torch.Tensor
+    last: torch.Tensor
+    camera_key: str
+    fps: int
+    meta: Any
+
+
+def load_demos(root: Path) -> Demos:
+    """Decode a LeRobotDataset's first camera and its actions into memory (one pass, in order)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    if not (root / "meta" / "info.json").exists():
+        raise FileNotFoundError(f"{root} is not a LeRobot dataset (no meta/info.json); make the suite's demos with "
+                                "`python -m benchmarks.suite.run --policy diffusion ...` or pass --demos")
+    dataset = LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav")
+    camera = dataset.meta.camera_keys[0]
+    frames, actions, episode = [], [], []
+    for i in tqdm(range(len(dataset)), desc="decode demos", unit="frame"):
+        item = dataset[i]
+        frames.append((item[camera] * 255).round().to(torch.uint8))
+        actions.append(item["action"])
+        episode.append(int(item["episode_index"]))
+    episodes = torch.tensor(episode)
+    last = torch.empty_like(episodes)
+    for e in episodes.unique():
+        rows = (episodes == e).nonzero().flatten()
+        last[rows] = rows.max()
+    return Demos(torch.stack(frames), torch.stack(actions).float(), episodes, last, camera, dataset.meta.fps,
+                 dataset.meta)
+
+
+def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int],
+                  action_offsets: Sequence[int]) -> dict[str, torch.Tensor]:
+    """The batch `lerobot-train` would give the policy for dataset rows `rows`: frames at `frame_offsets`
+    (B, T, 3, H, W) in [0, 1] and actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
+    its last frame and flagged in `<key>_is_pad`."""
+    def gather(offsets: Sequence[int]) -> tuple[torch.Tensor, torch.Tensor]:
+        wanted = rows[:, None] + torch.tensor(list(offsets))[None]
+        last = demos.last[rows][:, None]
+        return torch.minimum(wanted, last), wanted > last
+
+    frame_rows, frame_pad = gather(frame_offsets)
+    action_rows, action_pad = gather(action_offsets)
+    return {demos.camera_key: demos.frames[frame_rows].float() / 255, f"{demos.camera_key}_is_pad": frame_pad,
+            "action": demos.actions[action_rows], "action_is_pad": action_pad}
+
+
+def split(demos: Demos) -> tuple[torch.Tensor, torch.Tensor]:
+    """Row indices of the training episodes and of the held-out ones (each task's last demo)."""
+    tasks = demos.meta.episodes["tasks"] if "tasks" in demos.meta.episodes.column_names else None
+    episodes = demos.episode.unique().tolist()
+    if tasks is None:
+        held = set(episodes[-1:])
+    else:
+        last_of_task: dict[str, int] = {}
+        for e in episodes:
+            last_of_task[str(tasks[e])] = e
+        held = set(last_of_task.values())
+    is_held = torch.tensor([int(e) in held for e in demos.episode])
+    return (~is_held).nonzero().flatten(), is_held.nonzero().flatten()
+
+
+def make_policy(head: str, demos: Demos, seed: int) -> Any:
+    """A fresh `VideoGlueLowLevelPolicy` from the tiny config with `lowlevel.action_head=head`, its action range
+    the demos' (as `lerobot-train` passes the dataset's statistics)."""
+    import draccus
+    from lerobot.configs import FeatureType, PolicyFeature
+
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueLowLevelConfig
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+
+    options = [o.replace("--policy.", "--") for o in part_options("videoglue_lowlevel")
+               if not o.startswith("--policy.type")]
+    config = draccus.parse(config_class=VideoGlueLowLevelConfig, args=[*options, "--device=cpu"])
+    config.lowlevel.action_head = head
+    config.input_features = {demos.camera_key: PolicyFeature(FeatureType.VISUAL, tuple(demos.frames.shape[1:]))}
+    config.output_features = {"action": PolicyFeature(FeatureType.ACTION, (demos.actions.shape[1],))}
+    config.validate_features()
+    torch.manual_seed(seed)
+    stats = {"action": {"min": demos.actions.min(0).values, "max": demos.actions.max(0).values}}
+    return VideoGlueLowLevelPolicy(config, dataset_stats=stats)
+
+
+def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, list[float]]:
+    """Per goal kind, the MSE per action dimension (normalised units) of the EMA head's sampled chunk against the
+    demo's, over the real (not padded) actions of frames `rows`; and `mean`, the error of predicting the mean."""
+    lowlevel = policy.lowlevel
+    chunk = lowlevel.config.chunk_size
+    batch = lerobot_batch(demos, rows, [0, HORIZON], range(chunk))
+    frames = batch[demos.camera_key]
+    real = (~batch["action_is_pad"]).float().unsqueeze(-1)
+    target = lowlevel.normalize(batch["action"])
+    other = torch.roll(torch.arange(len(rows)), 1)
+    goals = {"true": frames[:, 1], "current": frames[:, 0], "other": frames[other, 1]}
+    out = {}
+    for name in GOALS:
+        generator = torch.Generator().manual_seed(seed)
+        with torch.no_grad():
+            sampled = lowlevel.head.sample(frames[:, 0], goals[name], denoiser=lowlevel.ema.model,
+                                           generator=generator)
+        out[name] = (((sampled - target) ** 2 * real).sum((0, 1)) / real.sum((0, 1))).tolist()
+    mean = (target * real).sum((0, 1)) / real.sum((0, 1))
+    out["mean"] = (((target - mean) ** 2 * real).sum((0, 1)) / real.sum((0, 1))).tolist()
+    return out
+
+
+def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dict[str, torch.Tensor],
+               steps: int, eval_every: int, batch_size: int, seed: int) -> dict[str, Any]:
+    """Train one head; its loss and fit every `eval_every` steps."""
+    policy = make_policy(head, demos, seed)
+    config = policy.config
+    groups = policy.get_optim_params()
+    optimizer = torch.optim.AdamW(groups)
+    warmup = config.warmup_steps
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda s: min(1.0, (s + 1) / warmup))
+    generator = torch.Generator().manual_seed(seed)
+    curve, running, start = [], None, time.perf_counter()
+    for step in tqdm(range(1, steps + 1), desc=f"train {head}", unit="step"):
+        policy.train()
+        rows = train_rows[torch.randint(len(train_rows), (batch_size,), generator=generator)]
+        batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices)
+        loss = policy.forward(batch)[0]
+        optimizer.zero_grad()
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(policy.parameters(), config.grad_clip_norm)
+        optimizer.step()
+        scheduler.step()
+        policy.update()
+        running = loss.item() if running is None else 0.98 * running + 0.02 * loss.item()
+        if step % eval_every == 0 or step == steps:
+            policy.eval()
+            curve.append({"step": step, "loss": running, "wall_s": round(time.perf_counter() - start, 1),
+                          "fit": {name: fit(policy, demos, rows_, seed) for name, rows_ in eval_rows.items()}})
+    return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel)}
+
+
+def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--heads", default="diffusion,regression", help="comma list of lowlevel.action_head values")
+    parser.add_argument("--steps", type=int, default=5000)
+    parser.add_argument("--eval-every", type=int, default=1000)
+    parser.add_argument("--batch-size", type=int, default=16)
+    parser.add_argument("--seed", type=int, default=1000)
+    parser.add_argument("--demos", type=Path, default=Path("outputs/suite/cpu/demos/demos"))
+    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/lowlevel_fit.json"))
+    args = parser.parse_args(argv)
+    set_run_environment()
+    torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))
+    import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
+
+    load_start, t0 = os.getloadavg(), time.perf_counter()
+    demos = load_demos(args.demos)
+    train_rows, held_rows = split(demos)
+    generator = torch.Generator().manual_seed(0)
+    eval_rows = {name: rows[torch.randperm(len(rows), generator=generator)[:EVAL_FRAMES]]
+                 for name, rows in (("train", train_rows), ("held_out", held_rows))}
+    runs = [train_head(head, demos, train_rows, eval_rows, args.steps, args.eval_every, args.batch_size, args.seed)
+            for head in args.heads.split(",")]
+    table = []
+    for run in runs:
+        for point in run["curve"]:
+            row = {"head": run["head"], "step": point["step"], "loss": f"{point['loss']:.3f}"}
+            for name in ("train", "held_out"):
+                f = point["fit"][name]
+                row[name] = "/".join(f"{sum(f[g][:3]) / 3:.3f}" for g in (*GOALS, "mean"))
+            table.append(row)
+    print_table("sampled chunk vs demo, MSE of x, y, z (normalised) with goal true/current/other, and the mean's",
+                [("head", "head", 11), ("step", "step", 6), ("loss", "loss", 7), ("train", "train", 29),
+                 ("held-out", "held_out", 29)], table)
+    result = {"demos": str(args.demos), "episodes": int(demos.episode.unique().numel()),
+              "frames": len(demos.episode), "held_out_frames": len(held_rows), "horizon": HORIZON,
+              "eval_frames": EVAL_FRAMES, "steps": args.steps, "batch_size": args.batch_size, "seed": args.seed,
+              "runs": runs, "total_wall_s": round(time.perf_counter() - t0, 1)}
+    write_result(args.out, result, load_start)
+    return result
+
+
+if __name__ == "__main__":
+    main()

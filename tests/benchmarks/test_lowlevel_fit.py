@@ -1,0 +1,77 @@
+"""benchmarks/lowlevel_fit.py: its in-memory batches are the ones LeRobot's dataset gives for the same delta
+timestamps (frames, actions and both padding masks), each task's last demo is held out, and a short run of both
+heads writes its curve."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from benchmarks import lowlevel_fit
+from benchmarks.part_results import lowlevel_fit_section
+
+FPS, SIZE = 10, 16
+CAMERA = "observation.images.front"
+LENGTHS = (8, 5, 12, 6)  # episodes 0 and 2 are task "a", 1 and 3 task "b"
+
+
+@pytest.fixture(scope="module")
+def dataset_root(tmp_path_factory):
+    """4 episodes whose frame t of episode e has every pixel 10 e + t and whose action is (e, t, -t, 1)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    root = tmp_path_factory.mktemp("fit") / "demos"
+    features = {CAMERA: {"dtype": "image", "shape": (SIZE, SIZE, 3), "names": ["height", "width", "channels"]},
+                "action": {"dtype": "float32", "shape": (4,), "names": None}}
+    dataset = LeRobotDataset.create("local/fit", fps=FPS, features=features, root=root, use_videos=False)
+    for episode, length in enumerate(LENGTHS):
+        for t in range(length):
+            dataset.add_frame({CAMERA: np.full((SIZE, SIZE, 3), 10 * episode + t, np.uint8),
+                               "action": np.array([episode, t, -t, 1], np.float32), "task": "ab"[episode % 2]})
+        dataset.save_episode()
+    dataset.finalize()
+    return root
+
+
+def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(dataset_root):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    demos = lowlevel_fit.load_demos(dataset_root)
+    frames, actions = [0, 4, 8], [0, 1, 2]
+    reference = LeRobotDataset("local/fit", root=dataset_root, delta_timestamps={
+        CAMERA: [o / FPS for o in frames], "action": [o / FPS for o in actions]})
+    rows = torch.arange(len(reference))
+    ours = lowlevel_fit.lerobot_batch(demos, rows, frames, actions)
+    for row in rows.tolist():
+        item = reference[row]
+        assert torch.allclose(ours[CAMERA][row], item[CAMERA], atol=1 / 255 / 2)
+        assert torch.equal(ours["action"][row], item["action"])
+        assert torch.equal(ours[f"{CAMERA}_is_pad"][row], item[f"{CAMERA}_is_pad"])
+        assert torch.equal(ours["action_is_pad"][row], item["action_is_pad"])
+    assert ours["action_is_pad"].any() and ours[f"{CAMERA}_is_pad"].any()
+
+
+def test_each_tasks_last_demo_is_held_out(dataset_root):
+    demos = lowlevel_fit.load_demos(dataset_root)
+    train, held = lowlevel_fit.split(demos)
+    assert sorted(demos.episode[held].unique().tolist()) == [2, 3]
+    assert sorted(demos.episode[train].unique().tolist()) == [0, 1]
+    assert len(train) + len(held) == sum(LENGTHS)
+
+
+def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread):
+    out = tmp_path / "fit.json"
+    lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(dataset_root),
+                       "--out", str(out)])
+    result = json.loads(out.read_text())
+    assert [run["head"] for run in result["runs"]] == ["diffusion", "regression"]
+    for run in result["runs"]:
+        assert [point["step"] for point in run["curve"]] == [1, 2]
+        fit = run["curve"][-1]["fit"]
+        assert set(fit) == {"train", "held_out"} and set(fit["train"]) == {"true", "current", "other", "mean"}
+        assert all(len(errors) == 4 for errors in fit["held_out"].values())
+        assert run["lowlevel"]["action_head"] == run["head"]
+    table = lowlevel_fit_section({**result, "commit": "abc"})
+    assert [line.split(" | ")[:2] for line in table if line.startswith(("| diffusion", "| regr"))] == [
+        ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]
