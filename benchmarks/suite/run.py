@@ -6,7 +6,8 @@ episode (task, env seed, success).
 Policies (`POLICIES`): VideoGlue in SuSIE and UniPi mode (the tiny configs), AVDC (the tiny config, on the demos
 stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no pretrained backbone). Variants:
 `-k1` acts with one unranked subgoal (`--policy.filter_subgoals=false`, the same trained checkpoint), `-sync`
-trains the low level and the classifier with synchronized augmentation. Every policy gets the same budget: CPU time
+trains the low level and the classifier with synchronized augmentation, `-reg` trains the low level with the
+regression head (`--policy.lowlevel.action_head=regression`). Every policy gets the same budget: CPU time
 for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not
 change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded
 beside it. Training and each task's evaluation are kept under `--work` and reused, so a
@@ -83,6 +84,7 @@ POLICIES: dict[str, PolicySpec] = {
 VARIANTS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {  # suffix: (training options, eval options)
     "k1": ((), ("--policy.filter_subgoals=false",)),
     "sync": (("--policy.lowlevel.desync_aug=false", "--policy.classifier.desync_aug=false"), ()),
+    "reg": (("--policy.lowlevel.action_head=regression",), ()),  # the low level's MSE head (lowlevel_fit.py)
 }
 
 

@@ -197,6 +197,8 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     assert trained == "videoglue-unipi" and spec.eval_options == ("--policy.filter_subgoals=false",)
     spec, trained = run.resolve("videoglue-susie-sync")
     assert trained == "videoglue-susie-sync" and "--policy.lowlevel.desync_aug=false" in spec.train_options
+    spec, trained = run.resolve("videoglue-susie-reg")
+    assert trained == "videoglue-susie-reg" and spec.train_options[-1] == "--policy.lowlevel.action_head=regression"
     assert run.resolve("avdc")[0].dataset == "video"
     for bad in ("avdc-k1", "videoglue-susie-k9", "pi0"):
         with pytest.raises(SystemExit, match="one of"):
