@@ -13,6 +13,7 @@ goal scores the same on all three; one that has not learnt the motion scores nea
 
     PYTHONPATH=. python benchmarks/lowlevel_fit.py [--heads diffusion,regression] [--steps 5000]
         [--eval-every 1000] [--demos outputs/suite/cpu/demos/demos] [--out benchmarks/results/lowlevel_fit.json]
+        [--work outputs/bench/lowlevel_fit]
 """
 
 import argparse
@@ -149,8 +150,9 @@ def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, l
 
 
 def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dict[str, torch.Tensor],
-               steps: int, eval_every: int, batch_size: int, seed: int) -> dict[str, Any]:
-    """Train one head; its loss and fit every `eval_every` steps."""
+               steps: int, eval_every: int, batch_size: int, seed: int, save: Path) -> dict[str, Any]:
+    """Train one head; its loss and fit every `eval_every` steps. The trained policy is saved in `save` (a
+    `videoglue_lowlevel` checkpoint: `oracle_subgoals.py --models` drives it with true subgoals)."""
     policy = make_policy(head, demos, seed)
     config = policy.config
     groups = policy.get_optim_params()
@@ -175,7 +177,8 @@ def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dic
             policy.eval()
             curve.append({"step": step, "loss": running, "wall_s": round(time.perf_counter() - start, 1),
                           "fit": {name: fit(policy, demos, rows_, seed) for name, rows_ in eval_rows.items()}})
-    return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel)}
+    policy.save_pretrained(save)
+    return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel), "model": str(save)}
 
 
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
@@ -187,6 +190,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--seed", type=int, default=1000)
     parser.add_argument("--demos", type=Path, default=Path("outputs/suite/cpu/demos/demos"))
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/lowlevel_fit.json"))
+    parser.add_argument("--work", type=Path, default=Path("outputs/bench/lowlevel_fit"), help="trained policies")
     args = parser.parse_args(argv)
     set_run_environment()
     torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))
@@ -198,8 +202,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     generator = torch.Generator().manual_seed(0)
     eval_rows = {name: rows[torch.randperm(len(rows), generator=generator)[:EVAL_FRAMES]]
                  for name, rows in (("train", train_rows), ("held_out", held_rows))}
-    runs = [train_head(head, demos, train_rows, eval_rows, args.steps, args.eval_every, args.batch_size, args.seed)
-            for head in args.heads.split(",")]
+    runs = [train_head(head, demos, train_rows, eval_rows, args.steps, args.eval_every, args.batch_size, args.seed,
+                       args.work / head) for head in args.heads.split(",")]
     table = []
     for run in runs:
         for point in run["curve"]:

@@ -14,12 +14,16 @@ level's quality from the generator's.
 
     PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
         [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
+        [--models regression=outputs/bench/lowlevel_fit/regression,...]
 
-The JSON's top-level `episodes` ({task, seed, success} of the de-synchronized low level, the paper's) is the
-interface other checks read; each variant's episodes, with the steps used, are under `variants`.
+`--models` drives low levels trained elsewhere (`videoglue_lowlevel` checkpoints, e.g. `lowlevel_fit.py`'s)
+instead of steps 1-2. The JSON's top-level `episodes` ({task, seed, success} of the first variant: the
+de-synchronized low level, the paper's, or the first of `--models`) is the interface other checks read; each
+variant's episodes, with the steps used, are under `variants`.
 """
 
 import argparse
+import json
 import os
 import time
 from collections.abc import Sequence
@@ -33,6 +37,7 @@ from tqdm import tqdm
 from benchmarks.common import print_table
 from benchmarks.videoglue_runs import (
     CAMERA,
+    Trained,
     add_part_benchmark_arguments,
     benchmark_tasks,
     finish,
@@ -45,7 +50,6 @@ from benchmarks.videoglue_runs import (
 
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
-VARIANTS = ("desync", "sync")  # --policy.lowlevel.desync_aug true / false
 
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
@@ -93,11 +97,26 @@ def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size
     return episodes
 
 
+def given_models(spec: str) -> list[tuple[str, Trained]]:
+    """`name=path,...` -> (name, Trained) of low-level checkpoints trained elsewhere; their training steps are the
+    ones their config recorded (`training_metrics.lowlevel_steps`)."""
+    models = []
+    for item in spec.split(","):
+        name, sep, path = item.partition("=")
+        config = Path(path) / "config.json"
+        if not sep or not config.is_file():
+            raise SystemExit(f"--models {item!r}: expected name=<a videoglue_lowlevel checkpoint folder (config.json)>")
+        steps = json.loads(config.read_text()).get("training_metrics", {}).get("lowlevel_steps", 0)
+        models.append((name, Trained(Path(path).resolve(), int(steps), 0.0, True)))
+    return models
+
+
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_part_benchmark_arguments(parser, "oracle_subgoals", "low-level", min_tasks=5)
     parser.add_argument("--seeds", type=int, default=5, help="evaluation env seeds per task (0..N-1)")
     parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
+    parser.add_argument("--models", help="name=checkpoint,...: evaluate these low levels instead of training")
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
@@ -106,10 +125,11 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = 1, 1, 2, 4, 25
     set_run_environment()
     load_start, t0 = os.getloadavg(), time.perf_counter()
-    demos = make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke)
     seeds = list(range(args.seeds))
     results: dict[str, Any] = {}
-    for name, trained in train_desync_variants(demos, args, "videoglue_lowlevel"):
+    for name, trained in given_models(args.models) if args.models else train_desync_variants(
+            make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke), args,
+            "videoglue_lowlevel"):
         start = time.perf_counter()
         episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name)
         per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}
@@ -118,17 +138,19 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
                          "train_steps": trained.steps, "train_wall_s": round(trained.wall_s, 1),
                          "train_reused": trained.reused,
                          "eval_wall_s": round(time.perf_counter() - start, 1)}
-    rows = [{"task": task, **{name: f"{results[name]['success_per_task'][task]:.0f}%" for name in VARIANTS}}
+    rows = [{"task": task, **{name: f"{results[name]['success_per_task'][task]:.0f}%" for name in results}}
             for task in tasks]
-    rows.append({"task": "mean", **{name: f"{results[name]['success_mean']:.1f}%" for name in VARIANTS}})
+    rows.append({"task": "mean", **{name: f"{results[name]['success_mean']:.1f}%" for name in results}})
     print_table(f"low level towards oracle subgoals ({HORIZON} steps ahead, new one every {SUBGOAL_INTERVAL} steps): "
                 f"success over {args.seeds} env seeds per task, at most {args.max_steps} steps",
-                [("task", "task", 18), ("de-sync aug", "desync", 11), ("sync aug", "sync", 9)], rows)
-    # The interface a check outside the tests reads (issue 20): the default low level's (de-synchronized
-    # augmentation, the paper's) episodes, flat; every variant's stay under "variants".
+                [("task", "task", 18), *((name, name, max(11, len(name) + 2)) for name in results)], rows)
+    # The interface a check outside the tests reads (issue 20): the first variant's episodes (the paper's
+    # de-synchronized augmentation, or the first of --models), flat; every variant's stay under "variants".
+    first = next(iter(results))
     flat = [{"task": task, "seed": e["seed"], "success": e["success"]}
-            for task, eps in results["desync"]["episodes"].items() for e in eps]
-    result = {"smoke": args.smoke, "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
+            for task, eps in results[first]["episodes"].items() for e in eps]
+    result = {"smoke": args.smoke, "models": args.models,
+              "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
               "train_episodes_per_task": args.episodes, "eval_seeds": seeds, "max_steps": args.max_steps,
               "horizon": HORIZON, "subgoal_interval": SUBGOAL_INTERVAL, "steps": args.steps,
               "batch_size": args.batch_size, "seed": args.seed, "variants": results}

@@ -63,7 +63,7 @@ def test_each_tasks_last_demo_is_held_out(dataset_root):
 def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread):
     out = tmp_path / "fit.json"
     lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(dataset_root),
-                       "--out", str(out)])
+                       "--out", str(out), "--work", str(tmp_path / "models")])
     result = json.loads(out.read_text())
     assert [run["head"] for run in result["runs"]] == ["diffusion", "regression"]
     for run in result["runs"]:
@@ -72,6 +72,7 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
         assert set(fit) == {"train", "held_out"} and set(fit["train"]) == {"true", "current", "other", "mean"}
         assert all(len(errors) == 4 for errors in fit["held_out"].values())
         assert run["lowlevel"]["action_head"] == run["head"]
+        assert (tmp_path / "models" / run["head"] / "model.safetensors").is_file()
     table = lowlevel_fit_section({**result, "commit": "abc"})
     assert [line.split(" | ")[:2] for line in table if line.startswith(("| diffusion", "| regr"))] == [
         ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]

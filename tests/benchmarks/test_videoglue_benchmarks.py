@@ -54,6 +54,15 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
     desync = result["variants"]["desync"]["episodes"]
     assert result["episodes"] == [{"task": t, "seed": e["seed"], "success": e["success"]} for t in TASKS.split(",")
                                   for e in desync[t]]
+    # --models drives checkpoints trained elsewhere (here the sync one) without training, named as given
+    given = tmp_path / "given.json"
+    trained = tmp_path / "train_sync" / "checkpoints" / "last" / "pretrained_model"
+    oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", f"mine={trained}", "--out", str(given)])
+    again = json.loads(given.read_text())
+    assert list(again["variants"]) == ["mine"] and again["variants"]["mine"]["train_steps"] == 2
+    assert [e["task"] for e in again["episodes"]] == TASKS.split(",")
+    with pytest.raises(SystemExit, match="expected name="):
+        oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", str(trained), "--out", str(given)])
 
 
 def test_videoglue_ablation_smoke_fills_its_rows(demos_folder, tmp_path):
