@@ -128,3 +128,16 @@ def test_assemble_and_the_composite_say_what_a_bad_path_is(tmp_path: Path, capsy
     assert f"--subgoal.path='{tmp_path / 'missing'}': no such folder" in err and "Traceback" not in err
     with pytest.raises(ValueError, match=r"lowlevel.path='.*empty': a folder without config.json"):
         VideoGluePolicy(tiny_config(VideoGlueConfig, lowlevel={"path": str(tmp_path / "empty")}))
+
+
+def test_the_low_levels_heads_have_the_same_encoder_and_mlp_in_the_paper_and_the_tiny_configs():
+    """`lowlevel.action_head` swaps the head, not its size: the regression head's encoder and MLP-ResNet equal the
+    diffusion head's, by default and in the tiny config (lowlevel_fit.py compares the two at equal size)."""
+    default = LowLevelConfig()
+    tiny = tiny_config(VideoGlueLowLevelConfig).lowlevel
+    for config in (default, tiny):
+        diffusion, regression = config.diffusion_head, config.regression_head
+        assert regression.encoder == diffusion.encoder
+        assert (regression.hidden_dim, regression.num_blocks, regression.dropout, regression.chunk_size) == (
+            diffusion.hidden_dim, diffusion.num_blocks, diffusion.dropout, diffusion.chunk_size)
+    assert tiny.regression_head.encoder.base_width == 16
