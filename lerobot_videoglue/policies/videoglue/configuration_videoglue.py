@@ -576,7 +576,8 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
     ("classifier", "desync_aug"): "desync_classifier_aug", ("lowlevel", "temporal_ensembling"): "temporal_ensembling",
     ("lowlevel", "action_dim"): "action_dim", ("lowlevel", "action_normalization"): "action_normalization",
 }
+_NESTED_ONLY: set[tuple[Part, str]] = {("lowlevel", "action_head"), ("lowlevel", "regression_head")}  # added later
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
-    for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls)
+    for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls) if (part, f.name) not in _NESTED_ONLY
 } | {"camera_key": "camera"}  # AVDC's word for the same field
