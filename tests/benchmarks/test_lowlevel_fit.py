@@ -65,6 +65,7 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(dataset_root),
                        "--out", str(out), "--work", str(tmp_path / "models")])
     result = json.loads(out.read_text())
+    assert result["commit"] and result["cpu_count"] > 0
     assert [run["head"] for run in result["runs"]] == ["diffusion", "regression"]
     for run in result["runs"]:
         assert [point["step"] for point in run["curve"]] == [1, 2]
