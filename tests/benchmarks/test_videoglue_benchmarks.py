@@ -60,6 +60,7 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
     oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", f"mine={trained}", "--out", str(given)])
     again = json.loads(given.read_text())
     assert list(again["variants"]) == ["mine"] and again["variants"]["mine"]["train_steps"] == 2
+    assert again["commit"] and again["cpu_count"] > 0
     assert [e["task"] for e in again["episodes"]] == TASKS.split(",")
     with pytest.raises(SystemExit, match="expected name="):
         oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", str(trained), "--out", str(given)])
