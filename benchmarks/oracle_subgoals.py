@@ -149,11 +149,15 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     first = next(iter(results))
     flat = [{"task": task, "seed": e["seed"], "success": e["success"]}
             for task, eps in results[first]["episodes"].items() for e in eps]
+    # this run's training settings; with --models the checkpoints were trained elsewhere (their steps: variants)
+    training = {"train_episodes_per_task": args.episodes, "steps": args.steps, "batch_size": args.batch_size,
+                "seed": args.seed}
+    if args.models:
+        training = dict.fromkeys(training)
     result = {"smoke": args.smoke, "models": args.models,
               "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
-              "train_episodes_per_task": args.episodes, "eval_seeds": seeds, "max_steps": args.max_steps,
-              "horizon": HORIZON, "subgoal_interval": SUBGOAL_INTERVAL, "steps": args.steps,
-              "batch_size": args.batch_size, "seed": args.seed, "variants": results}
+              "eval_seeds": seeds, "max_steps": args.max_steps, "horizon": HORIZON,
+              "subgoal_interval": SUBGOAL_INTERVAL, **training, "variants": results}
     return finish(args.out, result, load_start, t0)
 
 

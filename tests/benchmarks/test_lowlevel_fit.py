@@ -77,3 +77,19 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     table = lowlevel_fit_section({**result, "commit": "abc"})
     assert [line.split(" | ")[:2] for line in table if line.startswith(("| diffusion", "| regr"))] == [
         ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]
+
+
+def test_fit_counts_only_real_actions_and_the_mean_is_the_mean_of_real_actions(dataset_root, monkeypatch):
+    """A head that always samples 0: its error per dimension is the mean square of the real (not padded) normalised
+    actions of each frame's chunk, for every goal; `mean` is their variance. Computed here frame by frame."""
+    demos = lowlevel_fit.load_demos(dataset_root)
+    policy = lowlevel_fit.make_policy("regression", demos, seed=0)
+    lowlevel = policy.lowlevel
+    monkeypatch.setattr(lowlevel.head, "sample", lambda obs, goal, **_: torch.zeros(len(obs), 4, 4))
+    rows = torch.arange(len(demos.episode))
+    fit = lowlevel_fit.fit(policy, demos, rows, seed=0)
+    real = torch.stack([lowlevel.normalize(demos.actions[t]) for row in rows.tolist()
+                        for t in range(row, min(row + 4, int(demos.last[row]) + 1))])
+    for goal in lowlevel_fit.GOALS:
+        assert fit[goal] == pytest.approx(real.pow(2).mean(0).tolist(), abs=1e-5)
+    assert fit["mean"] == pytest.approx(real.var(0, unbiased=False).tolist(), abs=1e-5)

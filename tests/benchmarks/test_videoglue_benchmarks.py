@@ -61,6 +61,7 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
     again = json.loads(given.read_text())
     assert list(again["variants"]) == ["mine"] and again["variants"]["mine"]["train_steps"] == 2
     assert again["commit"] and again["cpu_count"] > 0
+    assert again["steps"] is None and again["train_episodes_per_task"] is None  # not this run's training
     assert [e["task"] for e in again["episodes"]] == TASKS.split(",")
     with pytest.raises(SystemExit, match="expected name="):
         oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", str(trained), "--out", str(given)])
