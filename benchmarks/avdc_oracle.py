@@ -9,12 +9,14 @@ of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
         [--flow dis|dis-tuned|farneback|learned|true] [--flow-weights PATH] [--solver prior|reference|pnp|pnp-prior]
         [--image-size 128] [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0]
-        [--compare PATH]
+        [--flow-lookup bilinear|nearest] [--compare PATH]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
-separates flow error from geometry and control error. Prints a task x camera table whose last line is
-`mean success: <percent>%` and writes every episode (success, steps, replans, failure reason, per-plan timing) to
-the JSON. `--compare PATH` checks that this run's episodes equal those of an earlier JSON.
+separates flow error from geometry and control error. Its forward-backward check uses the true backward flow, and
+points read it at the pixel they fall in (the true flow jumps at body edges; a few-pixel object such as
+basketball's ball has almost no pixel whose bilinear neighbours are all on it). Prints a task x camera table whose
+last line is `mean success: <percent>%` and writes every episode (success, steps, replans, failure reason, per-plan
+timing) to the JSON. `--compare PATH` checks that this run's episodes equal those of an earlier JSON.
 """
 
 import argparse
@@ -41,6 +43,7 @@ from benchmarks.common import write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.points import LOOKUPS
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MAX_PATH_LENGTH, MetaWorldRGBDEnv
@@ -67,7 +70,8 @@ class OracleSettings:
     num_points: int = 500
     max_color_change: float | None = None
     carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
-    consistency_px: float | None = 1.0  # forward-backward flow check (None: off)
+    consistency_px: float | None = 1.0  # forward-backward flow check (None: off); true flow: the true backward flow
+    flow_lookup: str | None = None  # "bilinear" | "nearest"; None: nearest for the true flow, bilinear otherwise
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds.tuned)
 
@@ -81,6 +85,12 @@ class OracleSettings:
         if self.flow == "learned":  # trained on 128x128 renders: no upsampling
             return make_flow_estimator("learned", weights=self.flow_weights)
         return None
+
+    @property
+    def lookup(self) -> str:
+        """How points read the flow: the setting, else nearest for the simulator's flow (exact, with jumps at body
+        edges that bilinear lookup blends) and bilinear for an estimator's (smooth)."""
+        return self.flow_lookup or ("nearest" if self.flow == "true" else "bilinear")
 
 
 def _resize_frames(frames: np.ndarray, size: int) -> np.ndarray:
@@ -100,13 +110,15 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
     size = settings.video_size or settings.image_size
     frames = _resize_frames(video.views["rgb"], size)
     flow = resize_flow(video.true_flows(), (size, size)) if true_flow else estimator
+    backward = (resize_flow(video.true_flows(backward=True), (size, size))
+                if true_flow and settings.consistency_px is not None else None)
     record: dict[str, Any] = {"expert_length": video.length, "expert_success": video.success}
     try:
         plan = plan_object_motion(
             frames, video.views["depth"][0], video.views["mask"][0], video.camera_matrix, flow,
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
             max_color_change=settings.max_color_change, carry_hidden=settings.carry_hidden,
-            consistency_px=settings.consistency_px,
+            consistency_px=settings.consistency_px, backward_flows=backward, flow_lookup=settings.lookup,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -323,6 +335,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--max-color-change", type=float, default=None)
     parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
     parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
+    parser.add_argument("--flow-lookup", choices=LOOKUPS, default=None,
+                        help="how points read the flow (default: nearest for --flow true, else bilinear)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
@@ -334,6 +348,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         upsample=args.upsample,
         solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
         carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
+        flow_lookup=args.flow_lookup,
         thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
                                               push_backoff_3d=args.backoff == "3d"),
     )

@@ -18,7 +18,7 @@ import numpy as np
 
 from lerobot_videoglue.camera import backproject, camera_center, project, resize_camera_matrix, resize_pixels
 from lerobot_videoglue.correspondence.flow import FlowEstimator
-from lerobot_videoglue.correspondence.points import bilinear, inside, medoid, sample_mask, warp
+from lerobot_videoglue.correspondence.points import Lookup, bilinear, inside, medoid, sample_mask, warp
 from lerobot_videoglue.correspondence.rigid import FitOptions, RigidFit, fit_object_motion
 
 
@@ -106,7 +106,7 @@ def plan_object_motion(
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
     consistency_px: float | None = 1.0, backward_flows: np.ndarray | None = None, carry_hidden: bool = False,
-    keep_flows: bool = True,
+    keep_flows: bool = True, flow_lookup: Lookup = "bilinear",
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
 
@@ -137,6 +137,10 @@ def plan_object_motion(
             default, as the reference): they are dropped for good and the plan stops at the first step it cannot
             fit (on the oracle run, 15 of 18 easy episodes vs 14 of 18 carrying them).
         keep_flows: store the flows in the plan (for pictures).
+        flow_lookup: how a point reads the flow where it is: "bilinear" (the reference; estimated flows are smooth)
+            or "nearest" (the flow of the pixel it falls in: for the simulator's exact flow, which jumps at body
+            edges, so that a point on a few-pixel object reads that object's motion, not a blend with the
+            background's).
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
     Raises:
@@ -196,10 +200,10 @@ def plan_object_motion(
     previous = np.eye(4)
     for k in range(steps):
         t0 = time.perf_counter()
-        landed = warp(flows[k], uv)
+        landed = warp(flows[k], uv, flow_lookup)
         visible = inside(landed, video_hw)
         if check_back:
-            miss = np.linalg.norm(warp(backward_flows[k], landed) - uv, axis=1)
+            miss = np.linalg.norm(warp(backward_flows[k], landed, flow_lookup) - uv, axis=1)
             visible &= miss <= consistency_px + 0.05 * np.linalg.norm(landed - uv, axis=1)
         if check_color:
             visible &= np.linalg.norm(bilinear(frames[k + 1], landed) - colors, axis=1) <= max_color_change

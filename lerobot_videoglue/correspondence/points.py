@@ -3,7 +3,12 @@
 Pixel coordinates are (u, v), u to the right and v down, pixel centres at integer values.
 """
 
+from typing import Literal, get_args
+
 import numpy as np
+
+Lookup = Literal["bilinear", "nearest"]
+LOOKUPS: tuple[str, ...] = get_args(Lookup)
 
 
 def bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
@@ -42,9 +47,24 @@ def sample_mask(mask: np.ndarray, count: int, rng: np.random.Generator, jitter: 
     return pixels
 
 
-def warp(flow: np.ndarray, pixels: np.ndarray) -> np.ndarray:
-    """Move (N, 2) pixels along an (H, W, 2) flow field: p + flow(p), flow sampled bilinearly."""
-    return pixels + bilinear(flow, pixels)
+def nearest(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
+    """Sample an (H, W) or (H, W, C) array at the pixel each of the (N, 2) positions falls in (clamped to the edge).
+
+    Returns (N,) or (N, C) float64.
+    """
+    h, w = image.shape[:2]
+    u = np.clip(np.rint(pixels[:, 0]), 0, w - 1).astype(np.int64)
+    v = np.clip(np.rint(pixels[:, 1]), 0, h - 1).astype(np.int64)
+    return image[v, u].astype(np.float64)
+
+
+def warp(flow: np.ndarray, pixels: np.ndarray, lookup: Lookup = "bilinear") -> np.ndarray:
+    """Move (N, 2) pixels along an (H, W, 2) flow field: p + flow(p), flow sampled bilinearly, or at the pixel p
+    falls in with `lookup="nearest"` (for an exact flow, which jumps at the edge between two bodies: bilinear
+    lookup there gives a motion that neither body has)."""
+    if lookup not in LOOKUPS:
+        raise ValueError(f"lookup must be one of {LOOKUPS}, got {lookup!r}")
+    return pixels + (bilinear(flow, pixels) if lookup == "bilinear" else nearest(flow, pixels))
 
 
 def inside(pixels: np.ndarray, size_hw: tuple[int, int], margin: float = 0.0) -> np.ndarray:

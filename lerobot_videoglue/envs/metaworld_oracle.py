@@ -11,7 +11,7 @@ counter: the rollout may run up to `max_steps` steps whatever the episode has us
 """
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal, get_args
 
 import numpy as np
@@ -60,13 +60,18 @@ class ExpertVideo:
     def success(self) -> bool:
         return self.success_step is not None
 
-    def true_flows(self) -> np.ndarray:
-        """(K-1, H, W, 2) true flow between consecutive kept frames, from depth, segmentation and body poses.
+    def true_flows(self, backward: bool = False) -> np.ndarray:
+        """(K-1, H, W, 2) true flow between consecutive kept frames, from depth, segmentation and body poses:
+        entry k is the flow from frame k to k+1, or with `backward` from frame k+1 back to frame k.
 
         Every rendered body moves rigidly (arm, fingers, the object); static geoms have zero flow. Needs a video
         made with views "depth" and "segmentation" and `poses=True`.
         """
-        return self.true_flows_and_visibility()[0]
+        if not backward:
+            return self.true_flows_and_visibility()[0]
+        reverse = {k: v[::-1] for k, v in self.views.items()}
+        poses = None if self.body_poses is None else self.body_poses[::-1]
+        return replace(self, views=reverse, body_poses=poses).true_flows()[::-1]
 
     def true_flows_and_visibility(self) -> tuple[np.ndarray, np.ndarray]:
         """`true_flows`, and (K-1, H, W) bool: which pixels the next kept frame still shows where their flow lands

@@ -132,7 +132,7 @@ class MetaWorldRGBDEnv(gym.Env):
 
     def object_position(self) -> np.ndarray:
         """(3,) world position of the task object in metres, as Meta-World reports it."""
-        return np.asarray(self.sim._get_pos_objects()[:3], dtype=np.float64)
+        return np.array(self.sim._get_pos_objects()[:3], dtype=np.float64)  # a copy: the state moves on
 
     # -- rendering ------------------------------------------------------------------------------------------
     def render_camera(self, camera: str) -> dict[str, np.ndarray]:

@@ -1,9 +1,14 @@
 """One oracle episode end to end: the expert's true future frames -> DIS flow -> object plan -> controller, in the
-real env (button-press-v3), through the benchmark's command line, its table and its JSON."""
+real env (button-press-v3), through the benchmark's command line, its table and its JSON; the simulator's true flow
+planning a few-pixel object's motion."""
 
 import json
 
-from benchmarks.avdc_oracle import main
+import numpy as np
+
+from benchmarks.avdc_oracle import OracleSettings, main, make_plan
+from lerobot_videoglue.envs.metaworld_experts import expert_action
+from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
 
 def test_oracle_episode_of_button_press_succeeds(tmp_path, capsys):
@@ -17,3 +22,37 @@ def test_oracle_episode_of_button_press_succeeds(tmp_path, capsys):
     first = episode["plans"][0]
     assert first["expert_success"] and first["points_left"] > 0
     assert {"rollout_s", "flow_s", "tracking_s", "fit_s", "total_s"} <= set(first["timing"])
+
+
+def planned_object_error_m(env: MetaWorldRGBDEnv, settings: OracleSettings) -> float:
+    """How far the object's centre, moved by the first plan's motions, ends from where the expert leaves it."""
+    start, before = env.snapshot(), env.object_position()
+    solved_at = None
+    for step in range(1, 501):  # the rollout `expert_video` makes: until 10 steps after success
+        _, solved = env.step_without_render(expert_action(env.task, env.raw_observation))
+        solved_at = step if solved and solved_at is None else solved_at
+        if solved_at is not None and step - solved_at >= 10:
+            break
+    after = env.object_position()
+    env.restore(start)
+    plan, _, _ = make_plan(env, "corner2", settings, None, np.random.default_rng(0))
+    centre = before.copy()
+    for m in plan.motions:
+        centre = m[:3, :3] @ centre + m[:3, 3]
+    return float(np.linalg.norm(centre - after))
+
+
+def test_true_flow_plans_a_ball_of_ten_pixels_within_centimetres():
+    """basketball-v3's ball covers about 10 pixels of corner2's 128x128 image. Reading the true flow at the pixel a
+    point falls in, and dropping points the true backward flow does not bring back, plans its 0.3 m flight to within
+    3 cm; bilinear reads across its edge (a blend of the ball's and the background's motion) without the check
+    miss by several times that."""
+    env = MetaWorldRGBDEnv("basketball-v3", cameras="corner2", image_size=128)
+    exact, blended = [], []
+    for seed in (1000, 1001, 1002):
+        env.reset(seed=seed)
+        exact.append(planned_object_error_m(env, OracleSettings(flow="true")))
+        blended.append(planned_object_error_m(env, OracleSettings(flow="true", flow_lookup="bilinear",
+                                                                  consistency_px=None)))
+    env.close()
+    assert np.mean(exact) < 0.03 and np.mean(blended) > 2 * np.mean(exact), (exact, blended)

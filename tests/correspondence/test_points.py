@@ -1,6 +1,7 @@
 """Points on images against independent references: bilinear sampling against scipy's map_coordinates (exact) and
-OpenCV's remap, warping along an affine flow (which bilinear sampling reproduces exactly), uniform mask sampling,
-the border test at its margins, and the medoid against scipy's pairwise distances."""
+OpenCV's remap, nearest-pixel sampling against map_coordinates of order 0, warping along an affine flow (which
+bilinear sampling reproduces exactly) and across a jump in the flow, uniform mask sampling, the border test at its
+margins, and the medoid against scipy's pairwise distances."""
 
 import cv2
 import numpy as np
@@ -8,7 +9,7 @@ import pytest
 from scipy.ndimage import map_coordinates
 from scipy.spatial.distance import cdist
 
-from lerobot_videoglue.correspondence.points import bilinear, inside, medoid, sample_mask, warp
+from lerobot_videoglue.correspondence.points import bilinear, inside, medoid, nearest, sample_mask, warp
 
 
 def scipy_bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
@@ -65,6 +66,28 @@ def test_warp_moves_points_along_an_affine_flow_exactly():
     np.testing.assert_allclose(warp(flow, pixels), pixels + pixels @ a.T + c, atol=1e-12, rtol=0)
     outside = np.array([[-4.0, 3.0], [w + 5.0, h + 1.0]])  # moved by the flow at the nearest edge point
     np.testing.assert_allclose(warp(flow, outside), outside + np.array([[0.0, 3.0], [w - 1, h - 1]]) @ a.T + c)
+
+
+@pytest.mark.parametrize("shape", [(7, 11), (7, 11, 2), (1, 6)])
+def test_nearest_reads_the_pixel_a_position_falls_in_like_scipys_order_0(shape):
+    image = np.random.default_rng(2).normal(size=shape)
+    pixels = probe_pixels(shape[:2], seed=3)
+    pixels = pixels[(np.abs(pixels % 1 - 0.5) > 1e-6).all(1)]  # none halfway between two pixels (ties round apart)
+    channels = image[..., None] if image.ndim == 2 else image
+    expected = np.stack([map_coordinates(channels[..., c], [pixels[:, 1], pixels[:, 0]], order=0, mode="nearest")
+                         for c in range(channels.shape[-1])], -1)
+    np.testing.assert_array_equal(nearest(image, pixels), expected[:, 0] if image.ndim == 2 else expected)
+
+
+def test_warp_with_nearest_lookup_keeps_each_side_of_a_jump_in_the_flow():
+    flow = np.zeros((5, 8, 2))
+    flow[:, 4:] = [3.0, -1.0]  # an object (columns 4-7) moving over a still background
+    pixels = np.array([[3.4, 2.0], [4.4, 2.0], [3.6, 1.0]])
+    np.testing.assert_allclose(warp(flow, pixels, "nearest"), pixels + [[0, 0], [3, -1], [3, -1]])
+    blended = warp(flow, pixels)  # bilinear: a motion neither side has
+    np.testing.assert_allclose(blended[0], pixels[0] + 0.4 * np.array([3.0, -1.0]))
+    with pytest.raises(ValueError, match="lookup must be one of"):
+        warp(flow, pixels, "cubic")
 
 
 def test_sample_mask_draws_mask_pixels_uniformly_with_replacement():

@@ -86,6 +86,26 @@ def test_true_flow_of_the_expert_video_moves_pixels_where_the_bodies_go(door_env
     assert np.abs(flow[table]).max() < 1e-6  # static world geoms do not move
 
 
+def test_backward_true_flow_moves_the_later_frame_back_where_the_bodies_were(door_env):
+    from lerobot_videoglue.camera import backproject, project
+
+    env = door_env
+    env.reset(seed=1)
+    video = expert_video(env, [0, 15], views=("rgb", "depth", "segmentation"), poses=True)
+    (back,) = video.true_flows(backward=True)
+    seg = video.views["segmentation"][1]  # the backward flow starts from the later frame
+    v, u = np.unravel_index(np.argmax(np.linalg.norm(back, axis=-1)), seg.shape)
+    assert np.linalg.norm(back[v, u]) > 2.0
+    body = video.geom_bodies[seg[v, u]]
+    pixel = np.array([[u, v]], float)
+    point = backproject(video.camera_matrix, pixel, video.views["depth"][1][v, u])[0]
+    r0, p0 = video.body_poses[0, body, :, :3], video.body_poses[0, body, :, 3]
+    r1, p1 = video.body_poses[1, body, :, :3], video.body_poses[1, body, :, 3]
+    before = r0 @ r1.T @ (point - p1) + p0
+    np.testing.assert_allclose(pixel[0] + back[v, u], project(video.camera_matrix, before)[0][0], atol=1e-3)
+    np.testing.assert_array_equal(video.true_flows(), video.true_flows(backward=False))  # forward unchanged
+
+
 def test_door_open_mask_is_the_handle_not_the_door(door_env):
     env = door_env
     env.reset(seed=1)
