@@ -24,13 +24,12 @@ from typing import Any
 
 import numpy as np
 
-from benchmarks.common import write_result
+from benchmarks.common import REPO, write_result
 from lerobot_videoglue.envs.metaworld_tasks import use_default_mujoco_gl
 
 use_default_mujoco_gl()
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 
-REPO = Path(__file__).resolve().parents[1]
 TASK = "button-press-v3"
 
 

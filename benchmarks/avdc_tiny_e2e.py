@@ -32,11 +32,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-from benchmarks.common import run, write_result
+from benchmarks.common import REPO, run, write_result
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS
 from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
 
-REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 TASKS = ("button-press-v3", "door-open-v3")
 CAMERA = DEFAULT_CAMERA

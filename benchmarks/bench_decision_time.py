@@ -25,9 +25,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from benchmarks.common import print_table, write_result
+from benchmarks.common import REPO, print_table, write_result
 
-REPO = Path(__file__).resolve().parents[1]
 CAMERA = "observation.images.corner2"
 K = 8
 IMAGE_SIZE = {"tiny": 64, "paper": 128}  # what apps/demo.py renders at each scale

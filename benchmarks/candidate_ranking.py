@@ -37,7 +37,7 @@ import torch.nn.functional as F
 from scipy.stats import spearmanr
 from tqdm import tqdm
 
-from benchmarks.common import git_commit, write_result
+from benchmarks.common import write_result
 from benchmarks.image_metrics import ssim
 from benchmarks.suite import protocol as p
 from benchmarks.videoglue_runs import to_images
@@ -263,7 +263,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
             env.close()
     bar.close()
     summary = summarize(decisions)
-    result = {"commit": git_commit(), "model": str(args.model), "tasks": tasks, "camera": p.CAMERA,
+    result = {"model": str(args.model), "tasks": tasks, "camera": p.CAMERA,
               "image_size": p.IMAGE_SIZE, "k": args.k, "horizon": HORIZON, "decision_steps": list(DECISION_STEPS),
               "seeds": list(range(RANKING_SEED, RANKING_SEED + args.seeds)),
               "policy_config": {"subgoal_sampler": policy.config.subgoal.sampler,

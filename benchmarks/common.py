@@ -1,5 +1,5 @@
 """What the benchmarks share: a fixed-width table printer, writing a result JSON with the machine's state
-(CPU count, load average at the start and the end of the run) atomically, and running a command with its log
+(the commit, CPU count, load average at the start and the end of the run) atomically, and running a command with its log
 within a wall-time or CPU-time budget."""
 
 import contextlib
@@ -13,6 +13,7 @@ from typing import Any
 
 import psutil
 
+REPO = Path(__file__).resolve().parents[1]  # the checkout the benchmarks run from
 
 def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
     """Print rows as a fixed-width table; columns are (header, key, width); the first column is left-aligned."""
@@ -24,18 +25,24 @@ def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict
         print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
 
 
-def git_commit() -> str:
-    """The short commit of the checkout the benchmark runs from ("unknown" outside git)."""
+def git_commit(repo: Path | None = None) -> str:
+    """The short commit of `repo` (default: the checkout the benchmarks run from), "+dirty" appended when a tracked
+    file differs from it ("unknown" outside git)."""
+    repo = REPO if repo is None else repo
     try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              check=True).stdout.strip()
+        commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "--short", "HEAD"], capture_output=True,
+                                text=True, check=True).stdout.strip()
+        changed = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--untracked-files=no"],
+                                 capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+    return f"{commit}+dirty" if changed else commit
 
 
 def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[float, float, float]) -> None:
-    """Write `result` plus cpu_count and load averages as JSON to `path` (a temporary file moved into place)."""
-    result = {**result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,
+    """Write `result` plus the commit (`git_commit`, unless `result` has one), cpu_count and load averages as JSON
+    to `path` (a temporary file moved into place)."""
+    result = {"commit": git_commit(), **result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,
               "load_average_end": os.getloadavg()}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")

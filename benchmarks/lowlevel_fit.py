@@ -28,7 +28,7 @@ from typing import Any
 import torch
 from tqdm import tqdm
 
-from benchmarks.common import git_commit, print_table, write_result
+from benchmarks.common import print_table, write_result
 from benchmarks.videoglue_runs import part_options, set_run_environment
 
 HORIZON = 20  # the subgoal's steps ahead (SuSIE / VideoGlue subgoal horizon)
@@ -215,7 +215,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     print_table("sampled chunk vs demo, MSE of x, y, z (normalised) with goal true/current/other, and the mean's",
                 [("head", "head", 11), ("step", "step", 6), ("loss", "loss", 7), ("train", "train", 29),
                  ("held-out", "held_out", 29)], table)
-    result = {"commit": git_commit(), "demos": str(args.demos), "episodes": int(demos.episode.unique().numel()),
+    result = {"demos": str(args.demos), "episodes": int(demos.episode.unique().numel()),
               "frames": len(demos.episode), "held_out_frames": len(held_rows), "horizon": HORIZON,
               "eval_frames": EVAL_FRAMES, "steps": args.steps, "batch_size": args.batch_size, "seed": args.seed,
               "runs": runs, "total_wall_s": round(time.perf_counter() - t0, 1)}

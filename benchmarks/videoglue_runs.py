@@ -23,12 +23,11 @@ from unittest import mock
 import numpy as np
 import torch
 
-from benchmarks.common import git_commit, run, write_result
+from benchmarks.common import REPO, run, write_result
 from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
 from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PART_TYPES, VideoGlueBaseConfig
 
-REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 CAMERA = DEFAULT_CAMERA
 TASKS = ("door-open-v3", "button-press-v3", "drawer-close-v3", "reach-v3", "window-open-v3")
@@ -201,9 +200,9 @@ def train_desync_variants(demos: Demos, args: argparse.Namespace, policy_type: s
 
 
 def finish(out: Path, result: dict, load_start: tuple[float, float, float], start: float) -> dict:
-    """Add the commit and the run's wall time (since perf_counter `start`) to the result, write it, print the load;
-    return it."""
-    result = {"commit": git_commit(), **result, "total_wall_s": round(time.perf_counter() - start, 1)}
+    """Add the run's wall time (since perf_counter `start`) to the result, write it (with the commit), print the
+    load; return it."""
+    result = {**result, "total_wall_s": round(time.perf_counter() - start, 1)}
     write_result(out, result, load_start)
     print(f"load {load_start[0]:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
           f"{result['total_wall_s'] / 60:.1f} min; {out}")

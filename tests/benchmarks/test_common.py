@@ -1,11 +1,15 @@
-"""The benchmarks' command runner: a CPU-time budget counts the whole process tree and stops it when spent."""
+"""The benchmarks' command runner: a CPU-time budget counts the whole process tree and stops it when spent; a result
+JSON records the commit it ran at."""
 
+import json
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 import psutil
 
+from benchmarks import common
 from benchmarks.common import cpu_seconds, run
 
 SPIN = "import time\nend = time.time() + {s}\nwhile time.time() < end: pass\n"
@@ -30,3 +34,27 @@ def test_cpu_seconds_of_a_finished_process_is_zero_not_an_error() -> None:
     process = psutil.Popen([sys.executable, "-c", "pass"])
     process.wait()
     assert cpu_seconds(process) == 0.0
+
+
+def test_a_result_records_the_commit_and_whether_a_tracked_file_differs_from_it(tmp_path: Path, monkeypatch) -> None:
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    git = ["git", "-C", str(repo), "-c", "user.name=t", "-c", "user.email=t@t"]
+    subprocess.run(["git", "init", "-q", str(repo)], check=True)
+    (repo / "a.txt").write_text("1")
+    subprocess.run([*git, "add", "a.txt"], check=True)
+    subprocess.run([*git, "commit", "-q", "-m", "one"], check=True)
+    head = subprocess.run([*git, "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True)
+    head = head.stdout.strip()
+    (repo / "untracked.txt").write_text("outputs do not count")
+    assert common.git_commit(repo) == head
+    (repo / "a.txt").write_text("2")
+    assert common.git_commit(repo) == f"{head}+dirty"
+    assert common.git_commit(tmp_path / "not-a-repo") == "unknown"
+
+    monkeypatch.setattr(common, "REPO", repo)
+    common.write_result(tmp_path / "r.json", {"x": 1}, (0.0, 0.0, 0.0))
+    common.write_result(tmp_path / "kept.json", {"commit": "given"}, (0.0, 0.0, 0.0))
+    written = json.loads((tmp_path / "r.json").read_text())
+    assert written["commit"] == f"{head}+dirty" and written["x"] == 1 and written["cpu_count"] > 0
+    assert json.loads((tmp_path / "kept.json").read_text())["commit"] == "given"
