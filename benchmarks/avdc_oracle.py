@@ -328,8 +328,10 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--image-size", type=int, default=128)
     parser.add_argument("--video-size", type=int, default=None)
     parser.add_argument("--mode-from-plan", action="store_true", help="grasp/push from the first plan's dz rule")
-    parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.grasp_shift_m)
-    parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.grasp_close_steps)
+    parser.add_argument("--grasp-shift", type=float, default=ControllerThresholds.tuned().grasp_shift_m,
+                        help="m; 0: the reference's grasp point")
+    parser.add_argument("--grasp-close-steps", type=int, default=ControllerThresholds.tuned().grasp_close_steps,
+                        help="0: the reference (no wait while the gripper closes)")
     parser.add_argument("--backoff", choices=("3d", "xy"), default="3d",
                         help="push approach against the motion's 3-D direction, or its xy direction (the reference)")
     parser.add_argument("--max-color-change", type=float, default=None)

@@ -17,8 +17,9 @@ Replanning: a countdown starts at `plan_timeout` with each plan and drops on eve
 than `stall_m`; at zero a replan is due while any of the `max_replans` remain.
 
 Differences from the reference: the push lowering is applied to every plan (the reference lowers the first plan's
-subgoals only), and an optional `grasp_shift_m` moves a grasp point horizontally away from the camera (the
-medoid of the visible surface sits on the near side of round objects).
+subgoals only); optional, and on in `ControllerThresholds.tuned()`: `grasp_shift_m` moves a grasp point horizontally
+away from the camera (the medoid of the visible surface sits on the near side of round objects),
+`grasp_close_steps` holds the hand at the grasp point while the gripper closes, and `push_backoff_3d`.
 """
 
 from dataclasses import dataclass
@@ -57,10 +58,19 @@ class ControllerThresholds:
 
     @classmethod
     def tuned(cls, **overrides: object) -> "ControllerThresholds":
-        """The values the oracle run chose where they differ from the reference: the push approach backs off
-        against the motion's 3-D direction (button-press-topdown presses down, so the motion's xy direction is
-        noise: 97% success on the oracle run, 0 of 3 episodes with the xy backoff and true flow)."""
-        return cls(**{"push_backoff_3d": True, **overrides})
+        """The values the oracle run chose where they differ from the reference.
+
+        - `push_backoff_3d`: the push approach backs off against the motion's 3-D direction (button-press-topdown
+          presses down, so the motion's xy direction is noise: 97% success on the oracle run, 0 of 3 episodes with
+          the xy backoff and true flow).
+        - `grasp_shift_m` 0.015 and `grasp_close_steps` 8: the grasp point (the medoid of the visible surface, on
+          the camera's side of the object) moves 1.5 cm away from the camera, and the hand holds still there for 8
+          steps while the gripper closes. Chosen with true flow on dev seeds 1005-1014 (basketball, shelf-place,
+          hammer, assembly x 3 cameras, 120 episodes each): closing steps 0 / 4 / 8 at a 1.5 cm shift gave 70.8 /
+          77.5 / 79.2%, a shift of 1 / 1.5 / 2 cm with 8 steps 76.7 / 79.2 / 71.7%
+          (`benchmarks/results/avdc_oracle_grasp_sweep/`, with the reference's grasp, no shift and no wait).
+        """
+        return cls(**{"push_backoff_3d": True, "grasp_shift_m": 0.015, "grasp_close_steps": 8, **overrides})
 
     def __post_init__(self) -> None:
         if self.plan_timeout < 1 or self.max_replans < 0:

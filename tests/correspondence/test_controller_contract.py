@@ -41,11 +41,13 @@ def test_defaults_are_the_reference_values():
                  "push_lower_m": 0.03, "push_backoff_m": 0.08, "push_direction_min_m": 0.1, "grasp_mode_dz_m": 0.1,
                  "stall_m": 0.001, "plan_timeout": 15, "max_replans": 5}
     assert {name: getattr(th, name) for name in reference} == reference
-    # Our additions are off by default (the reference's behaviour); `tuned()` turns on the 3-D backoff only.
+    # Our additions are off by default (the reference's behaviour); `tuned()` turns on the 3-D backoff, the grasp
+    # shift and the closing steps, and changes nothing else.
     assert (th.grasp_shift_m, th.grasp_close_steps, th.push_backoff_3d) == (0.0, 0, False)
-    assert ControllerThresholds.tuned() == ControllerThresholds(push_backoff_3d=True)
-    assert ControllerThresholds.tuned(stall_m=0.01) == ControllerThresholds(push_backoff_3d=True, stall_m=0.01)
-    assert ControllerThresholds.tuned(push_backoff_3d=False) == ControllerThresholds()
+    ours = {"push_backoff_3d": True, "grasp_shift_m": 0.015, "grasp_close_steps": 8}
+    assert ControllerThresholds.tuned() == ControllerThresholds(**ours)
+    assert ControllerThresholds.tuned(stall_m=0.01) == ControllerThresholds(**ours, stall_m=0.01)
+    assert ControllerThresholds.tuned(push_backoff_3d=False, grasp_shift_m=0.0, grasp_close_steps=0) == th
 
 
 def test_thresholds_refuse_a_timeout_below_one_step_and_negative_replans():
