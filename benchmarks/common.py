@@ -39,10 +39,13 @@ def git_commit(repo: Path | None = None) -> str:
     return f"{commit}+dirty" if changed else commit
 
 
+RUN_COMMIT = git_commit()  # when the benchmark started: its code was read then, whatever is committed meanwhile
+
+
 def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[float, float, float]) -> None:
-    """Write `result` plus the commit (`git_commit`, unless `result` has one), cpu_count and load averages as JSON
-    to `path` (a temporary file moved into place)."""
-    result = {"commit": git_commit(), **result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,
+    """Write `result` plus the commit the run started at (`RUN_COMMIT`, unless `result` has one), cpu_count and load
+    averages as JSON to `path` (a temporary file moved into place)."""
+    result = {"commit": RUN_COMMIT, **result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,
               "load_average_end": os.getloadavg()}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")

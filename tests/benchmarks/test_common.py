@@ -52,7 +52,8 @@ def test_a_result_records_the_commit_and_whether_a_tracked_file_differs_from_it(
     assert common.git_commit(repo) == f"{head}+dirty"
     assert common.git_commit(tmp_path / "not-a-repo") == "unknown"
 
-    monkeypatch.setattr(common, "REPO", repo)
+    assert common.RUN_COMMIT == common.git_commit()  # this checkout's, read when the module was imported
+    monkeypatch.setattr(common, "RUN_COMMIT", common.git_commit(repo))
     common.write_result(tmp_path / "r.json", {"x": 1}, (0.0, 0.0, 0.0))
     common.write_result(tmp_path / "kept.json", {"commit": "given"}, (0.0, 0.0, 0.0))
     written = json.loads((tmp_path / "r.json").read_text())
