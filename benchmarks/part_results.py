@@ -1,8 +1,9 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
 VideoGlue's low level (`lowlevel_fit.json`), its candidates (`candidate_ranking.json`) and the learned flow
 (`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
-`avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes). A section whose
-JSON is not there is left out."""
+`avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes), and AVDC's
+pipeline driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`) against its goals. A
+section whose JSON is not there is left out."""
 
 import json
 from pathlib import Path
@@ -11,6 +12,8 @@ from typing import Any
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
+PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
+HARD_TASKS = ("basketball-v3", "shelf-place-v3", "hammer-v3", "assembly-v3")
 
 
 def _load(path: Path) -> dict[str, Any] | None:
@@ -135,6 +138,36 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
     return lines
 
 
+def true_flow_section(run: dict[str, Any]) -> list[str]:
+    """AVDC's pipeline with the simulator's flow: success per task (Wilson 95 %) and the mean over every episode,
+    each against its goal (the mean >= 85 %, each hard task >= 60 %)."""
+    from benchmarks.suite.stats import wilson
+
+    per_task: dict[str, list[bool]] = {}
+    for e in run["episodes"]:
+        per_task.setdefault(e["task"], []).append(bool(e["success"]))
+    everything = [ok for oks in per_task.values() for ok in oks]
+
+    def rate(oks: list[bool]) -> str:
+        r = wilson(sum(oks), len(oks))
+        return f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] ({r.successes} / {r.n})"
+
+    def verdict(oks: list[bool], goal: float) -> str:
+        return "met" if sum(oks) / len(oks) >= goal else "missed"
+
+    commit = run.get("commit") or "not recorded"
+    intro = (f"`benchmarks/avdc_oracle.py --flow true` (`avdc_oracle_true_flow.json`, commit {commit}): "
+             f"{len(run['tasks'])} tasks x {len(run['cameras'])} cameras x {len(run['seeds'])} seeds, the "
+             f"controller's thresholds as recorded there. Mean: {rate(everything)}; goal >= {PIPELINE_GOAL:.0%}: "
+             f"{verdict(everything, PIPELINE_GOAL)}.")
+    lines = ["## AVDC's pipeline on the true future with the simulator's flow", "", intro, "",
+             "| task | success | goal |", "|---|---|---|"]
+    for task, oks in per_task.items():
+        goal = f">= {HARD_TASK_GOAL:.0%}: {verdict(oks, HARD_TASK_GOAL)}" if task in HARD_TASKS else ""
+        lines.append(f"| {task} | {rate(oks)} | {goal} |")
+    return [*lines, ""]
+
+
 def part_sections(root: Path) -> list[str]:
     """The sections for the JSONs present under `root` (benchmarks/results)."""
     lines: list[str] = []
@@ -151,4 +184,7 @@ def part_sections(root: Path) -> list[str]:
                                               ("DIS (the oracle's default)", _load(root / "avdc_oracle.json")))
                   if run is not None}
         lines += [*oracle_flow_lines(learned, others), ""]
+    true_flow = _load(root / "avdc_oracle_true_flow.json")
+    if true_flow is not None:
+        lines += true_flow_section(true_flow)
     return lines

@@ -126,3 +126,20 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     assert lines[1].startswith("- learned - true flow: -25.0% [")
     assert "over 4 shared episodes (goal: within 5%: missed)" in lines[1]
     assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
+
+
+def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_hard_task():
+    from benchmarks.part_results import true_flow_section
+
+    def episodes(task: str, successes: int, n: int) -> list[dict]:
+        return [{"task": task, "camera": "corner", "seed": s, "success": s < successes} for s in range(n)]
+
+    run = {"commit": "abc", "tasks": ["door-open-v3", "basketball-v3", "assembly-v3"], "cameras": ["corner"],
+           "seeds": list(range(10)), "episodes": [*episodes("door-open-v3", 10, 10), *episodes("basketball-v3", 6, 10),
+                                                  *episodes("assembly-v3", 5, 10)]}
+    text = "\n".join(true_flow_section(run))
+    assert "commit abc" in text and "3 tasks x 1 cameras x 10 seeds" in text
+    assert "Mean: 70.0% [52.1%, 83.3%] (21 / 30); goal >= 85%: missed." in text  # Wilson's tabled values
+    assert "| door-open-v3 | 100.0% [72.2%, 100.0%] (10 / 10) |  |" in text  # not a hard task: no goal
+    assert "| basketball-v3 | 60.0% [31.3%, 83.2%] (6 / 10) | >= 60%: met |" in text
+    assert "| assembly-v3 | 50.0% [23.7%, 76.3%] (5 / 10) | >= 60%: missed |" in text
