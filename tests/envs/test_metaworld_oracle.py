@@ -64,45 +64,40 @@ def test_avdc_frames_cover_the_whole_rollout(door_env):
         expert_video(env, [video.length + 5])
 
 
-def test_true_flow_of_the_expert_video_moves_pixels_where_the_bodies_go(door_env):
+def assert_fastest_pixel_moves_with_its_body(video, flow: np.ndarray, start: int, end: int) -> np.ndarray:
+    """The pixel of frame `start` that moves most (on the arm), lifted to 3-D with that frame's depth and moved with
+    its body from frame `start` to frame `end`, lands where the flow says. Returns frame `start`'s segmentation."""
     from lerobot_videoglue.camera import backproject, project
 
-    env = door_env
-    env.reset(seed=1)
-    video = expert_video(env, [0, 15], views=("rgb", "depth", "segmentation"), poses=True)
-    (flow,) = video.true_flows()
-    seg = video.views["segmentation"][0]
-    # The pixel that moves most (on the arm) lifted to 3-D moves with its body: its flow is that motion, projected.
+    seg = video.views["segmentation"][start]
     v, u = np.unravel_index(np.argmax(np.linalg.norm(flow, axis=-1)), seg.shape)
     assert np.linalg.norm(flow[v, u]) > 2.0
     body = video.geom_bodies[seg[v, u]]
     pixel = np.array([[u, v]], float)
-    point = backproject(video.camera_matrix, pixel, video.views["depth"][0][v, u])[0]
-    r0, p0 = video.body_poses[0, body, :, :3], video.body_poses[0, body, :, 3]
-    r1, p1 = video.body_poses[1, body, :, :3], video.body_poses[1, body, :, 3]
+    point = backproject(video.camera_matrix, pixel, video.views["depth"][start][v, u])[0]
+    r0, p0 = video.body_poses[start, body, :, :3], video.body_poses[start, body, :, 3]
+    r1, p1 = video.body_poses[end, body, :, :3], video.body_poses[end, body, :, 3]
     moved = r1 @ r0.T @ (point - p0) + p1
     np.testing.assert_allclose(pixel[0] + flow[v, u], project(video.camera_matrix, moved)[0][0], atol=1e-3)
+    return seg
+
+
+def test_true_flow_of_the_expert_video_moves_pixels_where_the_bodies_go(door_env):
+    door_env.reset(seed=1)
+    video = expert_video(door_env, [0, 15], views=("rgb", "depth", "segmentation"), poses=True)
+    (flow,) = video.true_flows()
+    seg = assert_fastest_pixel_moves_with_its_body(video, flow, 0, 1)
     table = np.isin(seg, np.flatnonzero(video.geom_bodies == 0))
     assert np.abs(flow[table]).max() < 1e-6  # static world geoms do not move
 
 
 def test_backward_true_flow_moves_the_later_frame_back_where_the_bodies_were(door_env):
-    from lerobot_videoglue.camera import backproject, project
-
-    env = door_env
-    env.reset(seed=1)
-    video = expert_video(env, [0, 15], views=("rgb", "depth", "segmentation"), poses=True)
-    (back,) = video.true_flows(backward=True)
-    seg = video.views["segmentation"][1]  # the backward flow starts from the later frame
-    v, u = np.unravel_index(np.argmax(np.linalg.norm(back, axis=-1)), seg.shape)
-    assert np.linalg.norm(back[v, u]) > 2.0
-    body = video.geom_bodies[seg[v, u]]
-    pixel = np.array([[u, v]], float)
-    point = backproject(video.camera_matrix, pixel, video.views["depth"][1][v, u])[0]
-    r0, p0 = video.body_poses[0, body, :, :3], video.body_poses[0, body, :, 3]
-    r1, p1 = video.body_poses[1, body, :, :3], video.body_poses[1, body, :, 3]
-    before = r0 @ r1.T @ (point - p1) + p0
-    np.testing.assert_allclose(pixel[0] + back[v, u], project(video.camera_matrix, before)[0][0], atol=1e-3)
+    door_env.reset(seed=1)
+    video = expert_video(door_env, [0, 8, 15], views=("rgb", "depth", "segmentation"), poses=True)
+    back = video.true_flows(backward=True)
+    assert back.shape == video.true_flows().shape
+    for k in (0, 1):  # entry k: from frame k + 1 back to frame k
+        assert_fastest_pixel_moves_with_its_body(video, back[k], k + 1, k)
     np.testing.assert_array_equal(video.true_flows(), video.true_flows(backward=False))  # forward unchanged
 
 
