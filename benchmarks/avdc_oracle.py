@@ -9,14 +9,17 @@ of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
         [--flow dis|dis-tuned|farneback|learned|true] [--flow-weights PATH] [--solver prior|reference|pnp|pnp-prior]
         [--image-size 128] [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0]
-        [--flow-lookup bilinear|nearest] [--compare PATH]
+        [--flow-lookup bilinear|nearest] [--compare PATH] [--resume] [--save-every 25]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
 separates flow error from geometry and control error. Its forward-backward check uses the true backward flow, and
 points read it at the pixel they fall in (the true flow jumps at body edges; a few-pixel object such as
 basketball's ball has almost no pixel whose bilinear neighbours are all on it). Prints a task x camera table whose
 last line is `mean success: <percent>%` and writes every episode (success, steps, replans, failure reason, per-plan
-timing) to the JSON. `--compare PATH` checks that this run's episodes equal those of an earlier JSON.
+timing) to the JSON, every `--save-every` episodes while it runs (`complete` says whether all are in; `sittings`
+lists each sitting's commit, episodes and wall time): `--resume` goes on with such a partial run, refused unless
+its options and commit are this run's. `--compare PATH` checks that this run's episodes equal those of an earlier
+JSON.
 """
 
 import argparse
@@ -25,6 +28,7 @@ import multiprocessing
 import os
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -39,7 +43,7 @@ use_default_mujoco_gl()
 if __package__ in (None, ""):  # run as a script: the repository root makes `benchmarks.common` importable
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks.common import write_result
+from benchmarks.common import RUN_COMMIT, write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
@@ -244,22 +248,49 @@ def _worker_init() -> None:
     cv2.setNumThreads(1)
 
 
-def run(jobs: list[tuple[str, str, int, OracleSettings, str | None]], workers: int) -> list[dict[str, Any]]:
-    """Run episode jobs in `workers` spawned processes (0: here), with a progress bar; sorted results."""
+def run_jobs(jobs: list[tuple[str, str, int, OracleSettings, str | None]], workers: int) -> Iterator[dict[str, Any]]:
+    """Run episode jobs in `workers` spawned processes (0: here) with a progress bar, yielding each episode's record
+    as it finishes."""
     from tqdm import tqdm
 
     if workers == 0:
         _worker_init()
         try:
-            results = [_episode_job(j) for j in tqdm(jobs, desc="episodes")]
+            for job in tqdm(jobs, desc="episodes"):
+                yield _episode_job(job)
         finally:
             _close_worker_envs()
     else:
         with multiprocessing.get_context("spawn").Pool(workers, initializer=_worker_init) as pool:
-            results = list(tqdm(pool.imap_unordered(_episode_job, jobs), total=len(jobs), desc="episodes"))
-    return sorted(results, key=lambda e: (AVDC_TASKS.index(e["task"]) if e["task"] in AVDC_TASKS else 99,
-                                          e["task"], CAMERAS.index(e["camera"]) if e["camera"] in CAMERAS else 9,
-                                          e["camera"], e["seed"]))
+            yield from tqdm(pool.imap_unordered(_episode_job, jobs), total=len(jobs), desc="episodes")
+
+
+def episode_key(episode: dict[str, Any]) -> tuple[str, str, int]:
+    return episode["task"], episode["camera"], episode["seed"]
+
+
+def sort_episodes(episodes: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """AVDC's task order, then camera, then seed."""
+    return sorted(episodes, key=lambda e: (AVDC_TASKS.index(e["task"]) if e["task"] in AVDC_TASKS else 99,
+                                           e["task"], CAMERAS.index(e["camera"]) if e["camera"] in CAMERAS else 9,
+                                           e["camera"], e["seed"]))
+
+
+def load_resumable(path: Path, run_fields: dict[str, Any]) -> dict[str, Any] | None:
+    """The earlier (partial) run at `path` to go on with, or None when there is none. Refused unless it ran the same
+    settings, tasks, cameras and seeds at this checkout's commit (other code could give other episodes)."""
+    if not path.is_file():
+        return None
+    earlier = json.loads(path.read_text())
+    expected = json.loads(json.dumps(run_fields))  # as JSON keeps them (tuples become lists)
+    for key, value in expected.items():
+        if earlier.get(key) != value:
+            raise SystemExit(f"--resume: {path} ran other {key} ({earlier.get(key)!r}, this run: {value!r}); "
+                             "give another --json or the same options")
+    if earlier.get("commit") != RUN_COMMIT:
+        raise SystemExit(f"--resume: {path} was written at commit {earlier.get('commit')}, this checkout is at "
+                         f"{RUN_COMMIT}: go on from a clone at that commit")
+    return earlier
 
 
 def summarize(episodes: list[dict[str, Any]]) -> dict[str, Any]:
@@ -343,6 +374,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--pictures", type=Path, default=None, help="save the first plan's pictures here")
     parser.add_argument("--picture-seeds", type=int, default=1, help="pictures for the first N seeds")
     parser.add_argument("--compare", type=Path, default=None, help="check episodes against an earlier JSON")
+    parser.add_argument("--resume", action="store_true",
+                        help="go on with the (partial) run in --json: same options, same commit; runs what is missing")
+    parser.add_argument("--save-every", type=int, default=25, help="write the JSON every N episodes (for --resume)")
     args = parser.parse_args(argv)
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
@@ -357,15 +391,34 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds
              else None) for t in tasks for c in cameras for s in seeds]
+    run_fields = {"settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds)}
+    earlier = load_resumable(args.json, run_fields) if args.resume else None
+    episodes = list(earlier["episodes"]) if earlier else []
+    done = {episode_key(e) for e in episodes}
+    todo = [j for j in jobs if j[:3] not in done]
+    sittings = list(earlier["sittings"]) if earlier else []
+    wall_before = sum(s["wall_s"] for s in sittings)
     load_start, t0 = os.getloadavg(), time.perf_counter()
-    episodes = run(jobs, args.workers)
-    summary = summarize(episodes)
-    result = {
-        "settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds),
-        "workers": args.workers, "wall_s": round(time.perf_counter() - t0, 1), "summary": summary,
-        "episodes": episodes,
-    }
-    write_result(args.json, result, load_start)
+    if earlier:
+        print(f"--resume: {len(episodes)} episodes from {args.json}, {len(todo)} to run")
+
+    def save() -> dict[str, Any]:
+        ordered = sort_episodes(episodes)
+        wall = round(time.perf_counter() - t0, 1)
+        this = {"commit": RUN_COMMIT, "episodes": len(episodes) - len(done), "wall_s": wall,
+                "load_average_start": load_start}
+        result = {**run_fields, "workers": args.workers, "complete": len(ordered) == len(jobs),
+                  "wall_s": round(wall_before + wall, 1), "sittings": [*sittings, this],
+                  "summary": summarize(ordered), "episodes": ordered}
+        write_result(args.json, result, load_start)
+        return result
+
+    for i, episode in enumerate(run_jobs(todo, args.workers), 1):
+        episodes.append(episode)
+        if i % args.save_every == 0 and i < len(todo):
+            save()
+    result = save()
+    summary = result["summary"]
     print_summary(summary, cameras)
     if args.compare is not None:
         differ = compare(episodes, args.compare)

@@ -5,6 +5,7 @@ planning a few-pixel object's motion."""
 import json
 
 import numpy as np
+import pytest
 
 from benchmarks.avdc_oracle import OracleSettings, main, make_plan
 from lerobot_videoglue.envs.metaworld_experts import expert_action
@@ -56,3 +57,31 @@ def test_true_flow_plans_a_ball_of_ten_pixels_within_centimetres():
                                                                   consistency_px=None)))
     env.close()
     assert np.mean(exact) < 0.03 and np.mean(blended) > 2 * np.mean(exact), (exact, blended)
+
+
+def test_resume_runs_only_the_missing_episodes_and_refuses_other_options_or_commits(tmp_path, monkeypatch):
+    from benchmarks import avdc_oracle
+
+    out = tmp_path / "oracle.json"
+    options = ["--tasks", "button-press-v3", "--cameras", "corner2", "--seeds", "2", "--first-seed", "2",
+               "--flow", "true", "--json", str(out)]
+    full = main(options)
+    assert full["complete"] and [s["episodes"] for s in full["sittings"]] == [2]
+    written = json.loads(out.read_text())
+    partial = {**written, "episodes": written["episodes"][:1], "complete": False}  # as if stopped after one
+    out.write_text(json.dumps(partial))
+    ran = []
+    job = avdc_oracle._episode_job
+    monkeypatch.setattr(avdc_oracle, "_episode_job", lambda j: ran.append(j[:3]) or job(j))
+    resumed = main([*options, "--resume"])
+    assert ran == [("button-press-v3", "corner2", 3)] and resumed["complete"]
+    assert [e["seed"] for e in resumed["episodes"]] == [2, 3]
+    assert [(e["success"], e["steps"]) for e in resumed["episodes"]] == [(e["success"], e["steps"])
+                                                                          for e in full["episodes"]]
+    assert [s["episodes"] for s in resumed["sittings"]] == [2, 1]
+    assert resumed["wall_s"] >= full["wall_s"]
+    with pytest.raises(SystemExit, match="ran other seeds"):
+        main([*options[:5], "3", *options[6:], "--resume"])
+    out.write_text(json.dumps({**partial, "commit": "0000000"}))
+    with pytest.raises(SystemExit, match="written at commit 0000000"):
+        main([*options, "--resume"])
