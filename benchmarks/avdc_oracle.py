@@ -97,6 +97,9 @@ class OracleSettings:
         return self.flow_lookup or ("nearest" if self.flow == "true" else "bilinear")
 
 
+Job = tuple[str, str, int, OracleSettings, str | None]  # task, camera, seed, settings, pictures folder or None
+
+
 def _resize_frames(frames: np.ndarray, size: int) -> np.ndarray:
     if frames.shape[1] == size:
         return frames
@@ -229,7 +232,7 @@ def save_pictures(stem: Path, drawn: list[tuple[int, np.ndarray, ObjectPlan | No
 _worker_envs: dict[tuple[str, str, int], MetaWorldRGBDEnv] = {}
 
 
-def _episode_job(job: tuple[str, str, int, OracleSettings, str | None]) -> dict[str, Any]:
+def _episode_job(job: Job) -> dict[str, Any]:
     task, camera, seed, settings, pictures = job
     key = (task, camera, settings.image_size)
     if key not in _worker_envs:
@@ -248,7 +251,15 @@ def _worker_init() -> None:
     cv2.setNumThreads(1)
 
 
-def run_jobs(jobs: list[tuple[str, str, int, OracleSettings, str | None]], workers: int) -> Iterator[dict[str, Any]]:
+def episode_jobs(tasks: list[str], cameras: list[str], seeds: range, settings: OracleSettings,
+                 pictures: tuple[Path, int] | None = None) -> list[Job]:
+    """One job per episode, seed by seed (so that a stopped run holds the whole protocol on its first seeds);
+    `pictures` = (folder, first seed without pictures)."""
+    return [(t, c, s, settings, str(pictures[0]) if pictures and s < pictures[1] else None)
+            for s in seeds for t in tasks for c in cameras]
+
+
+def run_jobs(jobs: list[Job], workers: int) -> Iterator[dict[str, Any]]:
     """Run episode jobs in `workers` spawned processes (0: here) with a progress bar, yielding each episode's record
     as it finishes."""
     from tqdm import tqdm
@@ -389,8 +400,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                                               push_backoff_3d=args.backoff == "3d"),
     )
     seeds = range(args.first_seed, args.first_seed + args.seeds)
-    jobs = [(t, c, s, settings, str(args.pictures) if args.pictures and s < args.first_seed + args.picture_seeds
-             else None) for t in tasks for c in cameras for s in seeds]
+    pictures = (args.pictures, args.first_seed + args.picture_seeds) if args.pictures else None
+    jobs = episode_jobs(tasks, cameras, seeds, settings, pictures)
     run_fields = {"settings": asdict(settings), "tasks": tasks, "cameras": cameras, "seeds": list(seeds)}
     earlier = load_resumable(args.json, run_fields) if args.resume else None
     episodes = list(earlier["episodes"]) if earlier else []

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from benchmarks.avdc_oracle import OracleSettings, main, make_plan
+from benchmarks.avdc_oracle import OracleSettings, episode_jobs, main, make_plan
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
@@ -85,3 +85,13 @@ def test_resume_runs_only_the_missing_episodes_and_refuses_other_options_or_comm
     out.write_text(json.dumps({**partial, "commit": "0000000"}))
     with pytest.raises(SystemExit, match="written at commit 0000000"):
         main([*options, "--resume"])
+
+
+def test_jobs_go_seed_by_seed_so_a_stopped_run_is_the_whole_protocol_on_fewer_seeds(tmp_path):
+    settings = OracleSettings()
+    jobs = episode_jobs(["a-v3", "b-v3"], ["corner", "corner2"], range(3, 5), settings, (tmp_path, 4))
+    assert [j[:3] for j in jobs] == [("a-v3", "corner", 3), ("a-v3", "corner2", 3), ("b-v3", "corner", 3),
+                                     ("b-v3", "corner2", 3), ("a-v3", "corner", 4), ("a-v3", "corner2", 4),
+                                     ("b-v3", "corner", 4), ("b-v3", "corner2", 4)]
+    assert [j[4] for j in jobs] == [str(tmp_path)] * 4 + [None] * 4  # pictures for seeds before 4
+    assert all(j[3] is settings for j in jobs) and episode_jobs(["a-v3"], ["corner"], range(1), settings)[0][4] is None
