@@ -112,6 +112,14 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
     return [*lines, ""] if len(lines) > 2 else []
 
 
+def _partial(run: dict[str, Any]) -> str:
+    """", a partial run of N of M episodes" for an oracle run stopped before the end (`complete` false)."""
+    if run.get("complete", True):
+        return ""
+    planned = len(run["tasks"]) * len(run["cameras"]) * len(run["seeds"])
+    return f", a partial run: {len(run['episodes'])} of {planned} episodes, to go on with `--resume`"
+
+
 def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]) -> list[str]:
     """The learned flow's oracle run against other flows' runs on the episodes they share (task, camera, seed),
     as paired differences of success."""
@@ -123,7 +131,7 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
     mine = outcomes(learned)
     lines = [(f"`benchmarks/avdc_oracle.py --flow learned` (AVDC's pipeline on the true future, 128x128): "
               f"{learned['summary']['mean_success']:.1f} % over {len(mine)} episodes "
-              "(`avdc_oracle_learned_flow.json`).")]
+              f"(`avdc_oracle_learned_flow.json`{_partial(learned)}).")]
     for name, run in others.items():
         theirs = outcomes(run)
         shared = sorted(set(mine) & set(theirs))
@@ -157,8 +165,8 @@ def true_flow_section(run: dict[str, Any]) -> list[str]:
 
     commit = run.get("commit") or "not recorded"
     intro = (f"`benchmarks/avdc_oracle.py --flow true` (`avdc_oracle_true_flow.json`, commit {commit}): "
-             f"{len(run['tasks'])} tasks x {len(run['cameras'])} cameras x {len(run['seeds'])} seeds, the "
-             f"controller's thresholds as recorded there. Mean: {rate(everything)}; goal >= {PIPELINE_GOAL:.0%}: "
+             f"{len(run['tasks'])} tasks x {len(run['cameras'])} cameras x {len(run['seeds'])} seeds{_partial(run)}, "
+             f"the controller's thresholds as recorded there. Mean: {rate(everything)}; goal >= {PIPELINE_GOAL:.0%}: "
              f"{verdict(everything, PIPELINE_GOAL)}.")
     lines = ["## AVDC's pipeline on the true future with the simulator's flow", "", intro, "",
              "| task | success | goal |", "|---|---|---|"]

@@ -126,6 +126,9 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     assert lines[1].startswith("- learned - true flow: -25.0% [")
     assert "over 4 shared episodes (goal: within 5%: missed)" in lines[1]
     assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
+    stopped = {**learned, "complete": False, "tasks": ["t", "u"], "cameras": ["c"], "seeds": [0, 1, 2, 3]}
+    assert "(`avdc_oracle_learned_flow.json`, a partial run: 4 of 8 episodes, to go on with `--resume`)." in (
+        oracle_flow_lines(stopped, {})[0])
 
 
 def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_hard_task():
