@@ -7,7 +7,8 @@ Policies (`POLICIES`): VideoGlue in SuSIE and UniPi mode (the tiny configs), AVD
 stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no pretrained backbone). Variants:
 `-k1` acts with one unranked subgoal (`--policy.filter_subgoals=false`, the same trained checkpoint), `-sync`
 trains the low level and the classifier with synchronized augmentation, `-reg` trains the low level with the
-regression head (`--policy.lowlevel.action_head=regression`). Every policy gets the same budget: CPU time
+regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts with the oracle run's controller
+(`--policy.tuned_controller=true`, AVDC's checkpoint). Every policy gets the same budget: CPU time
 for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not
 change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded
 beside it. Training and each task's evaluation are kept under `--work` and reused, so a
@@ -81,10 +82,22 @@ POLICIES: dict[str, PolicySpec] = {
     "diffusion": PolicySpec(("--policy.type=diffusion", *CPU_DIFFUSION, *OFFLINE_LEROBOT)),
     "act": PolicySpec(("--policy.type=act", "--policy.pretrained_backbone_weights=null", *OFFLINE_LEROBOT)),
 }
-VARIANTS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {  # suffix: (training options, eval options)
-    "k1": ((), ("--policy.filter_subgoals=false",)),
-    "sync": (("--policy.lowlevel.desync_aug=false", "--policy.classifier.desync_aug=false"), ()),
-    "reg": (("--policy.lowlevel.action_head=regression",), ()),  # the low level's MSE head (lowlevel_fit.py)
+@dataclass(frozen=True)
+class Variant:
+    """A policy variant `<base>-<suffix>`: the bases it applies to, and the options it adds to training (a training
+    of its own) or only to evaluation (it acts differently with the base's checkpoint)."""
+
+    bases: tuple[str, ...]
+    train_options: tuple[str, ...] = ()
+    eval_options: tuple[str, ...] = ()
+
+
+VIDEOGLUE = ("videoglue-susie", "videoglue-unipi")
+VARIANTS: dict[str, Variant] = {
+    "k1": Variant(VIDEOGLUE, eval_options=("--policy.filter_subgoals=false",)),
+    "sync": Variant(VIDEOGLUE, ("--policy.lowlevel.desync_aug=false", "--policy.classifier.desync_aug=false")),
+    "reg": Variant(VIDEOGLUE, ("--policy.lowlevel.action_head=regression",)),  # the low level's MSE head
+    "tuned": Variant(("avdc",), eval_options=("--policy.tuned_controller=true",)),  # the oracle's controller
 }
 
 
@@ -92,13 +105,15 @@ def resolve(policy: str) -> tuple[PolicySpec, str]:
     """The spec of `policy` (a base name or `<base>-<variant>`) and the name of the training it shares."""
     if policy in POLICIES:
         return POLICIES[policy], policy
-    base, _, variant = policy.rpartition("-")
-    if base not in POLICIES or variant not in VARIANTS or not base.startswith("videoglue"):
-        raise SystemExit(f"--policy {policy!r}: one of {sorted(POLICIES)}, or videoglue-*-<{'|'.join(VARIANTS)}>")
-    train_extra, eval_extra = VARIANTS[variant]
+    base, _, suffix = policy.rpartition("-")
+    variant = VARIANTS.get(suffix)
+    if variant is None or base not in variant.bases:
+        names = [f"{b}-{s}" for s, v in VARIANTS.items() for b in v.bases]
+        raise SystemExit(f"--policy {policy!r}: one of {sorted(POLICIES)} or {', '.join(names)}")
     spec = POLICIES[base]
-    trained = policy if train_extra else base  # -k1 acts differently with the base's checkpoint
-    return PolicySpec((*spec.train_options, *train_extra), spec.dataset, (*spec.eval_options, *eval_extra)), trained
+    trained = policy if variant.train_options else base  # an eval-only variant acts with the base's checkpoint
+    return PolicySpec((*spec.train_options, *variant.train_options), spec.dataset,
+                      (*spec.eval_options, *variant.eval_options)), trained
 
 
 def suite_tasks(smoke: bool) -> list[str]:
@@ -150,7 +165,7 @@ def _episodes(group: dict[str, Any]) -> list[dict[str, Any]]:
 
 def main(argv: list[str] | None = None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--policy", required=True, help=f"{', '.join(POLICIES)}, or videoglue-*-k1 / -sync")
+    parser.add_argument("--policy", required=True, help=f"{', '.join(POLICIES)}, or a variant: {', '.join(VARIANTS)}")
     parser.add_argument("--training-seed", type=int, required=True)
     parser.add_argument("--budget", choices=("cpu", "gpu"), default="cpu")
     parser.add_argument("--smoke", action="store_true", help="one task, 2 demos, 2 steps, 1 short episode (CI)")

@@ -200,7 +200,9 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     spec, trained = run.resolve("videoglue-susie-reg")
     assert trained == "videoglue-susie-reg" and spec.train_options[-1] == "--policy.lowlevel.action_head=regression"
     assert run.resolve("avdc")[0].dataset == "video"
-    for bad in ("avdc-k1", "videoglue-susie-k9", "pi0"):
+    spec, trained = run.resolve("avdc-tuned")
+    assert trained == "avdc" and spec.dataset == "video" and spec.eval_options == ("--policy.tuned_controller=true",)
+    for bad in ("avdc-k1", "videoglue-susie-tuned", "videoglue-susie-k9", "pi0"):
         with pytest.raises(SystemExit, match="one of"):
             run.resolve(bad)
 
