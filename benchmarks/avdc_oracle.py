@@ -389,6 +389,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                         help="go on with the (partial) run in --json: same options, same commit; runs what is missing")
     parser.add_argument("--save-every", type=int, default=25, help="write the JSON every N episodes (for --resume)")
     args = parser.parse_args(argv)
+    if args.save_every < 1:
+        parser.error(f"--save-every must be >= 1, got {args.save_every}")
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, flow_weights=args.flow_weights,

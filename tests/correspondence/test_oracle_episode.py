@@ -80,6 +80,8 @@ def test_resume_runs_only_the_missing_episodes_and_refuses_other_options_or_comm
                                                                           for e in full["episodes"]]
     assert [s["episodes"] for s in resumed["sittings"]] == [2, 1]
     assert resumed["wall_s"] >= full["wall_s"]
+    with pytest.raises(SystemExit):  # argparse's error: "--save-every must be >= 1"
+        main([*options, "--save-every", "0"])
     with pytest.raises(SystemExit, match="ran other seeds"):
         main([*options[:5], "3", *options[6:], "--resume"])
     out.write_text(json.dumps({**partial, "commit": "0000000"}))
