@@ -141,8 +141,12 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
         verdict = ""
         if name == "true flow":
             verdict = f" (goal: within {TRUE_FLOW_GAP:.0%}: {'met' if d.low >= -TRUE_FLOW_GAP else 'missed'})"
+        mine_th, theirs_th = learned.get("settings", {}).get("thresholds", {}), run.get("settings", {}).get(
+            "thresholds", {})
+        differ = sorted(k for k in mine_th.keys() | theirs_th.keys() if mine_th.get(k) != theirs_th.get(k))
+        caveat = f" (controller thresholds differ: {', '.join(differ)})" if differ else ""
         lines.append(f"- learned - {name}: {d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] over {d.n} shared episodes"
-                     + verdict + ".")
+                     + verdict + caveat + ".")
     return lines
 
 

@@ -126,6 +126,11 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     assert lines[1].startswith("- learned - true flow: -25.0% [")
     assert "over 4 shared episodes (goal: within 5%: missed)" in lines[1]
     assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
+    tuned = {**true, "settings": {"thresholds": {"grasp_shift_m": 0.015, "stall_m": 0.001}}}
+    learned_th = {**learned, "settings": {"thresholds": {"grasp_shift_m": 0.0, "stall_m": 0.001}}}
+    assert oracle_flow_lines(learned_th, {"true flow": tuned})[1].endswith(
+        "(controller thresholds differ: grasp_shift_m).")
+    assert "differ" not in oracle_flow_lines(learned_th, {"true flow": learned_th})[1]
     stopped = {**learned, "complete": False, "tasks": ["t", "u"], "cameras": ["c"], "seeds": [0, 1, 2, 3]}
     assert "(`avdc_oracle_learned_flow.json`, a partial run: 4 of 8 episodes, to go on with `--resume`)." in (
         oracle_flow_lines(stopped, {})[0])
