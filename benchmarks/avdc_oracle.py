@@ -47,7 +47,7 @@ from benchmarks.common import RUN_COMMIT, write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
-from lerobot_videoglue.correspondence.points import LOOKUPS
+from lerobot_videoglue.correspondence.points import LOOKUPS, Lookup
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MAX_PATH_LENGTH, MetaWorldRGBDEnv
@@ -75,7 +75,7 @@ class OracleSettings:
     max_color_change: float | None = None
     carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
     consistency_px: float | None = 1.0  # forward-backward flow check (None: off); true flow: the true backward flow
-    flow_lookup: str | None = None  # "bilinear" | "nearest"; None: nearest for the true flow, bilinear otherwise
+    flow_lookup: Lookup | None = None  # None: nearest for the true flow, bilinear otherwise
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds.tuned)
 
@@ -91,7 +91,7 @@ class OracleSettings:
         return None
 
     @property
-    def lookup(self) -> str:
+    def lookup(self) -> Lookup:
         """How points read the flow: the setting, else nearest for the simulator's flow (exact, with jumps at body
         edges that bilinear lookup blends) and bilinear for an estimator's (smooth)."""
         return self.flow_lookup or ("nearest" if self.flow == "true" else "bilinear")

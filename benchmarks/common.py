@@ -1,6 +1,6 @@
 """What the benchmarks share: a fixed-width table printer, writing a result JSON with the machine's state
-(the commit, CPU count, load average at the start and the end of the run) atomically, and running a command with its log
-within a wall-time or CPU-time budget."""
+(the commit, CPU count, load average at the start and the end of the run) atomically, and running a command with
+its log within a wall-time or CPU-time budget."""
 
 import contextlib
 import json
@@ -14,6 +14,7 @@ from typing import Any
 import psutil
 
 REPO = Path(__file__).resolve().parents[1]  # the checkout the benchmarks run from
+
 
 def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict]) -> None:
     """Print rows as a fixed-width table; columns are (header, key, width); the first column is left-aligned."""

@@ -34,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from benchmarks.common import git_commit, write_result
+from benchmarks.common import RUN_COMMIT, write_result
 from benchmarks.suite import protocol as p
 from benchmarks.suite.tasks import select_suite
 from lerobot_videoglue.envs.metaworld_experts import expert_action
@@ -208,7 +208,7 @@ def main(argv: list[str] | None = None) -> None:
     done = _load_previous(args.out, config) if args.resume else {}
     if not args.resume and args.out.exists():
         raise SystemExit(f"{args.out} exists: pass --resume to continue it, or remove it")
-    started = {"commit": git_commit(), "load_average_start": os.getloadavg(),
+    started = {"commit": RUN_COMMIT, "load_average_start": os.getloadavg(),
                "machine": {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine(),
                            "python": platform.python_version()}}
     todo = [t for t in tasks if t not in done]

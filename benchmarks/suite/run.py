@@ -27,7 +27,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from benchmarks.common import git_commit
+from benchmarks.common import RUN_COMMIT
 from benchmarks.suite import protocol as p
 from benchmarks.videoglue_ablation import CPU_DIFFUSION
 from benchmarks.videoglue_runs import REPO, Demos, make_demos, run_script, set_run_environment, train
@@ -191,7 +191,7 @@ def main(argv: list[str] | None = None) -> Path:
     episodes = [e for task in tasks
                 for e in evaluate_task(trained.model, task, budget, spec, eval_dir / task, args.smoke)]
     result = {
-        "policy": args.policy, "training_seed": args.training_seed, "budget": asdict(budget), "commit": git_commit(),
+        "policy": args.policy, "training_seed": args.training_seed, "budget": asdict(budget), "commit": RUN_COMMIT,
         "machine": {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine()},
         "load_average_start": load_start, "load_average_end": os.getloadavg(),
         "config": {"train_options": list(spec.train_options), "eval_options": list(spec.eval_options),
