@@ -14,7 +14,9 @@ of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
 separates flow error from geometry and control error. Its forward-backward check uses the true backward flow, and
 points read it at the pixel they fall in (the true flow jumps at body edges; a few-pixel object such as
-basketball's ball has almost no pixel whose bilinear neighbours are all on it). Prints a task x camera table whose
+basketball's ball has almost no pixel whose bilinear neighbours are all on it). With the true flow, points whose
+colour changes by more than `--max-color-change` are dropped (hidden behind a static occluder, a point reads its
+zero flow, which passes the forward-backward check). Prints a task x camera table whose
 last line is `mean success: <percent>%` and writes every episode (success, steps, replans, failure reason, per-plan
 timing) to the JSON, every `--save-every` episodes while it runs (`complete` says whether all are in; `sittings`
 lists each sitting's commit, episodes and wall time): `--resume` goes on with such a partial run, refused unless
@@ -57,6 +59,10 @@ CAMERAS = ("corner", "corner2", "corner3")
 EASY_TASKS = ("door-open-v3", "door-close-v3", "button-press-v3", "handle-press-v3", "faucet-close-v3")
 FLOWS = ("dis", "dis-tuned", "farneback", "learned", "true")
 REASONS = ("no object motion found", "grasp missed", "stalled", "timeout")
+# `--flow true`'s colour check (OracleSettings.max_color_change), chosen on dev seeds (docs/avdc.md): a point hidden
+# behind a static occluder (the peg, the shelf) reads the occluder's zero flow, which passes the forward-backward
+# check, but shows the occluder's colour. Estimated flows drift, so their points change colour anyway: no check.
+COLOUR_CHECK_RGB = 80.0
 LIFT_M = 0.02  # in grasp mode, an object never lifted this much was not grasped
 
 
@@ -72,7 +78,7 @@ class OracleSettings:
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
     num_points: int = 500
-    max_color_change: float | None = None
+    max_color_change: float | None = None  # drop points whose colour changes by more (RGB); None: no check
     carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
     consistency_px: float | None = 1.0  # forward-backward flow check (None: off); true flow: the true backward flow
     flow_lookup: Lookup | None = None  # None: nearest for the true flow, bilinear otherwise
@@ -356,6 +362,13 @@ def compare(episodes: list[dict[str, Any]], path: Path) -> list[str]:
     return differ
 
 
+def colour_check(option: float | None, flow: str) -> float | None:
+    """`--max-color-change` -> the RGB distance to check, or None: the flow's default when not given, off at <= 0."""
+    if option is None:
+        return COLOUR_CHECK_RGB if flow == "true" else None
+    return option if option > 0 else None
+
+
 def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default=",".join(AVDC_TASKS))
@@ -376,7 +389,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                         help="0: the reference (no wait while the gripper closes)")
     parser.add_argument("--backoff", choices=("3d", "xy"), default="3d",
                         help="push approach against the motion's 3-D direction, or its xy direction (the reference)")
-    parser.add_argument("--max-color-change", type=float, default=None)
+    parser.add_argument("--max-color-change", type=float, default=None,
+                        help=f"drop points whose colour changes by more than this, RGB distance (<= 0: off; default: "
+                             f"{COLOUR_CHECK_RGB:g} for --flow true, else off)")
     parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
     parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--flow-lookup", choices=LOOKUPS, default=None,
@@ -394,8 +409,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, flow_weights=args.flow_weights,
-        upsample=args.upsample,
-        solver=args.solver, mode_table=not args.mode_from_plan, max_color_change=args.max_color_change,
+        upsample=args.upsample, solver=args.solver, mode_table=not args.mode_from_plan,
+        max_color_change=colour_check(args.max_color_change, args.flow),
         carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
         flow_lookup=args.flow_lookup,
         thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,

@@ -9,11 +9,16 @@ import json
 from pathlib import Path
 from typing import Any
 
+from benchmarks.oracle_sweeps import differing_settings, sweep_sections
+
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
 HARD_TASKS = ("basketball-v3", "shelf-place-v3", "hammer-v3", "assembly-v3")
+EARLIER_TRUE_FLOW = "avdc_oracle_true_flow_without_colour_check.json"  # the full protocol before the colour check
+# Oracle settings that choose the flow itself (what a comparison of flows varies), and the thresholds (named apart)
+FLOW_SETTINGS = ("flow", "flow_weights", "upsample", "flow_lookup", "thresholds")
 
 
 def _load(path: Path) -> dict[str, Any] | None:
@@ -141,19 +146,30 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
         verdict = ""
         if name == "true flow":
             verdict = f" (goal: within {TRUE_FLOW_GAP:.0%}: {'met' if d.low >= -TRUE_FLOW_GAP else 'missed'})"
-        mine_th, theirs_th = learned.get("settings", {}).get("thresholds", {}), run.get("settings", {}).get(
-            "thresholds", {})
-        differ = sorted(k for k in mine_th.keys() | theirs_th.keys() if mine_th.get(k) != theirs_th.get(k))
-        caveat = f" (controller thresholds differ: {', '.join(differ)})" if differ else ""
         lines.append(f"- learned - {name}: {d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] over {d.n} shared episodes"
-                     + verdict + caveat + ".")
+                     + verdict + settings_caveat(learned, run) + ".")
     return lines
 
 
-def true_flow_section(run: dict[str, Any]) -> list[str]:
+def settings_caveat(run: dict[str, Any], other: dict[str, Any]) -> str:
+    """' (settings differ: ...; controller thresholds differ: ...)' naming what two oracle runs set differently
+    besides their flow, or '' when nothing else differs."""
+    differ = [k for k in differing_settings(run, other) if k not in FLOW_SETTINGS]
+    thresholds = run.get("settings", {}).get("thresholds", {}).keys() | other.get("settings", {}).get(
+        "thresholds", {}).keys()
+    parts = []
+    if [k for k in differ if k not in thresholds]:
+        parts.append(f"settings differ: {', '.join(k for k in differ if k not in thresholds)}")
+    if [k for k in differ if k in thresholds]:
+        parts.append(f"controller thresholds differ: {', '.join(k for k in differ if k in thresholds)}")
+    return f" ({'; '.join(parts)})" if parts else ""
+
+
+def true_flow_section(run: dict[str, Any], earlier: dict[str, dict[str, Any]] | None = None) -> list[str]:
     """AVDC's pipeline with the simulator's flow: success per task (Wilson 95 %) and the mean over every episode,
-    each against its goal (the mean >= 85 %, each hard task >= 60 %)."""
-    from benchmarks.suite.stats import wilson
+    each against its goal (the mean >= 85 %, each hard task >= 60 %); then against each `earlier` run (file name ->
+    run) on the episodes both hold, as a paired difference naming what they set differently."""
+    from benchmarks.suite.stats import paired_difference, wilson
 
     per_task: dict[str, list[bool]] = {}
     for e in run["episodes"]:
@@ -177,7 +193,16 @@ def true_flow_section(run: dict[str, Any]) -> list[str]:
     for task, oks in per_task.items():
         goal = f">= {HARD_TASK_GOAL:.0%}: {verdict(oks, HARD_TASK_GOAL)}" if task in HARD_TASKS else ""
         lines.append(f"| {task} | {rate(oks)} | {goal} |")
-    return [*lines, ""]
+    lines.append("")
+    mine = {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
+    for name, other in (earlier or {}).items():
+        theirs = {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in other["episodes"]}
+        shared = sorted(set(mine) & set(theirs))
+        d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
+        line = (f"Against `{name}` (commit {other.get('commit') or 'not recorded'}) on the {d.n} episodes both hold: "
+                f"{d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}]{settings_caveat(run, other)}.")
+        lines += [line, ""]
+    return lines
 
 
 def part_sections(root: Path) -> list[str]:
@@ -198,5 +223,6 @@ def part_sections(root: Path) -> list[str]:
         lines += [*oracle_flow_lines(learned, others), ""]
     true_flow = _load(root / "avdc_oracle_true_flow.json")
     if true_flow is not None:
-        lines += true_flow_section(true_flow)
-    return lines
+        earlier = {path.name: _load(path) for path in [root / EARLIER_TRUE_FLOW] if path.is_file()}
+        lines += true_flow_section(true_flow, earlier)
+    return lines + sweep_sections(root)

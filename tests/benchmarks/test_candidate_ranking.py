@@ -131,6 +131,10 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     assert oracle_flow_lines(learned_th, {"true flow": tuned})[1].endswith(
         "(controller thresholds differ: grasp_shift_m).")
     assert "differ" not in oracle_flow_lines(learned_th, {"true flow": learned_th})[1]
+    checked = {**tuned, "settings": {**tuned["settings"], "flow": "true", "max_color_change": 40.0}}
+    unchecked = {**learned_th, "settings": {**learned_th["settings"], "flow": "learned", "max_color_change": None}}
+    assert oracle_flow_lines(unchecked, {"true flow": checked})[1].endswith(
+        "(settings differ: max_color_change; controller thresholds differ: grasp_shift_m).")
     stopped = {**learned, "complete": False, "tasks": ["t", "u"], "cameras": ["c"], "seeds": [0, 1, 2, 3]}
     assert "(`avdc_oracle_learned_flow.json`, a partial run: 4 of 8 episodes, to go on with `--resume`)." in (
         oracle_flow_lines(stopped, {})[0])
@@ -151,3 +155,10 @@ def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_h
     assert "| door-open-v3 | 100.0% [72.2%, 100.0%] (10 / 10) |  |" in text  # not a hard task: no goal
     assert "| basketball-v3 | 60.0% [31.3%, 83.2%] (6 / 10) | >= 60%: met |" in text
     assert "| assembly-v3 | 50.0% [23.7%, 76.3%] (5 / 10) | >= 60%: missed |" in text
+    checked = {**run, "settings": {"flow": "true", "max_color_change": 40.0}}
+    before = {**run, "commit": "def", "settings": {"flow": "true", "max_color_change": None},
+              "episodes": [*episodes("door-open-v3", 10, 10), *episodes("basketball-v3", 3, 10)]}
+    text = "\n".join(true_flow_section(checked, {"before.json": before}))
+    # 20 shared episodes (assembly only in the newer run), 3 better: +15 points
+    assert "Against `before.json` (commit def) on the 20 episodes both hold: +15.0% [" in text
+    assert text.rstrip().endswith("(settings differ: max_color_change).")

@@ -229,6 +229,37 @@ def test_training_lowers_the_end_point_error_and_the_learned_backend_runs_its_we
     np.testing.assert_array_equal(make_flow_estimator("learned", num_flow_updates=3)(frames), flows)
 
 
+def _torchvision_raft_small(state: dict, frames: np.ndarray, updates: int) -> np.ndarray:
+    """torchvision's RAFT-small with `state` on two (H, W, 3) uint8 frames (sides multiples of 8, >= 128): (H, W, 2)."""
+    from torchvision.models.optical_flow import raft_small
+
+    net = raft_small(weights=None).eval()
+    net.load_state_dict(state)
+    x = torch.from_numpy(frames).permute(0, 3, 1, 2).float() / 127.5 - 1.0  # RAFT's [-1, 1] input
+    with torch.inference_mode():
+        return net(x[:1], x[1:], num_flow_updates=updates)[-1][0].permute(1, 2, 0).numpy()
+
+
+def test_the_learned_backend_is_raft_small_with_the_shipped_or_given_weights_and_twelve_updates(tmp_path, one_thread):
+    rng = np.random.default_rng(0)
+    texture = cv2.GaussianBlur(rng.integers(0, 256, (136, 136, 3), dtype=np.uint8), (5, 5), 1.5)
+    frames = np.stack([texture[4:132, 4:132], texture[4:132, 2:130]])  # the scene moves 2 px right
+    shipped = torch.load(flow_module.LEARNED_FLOW_WEIGHTS, map_location="cpu", weights_only=True)
+    learned = make_flow_estimator("learned")
+    assert learned.name == "learned"
+    flows = learned(frames)
+    assert flows.shape == (1, 128, 128, 2) and flows.dtype == np.float32
+    np.testing.assert_allclose(flows[0], _torchvision_raft_small(shipped, frames, 12), atol=1e-4)
+    torch.manual_seed(0)
+    from torchvision.models.optical_flow import raft_small
+
+    other = raft_small(weights=None).state_dict()
+    torch.save(other, tmp_path / "other.pt")
+    given = make_flow_estimator("learned", weights=tmp_path / "other.pt")(frames)
+    np.testing.assert_allclose(given[0], _torchvision_raft_small(other, frames, 12), atol=1e-4)
+    assert np.abs(given - flows).max() > 0.1
+
+
 def test_the_learned_backend_without_weights_says_how_to_train_them(tmp_path, monkeypatch):
     monkeypatch.setattr(flow_module, "LEARNED_FLOW_WEIGHTS", tmp_path / "none.pt")
     with pytest.raises(FileNotFoundError, match=r"none\.pt: train them with `videoglue-train-flow --out DIR`"):

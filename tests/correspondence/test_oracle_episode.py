@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from benchmarks.avdc_oracle import OracleSettings, episode_jobs, main, make_plan
+from benchmarks.avdc_oracle import COLOUR_CHECK_RGB, OracleSettings, colour_check, episode_jobs, main, make_plan
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
@@ -25,7 +25,7 @@ def test_oracle_episode_of_button_press_succeeds(tmp_path, capsys):
     assert {"rollout_s", "flow_s", "tracking_s", "fit_s", "total_s"} <= set(first["timing"])
 
 
-def planned_object_error_m(env: MetaWorldRGBDEnv, settings: OracleSettings) -> float:
+def planned_object_error_m(env: MetaWorldRGBDEnv, settings: OracleSettings, camera: str = "corner2") -> float:
     """How far the object's centre, moved by the first plan's motions, ends from where the expert leaves it."""
     start, before = env.snapshot(), env.object_position()
     solved_at = None
@@ -36,7 +36,7 @@ def planned_object_error_m(env: MetaWorldRGBDEnv, settings: OracleSettings) -> f
             break
     after = env.object_position()
     env.restore(start)
-    plan, _, _ = make_plan(env, "corner2", settings, None, np.random.default_rng(0))
+    plan, _, _ = make_plan(env, camera, settings, None, np.random.default_rng(0))
     centre = before.copy()
     for m in plan.motions:
         centre = m[:3, :3] @ centre + m[:3, 3]
@@ -57,6 +57,22 @@ def test_true_flow_plans_a_ball_of_ten_pixels_within_centimetres():
                                                                   consistency_px=None)))
     env.close()
     assert np.mean(exact) < 0.03 and np.mean(blended) > 2 * np.mean(exact), (exact, blended)
+
+
+def test_the_colour_check_drops_nut_points_hidden_behind_the_static_peg():
+    """assembly-v3 from corner3: as the nut goes down over the peg, points on its far side project onto the red peg,
+    read the static peg's zero flow, and pass the forward-backward check (the peg's flow is zero both ways); the
+    plan then stops centimetres short of the peg. Their colour changes from the nut's to the peg's, and dropping
+    them plans the nut onto the peg."""
+    env = MetaWorldRGBDEnv("assembly-v3", cameras="corner3", image_size=128)
+    checked, unchecked = [], []
+    for seed in (1001, 1003):  # dev seeds on which the plan without the check stopped short
+        env.reset(seed=seed)
+        checked.append(planned_object_error_m(env, OracleSettings(flow="true", max_color_change=COLOUR_CHECK_RGB),
+                                              "corner3"))
+        unchecked.append(planned_object_error_m(env, OracleSettings(flow="true", max_color_change=None), "corner3"))
+    env.close()
+    assert max(checked) < 0.02 and min(unchecked) > 2 * max(checked), (checked, unchecked)
 
 
 def test_resume_runs_only_the_missing_episodes_and_refuses_other_options_or_commits(tmp_path, monkeypatch):
@@ -87,6 +103,11 @@ def test_resume_runs_only_the_missing_episodes_and_refuses_other_options_or_comm
     out.write_text(json.dumps({**partial, "commit": "0000000"}))
     with pytest.raises(SystemExit, match="written at commit 0000000"):
         main([*options, "--resume"])
+
+
+def test_the_colour_check_is_on_by_default_only_for_the_true_flow():
+    assert colour_check(None, "true") == COLOUR_CHECK_RGB and colour_check(None, "dis") is None
+    assert colour_check(0.0, "true") is None and colour_check(25.0, "learned") == 25.0
 
 
 def test_jobs_go_seed_by_seed_so_a_stopped_run_is_the_whole_protocol_on_fewer_seeds(tmp_path):

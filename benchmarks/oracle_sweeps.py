@@ -1,0 +1,73 @@
+"""RESULTS.md's section on the oracle's dev-seed sweeps: each folder of `avdc_oracle.py` JSONs that vary one part of
+AVDC's pipeline on the same dev episodes (never the protocol's seeds 0-24), every run beside its folder's baseline
+as a paired difference over the episodes they share, with success per task."""
+
+import json
+from pathlib import Path
+from typing import Any
+
+# folder under benchmarks/results -> (what its runs vary, the run the others are paired against)
+SWEEPS = {
+    "avdc_oracle_grasp_sweep": (("the grasp point's shift behind the visible surface (m) and the steps the hand "
+                                 "holds while the gripper closes"), "shift0_close0.json"),
+    "avdc_oracle_colour_sweep": ("the colour check (`--max-color-change`, RGB distance) with the true flow",
+                                 "colour_none.json"),
+}
+
+
+def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[str, Any]:
+    """The settings and controller thresholds `run` sets differently from `baseline`: name -> run's value."""
+    mine, theirs = run.get("settings", {}), baseline.get("settings", {})
+    flat_mine = {**{k: v for k, v in mine.items() if k != "thresholds"}, **mine.get("thresholds", {})}
+    flat_theirs = {**{k: v for k, v in theirs.items() if k != "thresholds"}, **theirs.get("thresholds", {})}
+    return {k: flat_mine.get(k) for k in sorted(flat_mine.keys() | flat_theirs.keys())
+            if flat_mine.get(k) != flat_theirs.get(k)}
+
+
+def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
+    """One sweep's table: per run its commit, what it changes, success per task and overall (Wilson 95 %), and the
+    paired difference against the baseline."""
+    from benchmarks.suite.stats import paired_difference, wilson
+
+    runs = {path.name: json.loads(path.read_text()) for path in sorted(folder.glob("*.json"))}
+    if baseline_name not in runs:
+        raise SystemExit(f"{folder}: the sweep's baseline {baseline_name} is missing")
+    baseline = runs[baseline_name]
+
+    def outcomes(run: dict[str, Any]) -> dict[tuple, float]:
+        return {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
+
+    tasks = baseline["tasks"]
+    seeds = baseline["seeds"]
+    intro = (f"Dev seeds {seeds[0]}-{seeds[-1]}, cameras {', '.join(baseline['cameras'])}, flow "
+             f"`{baseline['settings']['flow']}`; each run paired with `{baseline_name}` on the episodes both hold.")
+    columns = " | ".join(t.removesuffix("-v3") for t in tasks)
+    header = f"| run | commit | changes | {columns} | all | paired - baseline |"
+    lines = [f"### `{folder.name}/`: {varies}", "", intro, "", header, "|---" * (len(tasks) + 5) + "|"]
+    base = outcomes(baseline)
+    for name, run in sorted(runs.items(), key=lambda item: item[0] != baseline_name):  # the baseline first
+        mine = outcomes(run)
+        per_task = []
+        for task in tasks:
+            oks = [ok for (t, _, _), ok in mine.items() if t == task]
+            per_task.append(f"{sum(oks):.0f} / {len(oks)}")
+        every = wilson(int(sum(mine.values())), len(mine))
+        shared = sorted(set(mine) & set(base))
+        if name == baseline_name:
+            paired = "baseline"
+        else:
+            d = paired_difference([mine[k] for k in shared], [base[k] for k in shared])
+            paired = f"{d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] (n = {d.n})"
+        changes = ", ".join(f"{k} = {v}" for k, v in differing_settings(run, baseline).items()) or "none"
+        lines.append(f"| `{name}` | {run.get('commit', 'not recorded')} | {changes} | " + " | ".join(per_task)
+                     + f" | {every.rate:.1%} [{every.low:.1%}, {every.high:.1%}] | {paired} |")
+    return [*lines, ""]
+
+
+def sweep_sections(root: Path) -> list[str]:
+    """The sweeps present under `root` (benchmarks/results), under one heading; [] when there is none."""
+    lines: list[str] = []
+    for folder, (varies, baseline) in SWEEPS.items():
+        if (root / folder).is_dir():
+            lines += sweep_section(root / folder, varies, baseline)
+    return ["## AVDC's pipeline on dev seeds: sweeps", "", *lines] if lines else []
