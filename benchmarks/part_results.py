@@ -12,6 +12,7 @@ from typing import Any
 from benchmarks.oracle_sweeps import differing_settings, sweep_sections
 
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
+LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -88,6 +89,36 @@ def lowlevel_fit_section(result: dict[str, Any]) -> list[str]:
             lines.append(f"| {run['head']} | {point['step']} | {point['loss']:.3f} | {cells[0]} | {cells[1]} | "
                          f"{xyz(fit['held_out']['mean'])} |")
     return [*lines, ""]
+
+
+def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
+    """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
+    future frame as its subgoal, and over all episodes (Wilson 95 %) against the goal."""
+    from benchmarks.suite.stats import wilson
+
+    lines = ["## VideoGlue's low level towards oracle subgoals", ""]
+    for name, result in results.items():
+        variants = result["variants"]
+        lines += [(f"`{name}` (commit {result.get('commit') or 'not recorded'}): the true frame {result['horizon']} "
+                   f"steps ahead as the subgoal, a new one every {result['subgoal_interval']} steps, env seeds "
+                   f"{result['eval_seeds'][0]}-{result['eval_seeds'][-1]}, at most {result['max_steps']} steps; "
+                   f"training steps: {', '.join(f'{v} {variants[v]['train_steps']}' for v in variants)}."), "",
+                  "| task | " + " | ".join(variants) + " |", "|---" * (len(variants) + 1) + "|"]
+        every: dict[str, list[bool]] = {v: [] for v in variants}
+        for task in result["tasks"]:
+            cells = []
+            for v, run in variants.items():
+                oks = [bool(e["success"]) for e in run["episodes"][task]]
+                every[v] += oks
+                cells.append(f"{sum(oks)} / {len(oks)}")
+            lines.append(f"| {task} | " + " | ".join(cells) + " |")
+        cells = []
+        for oks in every.values():
+            r = wilson(sum(oks), len(oks))
+            verdict = "met" if r.rate >= LOWLEVEL_GOAL else "missed"
+            cells.append(f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] (goal >= {LOWLEVEL_GOAL:.0%}: {verdict})")
+        lines += ["| all | " + " | ".join(cells) + " |", ""]
+    return lines
 
 
 def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> list[str]:
@@ -211,6 +242,10 @@ def part_sections(root: Path) -> list[str]:
     fit = _load(root / "lowlevel_fit.json")
     if fit is not None:
         lines += lowlevel_fit_section(fit)
+    subgoal_runs = {path.name: _load(path) for path in sorted(root.glob("oracle_subgoals*.json"))}
+    suite_runs = {name: run for name, run in subgoal_runs.items() if run is not None and "episodes" in run}
+    if suite_runs:
+        lines += oracle_subgoals_section(suite_runs)
     ranking = _load(root / "candidate_ranking.json")
     if ranking is not None:
         lines += candidate_section(ranking)

@@ -162,3 +162,21 @@ def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_h
     # 20 shared episodes (assembly only in the newer run), 3 better: +15 points
     assert "Against `before.json` (commit def) on the 20 episodes both hold: +15.0% [" in text
     assert text.rstrip().endswith("(settings differ: max_color_change).")
+
+
+def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against_the_goal():
+    from benchmarks.part_results import oracle_subgoals_section
+
+    def variant(successes: dict[str, list[bool]], steps: int) -> dict:
+        return {"train_steps": steps, "episodes": {t: [{"seed": s, "success": ok} for s, ok in enumerate(oks)]
+                                                   for t, oks in successes.items()}}
+
+    result = {"commit": "abc", "tasks": ["push-v3", "dial-turn-v3"], "horizon": 20, "subgoal_interval": 20,
+              "eval_seeds": [0, 1, 2, 3, 4], "max_steps": 200, "episodes": [],
+              "variants": {"regression": variant({"push-v3": [True] * 5, "dial-turn-v3": [True] * 4 + [False]}, 15000),
+                           "diffusion": variant({"push-v3": [False] * 5, "dial-turn-v3": [True] + [False] * 4}, 5000)}}
+    text = "\n".join(oracle_subgoals_section({"oracle_subgoals.json": result}))
+    assert "`oracle_subgoals.json` (commit abc)" in text and "training steps: regression 15000, diffusion 5000" in text
+    assert "| push-v3 | 5 / 5 | 0 / 5 |" in text and "| dial-turn-v3 | 4 / 5 | 1 / 5 |" in text
+    # 9 of 10 and 1 of 10, Wilson's tabled intervals
+    assert "| all | 90.0% [59.6%, 98.2%] (goal >= 80%: met) | 10.0% [1.8%, 40.4%] (goal >= 80%: missed) |" in text
