@@ -95,6 +95,23 @@ def test_a_step_with_the_object_hidden_repeats_the_previous_motion():
     np.testing.assert_allclose(stopped.motions[2:], np.tile(np.eye(4), (5, 1, 1)))
 
 
+def test_a_small_object_on_a_still_background_reads_its_own_flow_with_the_nearest_lookup():
+    """The simulator's flow of an 11 x 7 pixel object: its motion (about 1.5 px) on its pixels, zero on the background
+    around it. The nearest read moves the grasp point to within millimetres; a bilinear read blends the background's
+    zero in at the object's edge and misses by centimetres."""
+    m = about(CENTER, so3_exp(np.array([0.0, 0.05, 0.08])), np.array([0.04, -0.032, 0.048]))
+    flows, depth = plane_flows(CAMERA, NORMAL, NORMAL @ CENTER, [m], (128, 128))
+    rows, cols = np.mgrid[0:128, 0:128]
+    mask = (np.abs(cols - 64) < 6) & (np.abs(rows - 64) < 4)
+    flows = np.where(mask[None, ..., None], flows, 0.0).astype(np.float32)
+    frames = np.zeros((1, 128, 128, 3), np.uint8)
+    error = {}
+    for lookup in ("nearest", "bilinear"):
+        plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, consistency_px=None, flow_lookup=lookup)
+        error[lookup] = np.linalg.norm(plan.subgoals[1] - chain(plan.grasp_point, m[None]))
+    assert error["nearest"] < 0.003 and error["bilinear"] > 0.01, error
+
+
 def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():
     motions = np.tile(np.eye(4), (3, 1, 1))
     motions[:, :3, 3] = [0.0, 0.0, 0.05]
