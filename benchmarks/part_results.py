@@ -66,14 +66,16 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
     ]
 
 
-def lowlevel_fit_section(result: dict[str, Any]) -> list[str]:
-    """Each head's fit of the suite demos' x, y, z actions at each evaluation, with the three goals."""
+def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json", heading: bool = True) -> list[str]:
+    """Each head's fit of the suite demos' x, y, z actions at each evaluation, with the three goals (the section's
+    heading only with `heading`, for the first of several files)."""
     def xyz(errors: list[float]) -> str:
         return f"{sum(errors[:3]) / 3:.3f}"
 
-    lines = ["## VideoGlue's low level", "",
-             (f"`benchmarks/lowlevel_fit.py` (commit {result['commit']}): the tiny low level trained on the suite's "
-              f"demos ({result['episodes']} episodes, each task's last held out), batch {result['batch_size']}; "
+    lines = [*(["## VideoGlue's low level", ""] if heading else []),
+             (f"`{name}` (`benchmarks/lowlevel_fit.py`, commit {result['commit']}): the tiny low level trained on the "
+              f"suite's demos ({result['episodes']} episodes, each task's last held out), batch "
+              f"{result['batch_size']}; "
               "mean squared error of the sampled chunk's x, y, z against the demo's (actions normalised to "
               f"[-1, 1]) on {result['eval_frames']} fixed frames, with the true goal {result['horizon']} steps ahead, "
               "the current frame, or another frame's goal as the goal; the last column is the error of predicting the "
@@ -239,9 +241,8 @@ def true_flow_section(run: dict[str, Any], earlier: dict[str, dict[str, Any]] | 
 def part_sections(root: Path) -> list[str]:
     """The sections for the JSONs present under `root` (benchmarks/results)."""
     lines: list[str] = []
-    fit = _load(root / "lowlevel_fit.json")
-    if fit is not None:
-        lines += lowlevel_fit_section(fit)
+    for i, path in enumerate(sorted(root.glob("lowlevel_fit*.json"))):
+        lines += lowlevel_fit_section(_load(path), path.name, heading=i == 0)
     subgoal_runs = {path.name: _load(path) for path in sorted(root.glob("oracle_subgoals*.json"))}
     suite_runs = {name: run for name, run in subgoal_runs.items() if run is not None and "episodes" in run}
     if suite_runs:

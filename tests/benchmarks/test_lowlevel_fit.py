@@ -77,6 +77,9 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     table = lowlevel_fit_section({**result, "commit": "abc"})
     assert [line.split(" | ")[:2] for line in table if line.startswith(("| diffusion", "| regr"))] == [
         ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]
+    assert table[0] == "## VideoGlue's low level" and "`lowlevel_fit.json` (`benchmarks/lowlevel_fit.py`" in table[2]
+    later = lowlevel_fit_section({**result, "commit": "abc"}, "lowlevel_fit_longer.json", heading=False)
+    assert later[0].startswith("`lowlevel_fit_longer.json` (`benchmarks/lowlevel_fit.py`, commit abc)")
 
 
 def test_fit_counts_only_real_actions_and_the_mean_is_the_mean_of_real_actions(dataset_root, monkeypatch):
