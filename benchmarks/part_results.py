@@ -1,9 +1,10 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
-VideoGlue's low level (`lowlevel_fit.json`), its candidates (`candidate_ranking.json`) and the learned flow
-(`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
-`avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes), and AVDC's
-pipeline driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`) against its goals. A
-section whose JSON is not there is left out."""
+VideoGlue's low level (`lowlevel_fit*.json`, and towards oracle subgoals `oracle_subgoals*.json`), its candidates
+(`candidate_ranking.json`) and the learned flow (`learned_flow_curve.json`, written by `videoglue-train-flow`,
+`bench_flow_held_out.json`, and `avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the
+same episodes), AVDC's pipeline driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`)
+against its goals, and the oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is not
+there is left out."""
 
 import json
 from pathlib import Path
