@@ -15,13 +15,20 @@ SWEEPS = {
 }
 
 
+def episode_outcomes(run: dict[str, Any]) -> dict[tuple[str, str, int], float]:
+    """An oracle run's episodes: (task, camera, seed) -> 1.0 for a success, else 0.0."""
+    return {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
+
+
+def _flat_settings(run: dict[str, Any]) -> dict[str, Any]:
+    settings = run.get("settings", {})
+    return {**{k: v for k, v in settings.items() if k != "thresholds"}, **settings.get("thresholds", {})}
+
+
 def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[str, Any]:
     """The settings and controller thresholds `run` sets differently from `baseline`: name -> run's value."""
-    mine, theirs = run.get("settings", {}), baseline.get("settings", {})
-    flat_mine = {**{k: v for k, v in mine.items() if k != "thresholds"}, **mine.get("thresholds", {})}
-    flat_theirs = {**{k: v for k, v in theirs.items() if k != "thresholds"}, **theirs.get("thresholds", {})}
-    return {k: flat_mine.get(k) for k in sorted(flat_mine.keys() | flat_theirs.keys())
-            if flat_mine.get(k) != flat_theirs.get(k)}
+    mine, theirs = _flat_settings(run), _flat_settings(baseline)
+    return {k: mine.get(k) for k in sorted(mine.keys() | theirs.keys()) if mine.get(k) != theirs.get(k)}
 
 
 def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
@@ -34,9 +41,6 @@ def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
         raise SystemExit(f"{folder}: the sweep's baseline {baseline_name} is missing")
     baseline = runs[baseline_name]
 
-    def outcomes(run: dict[str, Any]) -> dict[tuple, float]:
-        return {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
-
     tasks = baseline["tasks"]
     seeds = baseline["seeds"]
     intro = (f"Dev seeds {seeds[0]}-{seeds[-1]}, cameras {', '.join(baseline['cameras'])}, flow "
@@ -44,9 +48,9 @@ def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
     columns = " | ".join(t.removesuffix("-v3") for t in tasks)
     header = f"| run | commit | changes | {columns} | all | paired - baseline |"
     lines = [f"### `{folder.name}/`: {varies}", "", intro, "", header, "|---" * (len(tasks) + 5) + "|"]
-    base = outcomes(baseline)
+    base = episode_outcomes(baseline)
     for name, run in sorted(runs.items(), key=lambda item: item[0] != baseline_name):  # the baseline first
-        mine = outcomes(run)
+        mine = episode_outcomes(run)
         per_task = []
         for task in tasks:
             oks = [ok for (t, _, _), ok in mine.items() if t == task]

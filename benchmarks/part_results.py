@@ -10,7 +10,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from benchmarks.oracle_sweeps import differing_settings, sweep_sections
+from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep_sections
 
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
@@ -19,8 +19,8 @@ EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
 HARD_TASKS = ("basketball-v3", "shelf-place-v3", "hammer-v3", "assembly-v3")
 EARLIER_TRUE_FLOW = "avdc_oracle_true_flow_without_colour_check.json"  # the full protocol before the colour check
-# Oracle settings that choose the flow itself (what a comparison of flows varies), and the thresholds (named apart)
-FLOW_SETTINGS = ("flow", "flow_weights", "upsample", "flow_lookup", "thresholds")
+# Oracle settings that choose the flow itself: what a comparison of flows varies, so not named as a difference
+FLOW_SETTINGS = ("flow", "flow_weights", "upsample", "flow_lookup")
 
 
 def _load(path: Path) -> dict[str, Any] | None:
@@ -164,15 +164,12 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
     as paired differences of success."""
     from benchmarks.suite.stats import paired_difference
 
-    def outcomes(run: dict[str, Any]) -> dict[tuple, float]:
-        return {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
-
-    mine = outcomes(learned)
+    mine = episode_outcomes(learned)
     lines = [(f"`benchmarks/avdc_oracle.py --flow learned` (AVDC's pipeline on the true future, 128x128): "
               f"{learned['summary']['mean_success']:.1f} % over {len(mine)} episodes "
               f"(`avdc_oracle_learned_flow.json`{_partial(learned)}).")]
     for name, run in others.items():
-        theirs = outcomes(run)
+        theirs = episode_outcomes(run)
         shared = sorted(set(mine) & set(theirs))
         if len(shared) < 2:
             continue
@@ -188,14 +185,12 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
 def settings_caveat(run: dict[str, Any], other: dict[str, Any]) -> str:
     """' (settings differ: ...; controller thresholds differ: ...)' naming what two oracle runs set differently
     besides their flow, or '' when nothing else differs."""
-    differ = [k for k in differing_settings(run, other) if k not in FLOW_SETTINGS]
     thresholds = run.get("settings", {}).get("thresholds", {}).keys() | other.get("settings", {}).get(
         "thresholds", {}).keys()
-    parts = []
-    if [k for k in differ if k not in thresholds]:
-        parts.append(f"settings differ: {', '.join(k for k in differ if k not in thresholds)}")
-    if [k for k in differ if k in thresholds]:
-        parts.append(f"controller thresholds differ: {', '.join(k for k in differ if k in thresholds)}")
+    differ = [k for k in differing_settings(run, other) if k not in FLOW_SETTINGS]
+    settings, controller = [k for k in differ if k not in thresholds], [k for k in differ if k in thresholds]
+    parts = [*([f"settings differ: {', '.join(settings)}"] if settings else []),
+             *([f"controller thresholds differ: {', '.join(controller)}"] if controller else [])]
     return f" ({'; '.join(parts)})" if parts else ""
 
 
@@ -228,9 +223,9 @@ def true_flow_section(run: dict[str, Any], earlier: dict[str, dict[str, Any]] | 
         goal = f">= {HARD_TASK_GOAL:.0%}: {verdict(oks, HARD_TASK_GOAL)}" if task in HARD_TASKS else ""
         lines.append(f"| {task} | {rate(oks)} | {goal} |")
     lines.append("")
-    mine = {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in run["episodes"]}
+    mine = episode_outcomes(run)
     for name, other in (earlier or {}).items():
-        theirs = {(e["task"], e["camera"], e["seed"]): float(e["success"]) for e in other["episodes"]}
+        theirs = episode_outcomes(other)
         shared = sorted(set(mine) & set(theirs))
         d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
         line = (f"Against `{name}` (commit {other.get('commit') or 'not recorded'}) on the {d.n} episodes both hold: "
