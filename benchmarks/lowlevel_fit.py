@@ -12,8 +12,8 @@ sampled chunk against the demo's, beside the error of always predicting the mean
 goal scores the same on all three; one that has not learnt the motion scores near the mean's error.
 
     PYTHONPATH=. python benchmarks/lowlevel_fit.py [--heads diffusion,regression] [--steps 5000]
-        [--eval-every 1000] [--demos outputs/suite/cpu/demos/demos] [--out benchmarks/results/lowlevel_fit.json]
-        [--work outputs/bench/lowlevel_fit]
+        [--eval-every 1000] [--set lowlevel.desync_aug=false ...] [--demos outputs/suite/cpu/demos/demos]
+        [--out benchmarks/results/lowlevel_fit.json] [--work outputs/bench/lowlevel_fit]
 """
 
 import argparse
@@ -105,9 +105,10 @@ def split(demos: Demos) -> tuple[torch.Tensor, torch.Tensor]:
     return (~is_held).nonzero().flatten(), is_held.nonzero().flatten()
 
 
-def make_policy(head: str, demos: Demos, seed: int) -> Any:
-    """A fresh `VideoGlueLowLevelPolicy` from the tiny config with `lowlevel.action_head=head`, its action range
-    the demos' (as `lerobot-train` passes the dataset's statistics)."""
+def make_policy(head: str, demos: Demos, seed: int, overrides: Sequence[str] = ()) -> Any:
+    """A fresh `VideoGlueLowLevelPolicy` from the tiny config with `lowlevel.action_head=head` and the
+    `overrides` (`field=value` of the part's config, e.g. `lowlevel.desync_aug=false`), its action range the
+    demos' (as `lerobot-train` passes the dataset's statistics)."""
     import draccus
     from lerobot.configs import FeatureType, PolicyFeature
 
@@ -116,7 +117,8 @@ def make_policy(head: str, demos: Demos, seed: int) -> Any:
 
     options = [o.replace("--policy.", "--") for o in part_options("videoglue_lowlevel")
                if not o.startswith("--policy.type")]
-    config = draccus.parse(config_class=VideoGlueLowLevelConfig, args=[*options, "--device=cpu"])
+    config = draccus.parse(config_class=VideoGlueLowLevelConfig,
+                           args=[*options, "--device=cpu", *(f"--{o}" for o in overrides)])
     config.lowlevel.action_head = head
     config.input_features = {demos.camera_key: PolicyFeature(FeatureType.VISUAL, tuple(demos.frames.shape[1:]))}
     config.output_features = {"action": PolicyFeature(FeatureType.ACTION, (demos.actions.shape[1],))}
@@ -150,10 +152,12 @@ def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, l
 
 
 def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dict[str, torch.Tensor],
-               steps: int, eval_every: int, batch_size: int, seed: int, save: Path) -> dict[str, Any]:
-    """Train one head; its loss and fit every `eval_every` steps. The trained policy is saved in `save` (a
-    `videoglue_lowlevel` checkpoint: `oracle_subgoals.py --models` drives it with true subgoals)."""
-    policy = make_policy(head, demos, seed)
+               steps: int, eval_every: int, batch_size: int, seed: int, save: Path,
+               overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """Train one head (with `make_policy`'s `overrides`); its loss and fit every `eval_every` steps. The trained
+    policy is saved in `save` (a `videoglue_lowlevel` checkpoint: `oracle_subgoals.py --models` drives it with
+    true subgoals)."""
+    policy = make_policy(head, demos, seed, overrides)
     config = policy.config
     groups = policy.get_optim_params()
     optimizer = torch.optim.AdamW(groups)
@@ -188,6 +192,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--eval-every", type=int, default=1000)
     parser.add_argument("--batch-size", type=int, default=16)
     parser.add_argument("--seed", type=int, default=1000)
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
+                        help="a low-level config field for every head, e.g. lowlevel.desync_aug=false (repeatable)")
     parser.add_argument("--demos", type=Path, default=Path("outputs/suite/cpu/demos/demos"))
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/lowlevel_fit.json"))
     parser.add_argument("--work", type=Path, default=Path("outputs/bench/lowlevel_fit"), help="trained policies")
@@ -203,7 +209,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     eval_rows = {name: rows[torch.randperm(len(rows), generator=generator)[:EVAL_FRAMES]]
                  for name, rows in (("train", train_rows), ("held_out", held_rows))}
     runs = [train_head(head, demos, train_rows, eval_rows, args.steps, args.eval_every, args.batch_size, args.seed,
-                       args.work / head) for head in args.heads.split(",")]
+                       args.work / head, args.overrides) for head in args.heads.split(",")]
     table = []
     for run in runs:
         for point in run["curve"]:
@@ -218,6 +224,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     result = {"demos": str(args.demos), "episodes": int(demos.episode.unique().numel()),
               "frames": len(demos.episode), "held_out_frames": len(held_rows), "horizon": HORIZON,
               "eval_frames": EVAL_FRAMES, "steps": args.steps, "batch_size": args.batch_size, "seed": args.seed,
+              "overrides": args.overrides,
               "runs": runs, "total_wall_s": round(time.perf_counter() - t0, 1)}
     write_result(args.out, result, load_start)
     return result
