@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from lerobot.utils.constants import OBS_STATE
 from tqdm import tqdm
 
 from benchmarks.common import print_table, write_result
@@ -39,7 +40,8 @@ GOALS = ("true", "current", "other")
 @dataclass
 class Demos:
     """Every frame of one camera decoded once: frames (N, 3, H, W) uint8, actions (N, A), episode (N,) int and
-    the index of each frame's episode's last frame `last` (N,), in dataset order."""
+    the index of each frame's episode's last frame `last` (N,), in dataset order; the robot states (N, S) when the
+    dataset has `observation.state`."""
 
     frames: torch.Tensor
     actions: torch.Tensor
@@ -48,10 +50,11 @@ class Demos:
     camera_key: str
     fps: int
     meta: Any
+    states: torch.Tensor | None = None
 
 
 def load_demos(root: Path) -> Demos:
-    """Decode a LeRobotDataset's first camera and its actions into memory (one pass, in order)."""
+    """Decode a LeRobotDataset's first camera, its actions and states into memory (one pass, in order)."""
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
     if not (root / "meta" / "info.json").exists():
@@ -59,11 +62,14 @@ def load_demos(root: Path) -> Demos:
                                 "`python -m benchmarks.suite.run --policy diffusion ...` or pass --demos")
     dataset = LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav")
     camera = dataset.meta.camera_keys[0]
-    frames, actions, episode = [], [], []
+    frames, actions, states, episode = [], [], [], []
+    has_state = OBS_STATE in dataset.meta.features
     for i in tqdm(range(len(dataset)), desc="decode demos", unit="frame"):
         item = dataset[i]
         frames.append((item[camera] * 255).round().to(torch.uint8))
         actions.append(item["action"])
+        if has_state:
+            states.append(item[OBS_STATE])
         episode.append(int(item["episode_index"]))
     episodes = torch.tensor(episode)
     last = torch.empty_like(episodes)
@@ -71,14 +77,14 @@ def load_demos(root: Path) -> Demos:
         rows = (episodes == e).nonzero().flatten()
         last[rows] = rows.max()
     return Demos(torch.stack(frames), torch.stack(actions).float(), episodes, last, camera, dataset.meta.fps,
-                 dataset.meta)
+                 dataset.meta, torch.stack(states).float() if has_state else None)
 
 
 def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int],
                   action_offsets: Sequence[int]) -> dict[str, torch.Tensor]:
     """The batch `lerobot-train` would give the policy for dataset rows `rows`: frames at `frame_offsets`
-    (B, T, 3, H, W) in [0, 1] and actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
-    its last frame and flagged in `<key>_is_pad`."""
+    (B, T, 3, H, W) in [0, 1], actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
+    its last frame and flagged in `<key>_is_pad`, and the current state (B, S) when the demos have one."""
     def gather(offsets: Sequence[int]) -> tuple[torch.Tensor, torch.Tensor]:
         wanted = rows[:, None] + torch.tensor(list(offsets))[None]
         last = demos.last[rows][:, None]
@@ -86,8 +92,11 @@ def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int]
 
     frame_rows, frame_pad = gather(frame_offsets)
     action_rows, action_pad = gather(action_offsets)
-    return {demos.camera_key: demos.frames[frame_rows].float() / 255, f"{demos.camera_key}_is_pad": frame_pad,
-            "action": demos.actions[action_rows], "action_is_pad": action_pad}
+    batch = {demos.camera_key: demos.frames[frame_rows].float() / 255, f"{demos.camera_key}_is_pad": frame_pad,
+             "action": demos.actions[action_rows], "action_is_pad": action_pad}
+    if demos.states is not None:
+        batch[OBS_STATE] = demos.states[rows]
+    return batch
 
 
 def split(demos: Demos) -> tuple[torch.Tensor, torch.Tensor]:
@@ -121,10 +130,13 @@ def make_policy(head: str, demos: Demos, seed: int, overrides: Sequence[str] = (
                            args=[*options, "--device=cpu", *(f"--{o}" for o in overrides)])
     config.lowlevel.action_head = head
     config.input_features = {demos.camera_key: PolicyFeature(FeatureType.VISUAL, tuple(demos.frames.shape[1:]))}
+    stats = {"action": {"min": demos.actions.min(0).values, "max": demos.actions.max(0).values}}
+    if demos.states is not None:
+        config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (demos.states.shape[1],))
+        stats[OBS_STATE] = {"min": demos.states.min(0).values, "max": demos.states.max(0).values}
     config.output_features = {"action": PolicyFeature(FeatureType.ACTION, (demos.actions.shape[1],))}
     config.validate_features()
     torch.manual_seed(seed)
-    stats = {"action": {"min": demos.actions.min(0).values, "max": demos.actions.max(0).values}}
     return VideoGlueLowLevelPolicy(config, dataset_stats=stats)
 
 
@@ -139,12 +151,13 @@ def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, l
     target = lowlevel.normalize(batch["action"])
     other = torch.roll(torch.arange(len(rows)), 1)
     goals = {"true": frames[:, 1], "current": frames[:, 0], "other": frames[other, 1]}
+    state = lowlevel.normalize_state(batch.get(OBS_STATE))
     out = {}
     for name in GOALS:
         generator = torch.Generator().manual_seed(seed)
         with torch.no_grad():
             sampled = lowlevel.head.sample(frames[:, 0], goals[name], denoiser=lowlevel.ema.model,
-                                           generator=generator)
+                                           generator=generator, state=state)
         out[name] = (((sampled - target) ** 2 * real).sum((0, 1)) / real.sum((0, 1))).tolist()
     mean = (target * real).sum((0, 1)) / real.sum((0, 1))
     out["mean"] = (((target - mean) ** 2 * real).sum((0, 1)) / real.sum((0, 1))).tolist()

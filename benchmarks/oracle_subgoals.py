@@ -54,6 +54,8 @@ SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'sus
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
     """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
+    from lerobot.utils.constants import OBS_STATE
+
     from lerobot_videoglue.envs.metaworld_oracle import expert_video
     from lerobot_videoglue.keys import SUBGOAL_KEY
 
@@ -64,7 +66,8 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) 
         if step % SUBGOAL_INTERVAL == 0:
             video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
             goal = to_images(video.views["rgb"])
-        batch = {policy.config.image_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text]}
+        batch = {policy.config.image_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text],
+                 OBS_STATE: torch.from_numpy(obs["agent_pos"][None])}
         with torch.no_grad():
             action = policy.select_action(batch)[0].cpu().numpy()
         obs, _, _, _, info = env.step(action)

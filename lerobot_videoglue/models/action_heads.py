@@ -11,6 +11,9 @@ Linear to the chunk's noise. The diffusion itself (20 DDPM steps, cosine schedul
 clipped to the action box) is the shared `GaussianDiffusion`; the head follows its denoiser protocol and encodes
 the images once per sampling call (`encode_condition`).
 
+Both goal-conditioned heads optionally read a robot state vector (B, state_dim), normalised by the caller,
+concatenated to the image features (`state_dim=0`: images only, as SuSIE).
+
 `RegressionActionHead`: the same encoder and an MLP-ResNet regressing the chunk directly (masked MSE), with the
 diffusion head's `loss` / `sample` interface. Not SuSIE's: a measured deviation for small compute
 (`benchmarks/lowlevel_fit.py`: on the suite's demos it fits its training actions in far fewer steps); a
@@ -113,6 +116,18 @@ def stack_images(obs: Tensor, goal: Tensor) -> Tensor:
     return torch.cat([obs, goal], dim=1) * 2 - 1
 
 
+def with_state(features: Tensor, state: Tensor | None, state_dim: int) -> Tensor:
+    """Image features (B, F) followed by the state (B, state_dim); the features alone when state_dim is 0."""
+    if state_dim == 0:
+        if state is not None:
+            raise ValueError("this head reads no state (state_dim=0), but a state was given")
+        return features
+    if state is None or state.shape != (features.shape[0], state_dim):
+        got = None if state is None else tuple(state.shape)
+        raise ValueError(f"this head reads a state of shape (B={features.shape[0]}, {state_dim}), got {got}")
+    return torch.cat([features, state.to(features.dtype)], dim=-1)
+
+
 class FourierFeatures(nn.Module):
     """(B, 1) scalars -> (B, dim) [cos(2 pi x W), sin(2 pi x W)] with a learnable (dim / 2,) frequency vector
     W ~ N(0, 0.2^2) (jaxrl_m's learnable Fourier features)."""
@@ -155,29 +170,31 @@ class DiffusionActionHead(nn.Module):
     """Goal-conditioned diffusion over a chunk of normalised actions (B, chunk_size, action_dim) in [-1, 1].
 
     As a denoiser: forward(x_t (B, chunk, A), t (B,), features (B, F)) -> predicted noise (B, chunk, A), and
-    `encode_condition({"obs", "goal"}) -> {"features"}` runs the ResNet once per sampling call.
+    `encode_condition({"obs", "goal"[, "state"]}) -> {"features"}` runs the ResNet once per sampling call.
     """
 
-    def __init__(self, config: DiffusionActionHeadConfig, action_dim: int):
+    def __init__(self, config: DiffusionActionHeadConfig, action_dim: int, state_dim: int = 0):
         super().__init__()
-        if action_dim < 1:
-            raise ValueError(f"action_dim must be >= 1, got {action_dim}")
+        if action_dim < 1 or state_dim < 0:
+            raise ValueError(f"action_dim must be >= 1 and state_dim >= 0, got {action_dim} and {state_dim}")
         self.config = config
         self.action_dim = action_dim
+        self.state_dim = state_dim
         c = config
         self.encoder = ResNet(c.encoder)
         self.time_embed = nn.Sequential(FourierFeatures(c.time_features), nn.Linear(c.time_features, c.time_hidden),
                                         nn.SiLU(), nn.Linear(c.time_hidden, c.time_features))
         flat = c.chunk_size * action_dim
-        self.score = MLPResNet(self.encoder.out_dim + c.time_features + flat, flat, c.hidden_dim, c.num_blocks,
-                               c.dropout)
+        self.score = MLPResNet(self.encoder.out_dim + state_dim + c.time_features + flat, flat, c.hidden_dim,
+                               c.num_blocks, c.dropout)
         self.diffusion = GaussianDiffusion(c.diffusion)
 
     def encode_condition(self, model_kwargs: dict[str, Any]) -> dict[str, Any]:
-        """{"obs", "goal"} images (B, 3, H, W) in [0, 1] -> {"features": (B, F)}; other entries pass through."""
+        """{"obs", "goal"} images (B, 3, H, W) in [0, 1] and the optional "state" (B, state_dim) -> {"features":
+        (B, F)}; other entries pass through."""
         kwargs = dict(model_kwargs)
-        obs, goal = kwargs.pop("obs"), kwargs.pop("goal")
-        return {**kwargs, "features": self.encoder(stack_images(obs, goal))}
+        obs, goal, state = kwargs.pop("obs"), kwargs.pop("goal"), kwargs.pop("state", None)
+        return {**kwargs, "features": with_state(self.encoder(stack_images(obs, goal)), state, self.state_dim)}
 
     def forward(self, x: Tensor, t: Tensor, features: Tensor) -> Tensor:
         b = x.shape[0]
@@ -188,48 +205,56 @@ class DiffusionActionHead(nn.Module):
         out = self.score(torch.cat([features, time, x.reshape(b, -1)], dim=-1))
         return out.view_as(x)
 
-    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None) -> Tensor:
+    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None,
+             state: Tensor | None = None) -> Tensor:
         """Scalar eps-MSE. obs, goal: (B, 3, H, W) in [0, 1]; actions: (B, chunk, A) normalised to [-1, 1];
-        mask: optional (B, chunk) bool, True where the action is real (not padding past the episode's end)."""
-        features = self.encode_condition({"obs": obs, "goal": goal})
+        mask: optional (B, chunk) bool, True where the action is real (not padding past the episode's end);
+        state: (B, state_dim) when the head reads one."""
+        features = self.encode_condition({"obs": obs, "goal": goal, "state": state})
         weights = None if mask is None else mask.unsqueeze(-1)
         return self.diffusion.training_loss(self, actions, features, mask=weights)
 
     @torch.no_grad()
     def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,
-               generator: torch.Generator | None = None) -> Tensor:
+               generator: torch.Generator | None = None, state: Tensor | None = None) -> Tensor:
         """(B, chunk, A) normalised actions by ancestral DDPM (all diffusion steps); `denoiser` replaces this
         head (pass the EMA copy)."""
         shape = (obs.shape[0], self.config.chunk_size, self.action_dim)
-        return self.diffusion.sample(self if denoiser is None else denoiser, shape, {"obs": obs, "goal": goal},
-                                     sampler="ddpm", generator=generator)
+        return self.diffusion.sample(self if denoiser is None else denoiser, shape,
+                                     {"obs": obs, "goal": goal, "state": state}, sampler="ddpm", generator=generator)
 
 
 class RegressionActionHead(nn.Module):
-    """(obs, goal) images (B, 3, H, W) in [0, 1] -> a chunk of normalised actions (B, chunk_size, A) by MSE."""
+    """(obs, goal) images (B, 3, H, W) in [0, 1] and the optional state (B, state_dim) -> a chunk of normalised
+    actions (B, chunk_size, A) by MSE."""
 
-    def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int):
+    def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0):
         super().__init__()
-        if action_dim < 1 or chunk_size < 1:
-            raise ValueError(f"action_dim and chunk_size must be >= 1, got {action_dim} and {chunk_size}")
+        if action_dim < 1 or chunk_size < 1 or state_dim < 0:
+            raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim >= 0, got {action_dim}, "
+                             f"{chunk_size} and {state_dim}")
         self.config = config
         self.action_dim = action_dim
         self.chunk_size = chunk_size
+        self.state_dim = state_dim
         self.encoder = ResNet(config.encoder)
-        self.mlp = MLPResNet(self.encoder.out_dim, chunk_size * action_dim, config.hidden_dim, config.num_blocks,
-                             config.dropout)
+        self.mlp = MLPResNet(self.encoder.out_dim + state_dim, chunk_size * action_dim, config.hidden_dim,
+                             config.num_blocks, config.dropout)
 
-    def chunk(self, obs: Tensor, goal: Tensor) -> Tensor:
+    def chunk(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         """(B, chunk_size, A), unclamped."""
-        return self.mlp(self.encoder(stack_images(obs, goal))).view(-1, self.chunk_size, self.action_dim)
+        features = with_state(self.encoder(stack_images(obs, goal)), state, self.state_dim)
+        return self.mlp(features).view(-1, self.chunk_size, self.action_dim)
 
-    def forward(self, obs: Tensor, goal: Tensor) -> Tensor:
-        return self.chunk(obs, goal)
+    def forward(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
+        return self.chunk(obs, goal, state)
 
-    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None) -> Tensor:
+    def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None,
+             state: Tensor | None = None) -> Tensor:
         """Scalar MSE. actions: (B, chunk, A) normalised; mask: optional (B, chunk) bool, True where the action
-        is real; each row's error is averaged over its real actions, as the diffusion head's."""
-        errors = (self.chunk(obs, goal) - actions).pow(2).mean(dim=-1)
+        is real; each row's error is averaged over its real actions, as the diffusion head's; state: (B,
+        state_dim) when the head reads one."""
+        errors = (self.chunk(obs, goal, state) - actions).pow(2).mean(dim=-1)
         if mask is None:
             return errors.mean()
         weights = mask.to(errors.dtype)
@@ -237,10 +262,10 @@ class RegressionActionHead(nn.Module):
 
     @torch.no_grad()
     def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,
-               generator: torch.Generator | None = None) -> Tensor:
+               generator: torch.Generator | None = None, state: Tensor | None = None) -> Tensor:
         """(B, chunk, A) normalised actions clamped to [-1, 1]; `denoiser` replaces this head (pass the EMA copy),
         `generator` is unused (the head is deterministic), both as in `DiffusionActionHead.sample`."""
-        return (self if denoiser is None else denoiser).chunk(obs, goal).clamp(-1.0, 1.0)
+        return (self if denoiser is None else denoiser).chunk(obs, goal, state).clamp(-1.0, 1.0)
 
 
 class InverseDynamicsHead(RegressionActionHead):

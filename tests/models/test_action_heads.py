@@ -2,6 +2,7 @@
 the regression head learns to read its goal image, padded actions do not count, and the head follows the
 diffusion core's denoiser protocol."""
 
+import pytest
 import torch
 
 from lerobot_videoglue.models.action_heads import (
@@ -149,3 +150,41 @@ def test_regression_head_samples_with_the_given_copy_clamped_to_the_action_box()
         copy.mlp.net[-1].weight.zero_()
         assert torch.equal(head.sample(obs, goal, denoiser=copy), torch.ones(2, 2, 3))
         assert torch.equal(head.sample(obs, goal), head(obs, goal).clamp(-1, 1))
+
+
+def test_a_head_with_a_state_learns_actions_that_only_the_state_explains():
+    """The chunk to predict is the state itself, the images are noise: with state_dim the regression head gets far
+    below the error of predicting the mean; the diffusion head's condition carries the state."""
+    torch.manual_seed(0)
+    generator = torch.Generator().manual_seed(0)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=64, num_blocks=1, dropout=0.0, chunk_size=2)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=3)
+    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
+    for _ in range(200):
+        state = torch.rand(32, 3, generator=generator) * 2 - 1
+        images = torch.rand(2, 32, 3, 32, 32, generator=generator)
+        loss = head.loss(images[0], images[1], state[:, None].expand(-1, 2, -1), state=state)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    head.eval()
+    state = torch.rand(64, 3, generator=generator) * 2 - 1
+    images = torch.rand(2, 64, 3, 32, 32, generator=generator)
+    error = (head.sample(images[0], images[1], state=state) - state[:, None]).pow(2).mean()
+    assert error < 0.05 * state.var(0, unbiased=False).mean(), error
+    diffusion = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1), 3,
+                                    state_dim=3).eval()
+    condition = diffusion.encode_condition({"obs": images[0, :2], "goal": images[1, :2], "state": state[:2]})
+    assert torch.equal(condition["features"][:, -3:], state[:2])
+    assert diffusion.sample(images[0, :2], images[1, :2], state=state[:2]).shape == (2, 4, 3)
+
+
+def test_a_head_refuses_a_missing_or_unexpected_state():
+    obs, goal, actions = fixed_batch(b=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, chunk_size=4)
+    with_state = RegressionActionHead(config, action_dim=3, chunk_size=4, state_dim=2)
+    without = RegressionActionHead(config, action_dim=3, chunk_size=4)
+    for head, state, message in ((with_state, None, "got None"), (with_state, torch.zeros(2, 3), r"got \(2, 3\)"),
+                                 (without, torch.zeros(2, 2), "reads no state")):
+        with pytest.raises(ValueError, match=message):
+            head.loss(obs, goal, actions, state=state)

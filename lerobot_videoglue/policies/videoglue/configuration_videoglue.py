@@ -39,7 +39,7 @@ from typing import Any, ClassVar, Literal, get_args
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature, PreTrainedConfig
 from lerobot.optim import AdamWConfig, CosineDecayWithWarmupSchedulerConfig
-from lerobot.utils.constants import ACTION
+from lerobot.utils.constants import ACTION, OBS_STATE
 from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
@@ -171,6 +171,11 @@ class LowLevelConfig:
     temporal_ensembling: act with the uniform average of the overlapping chunks predicted at every step (SuSIE);
         false = execute each chunk open loop.
     action_dim: action width, filled from the dataset (or the env at eval).
+    state_input: mode 'susie''s head also reads the robot state `observation.state` (Meta-World: hand xyz and
+        gripper), min-max normalised like the actions with the training data's statistics, beside the image
+        features. SuSIE's low level reads images only (false); true is a deviation, measured in
+        `benchmarks/lowlevel_fit.py`.
+    state_dim: the state's width, filled from the dataset when `state_input` is on.
     action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
         kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
     lr, weight_decay: AdamW (SuSIE: Adam, 3e-4).
@@ -188,6 +193,8 @@ class LowLevelConfig:
     ema_decay: float = 0.998
     temporal_ensembling: bool = True
     action_dim: int | None = None
+    state_input: bool = False
+    state_dim: int | None = None
     action_normalization: ActionNormalization = "min_max"
     lr: float = 3e-4
     weight_decay: float = 0.0
@@ -203,6 +210,9 @@ class LowLevelConfig:
                              f"got {self.action_normalization!r}")
         if not 0.0 <= self.ema_decay < 1.0:
             raise ValueError(f"lowlevel.ema_decay must be in [0, 1), got {self.ema_decay}")
+        if self.state_input and mode != "susie":
+            raise ValueError("lowlevel.state_input feeds the state to mode 'susie''s action head; mode 'unipi''s "
+                             "inverse dynamics reads two frames only (set --policy.lowlevel.state_input=false)")
 
     def offsets(self, mode: Mode, stride: int) -> list[int]:
         """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
@@ -362,8 +372,10 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         return image_key_of(self.camera)
 
     def validate_features(self) -> None:
-        """Pick the camera (every other input is dropped), resolve image sizes and the action width, and reject
-        inputs the trained parts cannot use, naming what is missing and what to change."""
+        """Pick the camera (every other input is dropped but the state, when the low level reads it), resolve
+        image sizes, the action and state widths, and reject inputs the trained parts cannot use, naming what is
+        missing and what to change."""
+        features = dict(self.input_features or {})
         self._select_camera()
         camera_size = tuple(self.input_features[self.image_key].shape[1:])
         for part in self.held_parts:
@@ -383,6 +395,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
                 )
         if "lowlevel" in self.held_parts:
             self._resolve_action()
+            self._resolve_state(features)
 
     def delta_timestamps(self, ds_meta: Any) -> dict[str, list[float]]:
         """Per-key delta timestamps for LeRobot's dataset (`policies.delta_timestamps`): the trained parts' frame
@@ -426,6 +439,26 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         elif lowlevel.action_dim != action.shape[0]:
             raise ValueError(f"the low level acts in {lowlevel.action_dim}-D but the dataset or env has "
                              f"{action.shape[0]}-D actions")
+
+    def _resolve_state(self, features: dict[str, PolicyFeature]) -> None:
+        """With `lowlevel.state_input`, keep `observation.state` among the inputs and fill `lowlevel.state_dim`."""
+        lowlevel = self.lowlevel
+        if not lowlevel.state_input:
+            return
+        state = features.get(OBS_STATE)
+        if state is None:
+            if "lowlevel" in self.trained_parts or lowlevel.state_dim is None:
+                raise ValueError(f"lowlevel.state_input reads {OBS_STATE}, which the dataset or env lacks "
+                                 f"(inputs: {sorted(features)}); set --policy.lowlevel.state_input=false")
+            state = PolicyFeature(FeatureType.STATE, (lowlevel.state_dim,))
+        if len(state.shape) != 1:
+            raise ValueError(f"{OBS_STATE} must be a vector, got shape {state.shape}")
+        if lowlevel.state_dim is None:
+            lowlevel.state_dim = state.shape[0]
+        elif lowlevel.state_dim != state.shape[0]:
+            raise ValueError(f"the low level reads a {lowlevel.state_dim}-D state but {OBS_STATE} is "
+                             f"{state.shape[0]}-D")
+        self.input_features[OBS_STATE] = state
 
     def validate_dataset(self, tasks: list[str]) -> None:
         """Reject a training dataset whose episodes carry no instruction when a trained part reads `task`."""
@@ -576,7 +609,9 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
     ("classifier", "desync_aug"): "desync_classifier_aug", ("lowlevel", "temporal_ensembling"): "temporal_ensembling",
     ("lowlevel", "action_dim"): "action_dim", ("lowlevel", "action_normalization"): "action_normalization",
 }
-_NESTED_ONLY: set[tuple[Part, str]] = {("lowlevel", "action_head"), ("lowlevel", "regression_head")}  # added later
+_NESTED_ONLY: set[tuple[Part, str]] = {  # added after the flat spellings were gone
+    ("lowlevel", "action_head"), ("lowlevel", "regression_head"), ("lowlevel", "state_input"),
+    ("lowlevel", "state_dim")}
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls) if (part, f.name) not in _NESTED_ONLY

@@ -25,7 +25,7 @@ from huggingface_hub import ModelCard, ModelCardData
 from lerobot.configs import PreTrainedConfig
 from lerobot.policies.factory import get_policy_class
 from lerobot.policies.pretrained import PreTrainedPolicy
-from lerobot.utils.constants import ACTION
+from lerobot.utils.constants import ACTION, OBS_STATE
 from torch import Tensor, nn
 
 from lerobot_videoglue.keys import SUBGOAL_KEY
@@ -147,7 +147,7 @@ class VideoGluePolicyMixin:
             if actions is None:
                 raise KeyError("the low level trains on `action`, which this batch lacks")
             loss, part_logs = self.lowlevel.loss(window, actions, batch.get(f"{ACTION}_is_pad"),
-                                                 c.strided(c.lowlevel.goal_range))
+                                                 c.strided(c.lowlevel.goal_range), batch.get(OBS_STATE))
             losses.append(loss)
             logs.update(part_logs)
         if "classifier" in c.trained_parts:
@@ -270,20 +270,23 @@ class LowLevelActing:
         self.ensembler.reset(rows)
         self.queue.reset(rows)
 
-    def chunk(self, obs: Tensor, goals: Tensor) -> Tensor:
+    def chunk(self, obs: Tensor, goals: Tensor, state: Tensor | None = None) -> Tensor:
         if self.lowlevel.mode == "susie":
-            return self.lowlevel.act_chunk(obs, goals)
+            return self.lowlevel.act_chunk(obs, goals, state)
         return self.lowlevel.act_inverse(obs, goals).unsqueeze(1)
 
-    def step(self, obs: Tensor, goals: Tensor) -> Tensor:
-        """(B, A) actions in env units for frames and goals (B, 3, H, W) in [0, 1]."""
+    def step(self, obs: Tensor, goals: Tensor, state: Tensor | None = None) -> Tensor:
+        """(B, A) actions in env units for frames and goals (B, 3, H, W) in [0, 1] and, for a low level that
+        reads it, the robot state (B, S)."""
         if self.lowlevel.mode == "unipi":
             return self.lowlevel.act_inverse(obs, goals)
         if self.lowlevel.config.temporal_ensembling:
-            return self.ensembler.step(self.lowlevel.act_chunk(obs, goals))
+            return self.ensembler.step(self.lowlevel.act_chunk(obs, goals, state))
         rows = self.queue.rows_needing_chunk(obs.shape[0], self.lowlevel.config.chunk_size,
                                              obs.device)
-        new = self.lowlevel.act_chunk(obs[rows], goals[rows]) if rows.any() else None
+        new = None
+        if rows.any():
+            new = self.lowlevel.act_chunk(obs[rows], goals[rows], None if state is None else state[rows])
         return self.queue.step(new, rows)
 
 
@@ -298,7 +301,8 @@ class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
                  dataset_meta: Any = None, **kwargs: Any):
         super().__init__(config)
         self._setup(dataset_meta)
-        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, (dataset_stats or {}).get(ACTION))
+        stats = dataset_stats or {}
+        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, stats.get(ACTION), stats.get(OBS_STATE))
         self.acting = LowLevelActing(self.lowlevel)
 
     def goals(self, batch: dict[str, Tensor]) -> Tensor:
@@ -313,11 +317,11 @@ class VideoGlueLowLevelPolicy(VideoGluePolicyMixin, PreTrainedPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        return self.acting.step(self.acting_camera(batch), self.goals(batch))
+        return self.acting.step(self.acting_camera(batch), self.goals(batch), batch.get(OBS_STATE))
 
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
-        return self.acting.chunk(self.acting_camera(batch), self.goals(batch))
+        return self.acting.chunk(self.acting_camera(batch), self.goals(batch), batch.get(OBS_STATE))
 
 
 def load_part(part: Part, config: VideoGlueConfig) -> PreTrainedPolicy:
@@ -352,7 +356,8 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
         loaded = {part: load_part(part, config) for part in PARTS if config.part(part).path is not None}
         self._setup(dataset_meta)
         self.subgoal = SubgoalPart(config.subgoal, config.mode, self.text_encoder)
-        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, (dataset_stats or {}).get(ACTION))
+        stats = dataset_stats or {}
+        self.lowlevel = LowLevelPart(config.lowlevel, config.mode, stats.get(ACTION), stats.get(OBS_STATE))
         self.classifier = ClassifierPart(config.classifier, config.mode, self.text_encoder)
         self._copy_weights(loaded)
         self._freeze()
@@ -450,12 +455,13 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
         """(B, A) actions in env units for a batch of B env observations (see the module docstring)."""
         obs = self.acting_camera(batch)
         self._ensure_state(obs.shape[0], obs.device)
+        state = batch.get(OBS_STATE)
         if SUBGOAL_KEY in batch:
-            action = self.acting.step(obs, batch[SUBGOAL_KEY])
+            action = self.acting.step(obs, batch[SUBGOAL_KEY], state)
         else:
             self._update_plans(obs, self.texts(batch, obs.shape[0]))
             if self.config.mode == "susie":
-                action = self.acting.step(obs, self._subgoals)
+                action = self.acting.step(obs, self._subgoals, state)
             else:
                 step = self._steps % self.config.resolved_subgoal_interval
                 action = self._plans[torch.arange(obs.shape[0], device=obs.device), step]
@@ -468,10 +474,11 @@ class VideoGluePolicy(VideoGluePolicyMixin, PreTrainedPolicy):
         current step (unipi, (B, 1, A)); makes the decisions that are due, without advancing the step counters."""
         obs = self.acting_camera(batch)
         self._ensure_state(obs.shape[0], obs.device)
+        state = batch.get(OBS_STATE)
         if SUBGOAL_KEY in batch:
-            return self.acting.chunk(obs, batch[SUBGOAL_KEY])
+            return self.acting.chunk(obs, batch[SUBGOAL_KEY], state)
         self._update_plans(obs, self.texts(batch, obs.shape[0]))
         if self.config.mode == "susie":
-            return self.acting.chunk(obs, self._subgoals)
+            return self.acting.chunk(obs, self._subgoals, state)
         step = self._steps % self.config.resolved_subgoal_interval
         return self._plans[torch.arange(obs.shape[0], device=obs.device), step].unsqueeze(1)

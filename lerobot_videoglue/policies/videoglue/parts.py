@@ -49,6 +49,20 @@ def index_texts(texts: Sequence[str]) -> Tensor:
     return torch.tensor([ids.setdefault(t, len(ids)) for t in texts])
 
 
+def min_max(width: int, stats: dict[str, Any] | None) -> tuple[Tensor, Tensor]:
+    """(width,) low and high of a feature from its statistics ({"min", "max"}), or -1 and 1 without them."""
+    if stats is None:
+        return -torch.ones(width), torch.ones(width)
+    return (torch.as_tensor(stats["min"], dtype=torch.float32).reshape(width),
+            torch.as_tensor(stats["max"], dtype=torch.float32).reshape(width))
+
+
+def to_unit_box(values: Tensor, low: Tensor, high: Tensor) -> Tensor:
+    """2 (v - low) / (high - low) - 1, clamped to [-1, 1]."""
+    span = (high - low).clamp(min=1e-8)
+    return (2 * (values - low) / span - 1).clamp(-1.0, 1.0)
+
+
 class PartModule(nn.Module):
     """What every part shares: its part config, the policy's mode, the image size it works at, the module the
     optimiser trains (`trained`) and, when it has one, the EMA copy that follows it (`ema`)."""
@@ -120,27 +134,33 @@ class LowLevelPart(PartModule):
 
     action_low, action_high: (A,) buffers, the training actions' per-dimension min and max ('min_max'; saved with
     the weights) or -1 and 1 ('none'); normalised = 2 (a - low) / (high - low) - 1.
+    state_low, state_high: (S,) buffers with `state_input`, the training states' min and max, the same way.
     """
 
-    def __init__(self, config: LowLevelConfig, mode: Mode, action_stats: dict[str, Any] | None = None):
+    def __init__(self, config: LowLevelConfig, mode: Mode, action_stats: dict[str, Any] | None = None,
+                 state_stats: dict[str, Any] | None = None):
         super().__init__()
         if config.action_dim is None:
             raise ValueError("the low level needs lowlevel.action_dim: train it on a dataset with `action`")
+        if config.state_input and config.state_dim is None:
+            raise ValueError("lowlevel.state_input needs lowlevel.state_dim: train it on a dataset with "
+                             "`observation.state`")
         self.config, self.mode = config, mode
         dim = config.action_dim
+        state_dim = config.state_dim if config.state_input else 0
         if mode == "susie" and config.action_head == "diffusion":
-            self.head: nn.Module = DiffusionActionHead(config.diffusion_head, dim)
+            self.head: nn.Module = DiffusionActionHead(config.diffusion_head, dim, state_dim)
         elif mode == "susie":
-            self.head = RegressionActionHead(config.regression_head, dim, config.regression_head.chunk_size)
+            self.head = RegressionActionHead(config.regression_head, dim, config.regression_head.chunk_size,
+                                             state_dim)
         else:
             self.head = InverseDynamicsHead(config.inverse_dynamics, dim)
         self.ema = EMA(self.head, decay=config.ema_decay, update_every=1)
-        low, high = -torch.ones(dim), torch.ones(dim)
-        if config.action_normalization == "min_max" and action_stats is not None:
-            low = torch.as_tensor(action_stats["min"], dtype=torch.float32).reshape(dim)
-            high = torch.as_tensor(action_stats["max"], dtype=torch.float32).reshape(dim)
-        self.register_buffer("action_low", low)
-        self.register_buffer("action_high", high)
+        for name, width, stats in (("action", dim, action_stats), ("state", state_dim, state_stats)):
+            if width:
+                low, high = min_max(width, stats if config.action_normalization == "min_max" else None)
+                self.register_buffer(f"{name}_low", low)
+                self.register_buffer(f"{name}_high", high)
 
     part = "lowlevel"
 
@@ -149,8 +169,16 @@ class LowLevelPart(PartModule):
         return self.head
 
     def normalize(self, actions: Tensor) -> Tensor:
-        span = (self.action_high - self.action_low).clamp(min=1e-8)
-        return (2 * (actions - self.action_low) / span - 1).clamp(-1.0, 1.0)
+        return to_unit_box(actions, self.action_low, self.action_high)
+
+    def normalize_state(self, state: Tensor | None) -> Tensor | None:
+        """(B, S) normalised states for a head that reads them (None otherwise); a missing state raises a
+        KeyError naming `observation.state`."""
+        if not self.config.state_input:
+            return None
+        if state is None:
+            raise KeyError("the low level reads observation.state (lowlevel.state_input), which the batch lacks")
+        return to_unit_box(state.float(), self.state_low, self.state_high)
 
     def unnormalize(self, actions: Tensor) -> Tensor:
         return (actions + 1) / 2 * (self.action_high - self.action_low) + self.action_low
@@ -160,24 +188,26 @@ class LowLevelPart(PartModule):
         return augment_pair(resize(obs, self.image_size), resize(goal, self.image_size), c.augment, desync=c.desync_aug)
 
     def loss(self, window: FrameWindow, actions: Tensor, action_is_pad: Tensor | None,
-             goal_offsets: Sequence[int]) -> tuple[Tensor, Logs]:
+             goal_offsets: Sequence[int], state: Tensor | None = None) -> tuple[Tensor, Logs]:
         """actions: (B, chunk, A) from offset 0 on (susie) or (B, 1, A) (unipi); goal_offsets: the decoded offsets
-        susie draws goals from."""
+        susie draws goals from; state: (B, S) at offset 0, read with `state_input`."""
         if self.mode == "susie":
             goal, _ = window.random_among(goal_offsets)
             obs, goal = self.augment(window.at(0), goal)
             mask = None if action_is_pad is None else ~action_is_pad.bool()
-            loss = self.head.loss(obs, goal, self.normalize(actions), mask)
+            loss = self.head.loss(obs, goal, self.normalize(actions), mask, state=self.normalize_state(state))
         else:
             obs, nxt = self.augment(window.at(0), window.at(1))
             loss = self.head.loss(obs, nxt, self.normalize(actions[:, 0]), ~window.padded(1))
         return loss, {"lowlevel_loss": loss.item()}
 
     @torch.no_grad()
-    def act_chunk(self, obs: Tensor, goal: Tensor) -> Tensor:
-        """Mode susie: (B, chunk, A) actions in env units towards goal images (B, 3, h, w) in [0, 1]."""
+    def act_chunk(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
+        """Mode susie: (B, chunk, A) actions in env units towards goal images (B, 3, h, w) in [0, 1], from the
+        robot states (B, S) in env units with `state_input`."""
         obs, goal = resize(obs, self.image_size), resize(goal, self.image_size)
-        return self.unnormalize(self.head.sample(obs, goal, denoiser=self.ema.model))
+        return self.unnormalize(self.head.sample(obs, goal, denoiser=self.ema.model,
+                                                 state=self.normalize_state(state)))
 
     @torch.no_grad()
     def act_inverse(self, obs: Tensor, next_obs: Tensor) -> Tensor:

@@ -219,8 +219,8 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
         seen["target"], 0.2 * 2 - 1))  # the frame subgoal.horizon = 20 ahead, in [-1, 1]
 
     monkeypatch.setattr(policy.lowlevel, "augment", lambda obs, goal: (obs, goal))
-    monkeypatch.setattr(policy.lowlevel.head, "loss", lambda obs, goal, actions, mask: seen.update(
-        goal=goal, actions=actions, mask=mask) or actions.sum() * 0)
+    monkeypatch.setattr(policy.lowlevel.head, "loss", lambda obs, goal, actions, mask, state: seen.update(
+        goal=goal, actions=actions, mask=mask, state=state) or actions.sum() * 0)
     actions = torch.tensor([[-2.0, 0.0, 2.0, 1.0]]).repeat(6, 4, 1)
     pad = torch.zeros(6, 4, dtype=torch.bool)
     pad[:, 3] = True
@@ -230,7 +230,7 @@ def test_each_part_trains_on_the_frames_its_paper_prescribes(monkeypatch):
     goal_offsets = {round(v * 100) for v in seen["goal"][:, 0, 0, 0].tolist()}
     assert goal_offsets <= {0, 4, 8, 12, 16, 20, 24}
     assert torch.equal(seen["actions"][0, 0], torch.tensor([-1.0, 0.0, 1.0, 0.5]))  # min-max to [-1, 1]
-    assert torch.equal(seen["mask"], ~pad)
+    assert torch.equal(seen["mask"], ~pad) and seen["state"] is None  # the paper's low level reads no state
     assert torch.allclose(policy.lowlevel.unnormalize(seen["actions"]), actions)
 
     monkeypatch.setattr(policy.classifier, "augment", lambda obs, goal: (obs, goal))

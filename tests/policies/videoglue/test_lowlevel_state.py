@@ -1,0 +1,88 @@
+"""The low level's robot-state input (`lowlevel.state_input`): lerobot-train feeds it `observation.state` and the
+part keeps the state's range in its weights; acting reads the state, the saved checkpoint acts the same, and a
+dataset, batch or mode without a state is refused by name."""
+
+import sys
+
+import pytest
+import torch
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.utils.constants import OBS_STATE
+from videoglue_fixtures import EPISODE_LENGTH, camera_batch, tiny_config
+
+import lerobot_policy_videoglue  # noqa: F401
+from benchmarks.videoglue_runs import part_options
+from lerobot_videoglue.keys import SUBGOAL_KEY
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig, VideoGlueLowLevelConfig
+from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+
+STATS = {"action": {"min": -torch.ones(4), "max": torch.ones(4)},
+         OBS_STATE: {"min": torch.zeros(4), "max": torch.full((4,), 2.0)}}
+
+
+def state_config(**lowlevel):
+    config = tiny_config(VideoGlueLowLevelConfig, lowlevel={"state_input": True, **lowlevel})
+    config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (4,))
+    return config
+
+
+def acting_batch(state: torch.Tensor) -> dict:
+    batch = camera_batch(2)
+    return {**batch, SUBGOAL_KEY: batch[next(iter(batch))].flip(0), OBS_STATE: state}
+
+
+@pytest.mark.parametrize("head", ["regression", "diffusion"])
+def test_the_state_reaches_the_head_and_survives_save_and_load(head, tmp_path):
+    policy = VideoGlueLowLevelPolicy(state_config(action_head=head), dataset_stats=STATS).eval()
+    assert policy.config.lowlevel.state_dim == 4 and OBS_STATE in policy.config.input_features
+    low = torch.zeros(2, 4)
+    high = torch.full((2, 4), 2.0)
+    assert torch.equal(policy.lowlevel.normalize_state(high), torch.ones(2, 4))
+    torch.manual_seed(0)
+    at_low = policy.predict_action_chunk(acting_batch(low))
+    torch.manual_seed(0)
+    assert not torch.allclose(at_low, policy.predict_action_chunk(acting_batch(high)))
+    policy.save_pretrained(tmp_path)
+    loaded = VideoGlueLowLevelPolicy.from_pretrained(tmp_path).eval()
+    assert torch.equal(loaded.lowlevel.state_high, torch.full((4,), 2.0))
+    torch.manual_seed(0)
+    assert torch.allclose(loaded.predict_action_chunk(acting_batch(low)), at_low)
+
+
+def test_a_missing_state_is_named():
+    policy = VideoGlueLowLevelPolicy(state_config(), dataset_stats=STATS).eval()
+    batch = acting_batch(torch.zeros(2, 4))
+    del batch[OBS_STATE]
+    with pytest.raises(KeyError, match="observation.state"):
+        policy.select_action(batch)
+    without = tiny_config(VideoGlueLowLevelConfig, lowlevel={"state_input": True})
+    with pytest.raises(ValueError, match="lowlevel.state_input reads observation.state"):
+        without.validate_features()
+    with pytest.raises(ValueError, match="mode 'unipi'"):
+        LowLevelConfig(state_input=True).check("unipi")
+
+
+def test_a_low_level_without_state_input_drops_the_state():
+    config = tiny_config(VideoGlueLowLevelConfig)
+    config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (4,))
+    policy = VideoGlueLowLevelPolicy(config, dataset_stats=STATS)
+    assert list(policy.config.input_features) == [policy.config.image_key]
+    assert not hasattr(policy.lowlevel, "state_low")
+
+
+def test_lerobot_train_feeds_the_state_and_the_part_keeps_its_range(toy_dataset, tmp_path, monkeypatch):
+    from lerobot.scripts import lerobot_train
+
+    repo_id, root = toy_dataset
+    out = tmp_path / "train"
+    monkeypatch.setattr(sys, "argv", [
+        "lerobot-train", *part_options("videoglue_lowlevel"), "--policy.device=cpu", "--policy.push_to_hub=false",
+        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}", f"--output_dir={out}", "--steps=2",
+        "--policy.text_encoder=hashed", "--num_workers=0", "--batch_size=4", "--save_freq=2",
+        "--policy.lowlevel.state_input=true", "--policy.lowlevel.action_head=regression"])
+    lerobot_train.main()
+    policy = VideoGlueLowLevelPolicy.from_pretrained(out / "checkpoints" / "last" / "pretrained_model")
+    assert policy.config.training_metrics["lowlevel_steps"] == 2
+    # the toy dataset's state is t / 30 in every dimension, t = 0 .. EPISODE_LENGTH - 1
+    assert torch.allclose(policy.lowlevel.state_low, torch.zeros(4))
+    assert torch.allclose(policy.lowlevel.state_high, torch.full((4,), (EPISODE_LENGTH - 1) / 30))
