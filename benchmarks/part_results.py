@@ -73,10 +73,13 @@ def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json"
     def xyz(errors: list[float]) -> str:
         return f"{sum(errors[:3]) / 3:.3f}"
 
+    def changed(overrides: list[str]) -> str:
+        return f", with {', '.join(f'`{o}`' for o in overrides)}" if overrides else ""
+
     lines = [*(["## VideoGlue's low level", ""] if heading else []),
              (f"`{name}` (`benchmarks/lowlevel_fit.py`, commit {result['commit']}): the tiny low level trained on the "
               f"suite's demos ({result['episodes']} episodes, each task's last held out), batch "
-              f"{result['batch_size']}; "
+              f"{result['batch_size']}{changed(result.get('overrides', []))}; "
               "mean squared error of the sampled chunk's x, y, z against the demo's (actions normalised to "
               f"[-1, 1]) on {result['eval_frames']} fixed frames, with the true goal {result['horizon']} steps ahead, "
               "the current frame, or another frame's goal as the goal; the last column is the error of predicting the "

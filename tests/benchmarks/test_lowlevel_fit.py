@@ -1,6 +1,6 @@
 """benchmarks/lowlevel_fit.py: its in-memory batches are the ones LeRobot's dataset gives for the same delta
-timestamps (frames, actions and both padding masks), each task's last demo is held out, and a short run of both
-heads writes its curve."""
+timestamps (frames, actions, both padding masks and the state), each task's last demo is held out, and a short
+run of both heads writes its curve."""
 
 import json
 
@@ -18,17 +18,20 @@ LENGTHS = (8, 5, 12, 6)  # episodes 0 and 2 are task "a", 1 and 3 task "b"
 
 @pytest.fixture(scope="module")
 def dataset_root(tmp_path_factory):
-    """4 episodes whose frame t of episode e has every pixel 10 e + t and whose action is (e, t, -t, 1)."""
+    """4 episodes whose frame t of episode e has every pixel 10 e + t, whose action is (e, t, -t, 1) and state
+    (t, e)."""
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
     root = tmp_path_factory.mktemp("fit") / "demos"
     features = {CAMERA: {"dtype": "image", "shape": (SIZE, SIZE, 3), "names": ["height", "width", "channels"]},
-                "action": {"dtype": "float32", "shape": (4,), "names": None}}
+                "action": {"dtype": "float32", "shape": (4,), "names": None},
+                "observation.state": {"dtype": "float32", "shape": (2,), "names": None}}
     dataset = LeRobotDataset.create("local/fit", fps=FPS, features=features, root=root, use_videos=False)
     for episode, length in enumerate(LENGTHS):
         for t in range(length):
             dataset.add_frame({CAMERA: np.full((SIZE, SIZE, 3), 10 * episode + t, np.uint8),
-                               "action": np.array([episode, t, -t, 1], np.float32), "task": "ab"[episode % 2]})
+                               "action": np.array([episode, t, -t, 1], np.float32),
+                               "observation.state": np.array([t, episode], np.float32), "task": "ab"[episode % 2]})
         dataset.save_episode()
     dataset.finalize()
     return root
@@ -49,6 +52,7 @@ def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(dataset_
         assert torch.equal(ours["action"][row], item["action"])
         assert torch.equal(ours[f"{CAMERA}_is_pad"][row], item[f"{CAMERA}_is_pad"])
         assert torch.equal(ours["action_is_pad"][row], item["action_is_pad"])
+        assert torch.equal(ours["observation.state"][row], item["observation.state"])
     assert ours["action_is_pad"].any() and ours[f"{CAMERA}_is_pad"].any()
 
 
@@ -63,7 +67,7 @@ def test_each_tasks_last_demo_is_held_out(dataset_root):
 def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread):
     out = tmp_path / "fit.json"
     lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(dataset_root),
-                       "--out", str(out), "--work", str(tmp_path / "models")])
+                       "--out", str(out), "--work", str(tmp_path / "models"), "--set", "lowlevel.desync_aug=false"])
     result = json.loads(out.read_text())
     assert result["commit"] and result["cpu_count"] > 0
     assert [run["head"] for run in result["runs"]] == ["diffusion", "regression"]
@@ -72,12 +76,13 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
         fit = run["curve"][-1]["fit"]
         assert set(fit) == {"train", "held_out"} and set(fit["train"]) == {"true", "current", "other", "mean"}
         assert all(len(errors) == 4 for errors in fit["held_out"].values())
-        assert run["lowlevel"]["action_head"] == run["head"]
+        assert run["lowlevel"]["action_head"] == run["head"] and run["lowlevel"]["desync_aug"] is False
         assert (tmp_path / "models" / run["head"] / "model.safetensors").is_file()
     table = lowlevel_fit_section({**result, "commit": "abc"})
     assert [line.split(" | ")[:2] for line in table if line.startswith(("| diffusion", "| regr"))] == [
         ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]
     assert table[0] == "## VideoGlue's low level" and "`lowlevel_fit.json` (`benchmarks/lowlevel_fit.py`" in table[2]
+    assert result["overrides"] == ["lowlevel.desync_aug=false"] and "with `lowlevel.desync_aug=false`;" in table[2]
     later = lowlevel_fit_section({**result, "commit": "abc"}, "lowlevel_fit_longer.json", heading=False)
     assert later[0].startswith("`lowlevel_fit_longer.json` (`benchmarks/lowlevel_fit.py`, commit abc)")
 
