@@ -1,10 +1,10 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
-VideoGlue's low level (`lowlevel_fit*.json`, and towards oracle subgoals `oracle_subgoals*.json`), its candidates
-(`candidate_ranking.json`) and the learned flow (`learned_flow_curve.json`, written by `videoglue-train-flow`,
-`bench_flow_held_out.json`, and `avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the
-same episodes), AVDC's pipeline driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`)
-against its goals, and the oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is not
-there is left out."""
+VideoGlue's low level (`lowlevel_fit*.json`, its dev sweep `lowlevel_fit_variants/`, and towards oracle subgoals
+`oracle_subgoals*.json`), its candidates (`candidate_ranking.json`) and the learned flow
+(`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
+`avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes), AVDC's pipeline
+driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`) against its goals, and the
+oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is not there is left out."""
 
 import json
 from pathlib import Path
@@ -94,6 +94,33 @@ def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json"
                      for split in ("train", "held_out")]
             lines.append(f"| {run['head']} | {point['step']} | {point['loss']:.3f} | {cells[0]} | {cells[1]} | "
                          f"{xyz(fit['held_out']['mean'])} |")
+    return [*lines, ""]
+
+
+def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
+    """The dev sweep of the low level's config (`lowlevel_fit_variants/`, file name -> result): each head's
+    overrides and its held-out error every 5000 steps and at its last step, beside the error of predicting the
+    mean."""
+    def xyz(errors: list[float]) -> str:
+        return f"{sum(errors[:3]) / 3:.3f}"
+
+    lines = ["### The low level's input and augmentation (dev sweep)", "",
+             ("`lowlevel_fit_variants/` (`benchmarks/lowlevel_fit.py --set ...`): each run "
+              "changing the tiny config's low level as listed; x, y, z error of the chunk on the held-out demos "
+              "(each task's last; never the evaluation seeds) with the true goal, the current frame, another frame's "
+              "goal, and the mean action's error. Chosen on these numbers, then driven by oracle subgoals."), "",
+             "| run | head | changes | commit | step | held-out: true / current / other | mean | train: true |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, result in results.items():
+        changes = ", ".join(f"`{o}`" for o in result.get("overrides", [])) or "none (the tiny config)"
+        for run in result["runs"]:
+            for point in run["curve"]:
+                if point["step"] % 5000 and point is not run["curve"][-1]:
+                    continue
+                held = point["fit"]["held_out"]
+                lines.append(f"| `{name}` | {run['head']} | {changes} | {result['commit']} | {point['step']} | "
+                             f"{' / '.join(xyz(held[g]) for g in ('true', 'current', 'other'))} | "
+                             f"{xyz(held['mean'])} | {xyz(point['fit']['train']['true'])} |")
     return [*lines, ""]
 
 
@@ -242,6 +269,9 @@ def part_sections(root: Path) -> list[str]:
     lines: list[str] = []
     for i, path in enumerate(sorted(root.glob("lowlevel_fit*.json"))):
         lines += lowlevel_fit_section(_load(path), path.name, heading=i == 0)
+    variants = {path.stem: _load(path) for path in sorted((root / "lowlevel_fit_variants").glob("*.json"))}
+    if variants:
+        lines += lowlevel_variants_section(variants)
     subgoal_runs = {path.name: _load(path) for path in sorted(root.glob("oracle_subgoals*.json"))}
     suite_runs = {name: run for name, run in subgoal_runs.items() if run is not None and "episodes" in run}
     if suite_runs:

@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from benchmarks import lowlevel_fit
-from benchmarks.part_results import lowlevel_fit_section
+from benchmarks.part_results import lowlevel_fit_section, lowlevel_variants_section
 
 FPS, SIZE = 10, 16
 CAMERA = "observation.images.front"
@@ -83,6 +83,12 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
         ["| diffusion", "1"], ["| diffusion", "2"], ["| regression", "1"], ["| regression", "2"]]
     assert table[0] == "## VideoGlue's low level" and "`lowlevel_fit.json` (`benchmarks/lowlevel_fit.py`" in table[2]
     assert result["overrides"] == ["lowlevel.desync_aug=false"] and "with `lowlevel.desync_aug=false`;" in table[2]
+    run = result["runs"][1]
+    run["curve"] = [{**run["curve"][0], "step": step} for step in (2500, 5000, 7500)]
+    rows = [line.split(" | ") for line in lowlevel_variants_section({"sync": result})
+            if line.startswith("| `sync`")]  # every 5000 steps and the last
+    assert [row[1:5:3] for row in rows] == [["diffusion", "2"], ["regression", "5000"], ["regression", "7500"]]
+    assert rows[0][2] == "`lowlevel.desync_aug=false`" and rows[0][3] == result["commit"]
     later = lowlevel_fit_section({**result, "commit": "abc"}, "lowlevel_fit_longer.json", heading=False)
     assert later[0].startswith("`lowlevel_fit_longer.json` (`benchmarks/lowlevel_fit.py`, commit abc)")
 
