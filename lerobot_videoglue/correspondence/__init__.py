@@ -33,6 +33,8 @@ Public API (stable; the AVDC policy builds on it):
                     tracks (T, N, 2) (NaN once dropped), fits, lost_at, timing (PlanTiming: flow_s, tracking_s,
                     fit_s, total_s), flows, camera_matrix (of the video's size); with_grasp_point(p),
                     displacement_m, ObjectPlan.from_motions(grasp, motions).
+        plan_consistency(plan) -> (tracked share at the last frame, -mean reprojection px): ranks plans made from
+                    several imagined videos (higher is better).
     controller.py
         ControllerThresholds (the reference's values), decide_mode(subgoals) -> "grasp" | "push",
         AVDCController(thresholds, mode=None): set_plan(plan); step(hand (3,)) -> ControlStep(action (4,) in

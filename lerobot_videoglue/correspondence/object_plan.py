@@ -101,6 +101,19 @@ class ObjectPlan:
         return d / max(np.linalg.norm(d), 1e-9)
 
 
+def plan_consistency(plan: ObjectPlan) -> tuple[float, float]:
+    """How well a plan's video holds together as one rigid object, for ranking plans from several imagined videos
+    of the same moment (higher is better, compared as a tuple): the share of the sampled points still tracked at
+    the last frame (0 when tracking was lost), then the negated mean reprojection error of the fitted steps
+    (pixels). A video in which the object does not move scores perfectly too: the score rewards coherence, not
+    progress."""
+    if plan.tracks is None:
+        raise ValueError("plan_consistency needs a plan from plan_object_motion (it has no tracks)")
+    tracked = float(np.isfinite(plan.tracks[-1, :, 0]).mean())
+    errors = [f.reprojection_px for f in plan.fits if f is not None]
+    return tracked, -float(np.mean(errors)) if errors else -np.inf
+
+
 def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,

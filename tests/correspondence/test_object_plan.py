@@ -6,7 +6,7 @@ import pytest
 from scenes import about, look_at, plane_flows
 
 from lerobot_videoglue.camera import resize_camera_matrix
-from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_consistency, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import so3_exp
 
 CAMERA = look_at(np.array([1.2, -0.6, 1.1]), np.array([0.0, 0.7, 0.1]))
@@ -124,3 +124,25 @@ def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():
         plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, np.zeros_like(mask), CAMERA, flows)
     with pytest.raises(ValueError, match="flows must be"):
         plan_object_motion(np.zeros((1, 64, 64, 3), np.uint8), depth, mask, CAMERA, flows)
+
+
+def test_consistency_ranks_a_rigid_video_above_a_torn_one_and_a_lost_one_last():
+    flows, depth, mask, _ = scene()
+    frame = np.zeros((1, 128, 128, 3), np.uint8)
+    rigid = plan_object_motion(frame, depth, mask, CAMERA, flows, rng=0)
+    torn_flows = flows.copy()
+    torn_flows[2, :, :64] += 6.0  # half the object tears away: those points are dropped, the rest fits
+    torn = plan_object_motion(frame, depth, mask, CAMERA, torn_flows, rng=0)
+    noisy_flows = flows + np.random.default_rng(0).normal(0.0, 0.3, flows.shape).astype(np.float32)
+    noisy = plan_object_motion(frame, depth, mask, CAMERA, noisy_flows, rng=0)
+    lost_flows = flows.copy()
+    lost_flows[3:] = 500.0  # everything leaves the image after step 3
+    lost = plan_object_motion(frame, depth, mask, CAMERA, lost_flows, rng=0)
+    scores = {name: plan_consistency(plan) for name, plan in
+              (("rigid", rigid), ("torn", torn), ("noisy", noisy), ("lost", lost))}
+    assert scores["rigid"][0] == 1.0 and scores["rigid"][1] > -1e-3  # every point kept, zero reprojection
+    assert 0.3 < scores["torn"][0] < 0.7 and scores["lost"][0] == 0.0
+    assert scores["noisy"][1] < -0.1  # the same points kept or fewer, each step fitted worse
+    assert sorted(scores, key=scores.__getitem__, reverse=True) == ["rigid", "noisy", "torn", "lost"]
+    with pytest.raises(ValueError, match="no tracks"):
+        plan_consistency(ObjectPlan.from_motions(np.zeros(3), np.tile(np.eye(4), (2, 1, 1))))

@@ -95,6 +95,9 @@ class AVDCConfig(PreTrainedConfig):
             Meta-World runs), or 'ddim' with fewer (the paper's 10-step DDIM reached 37.5 % instead of 43.1 %).
         guidance_weight: classifier-free text guidance w in eps = (1 + w) eps(text) - w eps(no text); None = off
             (the paper's Meta-World runs).
+        num_videos: videos imagined per plan, all in one batched sampler call (AVDC: 1). With K > 1 each is
+            turned into a plan and the one with the best `plan_consistency` is kept (beyond the paper; it rewards a
+            coherent rigid motion, not progress). Video and flow variants only.
         replan: replan when the hand moved < 1 mm on 15 steps (paper); False gives AVDC (No Replan).
         max_replans: plans after the first (paper: 5).
         action_dim: the action the policy outputs; None = from the data: the dataset's action width for the ID
@@ -141,6 +144,7 @@ class AVDCConfig(PreTrainedConfig):
     sampler: Sampler = "ddpm"
     sampling_steps: int = 100
     guidance_weight: float | None = None
+    num_videos: int = 1
     replan: bool = True
     max_replans: int = 5
     action_dim: int | None = None
@@ -185,6 +189,9 @@ class AVDCConfig(PreTrainedConfig):
         check_sampling(self.sampler, self.sampling_steps, self.diffusion.num_train_timesteps, "policy.")
         if self.max_replans < 0:
             raise ValueError(f"`policy.max_replans` must be >= 0, got {self.max_replans}")
+        if self.num_videos < 1 or (self.num_videos > 1 and self.variant == "inverse_dynamics"):
+            raise ValueError(f"`policy.num_videos` must be >= 1, and 1 for the inverse_dynamics variant (it follows "
+                             f"its video's frames; there is no plan to rank), got {self.num_videos}")
         if self.flow_scale <= 0:
             raise ValueError(f"`policy.flow_scale` must be positive (pixels), got {self.flow_scale}")
         if self.flow_backend not in FLOW_BACKENDS:

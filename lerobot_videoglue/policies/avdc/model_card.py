@@ -24,7 +24,7 @@ give the object's rigid motion, and a grasp/push controller follows its 3-D path
 - Data: {data}; {actions}.
 - Video model: {frames} frames ({imagined} imagined) at {height}x{width}, frame stride {stride}, {params:.2f} M
   parameters, text encoder `{text}`, {steps} diffusion steps ({schedule} schedule, {objective}-prediction).
-- Acting: {sampler}-{sampling_steps}, flow `{flow}`, rigid fit `{fit}`, {replanning}.
+- Acting: {sampler}-{sampling_steps}, {videos}, flow `{flow}`, rigid fit `{fit}`, {replanning}.
 {measured}
 Evaluate:
 ```bash
@@ -52,6 +52,8 @@ def model_card_section(policy: nn.Module, dataset_repo_id: str, cfg: Any, datase
         text=c.text_encoder, steps=c.diffusion.num_train_timesteps, schedule=c.diffusion.schedule,
         objective=c.diffusion.objective, sampler=c.sampler.upper(), sampling_steps=c.sampling_steps,
         flow=c.flow_backend, fit=c.fit_solver,
+        videos=(f"{c.num_videos} videos per plan, the most consistent kept" if c.num_videos > 1
+                else "one video per plan"),
         replanning=f"replanning up to {c.max_replans} times" if c.replan else "no replanning",
         measured="\n".join(measured) + ("\n" if measured else ""), evaluate=eval_command(c),
     )

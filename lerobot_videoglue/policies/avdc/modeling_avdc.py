@@ -24,7 +24,7 @@ from torch import Tensor, nn
 
 from lerobot_videoglue.correspondence.controller_bank import ControllerBank
 from lerobot_videoglue.correspondence.flow import FlowEstimator, make_flow_estimator
-from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_consistency, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_MODES, task_descriptions
 from lerobot_videoglue.keys import camera_keys
@@ -308,35 +308,51 @@ class AVDCPolicy(PreTrainedPolicy):
         ]
 
     def _plan(self, observations: list[_Observation], rows: list[int]) -> list[ObjectPlan | None]:
-        """New plans for the given envs: one batched sampler call, then the correspondence pipeline per env.
-        A plan that cannot be made (no object pixels in the mask) is None."""
+        """New plans for the given envs: `num_videos` videos per env in one batched sampler call, the
+        correspondence pipeline on each, and per env the plan with the best `plan_consistency`. A plan that cannot
+        be made (no object pixels in the mask) is None."""
         c = self.config
+        k = c.num_videos
         current = to_resolution(torch.stack([o.image for o in observations]), None, c.image_size)
         start = time.perf_counter()
-        future = self.model.imagine(current, [o.task for o in observations])
+        tasks = [o.task for o in observations for _ in range(k)]
+        future = self.model.imagine(current.repeat_interleave(k, dim=0), tasks)
         sample_s = (time.perf_counter() - start) / len(observations)
         plans: list[ObjectPlan | None] = []
-        for obs, row, now, imagined in zip(observations, rows, current, future, strict=True):
-            seed = int(torch.randint(0, 2**31 - 1, ()))
-            frames = to_uint8_video(now[None]) if c.variant == "flow" else to_uint8_video(
-                torch.cat([now[None], rearrange(imagined, "c t h w -> t c h w")]))
-            flow = rearrange(imagined, "c t h w -> t h w c").cpu().numpy() if c.variant == "flow" else self.flow
+        for i, (obs, row, now) in enumerate(zip(observations, rows, current, strict=True)):
+            seed = int(torch.randint(0, 2**31 - 1, ()))  # the same points for every video: the videos are compared
             record: dict[str, Any] = {"row": row, "task": obs.task, "sample_s": round(sample_s, 4)}
             try:
-                plan = plan_object_motion(frames, obs.depth, obs.mask, obs.camera_matrix, flow,
-                                          num_points=c.num_points, fit=solver_options(c.fit_solver), rng=seed,
-                                          max_color_change=c.max_color_change)
+                made = [self._plan_video(obs, now, imagined, seed) for imagined in future[i * k:(i + 1) * k]]
             except ValueError as err:  # the object is not visible: no points to track
                 plans.append(None)
                 self.plan_log.add({**record, "failed": str(err)})
                 continue
+            scores = [plan_consistency(plan) for plan, _ in made]
+            best = max(range(k), key=scores.__getitem__)
+            plan, frames = made[best]
             plans.append(plan)
             timing = plan.timing.as_dict()
-            index = self.plan_log.add({**record, **timing, "plan_total_s": round(sample_s + timing["total_s"], 4),
+            total = sample_s + sum(p.timing.total_s for p, _ in made)
+            if k > 1:
+                record |= {"video": best, "consistency": [[round(v, 4) for v in score] for score in scores]}
+            index = self.plan_log.add({**record, **timing, "plan_total_s": round(total, 4),
                                        "lost_at": plan.lost_at, "displacement_m": round(plan.displacement_m, 4)})
             if self.plan_log.directory is not None:
                 save_plan_pictures(self.plan_log.directory / f"plan_{index:04d}_env{row}", frames, plan)
         return plans
+
+    def _plan_video(self, obs: _Observation, now: Tensor, imagined: Tensor,
+                    seed: int) -> tuple[ObjectPlan, np.ndarray]:
+        """The plan from one imagined video (3, T-1, h, w) in [0, 1] (flows (2, T-1, h, w) for the flow
+        variant) that starts at `now` (3, h, w), and the frames it was made from (T, h, w, 3) uint8."""
+        c = self.config
+        frames = to_uint8_video(now[None]) if c.variant == "flow" else to_uint8_video(
+            torch.cat([now[None], rearrange(imagined, "c t h w -> t c h w")]))
+        flow = rearrange(imagined, "c t h w -> t h w c").cpu().numpy() if c.variant == "flow" else self.flow
+        plan = plan_object_motion(frames, obs.depth, obs.mask, obs.camera_matrix, flow, num_points=c.num_points,
+                                  fit=solver_options(c.fit_solver), rng=seed, max_color_change=c.max_color_change)
+        return plan, frames
 
     def _mode(self, task: str) -> str | None:
         """The controller's grasp/push mode for an instruction (None: decided from the first plan)."""

@@ -81,7 +81,7 @@ def test_lerobot_train_on_actionless_data_checkpoints_and_pushes(monkeypatch, hu
                                            "policy_postprocessor_step_0_unnormalizer_processor.safetensors"}
     card = hub_uploads[0]["files"]["README.md"].decode()
     assert "Actions from Video Dense Correspondences" in card and "local/clips" in card
-    assert "frame stride 4" in card and "final training loss" in card
+    assert "frame stride 4" in card and "final training loss" in card and "one video per plan" in card
 
 
 def test_flow_variant_trains_on_flow_from_the_dataset_frames(monkeypatch, actionless_dataset, tmp_path):

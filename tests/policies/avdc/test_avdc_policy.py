@@ -286,3 +286,29 @@ def test_flow_options_follow_the_flow_backend_and_unknown_backends_are_refused()
     with pytest.raises(ValueError, match=r"`policy.flow_backend` must be one of \('dis', 'farneback', 'raft', "
                                          r"'learned'\), got 'gmflow'"):
         AVDCConfig(flow_backend="gmflow")
+
+
+def test_k_videos_come_from_one_sampler_call_and_the_most_consistent_plan_is_kept() -> None:
+    """Flow variant, 3 imagined flows per env: one moves the object as one rigid piece 1 px right per step, the
+    others tear it (a different random flow per pixel). Every env keeps the rigid one, wherever it sits."""
+    policy = AVDCPolicy(tiny_config(variant="flow", num_videos=3))
+    calls: list[int] = []
+    rigid = torch.zeros(2, 7, 32, 32)
+    rigid[0] = 1.0
+
+    def imagine(current, tasks):
+        calls.append(len(tasks))
+        torn = torch.randn(len(tasks), 2, 7, 32, 32, generator=torch.Generator().manual_seed(0)) * 3
+        torn[1::3] = rigid  # env 0's video 1, env 1's video 1
+        return torn
+
+    policy.model.imagine = imagine
+    policy.select_action(observation())
+    assert calls == [6]
+    assert [(r["row"], r["video"]) for r in policy.plan_log.records] == [(0, 1), (1, 1)]
+    assert all(r["consistency"][1][0] == 1.0 > max(r["consistency"][0][0], r["consistency"][2][0])
+               for r in policy.plan_log.records)
+    with pytest.raises(ValueError, match="num_videos"):
+        tiny_config(variant="inverse_dynamics", num_videos=2)
+    with pytest.raises(ValueError, match="num_videos"):
+        tiny_config(num_videos=0)
