@@ -35,19 +35,30 @@ def frame_from_observation(obs: dict[str, Any], cameras: Sequence[str]) -> Frame
     return frame
 
 
-def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int) -> tuple[list[Frame], bool]:
+def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int,
+                   action_noise: float = 0.0) -> tuple[list[Frame], bool]:
     """Roll out the expert from `reset(seed)`; frame t holds the observation before action t.
 
+    With `action_noise` > 0 the env executes the expert's action plus Gaussian noise of that standard deviation on
+    the hand's x, y, z (clipped to [-1, 1]; the gripper's command is the expert's), while `action` records the
+    expert's own action: the demos then show the expert correcting the drift the noise causes, states a learner
+    that errs will visit (DART, Laskey et al. 2017). The noise is drawn from a generator seeded by `seed`.
     The episode ends `steps_after_success` steps after the task is first solved, or at the env's episode length.
     Returns the frames and whether the task was solved.
     """
+    if action_noise < 0:
+        raise ValueError(f"action_noise must be >= 0, got {action_noise}")
     obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
     frames: list[Frame] = []
     solved_at: int | None = None
     for t in range(env._max_episode_steps):
         action = expert_action(env.task, env.raw_observation)
         frame = frame_from_observation(obs, env.cameras)
-        obs, reward, _, _, info = env.step(action)
+        executed = action.copy()
+        if action_noise > 0:
+            executed[:3] = np.clip(action[:3] + rng.normal(0.0, action_noise, 3), -1.0, 1.0)
+        obs, reward, _, _, info = env.step(executed)
         solved_at = t if solved_at is None and info["is_success"] else solved_at
         frame.update({"action": action, "next.reward": np.array([reward], np.float32),
                       "next.success": np.array([solved_at is not None])})
@@ -61,7 +72,7 @@ _worker_env: dict[tuple[str, tuple[str, ...], int], MetaWorldRGBDEnv] = {}
 
 
 def _record_in_worker(
-    task: str, cameras: tuple[str, ...], image_size: int, seed: int, steps_after_success: int
+    task: str, cameras: tuple[str, ...], image_size: int, seed: int, steps_after_success: int, action_noise: float
 ) -> tuple[list[Frame], bool]:
     """Runs in a worker process: reuse that process's env for the task, or replace it by one for a new task."""
     key = (task, cameras, image_size)
@@ -70,7 +81,7 @@ def _record_in_worker(
             env.close()
         _worker_env.clear()
         _worker_env[key] = MetaWorldRGBDEnv(task, cameras=cameras, image_size=image_size)
-    return record_episode(_worker_env[key], seed, steps_after_success)
+    return record_episode(_worker_env[key], seed, steps_after_success, action_noise)
 
 
 class ExpertRollouts:
@@ -80,11 +91,13 @@ class ExpertRollouts:
     two episodes per worker in flight. Closing the generator early cancels the episodes not yet started.
     """
 
-    def __init__(self, cameras: Sequence[str], image_size: int, steps_after_success: int, workers: int = 0) -> None:
+    def __init__(self, cameras: Sequence[str], image_size: int, steps_after_success: int, workers: int = 0,
+                 action_noise: float = 0.0) -> None:
         if workers < 0:
             raise ValueError(f"`workers` must be >= 0, got {workers}")
         self.cameras, self.image_size = tuple(cameras), image_size
         self.steps_after_success, self.workers = steps_after_success, workers
+        self.action_noise = action_noise
         self._pool: ProcessPoolExecutor | None = None
 
     def __enter__(self) -> Self:
@@ -104,7 +117,7 @@ class ExpertRollouts:
             env = MetaWorldRGBDEnv(task, cameras=self.cameras, image_size=self.image_size)
             try:
                 for seed in seeds:
-                    yield seed, *record_episode(env, seed, self.steps_after_success)
+                    yield seed, *record_episode(env, seed, self.steps_after_success, self.action_noise)
             finally:
                 env.close()
             return
@@ -114,7 +127,7 @@ class ExpertRollouts:
             while True:
                 while len(pending) < 2 * self.workers and (seed := next(todo, None)) is not None:
                     future = self._pool.submit(_record_in_worker, task, self.cameras, self.image_size, seed,
-                                               self.steps_after_success)
+                                               self.steps_after_success, self.action_noise)
                     pending.append((seed, future))
                 if not pending:
                     return

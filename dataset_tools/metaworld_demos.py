@@ -65,11 +65,13 @@ def generate_demos(
     max_attempts_factor: int = MAX_ATTEMPTS_FACTOR,
     steps_after_success: int = STEPS_AFTER_SUCCESS,
     keep_failures: bool = False,
+    action_noise: float = 0.0,
 ) -> DemoReport:
     """Write `episodes` expert demos of every task (of `out.shard`'s slice of `tasks`) to a LeRobotDataset.
 
     Seeds `seed, seed + 1, ...` are tried per task until `episodes` succeed (or were kept, with `keep_failures`),
-    at most `max_attempts_factor * episodes` seeds. With `out.resume`, seeds already in the dataset are skipped.
+    at most `max_attempts_factor * episodes` seeds. `action_noise` perturbs the executed actions, not the recorded
+    ones (`expert_rollouts.record_episode`). With `out.resume`, seeds already in the dataset are skipped.
     `out.workers` processes render episodes while this one writes; the dataset is the same either way. Frames are
     `out.size` (square; default 128 x 128) at Meta-World's rate.
 
@@ -98,7 +100,7 @@ def generate_demos(
     with StagedDataset(out.root, out.repo_id, META_WORLD_FPS, demo_features(cameras, image_size),
                        overwrite=out.overwrite, resume=out.resume, video=out.video, robot_type="sawyer") as staged:
         bar = tqdm(total=episodes * len(mine), desc="demos", unit="ep")
-        with ExpertRollouts(cameras, image_size, steps_after_success, out.workers) as experts:
+        with ExpertRollouts(cameras, image_size, steps_after_success, out.workers, action_noise) as experts:
             for task in mine:
                 kept = sum(1 for s in staged.sources if s.startswith(f"{task}/"))
                 bar.update(min(kept, episodes))
@@ -143,6 +145,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--steps-after-success", type=int, default=STEPS_AFTER_SUCCESS,
                         help="frames recorded after the task is first solved (default: %(default)s)")
     parser.add_argument("--keep-failures", action="store_true", help="also keep episodes that did not succeed")
+    parser.add_argument("--action-noise", type=float, default=0.0,
+                        help="std of Gaussian noise added to the executed hand motion (x, y, z; the recorded action "
+                        "stays the expert's), so the demos show recoveries (DART; default: %(default)s, none)")
     add_output_arguments(parser, reads_inputs=False)
     return parser
 
@@ -152,12 +157,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be at least 1")
+    if args.action_noise < 0:
+        parser.error("--action-noise must be >= 0")
     try:
         tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     except ValueError as err:
         parser.error(str(err))
     work = partial(generate_demos, tasks, args.episodes, cameras=cameras, seed=args.seed,
-                   steps_after_success=args.steps_after_success, keep_failures=args.keep_failures)
+                   steps_after_success=args.steps_after_success, keep_failures=args.keep_failures,
+                   action_noise=args.action_noise)
     return run("videoglue-metaworld-demos", work, args)
 
 
