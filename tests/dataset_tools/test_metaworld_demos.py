@@ -137,3 +137,31 @@ def test_worker_processes_write_the_same_dataset_as_one_process(tmp_path):
     for i in range(0, one.meta.total_frames, 17):
         torch.testing.assert_close(one[i]["action"], two[i]["action"])
         torch.testing.assert_close(one[i]["observation.state"], two[i]["observation.state"])
+
+
+def test_action_noise_moves_the_hand_off_the_experts_path_and_records_the_experts_correction():
+    """With noise the env executes a perturbed action, yet each recorded action is what the scripted expert
+    commands in the recorded state; the same seed gives the same episode, and without noise the executed and
+    recorded actions are one."""
+    from lerobot_videoglue.envs.metaworld_experts import expert_action
+
+    env = MetaWorldRGBDEnv("reach-v3", cameras=["corner2"], image_size=16)
+    try:
+        clean, _ = record_episode(env, 3, steps_after_success=0)
+        noisy, _ = record_episode(env, 3, steps_after_success=0, action_noise=0.3)
+        again, _ = record_episode(env, 3, steps_after_success=0, action_noise=0.3)
+        env.reset(seed=3)
+        for t, frame in enumerate(noisy[:30]):
+            assert np.allclose(frame["action"], expert_action("reach-v3", env.raw_observation))
+            hand = np.asarray(env.raw_observation[:3])
+            assert np.allclose(hand, frame["observation.state"][:3], atol=1e-6)
+            executed = frame["action"].copy()
+            executed[:3] = np.clip(executed[:3] + np.random.default_rng(3).normal(0.0, 0.3, (t + 1, 3))[t], -1, 1)
+            env.step(executed)
+        with pytest.raises(ValueError, match="action_noise"):
+            record_episode(env, 3, 0, action_noise=-1.0)
+    finally:
+        env.close()
+    assert all(np.array_equal(a["observation.state"], b["observation.state"]) for a, b in zip(noisy, again))
+    drift = max(np.abs(a["observation.state"][:3] - b["observation.state"][:3]).max() for a, b in zip(clean, noisy))
+    assert drift > 0.005  # metres: the noise moved the hand
