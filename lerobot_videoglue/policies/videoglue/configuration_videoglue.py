@@ -432,13 +432,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
             if lowlevel.action_dim is not None:  # declare what the trained low level outputs
                 self.output_features = {ACTION: PolicyFeature(FeatureType.ACTION, (lowlevel.action_dim,))}
             return
-        if len(action.shape) != 1:
-            raise ValueError(f"action must be a vector, got shape {action.shape}")
-        if lowlevel.action_dim is None:
-            lowlevel.action_dim = action.shape[0]
-        elif lowlevel.action_dim != action.shape[0]:
-            raise ValueError(f"the low level acts in {lowlevel.action_dim}-D but the dataset or env has "
-                             f"{action.shape[0]}-D actions")
+        lowlevel.action_dim = vector_width(ACTION, action, lowlevel.action_dim)
 
     def _resolve_state(self, features: dict[str, PolicyFeature]) -> None:
         """With `lowlevel.state_input`, keep `observation.state` among the inputs and fill `lowlevel.state_dim`."""
@@ -451,13 +445,7 @@ class VideoGlueBaseConfig(PreTrainedConfig):
                 raise ValueError(f"lowlevel.state_input reads {OBS_STATE}, which the dataset or env lacks "
                                  f"(inputs: {sorted(features)}); set --policy.lowlevel.state_input=false")
             state = PolicyFeature(FeatureType.STATE, (lowlevel.state_dim,))
-        if len(state.shape) != 1:
-            raise ValueError(f"{OBS_STATE} must be a vector, got shape {state.shape}")
-        if lowlevel.state_dim is None:
-            lowlevel.state_dim = state.shape[0]
-        elif lowlevel.state_dim != state.shape[0]:
-            raise ValueError(f"the low level reads a {lowlevel.state_dim}-D state but {OBS_STATE} is "
-                             f"{state.shape[0]}-D")
+        lowlevel.state_dim = vector_width(OBS_STATE, state, lowlevel.state_dim)
         self.input_features[OBS_STATE] = state
 
     def validate_dataset(self, tasks: list[str]) -> None:
@@ -469,6 +457,17 @@ class VideoGlueBaseConfig(PreTrainedConfig):
                 "episode of the dataset has an empty task. Use language-labelled episodes (converters: --captions "
                 "for videos, instructions for episodes)."
             )
+
+
+def vector_width(key: str, feature: PolicyFeature, known: int | None) -> int:
+    """The width of the vector feature `key`, which must equal the width the low level already has (None: not
+    yet known)."""
+    if len(feature.shape) != 1:
+        raise ValueError(f"{key} must be a vector, got shape {feature.shape}")
+    if known is not None and known != feature.shape[0]:
+        raise ValueError(f"the low level was built for a {known}-D {key} but the dataset or env has "
+                         f"{feature.shape[0]}-D")
+    return feature.shape[0]
 
 
 class PartTypeMixin:

@@ -86,3 +86,14 @@ def test_lerobot_train_feeds_the_state_and_the_part_keeps_its_range(toy_dataset,
     # the toy dataset's state is t / 30 in every dimension, t = 0 .. EPISODE_LENGTH - 1
     assert torch.allclose(policy.lowlevel.state_low, torch.zeros(4))
     assert torch.allclose(policy.lowlevel.state_high, torch.full((4,), (EPISODE_LENGTH - 1) / 30))
+
+
+@pytest.mark.parametrize(("key", "field"), [("action", "action_dim"), (OBS_STATE, "state_dim")])
+def test_a_width_other_than_the_low_levels_is_refused_by_name(key, field):
+    config = state_config(**{field: 3})
+    with pytest.raises(ValueError, match=f"built for a 3-D {key} but the dataset or env has 4-D"):
+        config.validate_features()
+    config = state_config()
+    config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (2, 2))
+    with pytest.raises(ValueError, match="observation.state must be a vector"):
+        config.validate_features()
