@@ -14,6 +14,7 @@ from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep
 
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
+ORACLE_SUBGOALS_BASELINE = "oracle_subgoals_regression_15k.json"  # the tiny config's regression head, 15000 steps
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -124,10 +125,19 @@ def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
     return [*lines, ""]
 
 
+def subgoal_outcomes(run: dict[str, Any]) -> dict[tuple[str, int], bool]:
+    """(task, env seed) -> success of one oracle-subgoal variant."""
+    return {(task, e["seed"]): bool(e["success"]) for task, eps in run["episodes"].items() for e in eps}
+
+
 def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
-    future frame as its subgoal, and over all episodes (Wilson 95 %) against the goal."""
-    from benchmarks.suite.stats import wilson
+    future frame as its subgoal, over all episodes (Wilson 95 %) against the goal, and each variant's paired
+    difference with the tiny config's low level (`ORACLE_SUBGOALS_BASELINE`) on the episodes both ran."""
+    from benchmarks.suite.stats import paired_difference, wilson
+
+    base_run = results.get(ORACLE_SUBGOALS_BASELINE)
+    base = subgoal_outcomes(next(iter(base_run["variants"].values()))) if base_run else None
 
     lines = ["## VideoGlue's low level towards oracle subgoals", ""]
     for name, result in results.items():
@@ -151,6 +161,15 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
             verdict = "met" if r.rate >= LOWLEVEL_GOAL else "missed"
             cells.append(f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] (goal >= {LOWLEVEL_GOAL:.0%}: {verdict})")
         lines += ["| all | " + " | ".join(cells) + " |", ""]
+        if base is None or name == ORACLE_SUBGOALS_BASELINE:
+            continue
+        for v, run in variants.items():
+            mine = subgoal_outcomes(run)
+            shared = sorted(set(mine) & set(base))
+            if len(shared) >= 2:
+                d = paired_difference([mine[k] for k in shared], [base[k] for k in shared])
+                lines += [(f"{v} - `{ORACLE_SUBGOALS_BASELINE}` on the {d.n} episodes both ran: {d.mean:+.1%} "
+                           f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
     return lines
 
 

@@ -180,3 +180,12 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
     assert "| push-v3 | 5 / 5 | 0 / 5 |" in text and "| dial-turn-v3 | 4 / 5 | 1 / 5 |" in text
     # 9 of 10 and 1 of 10, Wilson's tabled intervals
     assert "| all | 90.0% [59.6%, 98.2%] (goal >= 80%: met) | 10.0% [1.8%, 40.4%] (goal >= 80%: missed) |" in text
+    # against the tiny config's run, episode by episode on the seeds both ran: regression +3 of 10 over it
+    base = {**result, "variants": {"regression": variant({"push-v3": [True, False, True, False, True],
+                                                          "dial-turn-v3": [True] * 3 + [False] * 2}, 15000)}}
+    lines = oracle_subgoals_section({"oracle_subgoals.json": result, "oracle_subgoals_regression_15k.json": base})
+    paired = [line for line in lines if "`oracle_subgoals_regression_15k.json` on the" in line]
+    assert [line.split(":")[0] for line in paired] == [
+        "regression - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran",
+        "diffusion - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran"]
+    assert paired[0].split(": ")[1].startswith("+30.0% [") and paired[1].split(": ")[1].startswith("-50.0% [")
