@@ -35,6 +35,7 @@ from benchmarks.videoglue_runs import part_options, set_run_environment
 HORIZON = 20  # the subgoal's steps ahead (SuSIE / VideoGlue subgoal horizon)
 EVAL_FRAMES = 256  # fixed frames per split the fit is measured on
 GOALS = ("true", "current", "other")
+SUITE_DEMOS = "outputs/suite/cpu/demos/demos"  # the suite's demos, where `benchmarks.suite.run` writes them
 
 
 @dataclass
@@ -207,7 +208,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--seed", type=int, default=1000)
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
                         help="a low-level config field for every head, e.g. lowlevel.desync_aug=false (repeatable)")
-    parser.add_argument("--demos", type=Path, default=Path("outputs/suite/cpu/demos/demos"))
+    parser.add_argument("--demos", type=Path, default=Path(SUITE_DEMOS))
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/lowlevel_fit.json"))
     parser.add_argument("--work", type=Path, default=Path("outputs/bench/lowlevel_fit"), help="trained policies")
     args = parser.parse_args(argv)

@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from benchmarks.lowlevel_fit import SUITE_DEMOS
 from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep_sections
 
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
@@ -100,8 +101,8 @@ def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json"
 
 def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """The dev sweep of the low level's config (`lowlevel_fit_variants/`, file name -> result): each head's
-    overrides and its held-out error every 5000 steps and at its last step, beside the error of predicting the
-    mean."""
+    overrides (and its demos when they are not the suite's), its held-out error every 5000 steps and at its last
+    step, beside the error of predicting the mean."""
     def xyz(errors: list[float]) -> str:
         return f"{sum(errors[:3]) / 3:.3f}"
 
@@ -113,7 +114,10 @@ def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
              "| run | head | changes | commit | step | held-out: true / current / other | mean | train: true |",
              "|---|---|---|---|---|---|---|---|"]
     for name, result in results.items():
-        changes = ", ".join(f"`{o}`" for o in result.get("overrides", [])) or "none (the tiny config)"
+        changed = [f"`{o}`" for o in result.get("overrides", [])]
+        if result["demos"] != SUITE_DEMOS:  # lowlevel_fit's default
+            changed.append(f"demos `{result['demos']}`")
+        changes = ", ".join(changed) or "none (the tiny config)"
         for run in result["runs"]:
             for point in run["curve"]:
                 if point["step"] % 5000 and point is not run["curve"][-1]:

@@ -88,7 +88,10 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     rows = [line.split(" | ") for line in lowlevel_variants_section({"sync": result})
             if line.startswith("| `sync`")]  # every 5000 steps and the last
     assert [row[1:5:3] for row in rows] == [["diffusion", "2"], ["regression", "5000"], ["regression", "7500"]]
-    assert rows[0][2] == "`lowlevel.desync_aug=false`" and rows[0][3] == result["commit"]
+    assert rows[0][2] == f"`lowlevel.desync_aug=false`, demos `{dataset_root}`" and rows[0][3] == result["commit"]
+    on_suite = {"s": {**result, "demos": lowlevel_fit.SUITE_DEMOS}}
+    suite = [line.split(" | ")[2] for line in lowlevel_variants_section(on_suite) if line.startswith("| `s`")]
+    assert suite[0] == "`lowlevel.desync_aug=false`"
     later = lowlevel_fit_section({**result, "commit": "abc"}, "lowlevel_fit_longer.json", heading=False)
     assert later[0].startswith("`lowlevel_fit_longer.json` (`benchmarks/lowlevel_fit.py`, commit abc)")
 
