@@ -97,3 +97,16 @@ def test_a_width_other_than_the_low_levels_is_refused_by_name(key, field):
     config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (2, 2))
     with pytest.raises(ValueError, match="observation.state must be a vector"):
         config.validate_features()
+
+
+def test_a_composite_plugs_in_a_state_reading_low_level_with_its_range(tmp_path):
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueConfig
+    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGluePolicy
+
+    part = VideoGlueLowLevelPolicy(state_config(action_head="regression"), dataset_stats=STATS).eval()
+    part.save_pretrained(tmp_path / "lowlevel")
+    composite = VideoGluePolicy(tiny_config(VideoGlueConfig, lowlevel={"path": str(tmp_path / "lowlevel")}))
+    assert composite.config.input_features[OBS_STATE].shape == (4,) and "lowlevel" not in composite.config.trained_parts
+    assert torch.equal(composite.lowlevel.state_high, torch.full((4,), 2.0))
+    batch = acting_batch(torch.rand(2, 4) * 2)
+    assert torch.allclose(composite.eval().predict_action_chunk(batch), part.predict_action_chunk(batch))
