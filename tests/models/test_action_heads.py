@@ -2,17 +2,22 @@
 the regression head learns to read its goal image, padded actions do not count, and the head follows the
 diffusion core's denoiser protocol."""
 
+import dataclasses
+import math
+
 import pytest
 import torch
 
 from lerobot_videoglue.models.action_heads import (
     DiffusionActionHead,
     DiffusionActionHeadConfig,
+    FourierFeatures,
     InverseDynamicsConfig,
     InverseDynamicsHead,
     RegressionActionHead,
     RegressionActionHeadConfig,
     stack_images,
+    susie_action_diffusion,
 )
 from lerobot_videoglue.models.resnet import ResNetConfig
 
@@ -188,3 +193,78 @@ def test_a_head_refuses_a_missing_or_unexpected_state():
                                  (without, torch.zeros(2, 2), "reads no state")):
         with pytest.raises(ValueError, match=message):
             head.loss(obs, goal, actions, state=state)
+
+
+def test_the_head_configs_and_heads_refuse_bad_sizes_by_name():
+    bad_diffusion = [({"encoder": ResNetConfig(depth=18, in_channels=3)}, "in_channels must be 6"),
+                     ({"chunk_size": 0}, "chunk_size must be >= 1"), ({"time_features": 0}, "time_features"),
+                     ({"time_hidden": 0}, "time_hidden"), ({"hidden_dim": 0}, "hidden_dim"),
+                     ({"num_blocks": 0}, "num_blocks"), ({"time_features": 6 + 1}, "even"),
+                     ({"dropout": 1.0}, "dropout"), ({"dropout": -0.1}, "dropout")]
+    for fields, message in bad_diffusion:
+        with pytest.raises(ValueError, match=message):
+            DiffusionActionHeadConfig(**fields)
+    bad_regression = [({"encoder": ResNetConfig(depth=18, in_channels=3)}, "in_channels must be 6"),
+                      ({"hidden_dim": 0}, "hidden_dim"), ({"num_blocks": 0}, "num_blocks"),
+                      ({"dropout": 1.0}, "dropout"), ({"dropout": -0.1}, "dropout"), ({"chunk_size": 0}, "chunk_size")]
+    for fields, message in bad_regression:
+        with pytest.raises(ValueError, match=message):
+            RegressionActionHeadConfig(**fields)
+        if "chunk_size" not in fields:
+            with pytest.raises(ValueError, match=message):
+                InverseDynamicsConfig(**fields)
+    small = DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=8, num_blocks=1)
+    regression = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=8, num_blocks=1)
+    for make in (lambda a, s: DiffusionActionHead(small, a, state_dim=s),
+                 lambda a, s: RegressionActionHead(regression, a, chunk_size=2, state_dim=s)):
+        assert make(1, 0).action_dim == 1  # one action dimension is fine
+        for action_dim, state_dim in ((0, 0), (1, -1)):
+            with pytest.raises(ValueError, match=r"action_dim (and chunk_size )?must be >= 1 and state_dim >= 0"):
+                make(action_dim, state_dim)
+    with pytest.raises(ValueError, match="chunk_size must be >= 1"):
+        RegressionActionHead(regression, 2, chunk_size=0)
+    with pytest.raises(ValueError, match="chunk_size must be >= 1"):
+        RegressionActionHead(regression, 2, chunk_size=0, state_dim=1)
+    assert RegressionActionHead(regression, 2, chunk_size=1).config is regression
+
+
+def test_the_action_diffusion_is_susies_and_the_step_features_are_fourier():
+    assert dataclasses.asdict(susie_action_diffusion()) == {
+        "num_train_timesteps": 20, "schedule": "cosine", "objective": "eps", "min_snr_gamma": None,
+        "clip_sample": True, "clip_sample_range": 1.0}
+    torch.manual_seed(0)
+    features = FourierFeatures(20000)
+    assert abs(features.weight.std().item() - 0.2) < 0.005 and features.weight.shape == (10000,)
+    x = torch.tensor([[0.0], [0.5], [3.0]])
+    angles = 2 * math.pi * x * features.weight
+    assert torch.allclose(features(x), torch.cat([angles.cos(), angles.sin()], dim=1))
+    head = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=8, num_blocks=1), 2)
+    assert [type(m) for m in head.time_embed] == [FourierFeatures, torch.nn.Linear, torch.nn.SiLU, torch.nn.Linear]
+
+
+def test_a_row_with_one_real_action_counts_that_action_alone():
+    obs, goal, actions = fixed_batch(b=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, chunk_size=4)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=4).eval()
+    real = torch.zeros(2, 4, dtype=torch.bool)
+    real[:, 0] = True
+    with torch.no_grad():
+        error = (head(obs, goal) - actions).pow(2).mean(-1)
+        assert torch.allclose(head.loss(obs, goal, actions, real), error[:, 0].mean(), atol=1e-6)
+    inverse = InverseDynamicsHead(InverseDynamicsConfig(encoder=SMALL, hidden_dim=32, num_blocks=1), 3).eval()
+    with torch.no_grad():
+        per_row = (inverse(obs, goal) - actions[:, 0]).pow(2).mean(-1)
+        assert inverse.chunk(obs, goal).shape == (2, 1, 3)
+        for mask in (torch.tensor([True, True]), torch.tensor([False, True])):
+            expected = per_row[mask].mean()
+            assert torch.allclose(inverse.loss(obs, goal, actions[:, 0], mask), expected, atol=1e-6)
+
+
+def test_the_regression_heads_forward_reads_the_state():
+    obs, goal, _ = fixed_batch(b=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, chunk_size=2)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2).eval()
+    state = torch.tensor([[0.5, -0.5], [1.0, 0.0]])
+    with torch.no_grad():
+        assert torch.equal(head(obs, goal, state), head.chunk(obs, goal, state))
+        assert not torch.allclose(head(obs, goal, state), head(obs, goal, -state))
