@@ -96,11 +96,11 @@ def test_interrupted_run_leaves_no_dataset_and_resumes_to_the_full_one(tmp_path,
     calls = {"n": 0}
     real = expert_rollouts.record_episode
 
-    def crash_on_second(env, seed, steps_after_success):
+    def crash_on_second(env, seed, steps_after_success, action_noise):
         calls["n"] += 1
         if calls["n"] == 2:
             raise KeyboardInterrupt
-        return real(env, seed, steps_after_success)
+        return real(env, seed, steps_after_success, action_noise)
 
     monkeypatch.setattr(expert_rollouts, "record_episode", crash_on_second)
     with pytest.raises(KeyboardInterrupt):
