@@ -29,6 +29,21 @@ def _load(path: Path) -> dict[str, Any] | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
+def _xyz(errors: list[float]) -> str:
+    """The mean of an error's x, y, z entries (the first three), three decimals."""
+    return f"{sum(errors[:3]) / 3:.3f}"
+
+
+def _paired_on_shared(mine: dict[Any, float], theirs: dict[Any, float]) -> Any:
+    """`paired_difference` of two runs' outcomes (key -> success) on the keys both hold; None for fewer than 2."""
+    from benchmarks.suite.stats import paired_difference
+
+    shared = sorted(set(mine) & set(theirs))
+    if len(shared) < 2:
+        return None
+    return paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
+
+
 def _share(value: float | None, ci: list[float] | None) -> str:
     return "n/a" if value is None else f"{value:.0%} [{ci[0]:.0%}, {ci[1]:.0%}]"
 
@@ -72,9 +87,6 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
 def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json", heading: bool = True) -> list[str]:
     """Each head's fit of the suite demos' x, y, z actions at each evaluation, with the three goals (the section's
     heading only with `heading`, for the first of several files)."""
-    def xyz(errors: list[float]) -> str:
-        return f"{sum(errors[:3]) / 3:.3f}"
-
     def changed(overrides: list[str]) -> str:
         return f", with {', '.join(f'`{o}`' for o in overrides)}" if overrides else ""
 
@@ -92,10 +104,10 @@ def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json"
     for run in result["runs"]:
         for point in run["curve"]:
             fit = point["fit"]
-            cells = [" / ".join(xyz(fit[split][g]) for g in ("true", "current", "other"))
+            cells = [" / ".join(_xyz(fit[split][g]) for g in ("true", "current", "other"))
                      for split in ("train", "held_out")]
             lines.append(f"| {run['head']} | {point['step']} | {point['loss']:.3f} | {cells[0]} | {cells[1]} | "
-                         f"{xyz(fit['held_out']['mean'])} |")
+                         f"{_xyz(fit['held_out']['mean'])} |")
     return [*lines, ""]
 
 
@@ -103,9 +115,6 @@ def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """The dev sweep of the low level's config (`lowlevel_fit_variants/`, file name -> result): each head's
     overrides (and its demos when they are not the suite's), its held-out error every 5000 steps and at its last
     step, beside the error of predicting the mean."""
-    def xyz(errors: list[float]) -> str:
-        return f"{sum(errors[:3]) / 3:.3f}"
-
     lines = ["### The low level's input and augmentation (dev sweep)", "",
              ("`lowlevel_fit_variants/` (`benchmarks/lowlevel_fit.py --set ...`): each run "
               "changing the tiny config's low level as listed; x, y, z error of the chunk on the held-out demos "
@@ -124,8 +133,8 @@ def lowlevel_variants_section(results: dict[str, dict[str, Any]]) -> list[str]:
                     continue
                 held = point["fit"]["held_out"]
                 lines.append(f"| `{name}` | {run['head']} | {changes} | {result['commit']} | {point['step']} | "
-                             f"{' / '.join(xyz(held[g]) for g in ('true', 'current', 'other'))} | "
-                             f"{xyz(held['mean'])} | {xyz(point['fit']['train']['true'])} |")
+                             f"{' / '.join(_xyz(held[g]) for g in ('true', 'current', 'other'))} | "
+                             f"{_xyz(held['mean'])} | {_xyz(point['fit']['train']['true'])} |")
     return [*lines, ""]
 
 
@@ -138,7 +147,7 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
     future frame as its subgoal, over all episodes (Wilson 95 %) against the goal, and each variant's paired
     difference with the tiny config's low level (`ORACLE_SUBGOALS_BASELINE`) on the episodes both ran."""
-    from benchmarks.suite.stats import paired_difference, wilson
+    from benchmarks.suite.stats import wilson
 
     base_run = results.get(ORACLE_SUBGOALS_BASELINE)
     base = subgoal_outcomes(next(iter(base_run["variants"].values()))) if base_run else None
@@ -168,10 +177,8 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
         if base is None or name == ORACLE_SUBGOALS_BASELINE:
             continue
         for v, run in variants.items():
-            mine = subgoal_outcomes(run)
-            shared = sorted(set(mine) & set(base))
-            if len(shared) >= 2:
-                d = paired_difference([mine[k] for k in shared], [base[k] for k in shared])
+            d = _paired_on_shared(subgoal_outcomes(run), base)
+            if d is not None:
                 lines += [(f"{v} - `{ORACLE_SUBGOALS_BASELINE}` on the {d.n} episodes both ran: {d.mean:+.1%} "
                            f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
     return lines
@@ -215,18 +222,15 @@ def _partial(run: dict[str, Any]) -> str:
 def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]) -> list[str]:
     """The learned flow's oracle run against other flows' runs on the episodes they share (task, camera, seed),
     as paired differences of success."""
-    from benchmarks.suite.stats import paired_difference
 
     mine = episode_outcomes(learned)
     lines = [(f"`benchmarks/avdc_oracle.py --flow learned` (AVDC's pipeline on the true future, 128x128): "
               f"{learned['summary']['mean_success']:.1f} % over {len(mine)} episodes "
               f"(`avdc_oracle_learned_flow.json`{_partial(learned)}).")]
     for name, run in others.items():
-        theirs = episode_outcomes(run)
-        shared = sorted(set(mine) & set(theirs))
-        if len(shared) < 2:
+        d = _paired_on_shared(mine, episode_outcomes(run))
+        if d is None:
             continue
-        d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
         verdict = ""
         if name == "true flow":
             verdict = f" (goal: within {TRUE_FLOW_GAP:.0%}: {'met' if d.low >= -TRUE_FLOW_GAP else 'missed'})"
