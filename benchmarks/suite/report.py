@@ -159,20 +159,25 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
                 mean = _fmt(_rate([blind_by[baseline][e] for e in episodes]))
                 lines.append(f"| &nbsp; {baseline}, same episodes | | | | " + " | ".join(blind_cells) + f" | {mean} |")
     lines += ["", ("Paired differences (the policy minus its variant, or minus the best blind baseline, over the same "
-              "episodes; each episode's success averaged over training seeds; 95 % t interval):"), ""]
+              "episodes; each episode's success averaged over the training seeds compared; 95 % t interval):"), ""]
     for policy, per_seed in sorted(outcomes.items()):
         episodes = sorted({e for runs_ in per_seed.values() for e in runs_})
         mine = _episode_means(per_seed, episodes)
         comparisons = []
         if all(e in blind_by[b] for b in p.BASELINES for e in episodes):
             best = max(p.BASELINES[1:], key=lambda b: sum(blind_by[b][e] for e in episodes))
-            comparisons.append((f"best blind ({best})", [float(blind_by[best][e]) for e in episodes]))
+            comparisons.append((f"best blind ({best})", mine, [float(blind_by[best][e]) for e in episodes],
+                                sorted(per_seed)))
         for other, other_seeds in sorted(outcomes.items()):
-            if other.startswith(f"{policy}-") and all(any(e in r for r in other_seeds.values()) for e in episodes):
-                comparisons.append((other, _episode_means(other_seeds, episodes)))
-        for name, values in comparisons:
-            d = paired_difference(mine, values)
+            shared = sorted(set(per_seed) & set(other_seeds))  # a variant is paired on the training seeds both ran
+            both = sorted({e for s in shared for e in per_seed[s]})
+            if other.startswith(f"{policy}-") and shared and all(e in other_seeds[s] for s in shared for e in both):
+                comparisons.append((other, _episode_means({s: per_seed[s] for s in shared}, both),
+                                    _episode_means({s: other_seeds[s] for s in shared}, both), shared))
+        for name, values_a, values_b, seeds in comparisons:
+            d = paired_difference(values_a, values_b)
             lines.append(f"- {policy} - {name}: {d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] over {d.n} episodes"
+                         + f", training seeds {', '.join(map(str, seeds))}"
                          + (" (within noise)" if d.low <= 0 <= d.high else ""))
     lines += ["", "Runs: " + "; ".join(f"{r['policy']} seed {r['training_seed']} (commit {r['commit']})"
                                        for r in runs) + "."]

@@ -8,7 +8,8 @@ stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no
 `-k1` acts with one unranked subgoal (`--policy.filter_subgoals=false`, the same trained checkpoint), `-sync`
 trains the low level and the classifier with synchronized augmentation, `-reg` trains the low level with the
 regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts with the oracle run's controller
-(`--policy.tuned_controller=true`, AVDC's checkpoint). Every policy gets the same budget: CPU time
+(`--policy.tuned_controller=true`, AVDC's checkpoint), `avdc-k4` imagines 4 videos per plan and follows the one its
+fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint). Every policy gets the same budget: CPU time
 for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not
 change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded
 beside it. Training and each task's evaluation are kept under `--work` and reused, so a
@@ -98,6 +99,7 @@ VARIANTS: dict[str, Variant] = {
     "sync": Variant(VIDEOGLUE, ("--policy.lowlevel.desync_aug=false", "--policy.classifier.desync_aug=false")),
     "reg": Variant(VIDEOGLUE, ("--policy.lowlevel.action_head=regression",)),  # the low level's MSE head
     "tuned": Variant(("avdc",), eval_options=("--policy.tuned_controller=true",)),  # the oracle's controller
+    "k4": Variant(("avdc",), eval_options=("--policy.num_videos=4",)),  # 4 imagined videos, the most consistent
 }
 
 

@@ -173,7 +173,8 @@ def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(t
     assert f"| 2 | cpu | ?, ? | {'- | ' * 3}70% [" in susie  # 14 of 20 on push-v3, over both training seeds
     same = stats.binomtest(1, 10).proportion_ci(method="wilson")  # constant: seed 0 of 0..9 succeeds
     assert "| &nbsp; constant, same episodes |" in text and f"10% [{same.low:.0%}, {same.high:.0%}]" in text
-    assert "videoglue-susie - videoglue-susie-k1: +50.0% [" in text  # (0.7 mean per episode) - 0.2
+    k1 = next(line for line in text.splitlines() if line.startswith("- videoglue-susie - videoglue-susie-k1:"))
+    assert "+40.0% [" in k1 and k1.endswith("over 10 episodes, training seeds 0")  # the seed both ran: 0.6 - 0.2
     assert (tmp_path / "suite" / "success.png").stat().st_size > 0
     out.write_text(text.replace("70%", "71%"))
     assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 1
@@ -202,7 +203,9 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     assert run.resolve("avdc")[0].dataset == "video"
     spec, trained = run.resolve("avdc-tuned")
     assert trained == "avdc" and spec.dataset == "video" and spec.eval_options == ("--policy.tuned_controller=true",)
-    for bad in ("avdc-k1", "videoglue-susie-tuned", "videoglue-susie-k9", "pi0"):
+    spec, trained = run.resolve("avdc-k4")
+    assert trained == "avdc" and spec.eval_options == ("--policy.num_videos=4",)
+    for bad in ("avdc-k1", "videoglue-susie-k4", "videoglue-susie-tuned", "videoglue-susie-k9", "pi0"):
         with pytest.raises(SystemExit, match="one of"):
             run.resolve(bad)
 
