@@ -4,9 +4,11 @@ diffusion core's denoiser protocol."""
 
 import dataclasses
 import math
+import re
 
 import pytest
 import torch
+from torch import nn
 
 from lerobot_videoglue.models.action_heads import (
     DiffusionActionHead,
@@ -14,10 +16,13 @@ from lerobot_videoglue.models.action_heads import (
     FourierFeatures,
     InverseDynamicsConfig,
     InverseDynamicsHead,
+    MLPResNetBlock,
     RegressionActionHead,
     RegressionActionHeadConfig,
     stack_images,
+    stacked_encoder,
     susie_action_diffusion,
+    with_state,
 )
 from lerobot_videoglue.models.resnet import ResNetConfig
 
@@ -268,3 +273,53 @@ def test_the_regression_heads_forward_reads_the_state():
     with torch.no_grad():
         assert torch.equal(head(obs, goal, state), head.chunk(obs, goal, state))
         assert not torch.allclose(head(obs, goal, state), head(obs, goal, -state))
+
+
+def test_stacking_refuses_unlike_or_non_rgb_images_naming_both_shapes():
+    assert stack_images(torch.zeros(2, 3, 8, 8), torch.ones(2, 3, 8, 8)).shape == (2, 6, 8, 8)
+    for obs, goal in ((torch.zeros(2, 3, 8, 8), torch.zeros(2, 3, 16, 16)),  # same rank and channels, other size
+                      (torch.zeros(2, 4, 8, 8), torch.zeros(2, 4, 8, 8))):  # alike, but not RGB
+        message = rf"^obs and goal must both be \(B, 3, H, W\), got {re.escape(str(tuple(obs.shape)))} and " \
+                  rf"{re.escape(str(tuple(goal.shape)))}$"
+        with pytest.raises(ValueError, match=message):
+            stack_images(obs, goal)
+
+
+def test_the_stacked_encoder_is_susies_resnet34_with_coordinate_channels():
+    config = stacked_encoder()
+    assert (config.depth, config.in_channels, config.coord_channels) == (34, 6, True)
+    assert config.coord_channels is True
+
+
+def test_the_state_keeps_the_features_dtype_and_errors_name_the_batch():
+    features = torch.zeros(2, 5)
+    joined = with_state(features, torch.ones(2, 3, dtype=torch.float64), state_dim=3)
+    assert joined.dtype == torch.float32 and torch.equal(joined[:, 5:], torch.ones(2, 3))
+    with pytest.raises(ValueError, match=r"^this head reads a state of shape \(B=2, 3\), got \(2, 4\)$"):
+        with_state(features, torch.ones(2, 4), state_dim=3)
+    with pytest.raises(ValueError, match=r"^this head reads no state \(state_dim=0\), but a state was given$"):
+        with_state(features, torch.ones(2, 3), state_dim=0)
+
+
+def test_the_diffusion_denoiser_names_the_chunk_it_expects():
+    head = DiffusionActionHead(DiffusionActionHeadConfig(encoder=SMALL, hidden_dim=8, num_blocks=1), 3)
+    message = r"^x must be \(B, chunk_size=4, action_dim=3\), got \(2, 3, 3\)$"
+    with pytest.raises(ValueError, match=message):
+        head(torch.zeros(2, 3, 3), torch.zeros(2), torch.zeros(2, head.encoder.out_dim))
+
+
+def test_sizes_of_one_are_allowed():
+    assert InverseDynamicsConfig(encoder=SMALL, hidden_dim=1, num_blocks=1).hidden_dim == 1
+    assert RegressionActionHeadConfig(encoder=SMALL, hidden_dim=8, chunk_size=1).chunk_size == 1
+
+
+def test_a_residual_block_is_x_plus_linear_silu_linear_of_the_normed_dropped_input():
+    torch.manual_seed(0)
+    block = MLPResNetBlock(6, dropout=0.5)
+    dropout, norm, up, _, down = block.net
+    assert [type(m) for m in block.net] == [nn.Dropout, nn.LayerNorm, nn.Linear, nn.SiLU, nn.Linear]
+    assert (up.in_features, up.out_features, down.out_features, dropout.p) == (6, 24, 6, 0.5)
+    x = torch.randn(8, 6)
+    expected = x + down(torch.nn.functional.silu(up(norm(x))))
+    assert torch.allclose(block.eval()(x), expected, atol=1e-6)
+    assert not torch.allclose(block.train()(x), expected, atol=1e-3)  # training drops inputs
