@@ -1,6 +1,7 @@
 """The learned flow backend: exact training flow with its visibility, the trainer's loss and resume, the backend."""
 
 import json
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -11,6 +12,7 @@ from lerobot_videoglue.correspondence import flow as flow_module
 from lerobot_videoglue.correspondence import train_flow as tf
 from lerobot_videoglue.correspondence.flow import make_flow_estimator, rigid_flow_and_depth, visible_after_motion
 from lerobot_videoglue.correspondence.flow_pairs import (
+    ScenePairs,
     generate_pairs,
     load_scene_pairs,
     save_scene_pairs,
@@ -110,6 +112,33 @@ def test_generation_resumes_to_what_an_uninterrupted_run_writes_and_files_are_re
     np.savez(tmp_path / "other.npz", frames=np.zeros(1))
     with pytest.raises(ValueError, match=r"other\.npz: not a flow-pairs file \(missing \['flows'"):
         load_scene_pairs(tmp_path / "other.npz")
+
+
+def test_scene_pairs_round_trip_through_a_temporary_file_that_a_failed_write_never_puts_in_place(tmp_path,
+                                                                                                   monkeypatch):
+    """No simulator: two small scenes written and read back array by array (values and dtypes), nothing left
+    beside the file, and a write that fails half-way leaves the earlier file whole."""
+    rng = np.random.default_rng(0)
+    pairs = ScenePairs(frames=rng.integers(0, 256, (2, 3, 4, 5, 3), dtype=np.uint8),
+                       flows=rng.normal(size=(2, 2, 4, 5, 2)).astype(np.float32),
+                       visible=rng.random((2, 2, 4, 5)) > 0.5, object_mask=rng.random((2, 3, 4, 5)) > 0.5,
+                       cameras=np.array(["corner2", "corner3"]), seeds=np.array([7, 8]))
+    path = tmp_path / "push-v3.npz"
+    save_scene_pairs(path, pairs)
+    back = load_scene_pairs(path)
+    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds"):
+        mine, theirs = getattr(pairs, name), getattr(back, name)
+        assert mine.dtype == theirs.dtype and np.array_equal(mine, theirs), name
+    assert [p.name for p in tmp_path.iterdir()] == ["push-v3.npz"]
+
+    def fails_half_way(file, **arrays):
+        Path(file).write_bytes(b"half")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(np, "savez_compressed", fails_half_way)
+    with pytest.raises(OSError, match="disk full"):
+        save_scene_pairs(path, ScenePairs(**{**pairs.__dict__, "seeds": np.array([0, 0])}))
+    assert load_scene_pairs(path).seeds.tolist() == [7, 8]
 
 
 # The trainer.
