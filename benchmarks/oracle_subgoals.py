@@ -10,7 +10,9 @@ level's quality from the generator's.
    rolled forward from the same simulator state and put back
    (`lerobot_videoglue.envs.metaworld_oracle.expert_video`; the expert's last frame when it finishes sooner). The
    low level gets it as `observation.subgoal` and acts (chunks, temporal ensembling, EMA weights) until the task is
-   solved or `--max-steps` pass.
+   solved or `--max-steps` pass. Each episode also records how well the low level's hand motion agrees with the
+   expert's action in the same state, along the low level's own rollout (`action_agreement`): where it fails,
+   this tells a wrong direction (cosine near or below 0) from a timid one (norm ratio well below 1).
 
     PYTHONPATH=. nice -n 10 python benchmarks/oracle_subgoals.py [--steps 2000] [--episodes 6] [--seeds 5]
         [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
@@ -50,18 +52,36 @@ from benchmarks.videoglue_runs import (
 
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
+MIN_EXPERT_MOTION = 0.05  # expert xyz actions shorter than this are near their target: no direction to agree with
+
+
+def action_agreement(executed: np.ndarray, expert: np.ndarray) -> dict[str, float | None]:
+    """The median over steps of the cosine between the executed and the expert's xyz action (N, >= 3) and of their
+    norm ratio (executed / expert), over the steps where the expert moves (|xyz| >= MIN_EXPERT_MOTION); None for
+    both when it never does."""
+    a, e = np.asarray(executed, np.float64)[:, :3], np.asarray(expert, np.float64)[:, :3]
+    moving = np.linalg.norm(e, axis=1) >= MIN_EXPERT_MOTION
+    if not moving.any():
+        return {"action_cosine": None, "action_norm_ratio": None}
+    a, e = a[moving], e[moving]
+    norm_a, norm_e = np.linalg.norm(a, axis=1), np.linalg.norm(e, axis=1)
+    cosine = (a * e).sum(1) / np.maximum(norm_a * norm_e, 1e-12)
+    return {"action_cosine": round(float(np.median(cosine)), 3),
+            "action_norm_ratio": round(float(np.median(norm_a / norm_e)), 3)}
 
 
 def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
     """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
     from lerobot.utils.constants import OBS_STATE
 
+    from lerobot_videoglue.envs.metaworld_experts import expert_action
     from lerobot_videoglue.envs.metaworld_oracle import expert_video
     from lerobot_videoglue.keys import SUBGOAL_KEY
 
     obs, _ = env.reset(seed=seed)
     policy.reset()
     goal = None
+    executed, expert = [], []
     for step in range(max_steps):
         if step % SUBGOAL_INTERVAL == 0:
             video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
@@ -70,10 +90,14 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) 
                  OBS_STATE: torch.from_numpy(obs["agent_pos"][None])}
         with torch.no_grad():
             action = policy.select_action(batch)[0].cpu().numpy()
+        expert.append(expert_action(env.task, env.raw_observation))
+        executed.append(action)
         obs, _, _, _, info = env.step(action)
         if info["is_success"]:
-            return {"seed": seed, "success": True, "steps": step + 1}
-    return {"seed": seed, "success": False, "steps": max_steps}
+            break
+    success = bool(info["is_success"])
+    return {"seed": seed, "success": success, "steps": step + 1, **action_agreement(np.stack(executed),
+                                                                                    np.stack(expert))}
 
 
 def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size: int, max_steps: int,

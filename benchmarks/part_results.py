@@ -8,6 +8,7 @@ oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is n
 
 import json
 from pathlib import Path
+from statistics import fmean
 from typing import Any
 
 from benchmarks.lowlevel_fit import SUITE_DEMOS
@@ -143,6 +144,29 @@ def subgoal_outcomes(run: dict[str, Any]) -> dict[tuple[str, int], bool]:
     return {(task, e["seed"]): bool(e["success"]) for task, eps in run["episodes"].items() for e in eps}
 
 
+def _agreement_table(result: dict[str, Any]) -> list[str]:
+    """Per task and variant, the mean over episodes of the median cosine and norm ratio between the low level's
+    and the expert's xyz action in the same state (runs that recorded them)."""
+    variants = result["variants"]
+    if not any("action_cosine" in e for run in variants.values() for eps in run["episodes"].values() for e in eps):
+        return []
+
+    def cell(episodes: list[dict[str, Any]]) -> str:
+        kept = [e for e in episodes if e.get("action_cosine") is not None]
+        if not kept:
+            return "-"
+        return (f"{fmean(e['action_cosine'] for e in kept):+.2f} / "
+                f"{fmean(e['action_norm_ratio'] for e in kept):.2f}")
+
+    lines = [("Along each episode, the low level's hand motion against the expert's action in the same state "
+              "(median over the steps where the expert moves; mean over episodes): cosine / norm ratio."), "",
+             "| task | " + " | ".join(variants) + " |", "|---" * (len(variants) + 1) + "|"]
+    lines += [f"| {task} | " + " | ".join(cell(run["episodes"][task]) for run in variants.values()) + " |"
+              for task in result["tasks"]]
+    everything = [[e for eps in run["episodes"].values() for e in eps] for run in variants.values()]
+    return [*lines, "| all | " + " | ".join(cell(eps) for eps in everything) + " |", ""]
+
+
 def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
     future frame as its subgoal, over all episodes (Wilson 95 %) against the goal, and each variant's paired
@@ -173,7 +197,7 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
             r = wilson(sum(oks), len(oks))
             verdict = "met" if r.rate >= LOWLEVEL_GOAL else "missed"
             cells.append(f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] (goal >= {LOWLEVEL_GOAL:.0%}: {verdict})")
-        lines += ["| all | " + " | ".join(cells) + " |", ""]
+        lines += ["| all | " + " | ".join(cells) + " |", "", *_agreement_table(result)]
         if base is None or name == ORACLE_SUBGOALS_BASELINE:
             continue
         for v, run in variants.items():

@@ -189,3 +189,36 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
         "regression - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran",
         "diffusion - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran"]
     assert paired[0].split(": ")[1].startswith("+30.0% [") and paired[1].split(": ")[1].startswith("-50.0% [")
+
+
+def test_action_agreement_is_the_median_cosine_and_norm_ratio_where_the_expert_moves():
+    from benchmarks.oracle_subgoals import MIN_EXPERT_MOTION, action_agreement
+
+    expert = np.array([[1.0, 0.0, 0.0, 1.0], [0.0, 0.6, 0.8, -1.0], [0.0, 0.0, 1.0, 0.0],
+                       [0.5 * MIN_EXPERT_MOTION, 0.0, 0.0, 0.0]])  # the last: the expert at its target, not counted
+    executed = np.array([[0.5, 0.0, 0.0, -1.0],  # same direction, half as far: cosine 1, ratio 0.5
+                         [0.0, -1.2, -1.6, 1.0],  # opposite, twice as far: cosine -1, ratio 2
+                         [0.0, 3.0, 0.0, 0.0],  # at right angles, three times: cosine 0, ratio 3
+                         [-9.0, 0.0, 0.0, 0.0]])
+    assert action_agreement(executed, expert) == {"action_cosine": 0.0, "action_norm_ratio": 2.0}
+    assert action_agreement(executed[:1], expert[:1]) == {"action_cosine": 1.0, "action_norm_ratio": 0.5}
+    assert action_agreement(executed[3:], expert[3:]) == {"action_cosine": None, "action_norm_ratio": None}
+
+
+def test_oracle_subgoal_runs_that_recorded_agreement_show_it_per_task():
+    from benchmarks.part_results import oracle_subgoals_section
+
+    def eps(cosines: list[float | None], ratios: list[float | None]) -> list[dict]:
+        return [{"seed": s, "success": False, "action_cosine": c, "action_norm_ratio": r}
+                for s, (c, r) in enumerate(zip(cosines, ratios, strict=True))]
+
+    result = {"commit": "abc", "tasks": ["push-v3", "dial-turn-v3"], "horizon": 20, "subgoal_interval": 20,
+              "eval_seeds": [0, 1], "max_steps": 200, "episodes": [],
+              "variants": {"r": {"train_steps": 1, "episodes": {"push-v3": eps([0.5, -0.1], [0.4, 0.2]),
+                                                                 "dial-turn-v3": eps([None, 0.3], [None, 1.0])}}}}
+    lines = oracle_subgoals_section({"oracle_subgoals.json": result})
+    assert "| push-v3 | +0.20 / 0.30 |" in lines and "| dial-turn-v3 | +0.30 / 1.00 |" in lines
+    assert "| all | +0.23 / 0.53 |" in lines  # the three episodes that recorded it
+    without = {**result, "variants": {"r": {"train_steps": 1, "episodes": {
+        t: [{"seed": 0, "success": True}] for t in result["tasks"]}}}}
+    assert not any("cosine" in line for line in oracle_subgoals_section({"oracle_subgoals.json": without}))
