@@ -20,7 +20,7 @@ import argparse
 import dataclasses
 import os
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -42,7 +42,7 @@ SUITE_DEMOS = "outputs/suite/cpu/demos/demos"  # the suite's demos, where `bench
 class Demos:
     """Every frame of one camera decoded once: frames (N, 3, H, W) uint8, actions (N, A), episode (N,) int and
     the index of each frame's episode's last frame `last` (N,), in dataset order; the robot states (N, S) when the
-    dataset has `observation.state`."""
+    dataset has `observation.state`; each frame's instruction (N strings)."""
 
     frames: torch.Tensor
     actions: torch.Tensor
@@ -52,6 +52,7 @@ class Demos:
     fps: int
     meta: Any
     states: torch.Tensor | None = None
+    tasks: list[str] = dataclasses.field(default_factory=list)
 
 
 def load_demos(root: Path) -> Demos:
@@ -63,7 +64,7 @@ def load_demos(root: Path) -> Demos:
                                 "`python -m benchmarks.suite.run --policy diffusion ...` or pass --demos")
     dataset = LeRobotDataset(f"local/{root.name}", root=root, video_backend="pyav")
     camera = dataset.meta.camera_keys[0]
-    frames, actions, states, episode = [], [], [], []
+    frames, actions, states, episode, tasks = [], [], [], [], []
     has_state = OBS_STATE in dataset.meta.features
     for i in tqdm(range(len(dataset)), desc="decode demos", unit="frame"):
         item = dataset[i]
@@ -72,20 +73,22 @@ def load_demos(root: Path) -> Demos:
         if has_state:
             states.append(item[OBS_STATE])
         episode.append(int(item["episode_index"]))
+        tasks.append(str(item["task"]))
     episodes = torch.tensor(episode)
     last = torch.empty_like(episodes)
     for e in episodes.unique():
         rows = (episodes == e).nonzero().flatten()
         last[rows] = rows.max()
     return Demos(torch.stack(frames), torch.stack(actions).float(), episodes, last, camera, dataset.meta.fps,
-                 dataset.meta, torch.stack(states).float() if has_state else None)
+                 dataset.meta, torch.stack(states).float() if has_state else None, tasks)
 
 
 def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int],
                   action_offsets: Sequence[int]) -> dict[str, torch.Tensor]:
     """The batch `lerobot-train` would give the policy for dataset rows `rows`: frames at `frame_offsets`
     (B, T, 3, H, W) in [0, 1], actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
-    its last frame and flagged in `<key>_is_pad`, and the current state (B, S) when the demos have one."""
+    its last frame and flagged in `<key>_is_pad`, the current state (B, S) when the demos have one and each row's
+    instruction ("task")."""
     def gather(offsets: Sequence[int]) -> tuple[torch.Tensor, torch.Tensor]:
         wanted = rows[:, None] + torch.tensor(list(offsets))[None]
         last = demos.last[rows][:, None]
@@ -97,6 +100,8 @@ def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int]
              "action": demos.actions[action_rows], "action_is_pad": action_pad}
     if demos.states is not None:
         batch[OBS_STATE] = demos.states[rows]
+    if demos.tasks:
+        batch["task"] = [demos.tasks[int(r)] for r in rows]
     return batch
 
 
@@ -115,21 +120,21 @@ def split(demos: Demos) -> tuple[torch.Tensor, torch.Tensor]:
     return (~is_held).nonzero().flatten(), is_held.nonzero().flatten()
 
 
-def make_policy(head: str, demos: Demos, seed: int, overrides: Sequence[str] = ()) -> Any:
-    """A fresh `VideoGlueLowLevelPolicy` from the tiny config with `lowlevel.action_head=head` and the
-    `overrides` (`field=value` of the part's config, e.g. `lowlevel.desync_aug=false`), its action range the
+def make_part_policy(policy_type: str, demos: Demos, seed: int, overrides: Sequence[str] = ()) -> Any:
+    """A fresh VideoGlue part policy (`videoglue_lowlevel` or `videoglue_subgoal`) from the tiny config with the
+    `overrides` (`field=value` of the part's config, e.g. `lowlevel.desync_aug=false`), its feature ranges the
     demos' (as `lerobot-train` passes the dataset's statistics)."""
     import draccus
     from lerobot.configs import FeatureType, PolicyFeature
 
-    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueLowLevelConfig
-    from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+    from lerobot_videoglue.policies.videoglue import configuration_videoglue as configs
+    from lerobot_videoglue.policies.videoglue import modeling_videoglue as models
 
-    options = [o.replace("--policy.", "--") for o in part_options("videoglue_lowlevel")
-               if not o.startswith("--policy.type")]
-    config = draccus.parse(config_class=VideoGlueLowLevelConfig,
-                           args=[*options, "--device=cpu", *(f"--{o}" for o in overrides)])
-    config.lowlevel.action_head = head
+    classes = {"videoglue_lowlevel": (configs.VideoGlueLowLevelConfig, models.VideoGlueLowLevelPolicy),
+               "videoglue_subgoal": (configs.VideoGlueSubgoalConfig, models.VideoGlueSubgoalPolicy)}
+    config_class, policy_class = classes[policy_type]
+    options = [o.replace("--policy.", "--") for o in part_options(policy_type) if not o.startswith("--policy.type")]
+    config = draccus.parse(config_class=config_class, args=[*options, "--device=cpu", *(f"--{o}" for o in overrides)])
     config.input_features = {demos.camera_key: PolicyFeature(FeatureType.VISUAL, tuple(demos.frames.shape[1:]))}
     stats = {"action": {"min": demos.actions.min(0).values, "max": demos.actions.max(0).values}}
     if demos.states is not None:
@@ -138,7 +143,12 @@ def make_policy(head: str, demos: Demos, seed: int, overrides: Sequence[str] = (
     config.output_features = {"action": PolicyFeature(FeatureType.ACTION, (demos.actions.shape[1],))}
     config.validate_features()
     torch.manual_seed(seed)
-    return VideoGlueLowLevelPolicy(config, dataset_stats=stats)
+    return policy_class(config, dataset_stats=stats)
+
+
+def make_policy(head: str, demos: Demos, seed: int, overrides: Sequence[str] = ()) -> Any:
+    """A fresh `VideoGlueLowLevelPolicy` (`make_part_policy`) with `lowlevel.action_head=head`."""
+    return make_part_policy("videoglue_lowlevel", demos, seed, [*overrides, f"lowlevel.action_head={head}"])
 
 
 def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, list[float]]:
@@ -165,24 +175,21 @@ def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, l
     return out
 
 
-def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dict[str, torch.Tensor],
-               steps: int, eval_every: int, batch_size: int, seed: int, save: Path,
-               overrides: Sequence[str] = ()) -> dict[str, Any]:
-    """Train one head (with `make_policy`'s `overrides`); its loss and fit every `eval_every` steps. The trained
-    policy is saved in `save` (a `videoglue_lowlevel` checkpoint: `oracle_subgoals.py --models` drives it with
-    true subgoals)."""
-    policy = make_policy(head, demos, seed, overrides)
+def train_part(policy: Any, demos: Demos, train_rows: torch.Tensor, steps: int, eval_every: int, batch_size: int,
+               seed: int, evaluate: Callable[[Any], dict[str, Any]], label: str) -> list[dict[str, Any]]:
+    """Train a VideoGlue part policy as `lerobot-train` would (AdamW over its groups, linear warm-up, gradient
+    clipping, EMA after every step) on batches of `train_rows`; every `eval_every` steps (and at the end) the curve
+    gets the running loss and `evaluate(policy)` (called in eval mode)."""
     config = policy.config
-    groups = policy.get_optim_params()
-    optimizer = torch.optim.AdamW(groups)
+    optimizer = torch.optim.AdamW(policy.get_optim_params())
     warmup = config.warmup_steps
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda s: min(1.0, (s + 1) / warmup))
     generator = torch.Generator().manual_seed(seed)
     curve, running, start = [], None, time.perf_counter()
-    for step in tqdm(range(1, steps + 1), desc=f"train {head}", unit="step"):
+    for step in tqdm(range(1, steps + 1), desc=f"train {label}", unit="step"):
         policy.train()
         rows = train_rows[torch.randint(len(train_rows), (batch_size,), generator=generator)]
-        batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices)
+        batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices or [0])
         loss = policy.forward(batch)[0]
         optimizer.zero_grad()
         loss.backward()
@@ -194,7 +201,22 @@ def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dic
         if step % eval_every == 0 or step == steps:
             policy.eval()
             curve.append({"step": step, "loss": running, "wall_s": round(time.perf_counter() - start, 1),
-                          "fit": {name: fit(policy, demos, rows_, seed) for name, rows_ in eval_rows.items()}})
+                          **evaluate(policy)})
+    return curve
+
+
+def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dict[str, torch.Tensor],
+               steps: int, eval_every: int, batch_size: int, seed: int, save: Path,
+               overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """Train one head (with `make_policy`'s `overrides`); its loss and fit every `eval_every` steps. The trained
+    policy is saved in `save` (a `videoglue_lowlevel` checkpoint: `oracle_subgoals.py --models` drives it with
+    true subgoals)."""
+    policy = make_policy(head, demos, seed, overrides)
+
+    def evaluate(trained: Any) -> dict[str, Any]:
+        return {"fit": {name: fit(trained, demos, rows_, seed) for name, rows_ in eval_rows.items()}}
+
+    curve = train_part(policy, demos, train_rows, steps, eval_every, batch_size, seed, evaluate, head)
     policy.save_pretrained(save)
     return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel), "model": str(save)}
 

@@ -1,48 +1,23 @@
 """benchmarks/lowlevel_fit.py: its in-memory batches are the ones LeRobot's dataset gives for the same delta
-timestamps (frames, actions, both padding masks and the state), each task's last demo is held out, and a short
-run of both heads writes its curve."""
+timestamps (frames, actions, both padding masks, the state and the instruction), each task's last demo is held
+out, and a short run of both heads writes its curve."""
 
 import json
 
-import numpy as np
 import pytest
 import torch
+from small_demos import CAMERA, FPS, LENGTHS
 
 from benchmarks import lowlevel_fit
 from benchmarks.part_results import lowlevel_fit_section, lowlevel_variants_section
 
-FPS, SIZE = 10, 16
-CAMERA = "observation.images.front"
-LENGTHS = (8, 5, 12, 6)  # episodes 0 and 2 are task "a", 1 and 3 task "b"
 
-
-@pytest.fixture(scope="module")
-def dataset_root(tmp_path_factory):
-    """4 episodes whose frame t of episode e has every pixel 10 e + t, whose action is (e, t, -t, 1) and state
-    (t, e)."""
+def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(small_demos_root):
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    root = tmp_path_factory.mktemp("fit") / "demos"
-    features = {CAMERA: {"dtype": "image", "shape": (SIZE, SIZE, 3), "names": ["height", "width", "channels"]},
-                "action": {"dtype": "float32", "shape": (4,), "names": None},
-                "observation.state": {"dtype": "float32", "shape": (2,), "names": None}}
-    dataset = LeRobotDataset.create("local/fit", fps=FPS, features=features, root=root, use_videos=False)
-    for episode, length in enumerate(LENGTHS):
-        for t in range(length):
-            dataset.add_frame({CAMERA: np.full((SIZE, SIZE, 3), 10 * episode + t, np.uint8),
-                               "action": np.array([episode, t, -t, 1], np.float32),
-                               "observation.state": np.array([t, episode], np.float32), "task": "ab"[episode % 2]})
-        dataset.save_episode()
-    dataset.finalize()
-    return root
-
-
-def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(dataset_root):
-    from lerobot.datasets.lerobot_dataset import LeRobotDataset
-
-    demos = lowlevel_fit.load_demos(dataset_root)
+    demos = lowlevel_fit.load_demos(small_demos_root)
     frames, actions = [0, 4, 8], [0, 1, 2]
-    reference = LeRobotDataset("local/fit", root=dataset_root, delta_timestamps={
+    reference = LeRobotDataset("local/fit", root=small_demos_root, delta_timestamps={
         CAMERA: [o / FPS for o in frames], "action": [o / FPS for o in actions]})
     rows = torch.arange(len(reference))
     ours = lowlevel_fit.lerobot_batch(demos, rows, frames, actions)
@@ -53,20 +28,21 @@ def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(dataset_
         assert torch.equal(ours[f"{CAMERA}_is_pad"][row], item[f"{CAMERA}_is_pad"])
         assert torch.equal(ours["action_is_pad"][row], item["action_is_pad"])
         assert torch.equal(ours["observation.state"][row], item["observation.state"])
+        assert ours["task"][row] == item["task"]
     assert ours["action_is_pad"].any() and ours[f"{CAMERA}_is_pad"].any()
 
 
-def test_each_tasks_last_demo_is_held_out(dataset_root):
-    demos = lowlevel_fit.load_demos(dataset_root)
+def test_each_tasks_last_demo_is_held_out(small_demos_root):
+    demos = lowlevel_fit.load_demos(small_demos_root)
     train, held = lowlevel_fit.split(demos)
     assert sorted(demos.episode[held].unique().tolist()) == [2, 3]
     assert sorted(demos.episode[train].unique().tolist()) == [0, 1]
     assert len(train) + len(held) == sum(LENGTHS)
 
 
-def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread):
+def test_a_short_run_writes_each_heads_curve(small_demos_root, tmp_path, one_thread):
     out = tmp_path / "fit.json"
-    lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(dataset_root),
+    lowlevel_fit.main(["--steps", "2", "--eval-every", "1", "--batch-size", "4", "--demos", str(small_demos_root),
                        "--out", str(out), "--work", str(tmp_path / "models"), "--set", "lowlevel.desync_aug=false"])
     result = json.loads(out.read_text())
     assert result["commit"] and result["cpu_count"] > 0
@@ -88,7 +64,7 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     rows = [line.split(" | ") for line in lowlevel_variants_section({"sync": result})
             if line.startswith("| `sync`")]  # every 5000 steps and the last
     assert [row[1:5:3] for row in rows] == [["diffusion", "2"], ["regression", "5000"], ["regression", "7500"]]
-    assert rows[0][2] == f"`lowlevel.desync_aug=false`, demos `{dataset_root}`" and rows[0][3] == result["commit"]
+    assert rows[0][2] == f"`lowlevel.desync_aug=false`, demos `{small_demos_root}`" and rows[0][3] == result["commit"]
     on_suite = {"s": {**result, "demos": lowlevel_fit.SUITE_DEMOS}}
     suite = [line.split(" | ")[2] for line in lowlevel_variants_section(on_suite) if line.startswith("| `s`")]
     assert suite[0] == "`lowlevel.desync_aug=false`"
@@ -96,10 +72,10 @@ def test_a_short_run_writes_each_heads_curve(dataset_root, tmp_path, one_thread)
     assert later[0].startswith("`lowlevel_fit_longer.json` (`benchmarks/lowlevel_fit.py`, commit abc)")
 
 
-def test_fit_counts_only_real_actions_and_the_mean_is_the_mean_of_real_actions(dataset_root, monkeypatch):
+def test_fit_counts_only_real_actions_and_the_mean_is_the_mean_of_real_actions(small_demos_root, monkeypatch):
     """A head that always samples 0: its error per dimension is the mean square of the real (not padded) normalised
     actions of each frame's chunk, for every goal; `mean` is their variance. Computed here frame by frame."""
-    demos = lowlevel_fit.load_demos(dataset_root)
+    demos = lowlevel_fit.load_demos(small_demos_root)
     policy = lowlevel_fit.make_policy("regression", demos, seed=0)
     lowlevel = policy.lowlevel
     monkeypatch.setattr(lowlevel.head, "sample", lambda obs, goal, **_: torch.zeros(len(obs), 4, 4))
