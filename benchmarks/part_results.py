@@ -164,7 +164,11 @@ def _agreement_table(result: dict[str, Any]) -> list[str]:
     lines += [f"| {task} | " + " | ".join(cell(run["episodes"][task]) for run in variants.values()) + " |"
               for task in result["tasks"]]
     everything = [[e for eps in run["episodes"].values() for e in eps] for run in variants.values()]
-    return [*lines, "| all | " + " | ".join(cell(eps) for eps in everything) + " |", ""]
+    lines.append("| all | " + " | ".join(cell(eps) for eps in everything) + " |")
+    for label, success in (("successful episodes", True), ("failed episodes", False)):
+        lines.append(f"| {label} | " + " | ".join(cell([e for e in eps if bool(e["success"]) is success])
+                                                  for eps in everything) + " |")
+    return [*lines, ""]
 
 
 def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:

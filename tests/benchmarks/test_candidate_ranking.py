@@ -209,7 +209,7 @@ def test_oracle_subgoal_runs_that_recorded_agreement_show_it_per_task():
     from benchmarks.part_results import oracle_subgoals_section
 
     def eps(cosines: list[float | None], ratios: list[float | None]) -> list[dict]:
-        return [{"seed": s, "success": False, "action_cosine": c, "action_norm_ratio": r}
+        return [{"seed": s, "success": c == 0.5, "action_cosine": c, "action_norm_ratio": r}
                 for s, (c, r) in enumerate(zip(cosines, ratios, strict=True))]
 
     result = {"commit": "abc", "tasks": ["push-v3", "dial-turn-v3"], "horizon": 20, "subgoal_interval": 20,
@@ -219,6 +219,7 @@ def test_oracle_subgoal_runs_that_recorded_agreement_show_it_per_task():
     lines = oracle_subgoals_section({"oracle_subgoals.json": result})
     assert "| push-v3 | +0.20 / 0.30 |" in lines and "| dial-turn-v3 | +0.30 / 1.00 |" in lines
     assert "| all | +0.23 / 0.53 |" in lines  # the three episodes that recorded it
+    assert "| successful episodes | +0.50 / 0.40 |" in lines and "| failed episodes | +0.10 / 0.60 |" in lines
     without = {**result, "variants": {"r": {"train_steps": 1, "episodes": {
         t: [{"seed": 0, "success": True}] for t in result["tasks"]}}}}
     assert not any("cosine" in line for line in oracle_subgoals_section({"oracle_subgoals.json": without}))
