@@ -25,7 +25,6 @@ import os
 import time
 from collections.abc import Sequence
 from dataclasses import asdict
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -33,8 +32,16 @@ import torch
 
 from benchmarks.common import print_table, write_result
 from benchmarks.image_metrics import psnr, ssim
-from benchmarks.lowlevel_fit import SUITE_DEMOS, Demos, lerobot_batch, load_demos, make_part_policy, split, train_part
-from benchmarks.videoglue_runs import set_run_environment
+from benchmarks.lowlevel_fit import (
+    Demos,
+    add_training_arguments,
+    lerobot_batch,
+    load_demos,
+    make_part_policy,
+    split,
+    start_run,
+    train_part,
+)
 
 EVAL_FRAMES = 24  # fixed held-out frames the samples are scored on
 
@@ -98,22 +105,12 @@ def eval_rows(demos: Demos, held: torch.Tensor, horizon: int, count: int) -> tor
 
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=8000)
-    parser.add_argument("--eval-every", type=int, default=2000)
     parser.add_argument("--sampling-steps", default="5,10,20,50", help="DDIM step counts, comma list")
     parser.add_argument("--candidates", type=int, default=4, help="K samples per frame")
-    parser.add_argument("--batch-size", type=int, default=16)
-    parser.add_argument("--seed", type=int, default=1000)
-    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
-                        help="a subgoal config field, e.g. subgoal.lr=0.001 (repeatable)")
-    parser.add_argument("--demos", type=Path, default=Path(SUITE_DEMOS))
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/generator_quality.json"))
-    parser.add_argument("--work", type=Path, default=Path("outputs/bench/generator_quality"), help="trained model")
+    add_training_arguments(parser, "generator_quality", 8000, 2000, "subgoal.lr=0.001")
     args = parser.parse_args(argv)
     sampling_steps = [int(s) for s in args.sampling_steps.split(",")]
-    set_run_environment()
-    torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))
-    import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
+    start_run()
 
     load_start, t0 = os.getloadavg(), time.perf_counter()
     demos = load_demos(args.demos)

@@ -221,22 +221,34 @@ def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dic
     return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel), "model": str(save)}
 
 
-def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--heads", default="diffusion,regression", help="comma list of lowlevel.action_head values")
-    parser.add_argument("--steps", type=int, default=5000)
-    parser.add_argument("--eval-every", type=int, default=1000)
+def add_training_arguments(parser: argparse.ArgumentParser, name: str, steps: int, eval_every: int,
+                           example: str) -> None:
+    """The options every in-memory part benchmark shares: steps, evaluation interval, batch, seed, config overrides
+    (`example`: one for the help), the demos, the result JSON `benchmarks/results/<name>.json` and the work folder."""
+    parser.add_argument("--steps", type=int, default=steps)
+    parser.add_argument("--eval-every", type=int, default=eval_every)
     parser.add_argument("--batch-size", type=int, default=16)
     parser.add_argument("--seed", type=int, default=1000)
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="FIELD=VALUE",
-                        help="a low-level config field for every head, e.g. lowlevel.desync_aug=false (repeatable)")
+                        help=f"a config field of the part, e.g. {example} (repeatable)")
     parser.add_argument("--demos", type=Path, default=Path(SUITE_DEMOS))
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/lowlevel_fit.json"))
-    parser.add_argument("--work", type=Path, default=Path("outputs/bench/lowlevel_fit"), help="trained policies")
-    args = parser.parse_args(argv)
+    parser.add_argument("--out", type=Path, default=Path(f"benchmarks/results/{name}.json"))
+    parser.add_argument("--work", type=Path, default=Path(f"outputs/bench/{name}"), help="trained models")
+
+
+def start_run() -> None:
+    """The run environment, torch's threads from OMP_NUM_THREADS (default 1), the part types registered."""
     set_run_environment()
     torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "1")))
-    import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
+    import lerobot_policy_videoglue  # noqa: F401
+
+
+def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--heads", default="diffusion,regression", help="comma list of lowlevel.action_head values")
+    add_training_arguments(parser, "lowlevel_fit", 5000, 1000, "lowlevel.desync_aug=false")
+    args = parser.parse_args(argv)
+    start_run()
 
     load_start, t0 = os.getloadavg(), time.perf_counter()
     demos = load_demos(args.demos)
