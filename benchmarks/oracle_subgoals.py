@@ -70,13 +70,32 @@ def action_agreement(executed: np.ndarray, expert: np.ndarray) -> dict[str, floa
             "action_norm_ratio": round(float(np.median(norm_a / norm_e)), 3)}
 
 
-def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
-    """One episode of the low level towards oracle subgoals from `reset(seed)`; success and the steps used."""
+def oracle_goal(env: Any) -> torch.Tensor:
+    """(1, 3, H, W) in [0, 1]: the expert's frame HORIZON steps ahead of the env's state (its last frame when it
+    finishes sooner), the state put back."""
+    from lerobot_videoglue.envs.metaworld_oracle import expert_video
+
+    video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
+    return to_images(video.views["rgb"])
+
+
+def low_level_action(policy: Any, obs: dict[str, Any], goal: torch.Tensor, text: str) -> np.ndarray:
+    """The low level's next (A,) action from the env observation `obs` towards `goal` (chunks, temporal
+    ensembling and EMA weights, as it acts in a policy)."""
     from lerobot.utils.constants import OBS_STATE
 
-    from lerobot_videoglue.envs.metaworld_experts import expert_action
-    from lerobot_videoglue.envs.metaworld_oracle import expert_video
     from lerobot_videoglue.keys import SUBGOAL_KEY
+
+    batch = {policy.config.image_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text],
+             OBS_STATE: torch.from_numpy(obs["agent_pos"][None])}
+    with torch.no_grad():
+        return policy.select_action(batch)[0].cpu().numpy()
+
+
+def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
+    """One episode of the low level towards oracle subgoals from `reset(seed)`; success, the steps used and the
+    action agreement with the expert."""
+    from lerobot_videoglue.envs.metaworld_experts import expert_action
 
     obs, _ = env.reset(seed=seed)
     policy.reset()
@@ -84,12 +103,8 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) 
     executed, expert = [], []
     for step in range(max_steps):
         if step % SUBGOAL_INTERVAL == 0:
-            video = expert_video(env, lambda length: [min(HORIZON, length - 1)], camera=CAMERA)
-            goal = to_images(video.views["rgb"])
-        batch = {policy.config.image_key: to_images(obs["pixels"][CAMERA][None]), SUBGOAL_KEY: goal, "task": [text],
-                 OBS_STATE: torch.from_numpy(obs["agent_pos"][None])}
-        with torch.no_grad():
-            action = policy.select_action(batch)[0].cpu().numpy()
+            goal = oracle_goal(env)
+        action = low_level_action(policy, obs, goal, text)
         expert.append(expert_action(env.task, env.raw_observation))
         executed.append(action)
         obs, _, _, _, info = env.step(action)

@@ -37,22 +37,29 @@ def frame_from_observation(obs: dict[str, Any], cameras: Sequence[str]) -> Frame
 
 def record_episode(env: MetaWorldRGBDEnv, seed: int, steps_after_success: int,
                    action_noise: float = 0.0) -> tuple[list[Frame], bool]:
-    """Roll out the expert from `reset(seed)`; frame t holds the observation before action t.
-
-    With `action_noise` > 0 the env executes the expert's action plus Gaussian noise of that standard deviation on
-    the hand's x, y, z (clipped to [-1, 1]; the gripper's command is the expert's), while `action` records the
-    expert's own action: the demos then show the expert correcting the drift the noise causes, states a learner
-    that errs will visit (DART, Laskey et al. 2017). The noise is drawn from a generator seeded by `seed`.
-    The episode ends `steps_after_success` steps after the task is first solved, or at the env's episode length.
-    Returns the frames and whether the task was solved.
-    """
+    """Roll out the expert from `reset(seed)` (`record_from`, its noise drawn from a generator seeded by `seed`)."""
     if action_noise < 0:
         raise ValueError(f"action_noise must be >= 0, got {action_noise}")
     obs, _ = env.reset(seed=seed)
-    rng = np.random.default_rng(seed)
+    return record_from(env, obs, env._max_episode_steps, steps_after_success, action_noise, np.random.default_rng(seed))
+
+
+def record_from(env: MetaWorldRGBDEnv, obs: dict[str, Any], max_steps: int, steps_after_success: int,
+                action_noise: float = 0.0, rng: np.random.Generator | None = None) -> tuple[list[Frame], bool]:
+    """Roll out the expert from the env's current state, whose observation is `obs`; frame t holds the observation
+    before action t.
+
+    With `action_noise` > 0 the env executes the expert's action plus Gaussian noise of that standard deviation on
+    the hand's x, y, z (clipped to [-1, 1]; the gripper's command is the expert's), drawn from `rng`, while `action`
+    records the expert's own action: the demos then show the expert correcting the drift the noise causes, states a
+    learner that errs will visit (DART, Laskey et al. 2017). The episode ends `steps_after_success` steps after the
+    task is first solved, or after `max_steps` steps. Returns the frames and whether the task was solved.
+    """
+    if action_noise > 0 and rng is None:
+        raise ValueError("action_noise > 0 needs the generator its noise is drawn from (rng)")
     frames: list[Frame] = []
     solved_at: int | None = None
-    for t in range(env._max_episode_steps):
+    for t in range(max_steps):
         action = expert_action(env.task, env.raw_observation)
         frame = frame_from_observation(obs, env.cameras)
         executed = action.copy()
