@@ -17,6 +17,8 @@ from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
 ORACLE_SUBGOALS_BASELINE = "oracle_subgoals_regression_15k.json"  # the tiny config's regression head, 15000 steps
+# every oracle-subgoal run is paired with each of these: the tiny config, and the best 64x64 low level (state, no crop)
+ORACLE_SUBGOALS_REFERENCES = (ORACLE_SUBGOALS_BASELINE, "oracle_subgoals_state_nocrop_15k.json")
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -173,19 +175,21 @@ def _agreement_table(result: dict[str, Any]) -> list[str]:
 
 def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
-    future frame as its subgoal, over all episodes (Wilson 95 %) against the goal, and each variant's paired
-    difference with the tiny config's low level (`ORACLE_SUBGOALS_BASELINE`) on the episodes both ran."""
+    future frame as its subgoal (at the run's image size), over all episodes (Wilson 95 %) against the goal, and
+    each variant's paired difference with each reference run (`ORACLE_SUBGOALS_REFERENCES`) on the episodes both
+    ran."""
     from benchmarks.suite.stats import wilson
 
-    base_run = results.get(ORACLE_SUBGOALS_BASELINE)
-    base = subgoal_outcomes(next(iter(base_run["variants"].values()))) if base_run else None
+    references = {ref: subgoal_outcomes(next(iter(results[ref]["variants"].values())))
+                  for ref in ORACLE_SUBGOALS_REFERENCES if ref in results}
 
     lines = ["## VideoGlue's low level towards oracle subgoals", ""]
     for name, result in results.items():
         variants = result["variants"]
         lines += [(f"`{name}` (commit {result.get('commit') or 'not recorded'}): the true frame {result['horizon']} "
                    f"steps ahead as the subgoal, a new one every {result['subgoal_interval']} steps, env seeds "
-                   f"{result['eval_seeds'][0]}-{result['eval_seeds'][-1]}, at most {result['max_steps']} steps; "
+                   f"{result['eval_seeds'][0]}-{result['eval_seeds'][-1]}, at most {result['max_steps']} steps, "
+                   f"{result['image_size']}x{result['image_size']} images; "
                    f"training steps: {', '.join(f'{v} {variants[v]['train_steps']}' for v in variants)}."), "",
                   "| task | " + " | ".join(variants) + " |", "|---" * (len(variants) + 1) + "|"]
         every: dict[str, list[bool]] = {v: [] for v in variants}
@@ -202,13 +206,14 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
             verdict = "met" if r.rate >= LOWLEVEL_GOAL else "missed"
             cells.append(f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] (goal >= {LOWLEVEL_GOAL:.0%}: {verdict})")
         lines += ["| all | " + " | ".join(cells) + " |", "", *_agreement_table(result)]
-        if base is None or name == ORACLE_SUBGOALS_BASELINE:
-            continue
-        for v, run in variants.items():
-            d = _paired_on_shared(subgoal_outcomes(run), base)
-            if d is not None:
-                lines += [(f"{v} - `{ORACLE_SUBGOALS_BASELINE}` on the {d.n} episodes both ran: {d.mean:+.1%} "
-                           f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
+        for ref, base in references.items():
+            if ref == name:
+                continue
+            for v, run in variants.items():
+                d = _paired_on_shared(subgoal_outcomes(run), base)
+                if d is not None:
+                    lines += [(f"{v} - `{ref}` on the {d.n} episodes both ran: {d.mean:+.1%} "
+                               f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
     return lines
 
 

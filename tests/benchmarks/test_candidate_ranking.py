@@ -172,11 +172,12 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
                                                    for t, oks in successes.items()}}
 
     result = {"commit": "abc", "tasks": ["push-v3", "dial-turn-v3"], "horizon": 20, "subgoal_interval": 20,
-              "eval_seeds": [0, 1, 2, 3, 4], "max_steps": 200, "episodes": [],
+              "eval_seeds": [0, 1, 2, 3, 4], "max_steps": 200, "image_size": 64, "episodes": [],
               "variants": {"regression": variant({"push-v3": [True] * 5, "dial-turn-v3": [True] * 4 + [False]}, 15000),
                            "diffusion": variant({"push-v3": [False] * 5, "dial-turn-v3": [True] + [False] * 4}, 5000)}}
     text = "\n".join(oracle_subgoals_section({"oracle_subgoals.json": result}))
     assert "`oracle_subgoals.json` (commit abc)" in text and "training steps: regression 15000, diffusion 5000" in text
+    assert "at most 200 steps, 64x64 images;" in text
     assert "| push-v3 | 5 / 5 | 0 / 5 |" in text and "| dial-turn-v3 | 4 / 5 | 1 / 5 |" in text
     # 9 of 10 and 1 of 10, Wilson's tabled intervals
     assert "| all | 90.0% [59.6%, 98.2%] (goal >= 80%: met) | 10.0% [1.8%, 40.4%] (goal >= 80%: missed) |" in text
@@ -189,6 +190,15 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
         "regression - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran",
         "diffusion - `oracle_subgoals_regression_15k.json` on the 10 episodes both ran"]
     assert paired[0].split(": ")[1].startswith("+30.0% [") and paired[1].split(": ")[1].startswith("-50.0% [")
+    # the second reference (the best 64x64 low level) is paired with every other run too, and not with itself
+    best = {**result, "variants": {"state": variant({"push-v3": [True] * 5, "dial-turn-v3": [False] * 5}, 15000)}}
+    lines = oracle_subgoals_section({"oracle_subgoals.json": result, "oracle_subgoals_regression_15k.json": base,
+                                     "oracle_subgoals_state_nocrop_15k.json": best})
+    against_best = [line.split(":")[0] for line in lines if "`oracle_subgoals_state_nocrop_15k.json` on the" in line]
+    assert against_best == ["regression - `oracle_subgoals_state_nocrop_15k.json` on the 10 episodes both ran",
+                            "diffusion - `oracle_subgoals_state_nocrop_15k.json` on the 10 episodes both ran",
+                            "regression - `oracle_subgoals_state_nocrop_15k.json` on the 10 episodes both ran"]
+    assert sum("`oracle_subgoals_regression_15k.json` on the" in line for line in lines) == 3  # result's 2, best's 1
 
 
 def test_action_agreement_is_the_median_cosine_and_norm_ratio_where_the_expert_moves():
@@ -213,7 +223,7 @@ def test_oracle_subgoal_runs_that_recorded_agreement_show_it_per_task():
                 for s, (c, r) in enumerate(zip(cosines, ratios, strict=True))]
 
     result = {"commit": "abc", "tasks": ["push-v3", "dial-turn-v3"], "horizon": 20, "subgoal_interval": 20,
-              "eval_seeds": [0, 1], "max_steps": 200, "episodes": [],
+              "eval_seeds": [0, 1], "max_steps": 200, "image_size": 64, "episodes": [],
               "variants": {"r": {"train_steps": 1, "episodes": {"push-v3": eps([0.5, -0.1], [0.4, 0.2]),
                                                                  "dial-turn-v3": eps([None, 0.3], [None, 1.0])}}}}
     lines = oracle_subgoals_section({"oracle_subgoals.json": result})
