@@ -98,3 +98,13 @@ def test_evaluation_seeds_and_a_missing_checkpoint_are_refused(tmp_path):
         rd.main(["--model", str(tmp_path), "--tasks", TASK, "--first-seed", "3", "--root", str(tmp_path / "r")])
     with pytest.raises(SystemExit):
         rd.main(["--model", str(tmp_path), "--tasks", TASK, "--root", str(tmp_path / "r")])
+
+
+def test_noise_without_its_generator_is_refused(env):
+    from dataset_tools.expert_rollouts import record_from
+
+    obs, _ = env.reset(seed=100)
+    with pytest.raises(ValueError, match=r"action_noise > 0 needs the generator"):
+        record_from(env, obs, 5, 0, action_noise=0.1)
+    frames, _ = record_from(env, obs, 3, 0)
+    assert len(frames) == 3  # at most max_steps
