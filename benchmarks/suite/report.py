@@ -132,6 +132,19 @@ def _episode_means(per_seed: dict[int, dict[Episode, bool]], episodes: list[Epis
             for e in episodes]
 
 
+def _blind_rows(blind_by: dict[str, dict[Episode, bool]], episodes: list[Episode], tasks: list[str]) -> list[str]:
+    """A row per baseline (the expert, the blind ones) that ran all of `episodes`: its success per task, pooled."""
+    rows = []
+    for baseline in p.BASELINES:
+        if all(e in blind_by[baseline] for e in episodes):
+            by_task = {t: _rate([blind_by[baseline][e] for e in episodes if e[0] == t]) for t in tasks
+                       if any(e[0] == t for e in episodes)}
+            cells = [_fmt(by_task[t]) if t in by_task else "-" for t in tasks]
+            mean = _fmt(_rate([blind_by[baseline][e] for e in episodes]))
+            rows.append(f"| *{baseline}* | | | | " + " | ".join(cells) + f" | {mean} |")
+    return rows
+
+
 def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any]) -> list[str]:
     tasks = suite["tasks"]
     outcomes = run_outcomes(runs)
@@ -140,9 +153,16 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
     if not runs:
         return [*lines, "No policy run is committed yet (`benchmarks/results/suite/runs/` is empty)."]
     header = "| policy | training seeds | budget | steps trained | " + " | ".join(tasks) + " | mean |"
-    lines += [("Success over every training seed's episodes (Wilson 95 %), beside the blind baselines on exactly the "
-              "same (task, env seed) episodes."), "", header, "|---|---|---|---|" + "---|" * (len(tasks) + 1)]
+    lines += [("Success over every training seed's episodes (Wilson 95 %). The rows in italics are the scripted expert "
+              "and the blind baselines on exactly the (task, env seed) episodes of the policy rows below them, down "
+              "to the next italic rows."),
+              "", header, "|---|---|---|---|" + "---|" * (len(tasks) + 1)]
+    shown: list[Episode] | None = None
     for policy, per_seed in sorted(outcomes.items()):
+        episodes = sorted({e for runs_ in per_seed.values() for e in runs_})
+        if episodes != shown:
+            lines += _blind_rows(blind_by, episodes, tasks)
+            shown = episodes
         rates = policy_rates(per_seed, tasks)
         mine = [run for run in runs if run["policy"] == policy]
         budget = {_budget(run["budget"]) for run in mine}
@@ -150,14 +170,6 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
         cells = [_fmt(rates[t]) if t in rates else "-" for t in [*tasks, "mean"]]
         lines.append(f"| {policy} | {len(per_seed)} | {', '.join(sorted(budget))} | {steps} | " + " | ".join(cells)
                      + " |")
-        episodes = sorted({e for runs_ in per_seed.values() for e in runs_})
-        for baseline in p.BASELINES:
-            if all(e in blind_by[baseline] for e in episodes):
-                by_task = {t: _rate([blind_by[baseline][e] for e in episodes if e[0] == t]) for t in tasks
-                           if any(e[0] == t for e in episodes)}
-                blind_cells = [_fmt(by_task[t]) if t in by_task else "-" for t in tasks]
-                mean = _fmt(_rate([blind_by[baseline][e] for e in episodes]))
-                lines.append(f"| &nbsp; {baseline}, same episodes | | | | " + " | ".join(blind_cells) + f" | {mean} |")
     lines += ["", ("Paired differences (the policy minus its variant, or minus the best blind baseline, over the same "
               "episodes; each episode's success averaged over the training seeds compared; 95 % t interval):"), ""]
     for policy, per_seed in sorted(outcomes.items()):

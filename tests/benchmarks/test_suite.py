@@ -162,7 +162,9 @@ def _run(policy: str, seed: int, wins: int) -> dict:
 
 
 def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(tmp_path: Path) -> None:
-    runs = [_run("videoglue-susie", 0, 6), _run("videoglue-susie", 1, 8), _run("videoglue-susie-k1", 0, 2)]
+    runs = [_run("videoglue-susie", 0, 6), _run("videoglue-susie", 1, 8), _run("videoglue-susie-k1", 0, 2),
+            _run("videoglue-unipi", 0, 3)]
+    runs[3]["episodes"] = runs[3]["episodes"][:5]  # another episode set: its own baseline rows
     _write_results(tmp_path / "suite", runs)
     out = tmp_path / "RESULTS.md"
     assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 1  # not written yet
@@ -172,7 +174,13 @@ def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(t
     susie = next(line for line in text.splitlines() if line.startswith("| videoglue-susie |"))
     assert f"| 2 | cpu | ?, ? | {'- | ' * 3}70% [" in susie  # 14 of 20 on push-v3, over both training seeds
     same = stats.binomtest(1, 10).proportion_ci(method="wilson")  # constant: seed 0 of 0..9 succeeds
-    assert "| &nbsp; constant, same episodes |" in text and f"10% [{same.low:.0%}, {same.high:.0%}]" in text
+    constant = [line for line in text.splitlines() if line.startswith("| *constant* |")]
+    assert len(constant) == 2 and f"10% [{same.low:.0%}, {same.high:.0%}]" in constant[0]  # one per episode set
+    lines = text.splitlines()
+    row = {name: lines.index(next(line for line in lines if line.startswith(f"| {name} |")))
+           for name in ("videoglue-susie", "videoglue-susie-k1", "videoglue-unipi")}
+    assert lines.index(constant[0]) < row["videoglue-susie"] < row["videoglue-susie-k1"]  # same episodes: one block
+    assert row["videoglue-susie-k1"] < lines.index(constant[1]) < row["videoglue-unipi"]
     k1 = next(line for line in text.splitlines() if line.startswith("- videoglue-susie - videoglue-susie-k1:"))
     assert "+40.0% [" in k1 and k1.endswith("over 10 episodes, training seeds 0")  # the seed both ran: 0.6 - 0.2
     assert (tmp_path / "suite" / "success.png").stat().st_size > 0
