@@ -1,7 +1,9 @@
 """ResNet-18/34 image encoders with GroupNorm, SiLU and optional FiLM conditioning after every residual block.
 
 This is the Bridge/SuSIE `resnetv1-{18,34}-bridge(-film)` design in PyTorch: basic blocks, GroupNorm(4), swish,
-7x7/2 stem and 3x3/2 max-pool, optional 2 coordinate channels appended to the input, global average pooling.
+7x7/2 stem and 3x3/2 max-pool, optional 2 coordinate channels appended to the input, global average pooling
+(or, as a measured deviation, a spatial soft-argmax: where each learned keypoint sits on the feature map, the
+pooling of diffusion policy and robomimic, which keeps the positions that average pooling throws away).
 FiLM maps a conditioning vector (e.g. a sentence embedding) to x * (1 + gamma) + beta per channel; its projection
 is zero-initialised, so a FiLM network starts identical to the plain one. `in_channels` allows stacking images
 on channels (obs || goal = 6).
@@ -10,6 +12,7 @@ on channels (obs || goal = 6).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import torch
 from einops import rearrange, repeat
@@ -26,6 +29,9 @@ class ResNetConfig:
     norm_groups: GroupNorm groups (Bridge: 4); base_width must be divisible by it.
     film_dim: width of the FiLM conditioning vector, or None for no FiLM.
     coord_channels: append 2 channels of (x, y) pixel coordinates in [-1, 1] to the input.
+    pooling: "avg" (Bridge, SuSIE) -> out_dim features; "spatial_softmax" -> the (x, y) of `keypoints` learned
+        keypoints on the last feature map, 2 * keypoints features.
+    keypoints: keypoints of "spatial_softmax" (diffusion policy: 32).
     """
 
     depth: int = 34
@@ -34,6 +40,8 @@ class ResNetConfig:
     norm_groups: int = 4
     film_dim: int | None = None
     coord_channels: bool = True
+    pooling: Literal["avg", "spatial_softmax"] = "avg"
+    keypoints: int = 32
 
     def __post_init__(self) -> None:
         if self.depth not in STAGE_BLOCKS:
@@ -44,10 +52,19 @@ class ResNetConfig:
             raise ValueError(f"base_width={self.base_width} is not divisible by norm_groups={self.norm_groups}")
         if self.film_dim is not None and self.film_dim < 1:
             raise ValueError(f"film_dim must be >= 1 or None, got {self.film_dim}")
+        if self.pooling not in ("avg", "spatial_softmax"):
+            raise ValueError(f"pooling must be 'avg' or 'spatial_softmax', got {self.pooling!r}")
+        if self.keypoints < 1:
+            raise ValueError(f"keypoints must be >= 1, got {self.keypoints}")
+
+    @property
+    def feature_channels(self) -> int:
+        """Channels of the last feature map."""
+        return self.base_width * 2 ** (len(STAGE_BLOCKS[self.depth]) - 1)
 
     @property
     def out_dim(self) -> int:
-        return self.base_width * 2 ** (len(STAGE_BLOCKS[self.depth]) - 1)
+        return self.feature_channels if self.pooling == "avg" else 2 * self.keypoints
 
 
 class FiLM(nn.Module):
@@ -95,9 +112,17 @@ def coordinate_channels(x: Tensor) -> Tensor:
     return repeat(grid, "two h w -> b two h w", b=b)
 
 
+def spatial_soft_argmax(logits: Tensor) -> Tensor:
+    """(B, K, H, W) keypoint logits -> (B, 2K): per keypoint the softmax-weighted mean (x, y) of the pixel-centre
+    coordinates in [-1, 1], x before y (Finn et al. 2016)."""
+    weights = logits.flatten(2).softmax(dim=-1)  # (B, K, H*W)
+    grid = coordinate_channels(logits[:1]).flatten(2)[0]  # (2, H*W)
+    return torch.einsum("bkn,cn->bkc", weights, grid).flatten(1)
+
+
 class ResNet(nn.Module):
     """Image (B, in_channels, H, W), images scaled to [-1, 1], and optional FiLM vector (B, film_dim)
-    -> (B, out_dim) average-pooled features (512 for base_width 64)."""
+    -> (B, out_dim) pooled features (average: 512 for base_width 64; spatial soft-argmax: 2 * keypoints)."""
 
     def __init__(self, config: ResNetConfig):
         super().__init__()
@@ -121,6 +146,8 @@ class ResNet(nn.Module):
                 if c.film_dim is not None:
                     self.films.append(FiLM(c.film_dim, out_ch))
                 in_ch = out_ch
+        if c.pooling == "spatial_softmax":
+            self.keypoint_logits = nn.Conv2d(in_ch, c.keypoints, 1)
 
     @property
     def out_dim(self) -> int:
@@ -147,4 +174,7 @@ class ResNet(nn.Module):
         return h
 
     def forward(self, x: Tensor, cond: Tensor | None = None) -> Tensor:
-        return self.forward_features(x, cond).mean(dim=(2, 3))
+        features = self.forward_features(x, cond)
+        if self.config.pooling == "spatial_softmax":
+            return spatial_soft_argmax(self.keypoint_logits(features))
+        return features.mean(dim=(2, 3))

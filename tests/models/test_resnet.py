@@ -5,7 +5,7 @@ import re
 import pytest
 import torch
 
-from lerobot_videoglue.models.resnet import STAGE_BLOCKS, ResNet, ResNetConfig, coordinate_channels
+from lerobot_videoglue.models.resnet import STAGE_BLOCKS, ResNet, ResNetConfig, coordinate_channels, spatial_soft_argmax
 
 
 @pytest.mark.parametrize("depth", [18, 34])
@@ -155,3 +155,34 @@ def test_out_dim_and_stage_strides() -> None:
     net = ResNet(ResNetConfig(depth=34, base_width=16, coord_channels=False))
     assert net.out_dim == 128 and ResNetConfig().out_dim == 512
     assert net.forward_features(torch.rand(1, 3, 64, 96)).shape == (1, 128, 2, 3)
+
+
+def test_spatial_soft_argmax_equals_lerobots_spatial_softmax() -> None:
+    from lerobot.policies.diffusion.modeling_diffusion import SpatialSoftmax
+
+    torch.manual_seed(0)
+    logits = torch.randn(3, 5, 4, 6) * 3
+    reference = SpatialSoftmax((5, 4, 6))(logits)  # (B, K, 2), no keypoint projection
+    assert torch.allclose(spatial_soft_argmax(logits), reference.flatten(1), atol=1e-6)
+
+
+def test_spatial_soft_argmax_of_a_sharp_peak_is_its_pixel_and_of_flat_logits_the_centre() -> None:
+    logits = torch.zeros(1, 2, 5, 9)
+    logits[0, 0, 1, 6] = 100.0  # keypoint 0 at row 1, column 6
+    out = spatial_soft_argmax(logits)
+    assert torch.allclose(out[0, :2], torch.tensor([6 / 8 * 2 - 1, 1 / 4 * 2 - 1]), atol=1e-6)  # (x, y)
+    assert torch.allclose(out[0, 2:], torch.zeros(2), atol=1e-6)  # keypoint 1: uniform
+
+
+def test_spatial_softmax_pooling_gives_two_coordinates_per_keypoint_and_trains_its_keypoints() -> None:
+    config = ResNetConfig(depth=18, base_width=8, pooling="spatial_softmax", keypoints=7)
+    net = ResNet(config)
+    out = net(torch.rand(2, 3, 64, 64) * 2 - 1)
+    assert out.shape == (2, 14) == (2, config.out_dim) and out.abs().max() <= 1
+    out.sum().backward()
+    assert net.keypoint_logits.weight.grad.abs().sum() > 0
+    assert ResNetConfig(depth=18, base_width=8).out_dim == config.feature_channels == 64
+    with pytest.raises(ValueError, match="pooling must be 'avg' or 'spatial_softmax'"):
+        ResNetConfig(pooling="max")
+    with pytest.raises(ValueError, match="keypoints must be >= 1"):
+        ResNetConfig(pooling="spatial_softmax", keypoints=0)
