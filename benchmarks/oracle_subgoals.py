@@ -18,6 +18,9 @@ level's quality from the generator's.
         [--max-steps 300] [--tasks door-open-v3,...] [--work outputs/bench/oracle_subgoals] [--smoke]
         [--models regression=outputs/bench/lowlevel_fit/regression,...]
 
+`--pictures DIR` saves one picture per episode, `DIR/<variant>/<task>_seed<k>_<success|failure>.png`: the frame
+at each subgoal decision (and the last one) above the subgoal given there, to see where the hand stops following.
+
 `--models` drives low levels trained elsewhere (`videoglue_lowlevel` checkpoints, e.g. `lowlevel_fit.py`'s)
 instead of steps 1-2. The JSON's top-level `episodes` ({task, seed, success} of the first variant: the
 de-synchronized low level, the paper's, or the first of `--models`) is the interface other checks read; each
@@ -92,18 +95,32 @@ def low_level_action(policy: Any, obs: dict[str, Any], goal: torch.Tensor, text:
         return policy.select_action(batch)[0].cpu().numpy()
 
 
-def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) -> dict[str, Any]:
+def episode_picture(decisions: Sequence[tuple[np.ndarray, torch.Tensor]], last: np.ndarray) -> np.ndarray:
+    """(H', W', 3) uint8: the frames (H, W, 3) uint8 at the subgoal decisions, then the last frame, in the top row;
+    below each decision's frame the subgoal (1, 3, H, W) in [0, 1] given there."""
+    from lerobot_videoglue.viz import image_grid
+
+    frames = [frame for frame, _ in decisions] + [last]
+    goals = [goal[0].numpy() for _, goal in decisions]
+    return image_grid([frames, goals], row_labels=["frame", "subgoal"])
+
+
+def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int,
+                   picture: Path | None = None) -> dict[str, Any]:
     """One episode of the low level towards oracle subgoals from `reset(seed)`; success, the steps used and the
-    action agreement with the expert."""
+    action agreement with the expert. With `picture`, the episode's `episode_picture` is saved there, its name
+    ending in `_success.png` or `_failure.png`."""
     from lerobot_videoglue.envs.metaworld_experts import expert_action
+    from lerobot_videoglue.viz import save_image
 
     obs, _ = env.reset(seed=seed)
     policy.reset()
     goal = None
-    executed, expert = [], []
+    executed, expert, decisions = [], [], []
     for step in range(max_steps):
         if step % SUBGOAL_INTERVAL == 0:
             goal = oracle_goal(env)
+            decisions.append((obs["pixels"][CAMERA].copy(), goal))
         action = low_level_action(policy, obs, goal, text)
         expert.append(expert_action(env.task, env.raw_observation))
         executed.append(action)
@@ -111,13 +128,17 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int) 
         if info["is_success"]:
             break
     success = bool(info["is_success"])
+    if picture is not None:
+        save_image(picture.with_name(f"{picture.name}_{'success' if success else 'failure'}.png"),
+                   episode_picture(decisions, obs["pixels"][CAMERA]))
     return {"seed": seed, "success": success, "steps": step + 1, **action_agreement(np.stack(executed),
                                                                                     np.stack(expert))}
 
 
 def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size: int, max_steps: int,
-             label: str) -> dict[str, list[dict[str, Any]]]:
-    """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds`."""
+             label: str, pictures: Path | None = None) -> dict[str, list[dict[str, Any]]]:
+    """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds` (with `pictures`, each
+    episode's picture under `pictures / label`)."""
     import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
     from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
     from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
@@ -131,7 +152,9 @@ def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size
         try:
             episodes[task] = []
             for seed in seeds:
-                episodes[task].append(oracle_episode(policy, env, seed, task_descriptions()[task], max_steps))
+                picture = None if pictures is None else pictures / label / f"{task}_seed{seed}"
+                episodes[task].append(oracle_episode(policy, env, seed, task_descriptions()[task], max_steps,
+                                                     picture))
                 bar.update(1)
         finally:
             env.close()
@@ -159,6 +182,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--seeds", type=int, default=5, help="evaluation env seeds per task (0..N-1)")
     parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
     parser.add_argument("--models", help="name=checkpoint,...: evaluate these low levels instead of training")
+    parser.add_argument("--pictures", type=Path, help="save each episode's frames and subgoals under this folder")
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
@@ -173,7 +197,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
             make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke), args,
             "videoglue_lowlevel"):
         start = time.perf_counter()
-        episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name)
+        episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name, args.pictures)
         per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}
         results[name] = {"success_per_task": per_task, "success_mean": float(np.mean(list(per_task.values()))),
                          "success_over_tasks": spread(list(per_task.values())), "episodes": episodes,

@@ -4,6 +4,7 @@ result JSON; the ranking's metrics and distractors are checked on images and log
 import argparse
 import json
 
+import cv2
 import numpy as np
 import pytest
 import torch
@@ -57,14 +58,38 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
     # --models drives checkpoints trained elsewhere (here the sync one) without training, named as given
     given = tmp_path / "given.json"
     trained = tmp_path / "train_sync" / "checkpoints" / "last" / "pretrained_model"
-    oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", f"mine={trained}", "--out", str(given)])
+    oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", f"mine={trained}", "--out", str(given),
+                          "--pictures", str(tmp_path / "pictures")])
     again = json.loads(given.read_text())
+    for task, (episode,) in again["variants"]["mine"]["episodes"].items():
+        outcome = "success" if episode["success"] else "failure"
+        picture = cv2.imread(str(tmp_path / "pictures" / "mine" / f"{task}_seed0_{outcome}.png"))
+        assert picture.shape[0] == 2 * (again["image_size"] + 2) + 2  # frames above subgoals
     assert list(again["variants"]) == ["mine"] and again["variants"]["mine"]["train_steps"] == 2
     assert again["commit"] and again["cpu_count"] > 0
     assert again["steps"] is None and again["train_episodes_per_task"] is None  # not this run's training
     assert [e["task"] for e in again["episodes"]] == TASKS.split(",")
     with pytest.raises(SystemExit, match="expected name="):
         oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", str(trained), "--out", str(given)])
+
+
+def test_an_episode_picture_puts_each_decisions_frame_above_its_subgoal_and_the_last_frame_at_the_end():
+    h, w, pad = 6, 8, 2
+    frames = [np.full((h, w, 3), 10 * (i + 1), np.uint8) for i in range(3)]
+    goals = [torch.full((1, 3, h, w), 0.8) for _ in range(3)]
+    last = np.full((h, w, 3), 123, np.uint8)
+    sheet = oracle_subgoals.episode_picture(list(zip(frames, goals, strict=True)), last)
+    columns = 4  # three decisions and the last frame
+
+    def tile(row: int, col: int) -> np.ndarray:
+        x = sheet.shape[1] - (columns - col) * (w + pad)
+        y = pad + row * (h + pad)
+        return sheet[y:y + h, x:x + w]
+
+    assert sheet.shape[0] == 2 * (h + pad) + pad
+    for col in range(3):
+        assert (tile(0, col) == 10 * (col + 1)).all() and (tile(1, col) == 204).all()
+    assert (tile(0, 3) == 123).all() and (tile(1, 3) == 255).all()  # no subgoal after the last frame
 
 
 def test_videoglue_ablation_smoke_fills_its_rows(demos_folder, tmp_path):
