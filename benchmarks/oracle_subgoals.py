@@ -5,7 +5,8 @@ level's quality from the generator's.
 1. `videoglue-metaworld-demos` on >= 5 tasks (corner2, env seeds 100..), depth and masks removed.
 2. `lerobot-train --policy.type=videoglue_lowlevel` twice with the tiny config's low level
    (`--policy.lowlevel.desync_aug=true|false`), same data, steps and seed.
-3. Held-out env seeds 0..N-1 per task: every SUBGOAL_INTERVAL = 20 steps (VideoGlue's decision interval in
+3. Held-out env seeds 0..N-1 per task (`--first-seed 1000` for dev seeds, to look at failures without the
+   evaluation seeds): every SUBGOAL_INTERVAL = 20 steps (VideoGlue's decision interval in
    'susie') the subgoal is the true frame HORIZON = 20 steps ahead, rendered by Meta-World's scripted expert
    rolled forward from the same simulator state and put back
    (`lerobot_videoglue.envs.metaworld_oracle.expert_video`; the expert's last frame when it finishes sooner). The
@@ -179,7 +180,8 @@ def given_models(spec: str) -> list[tuple[str, Trained]]:
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_part_benchmark_arguments(parser, "oracle_subgoals", "low-level", min_tasks=5)
-    parser.add_argument("--seeds", type=int, default=5, help="evaluation env seeds per task (0..N-1)")
+    parser.add_argument("--seeds", type=int, default=5, help="env seeds per task (first-seed..first-seed+N-1)")
+    parser.add_argument("--first-seed", type=int, default=0, help="the first env seed (evaluation: 0; dev: >= 1000)")
     parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
     parser.add_argument("--models", help="name=checkpoint,...: evaluate these low levels instead of training")
     parser.add_argument("--pictures", type=Path, help="save each episode's frames and subgoals under this folder")
@@ -191,7 +193,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = 1, 1, 2, 4, 25
     set_run_environment()
     load_start, t0 = os.getloadavg(), time.perf_counter()
-    seeds = list(range(args.seeds))
+    seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     results: dict[str, Any] = {}
     for name, trained in given_models(args.models) if args.models else train_desync_variants(
             make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke), args,

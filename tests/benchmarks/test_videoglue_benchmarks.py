@@ -59,11 +59,12 @@ def test_oracle_subgoals_smoke_runs_both_low_levels(demos_folder, tmp_path):
     given = tmp_path / "given.json"
     trained = tmp_path / "train_sync" / "checkpoints" / "last" / "pretrained_model"
     oracle_subgoals.main(["--smoke", "--tasks", TASKS, "--models", f"mine={trained}", "--out", str(given),
-                          "--pictures", str(tmp_path / "pictures")])
+                          "--pictures", str(tmp_path / "pictures"), "--first-seed", "1000"])
     again = json.loads(given.read_text())
     for task, (episode,) in again["variants"]["mine"]["episodes"].items():
         outcome = "success" if episode["success"] else "failure"
-        picture = cv2.imread(str(tmp_path / "pictures" / "mine" / f"{task}_seed0_{outcome}.png"))
+        assert episode["seed"] == 1000
+        picture = cv2.imread(str(tmp_path / "pictures" / "mine" / f"{task}_seed1000_{outcome}.png"))
         assert picture.shape[0] == 2 * (again["image_size"] + 2) + 2  # frames above subgoals
     assert list(again["variants"]) == ["mine"] and again["variants"]["mine"]["train_steps"] == 2
     assert again["commit"] and again["cpu_count"] > 0
