@@ -53,6 +53,7 @@ from benchmarks.videoglue_runs import (
     to_images,
     train_desync_variants,
 )
+from lerobot_videoglue.envs.metaworld_tasks import parse_crop
 
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
@@ -137,9 +138,10 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int,
 
 
 def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size: int, max_steps: int,
-             label: str, pictures: Path | None = None) -> dict[str, list[dict[str, Any]]]:
-    """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds` (with `pictures`, each
-    episode's picture under `pictures / label`)."""
+             label: str, pictures: Path | None = None,
+             crop: tuple[float, float, float] | None = None) -> dict[str, list[dict[str, Any]]]:
+    """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds`, the camera's `crop` window
+    (`MetaWorldRGBDEnv`'s) at `image_size` (with `pictures`, each episode's picture under `pictures / label`)."""
     import lerobot_policy_videoglue  # noqa: F401  (registers the part types)
     from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
     from lerobot_videoglue.envs.metaworld_tasks import task_descriptions
@@ -149,7 +151,7 @@ def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size
     episodes: dict[str, list[dict[str, Any]]] = {}
     bar = tqdm(total=len(tasks) * len(seeds), desc=f"oracle {label}", unit="ep")
     for task in tasks:
-        env = MetaWorldRGBDEnv(task, cameras=[CAMERA], image_size=image_size)
+        env = MetaWorldRGBDEnv(task, cameras=[CAMERA], image_size=image_size, crop=crop)
         try:
             episodes[task] = []
             for seed in seeds:
@@ -184,11 +186,17 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--first-seed", type=int, default=0, help="the first env seed (evaluation: 0; dev: >= 1000)")
     parser.add_argument("--max-steps", type=int, default=300, help="env steps per episode (Meta-World: 500)")
     parser.add_argument("--models", help="name=checkpoint,...: evaluate these low levels instead of training")
+    parser.add_argument("--crop", help="top,left,side: the camera window the low levels' demos were recorded with "
+                        "(videoglue-metaworld-demos --crop; default: the whole frame)")
     parser.add_argument("--pictures", type=Path, help="save each episode's frames and subgoals under this folder")
     parser.add_argument("--smoke", action="store_true", help="2 tasks, 1 demo and 1 seed each, 2 training steps, "
                         "25 env steps, LeRobot's scripts run in this process")
     args = parser.parse_args(argv)
     tasks = benchmark_tasks(parser, args)
+    try:
+        crop = None if args.crop is None else parse_crop(args.crop, "--crop")
+    except ValueError as err:
+        parser.error(str(err))
     if args.smoke:
         args.episodes, args.seeds, args.steps, args.batch_size, args.max_steps = 1, 1, 2, 4, 25
     set_run_environment()
@@ -199,7 +207,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
             make_demos(args.demos or args.work, tasks, args.episodes, args.image_size, args.smoke), args,
             "videoglue_lowlevel"):
         start = time.perf_counter()
-        episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name, args.pictures)
+        episodes = evaluate(trained.model, tasks, seeds, args.image_size, args.max_steps, name, args.pictures, crop)
         per_task = {task: 100.0 * float(np.mean([e["success"] for e in eps])) for task, eps in episodes.items()}
         results[name] = {"success_per_task": per_task, "success_mean": float(np.mean(list(per_task.values()))),
                          "success_over_tasks": spread(list(per_task.values())), "episodes": episodes,
@@ -223,7 +231,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     if args.models:
         training = dict.fromkeys(training)
     result = {"smoke": args.smoke, "models": args.models,
-              "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size,
+              "episodes": flat, "tasks": tasks, "camera": CAMERA, "image_size": args.image_size, "crop": crop,
               "eval_seeds": seeds, "max_steps": args.max_steps, "horizon": HORIZON,
               "subgoal_interval": SUBGOAL_INTERVAL, **training, "variants": results}
     return finish(args.out, result, load_start, t0)

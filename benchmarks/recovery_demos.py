@@ -32,7 +32,7 @@ from benchmarks.oracle_subgoals import SUBGOAL_INTERVAL, low_level_action, oracl
 from benchmarks.suite.protocol import DEMO_SEED, EVAL_SEEDS
 from benchmarks.videoglue_runs import CAMERA, set_run_environment
 from dataset_tools.metaworld_demos import STEPS_AFTER_SUCCESS, demo_features
-from lerobot_videoglue.envs.metaworld_tasks import parse_tasks
+from lerobot_videoglue.envs.metaworld_tasks import parse_crop, parse_tasks
 
 
 def hand_over(policy: Any, env: Any, seed: int, text: str, steps: int) -> tuple[dict[str, Any], bool]:
@@ -74,12 +74,15 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--first-seed", type=int, default=DEMO_SEED)
     parser.add_argument("--handoffs", default="20,40,60,80", help="the low level's steps before the expert takes over")
     parser.add_argument("--image-size", type=int, default=64)
+    parser.add_argument("--crop", help="top,left,side: the camera window the low level's demos were recorded with "
+                        "(videoglue-metaworld-demos --crop)")
     parser.add_argument("--root", type=Path, required=True, help="the LeRobotDataset to write (must not exist)")
     parser.add_argument("--repo-id", default="local/recovery_demos")
     parser.add_argument("--out", type=Path, help="the run's JSON (default: <root>.json)")
     args = parser.parse_args(argv)
     try:
         tasks = parse_tasks(args.tasks, "--tasks")
+        crop = None if args.crop is None else parse_crop(args.crop, "--crop")
     except ValueError as err:
         parser.error(str(err))
     handoffs = sorted({int(h) for h in args.handoffs.split(",")})
@@ -104,7 +107,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         bar = tqdm(total=len(tasks) * len(seeds), desc="recovery demos", unit="seed")
         for task in tasks:
             text = task_descriptions()[task]
-            env = MetaWorldRGBDEnv(task, cameras=[CAMERA], image_size=args.image_size)
+            env = MetaWorldRGBDEnv(task, cameras=[CAMERA], image_size=args.image_size, crop=crop)
             try:
                 for seed in seeds:
                     for h, episode in recovery_episodes(policy, env, seed, text, handoffs).items():
@@ -122,7 +125,8 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         bar.close()
     kept = sum(o.startswith("kept") for o in outcomes.values())
     result = {"model": str(args.model), "tasks": tasks, "seeds": seeds, "handoffs": handoffs,
-              "image_size": args.image_size, "camera": CAMERA, "root": str(args.root), "episodes_kept": kept,
+              "image_size": args.image_size, "crop": crop, "camera": CAMERA, "root": str(args.root),
+              "episodes_kept": kept,
               "outcomes": outcomes, "total_wall_s": round(time.perf_counter() - t0, 1)}
     print(f"{kept} of {len(outcomes)} hand-overs kept -> {args.root}")
     out = args.out or args.root.with_suffix(".json")

@@ -75,19 +75,21 @@ def record_from(env: MetaWorldRGBDEnv, obs: dict[str, Any], max_steps: int, step
     return frames, solved_at is not None
 
 
-_worker_env: dict[tuple[str, tuple[str, ...], int], MetaWorldRGBDEnv] = {}
+Crop = tuple[float, float, float] | None  # MetaWorldRGBDEnv's `crop`
+_worker_env: dict[tuple[str, tuple[str, ...], int, Crop], MetaWorldRGBDEnv] = {}
 
 
 def _record_in_worker(
-    task: str, cameras: tuple[str, ...], image_size: int, seed: int, steps_after_success: int, action_noise: float
+    task: str, cameras: tuple[str, ...], image_size: int, crop: Crop, seed: int, steps_after_success: int,
+    action_noise: float,
 ) -> tuple[list[Frame], bool]:
     """Runs in a worker process: reuse that process's env for the task, or replace it by one for a new task."""
-    key = (task, cameras, image_size)
+    key = (task, cameras, image_size, crop)
     if key not in _worker_env:
         for env in _worker_env.values():
             env.close()
         _worker_env.clear()
-        _worker_env[key] = MetaWorldRGBDEnv(task, cameras=cameras, image_size=image_size)
+        _worker_env[key] = MetaWorldRGBDEnv(task, cameras=cameras, image_size=image_size, crop=crop)
     return record_episode(_worker_env[key], seed, steps_after_success, action_noise)
 
 
@@ -99,10 +101,10 @@ class ExpertRollouts:
     """
 
     def __init__(self, cameras: Sequence[str], image_size: int, steps_after_success: int, workers: int = 0,
-                 action_noise: float = 0.0) -> None:
+                 action_noise: float = 0.0, crop: Crop = None) -> None:
         if workers < 0:
             raise ValueError(f"`workers` must be >= 0, got {workers}")
-        self.cameras, self.image_size = tuple(cameras), image_size
+        self.cameras, self.image_size, self.crop = tuple(cameras), image_size, crop
         self.steps_after_success, self.workers = steps_after_success, workers
         self.action_noise = action_noise
         self._pool: ProcessPoolExecutor | None = None
@@ -121,7 +123,7 @@ class ExpertRollouts:
 
     def rollouts(self, task: str, seeds: Sequence[int]) -> Iterator[Rollout]:
         if self._pool is None:
-            env = MetaWorldRGBDEnv(task, cameras=self.cameras, image_size=self.image_size)
+            env = MetaWorldRGBDEnv(task, cameras=self.cameras, image_size=self.image_size, crop=self.crop)
             try:
                 for seed in seeds:
                     yield seed, *record_episode(env, seed, self.steps_after_success, self.action_noise)
@@ -133,8 +135,8 @@ class ExpertRollouts:
         try:
             while True:
                 while len(pending) < 2 * self.workers and (seed := next(todo, None)) is not None:
-                    future = self._pool.submit(_record_in_worker, task, self.cameras, self.image_size, seed,
-                                               self.steps_after_success, self.action_noise)
+                    future = self._pool.submit(_record_in_worker, task, self.cameras, self.image_size, self.crop,
+                                               seed, self.steps_after_success, self.action_noise)
                     pending.append((seed, future))
                 if not pending:
                     return

@@ -20,7 +20,13 @@ from dataset_tools.errors import ConversionError
 from dataset_tools.options import OutputOptions
 from dataset_tools.sharding import select_shard
 from dataset_tools.summary import RunSummary, empty_shard_note
-from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, META_WORLD_FPS, parse_cameras, parse_tasks
+from lerobot_videoglue.envs.metaworld_tasks import (
+    DEFAULT_CAMERA,
+    META_WORLD_FPS,
+    parse_cameras,
+    parse_crop,
+    parse_tasks,
+)
 from lerobot_videoglue.keys import STATE_KEY, camera_features
 
 DEFAULT_SIZE = 128  # pixels: AVDC's Meta-World resolution
@@ -66,12 +72,14 @@ def generate_demos(
     steps_after_success: int = STEPS_AFTER_SUCCESS,
     keep_failures: bool = False,
     action_noise: float = 0.0,
+    crop: tuple[float, float, float] | None = None,
 ) -> DemoReport:
     """Write `episodes` expert demos of every task (of `out.shard`'s slice of `tasks`) to a LeRobotDataset.
 
     Seeds `seed, seed + 1, ...` are tried per task until `episodes` succeed (or were kept, with `keep_failures`),
     at most `max_attempts_factor * episodes` seeds. `action_noise` perturbs the executed actions, not the recorded
-    ones (`expert_rollouts.record_episode`). With `out.resume`, seeds already in the dataset are skipped.
+    ones (`expert_rollouts.record_episode`). `crop` (top, left, side) records a window of each camera's frame
+    (`MetaWorldRGBDEnv`'s). With `out.resume`, seeds already in the dataset are skipped.
     `out.workers` processes render episodes while this one writes; the dataset is the same either way. Frames are
     `out.size` (square; default 128 x 128) at Meta-World's rate.
 
@@ -100,7 +108,7 @@ def generate_demos(
     with StagedDataset(out.root, out.repo_id, META_WORLD_FPS, demo_features(cameras, image_size),
                        overwrite=out.overwrite, resume=out.resume, video=out.video, robot_type="sawyer") as staged:
         bar = tqdm(total=episodes * len(mine), desc="demos", unit="ep")
-        with ExpertRollouts(cameras, image_size, steps_after_success, out.workers, action_noise) as experts:
+        with ExpertRollouts(cameras, image_size, steps_after_success, out.workers, action_noise, crop) as experts:
             for task in mine:
                 kept = sum(1 for s in staged.sources if s.startswith(f"{task}/"))
                 bar.update(min(kept, episodes))
@@ -148,6 +156,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--action-noise", type=float, default=0.0,
                         help="std of Gaussian noise added to the executed hand motion (x, y, z; the recorded action "
                         "stays the expert's), so the demos show recoveries (DART; default: %(default)s, none)")
+    parser.add_argument("--crop", help="top,left,side: record this square window of each camera's frame, fractions of "
+                        "the frame, at --size (rendered at size / side: more pixels on the workspace; default: the "
+                        "whole frame)")
     add_output_arguments(parser, reads_inputs=False)
     return parser
 
@@ -161,11 +172,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error("--action-noise must be >= 0")
     try:
         tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
+        crop = None if args.crop is None else parse_crop(args.crop, "--crop")
     except ValueError as err:
         parser.error(str(err))
     work = partial(generate_demos, tasks, args.episodes, cameras=cameras, seed=args.seed,
                    steps_after_success=args.steps_after_success, keep_failures=args.keep_failures,
-                   action_noise=args.action_noise)
+                   action_noise=args.action_noise, crop=crop)
     return run("videoglue-metaworld-demos", work, args)
 
 

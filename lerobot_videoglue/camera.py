@@ -70,6 +70,13 @@ def resize_camera_matrix(proj: np.ndarray, from_hw: tuple[int, int], to_hw: tupl
     return scale @ np.asarray(proj, dtype=np.float64)
 
 
+def crop_camera_matrix(proj: np.ndarray, top: int, left: int) -> np.ndarray:
+    """The (3, 4) projection for the window of an image whose top-left pixel is (row `top`, column `left`) of the
+    full one: pixel (u, v) of the full image is (u - left, v - top) in the window; depth is unchanged."""
+    shift = np.array([[1.0, 0.0, -left], [0.0, 1.0, -top], [0.0, 0.0, 1.0]])
+    return shift @ np.asarray(proj, dtype=np.float64)
+
+
 def resize_pixels(pixels: np.ndarray, from_hw: tuple[int, int], to_hw: tuple[int, int]) -> np.ndarray:
     """Pixel coordinates (N, 2) as (u, v) of an image of size `from_hw` -> the same points in the `to_hw` image."""
     (h, w), (h2, w2) = from_hw, to_hw

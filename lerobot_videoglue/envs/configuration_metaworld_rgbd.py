@@ -13,6 +13,7 @@ from lerobot_videoglue.envs.metaworld_tasks import (
     DEFAULT_CAMERA,
     MAX_PATH_LENGTH,
     META_WORLD_FPS,
+    check_crop,
     parse_cameras,
     parse_tasks,
 )
@@ -36,6 +37,8 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
         episode_length: steps before truncation; Meta-World allows at most 500.
         fast_render: shadows, multisampling and reflections off: 13 ms instead of 140 ms per 128x128 frame.
         fps: simulation rate (Meta-World steps at 80 Hz).
+        crop: (top, left, side), fractions of the camera's full frame: the views show that square window at
+            `image_size` (rendered at `image_size / side`); None (default) for the full frame.
     Depth reaches the policy as (B, 1, H, W) metres and masks as (B, 1, H, W) in {0, 1}, the shapes LeRobotDataset
     returns for the demo datasets (read them with `--dataset.depth_output_unit=m`).
     """
@@ -46,12 +49,15 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
     episode_length: int = MAX_PATH_LENGTH
     fast_render: bool = True
     fps: int = META_WORLD_FPS
+    crop: list[float] | None = None
     features: dict[str, PolicyFeature] = field(default_factory=dict)
     features_map: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         parse_tasks(self.task, "env.task")
         cameras = parse_cameras(self.camera, "env.camera")
+        if self.crop is not None:
+            self.crop = list(check_crop(self.crop, "env.crop"))
         if not 1 <= self.episode_length <= MAX_PATH_LENGTH:
             raise ValueError(f"`env.episode_length` must be in [1, {MAX_PATH_LENGTH}] (Meta-World's limit), "
                              f"got {self.episode_length}")
@@ -80,7 +86,7 @@ class MetaWorldRGBDEnvConfig(EnvConfig):
     @property
     def gym_kwargs(self) -> dict:
         return {"cameras": self.camera, "image_size": self.image_size,
-                "episode_length": self.episode_length, "fast_render": self.fast_render}
+                "episode_length": self.episode_length, "fast_render": self.fast_render, "crop": self.crop}
 
     def create_envs(self, n_envs: int, use_async_envs: bool = False) -> dict[str, dict[int, gym.vector.VectorEnv]]:
         """{task: {0: VectorEnv of n_envs copies}} for each task of the comma list."""

@@ -6,6 +6,8 @@ Observation (for every camera `<cam>` of the env):
     object_mask.<cam>      (H, W) uint8, 1 on the task object's geoms (MuJoCo segmentation, chosen by name: the
                            part to grasp or push for AVDC's tasks, `MASK_GEOMS`, else the object's bodies).
     camera_matrix.<cam>    (3, 4) float32 world-to-pixel projection, consistent with the upright image.
+With `crop`, every view is a window of a larger render (more pixels on the workspace at the same image size), and
+the camera matrix is the window's.
     agent_pos              (4,) float32 hand xyz (metres) and gripper opening.
 LeRobot's `preprocess_observation` turns these into `observation.images.<cam>`, `observation.depth.<cam>`,
 `observation.object_mask.<cam>`, `observation.camera_matrix.<cam>` and `observation.state`.
@@ -22,7 +24,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from lerobot_videoglue.camera import projection_matrix
+from lerobot_videoglue.camera import crop_camera_matrix, projection_matrix
 from lerobot_videoglue.envs.metaworld_tasks import (
     DEFAULT_CAMERA,
     MASK_GEOMS,
@@ -30,6 +32,7 @@ from lerobot_videoglue.envs.metaworld_tasks import (
     META_WORLD_FPS,
     OBJECT_BODIES,
     UPSIDE_DOWN_CAMERAS,
+    crop_window,
     parse_cameras,
     parse_tasks,
     task_descriptions,
@@ -49,6 +52,9 @@ class MetaWorldRGBDEnv(gym.Env):
         image_size: square image side in pixels.
         episode_length: steps before truncation (at most 500, Meta-World's limit).
         fast_render: no shadows, no multisampling, no reflections (about 10x faster on a CPU renderer).
+        crop: (top, left, side), fractions of the camera's full upright frame: the views are the square window
+            of that side whose top-left corner is there, rendered at `image_size` (the frame is rendered at
+            `image_size / side`); None for the full frame.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": META_WORLD_FPS}
@@ -61,6 +67,7 @@ class MetaWorldRGBDEnv(gym.Env):
         episode_length: int = MAX_PATH_LENGTH,
         fast_render: bool = True,
         render_mode: str = "rgb_array",
+        crop: Sequence[float] | None = None,
     ) -> None:
         super().__init__()
         (self.task,) = parse_tasks(task)
@@ -73,6 +80,8 @@ class MetaWorldRGBDEnv(gym.Env):
             )
         self.task_description = task_descriptions()[self.task]
         self.image_size = image_size
+        self.crop = None if crop is None else tuple(float(v) for v in crop)
+        self.render_size, self.crop_offset = crop_window(image_size, self.crop)
         self.fast_render = fast_render
         self.render_mode = render_mode
         self._max_episode_steps = episode_length
@@ -112,7 +121,7 @@ class MetaWorldRGBDEnv(gym.Env):
             sim.model.vis.quality.shadowsize = 0
             sim.model.vis.quality.offsamples = 0
         self._sim = sim
-        self._renderer = mujoco.Renderer(sim.model, self.image_size, self.image_size)
+        self._renderer = mujoco.Renderer(sim.model, self.render_size, self.render_size)
         self._object_geoms = object_geom_ids(sim.model, OBJECT_BODIES[self.task])
         if self.task in MASK_GEOMS:
             self._object_geoms = select_geoms(sim.model, self._object_geoms, MASK_GEOMS[self.task])
@@ -164,14 +173,16 @@ class MetaWorldRGBDEnv(gym.Env):
         flip = camera in UPSIDE_DOWN_CAMERAS
         proj = projection_matrix(
             data.cam_xpos[cam_id], data.cam_xmat[cam_id], float(model.cam_fovy[cam_id]),
-            self.image_size, self.image_size, rotate_180=flip,
+            self.render_size, self.render_size, rotate_180=flip,
         )
         images = {
             "rgb": rgb, "depth": depth.astype(np.float32), "mask": mask.astype(np.uint8), "segmentation": geom_ids,
         }
         if flip:
-            images = {k: np.ascontiguousarray(np.flip(v, (0, 1))) for k, v in images.items()}
-        return {**images, "camera_matrix": proj.astype(np.float32)}
+            images = {k: np.flip(v, (0, 1)) for k, v in images.items()}
+        (top, left), n = self.crop_offset, self.image_size
+        images = {k: np.ascontiguousarray(v[top:top + n, left:left + n]) for k, v in images.items()}
+        return {**images, "camera_matrix": crop_camera_matrix(proj, top, left).astype(np.float32)}
 
     def _observation(self) -> dict[str, Any]:
         obs: dict[str, Any] = {"pixels": {}, "agent_pos": self._raw_obs[:4].astype(np.float32)}

@@ -7,6 +7,7 @@ LeRobot's Meta-World datasets see the same strings.
 
 import json
 import os
+from collections.abc import Sequence
 from functools import cache
 from importlib.util import find_spec
 from pathlib import Path
@@ -150,3 +151,37 @@ def parse_cameras(spec: str, field_name: str = "camera") -> list[str]:
     if len(set(cameras)) != len(cameras):
         raise ValueError(f"`{field_name}`: camera listed twice in {spec!r}")
     return cameras
+
+
+def check_crop(crop: Sequence[float], field_name: str = "crop") -> tuple[float, float, float]:
+    """A view's crop (top, left, side), fractions of the full frame, as floats.
+
+    Raises:
+        ValueError: not 3 numbers with 0 < side <= 1 and the window inside the frame; the message names the field.
+    """
+    if len(crop) != 3:
+        raise ValueError(f"`{field_name}` must be (top, left, side), fractions of the frame, got {tuple(crop)}")
+    top, left, side = (float(v) for v in crop)
+    if not (0 < side <= 1 and 0 <= top and 0 <= left and top + side <= 1 + 1e-9 and left + side <= 1 + 1e-9):
+        raise ValueError(f"`{field_name}` (top, left, side) = {tuple(crop)} must have 0 < side <= 1 and a window "
+                         "inside the frame (top, left >= 0, top + side <= 1, left + side <= 1)")
+    return top, left, side
+
+
+def parse_crop(spec: str, field_name: str = "crop") -> tuple[float, float, float]:
+    """"top,left,side" (fractions of the frame) -> `check_crop`'s tuple."""
+    try:
+        values = [float(v) for v in spec.split(",")]
+    except ValueError:
+        raise ValueError(f"`{field_name}`: expected three numbers top,left,side, got {spec!r}") from None
+    return check_crop(values, field_name)
+
+
+def crop_window(image_size: int, crop: Sequence[float] | None) -> tuple[int, tuple[int, int]]:
+    """(render side, (top, left) pixel offset of the window) for an `image_size` view of the `crop` = (top, left,
+    side) window (`check_crop`); (image_size, (0, 0)) without a crop."""
+    if crop is None:
+        return image_size, (0, 0)
+    top, left, side = check_crop(crop)
+    render = round(image_size / side)
+    return render, (min(round(top * render), render - image_size), min(round(left * render), render - image_size))

@@ -165,3 +165,30 @@ def test_action_noise_moves_the_hand_off_the_experts_path_and_records_the_expert
     assert all(np.array_equal(a["observation.state"], b["observation.state"]) for a, b in zip(noisy, again))
     drift = max(np.abs(a["observation.state"][:3] - b["observation.state"][:3]).max() for a, b in zip(clean, noisy))
     assert drift > 0.005  # metres: the noise moved the hand
+
+
+def test_a_crop_records_the_window_of_a_larger_render_in_this_process_and_in_a_worker():
+    env = MetaWorldRGBDEnv("reach-v3", cameras=["corner2"], image_size=32)
+    try:
+        whole, _ = record_episode(env, seed=4, steps_after_success=0)
+    finally:
+        env.close()
+    crop = (0.0, 0.5, 0.5)  # the top-right quarter of the frame at 16 x 16
+    with expert_rollouts.ExpertRollouts(["corner2"], 16, steps_after_success=0, crop=crop) as experts:
+        ((seed, here, solved),) = list(experts.rollouts("reach-v3", [4]))
+    in_worker, _ = expert_rollouts._record_in_worker("reach-v3", ("corner2",), 16, crop, 4, 0, 0.0)
+    for worker_env in expert_rollouts._worker_env.values():
+        worker_env.close()
+    expert_rollouts._worker_env.clear()
+    assert seed == 4 and solved and len(here) == len(whole) == len(in_worker)
+    for t in (0, len(whole) - 1):
+        window = whole[t]["observation.images.corner2"][:16, 16:]
+        np.testing.assert_array_equal(here[t]["observation.images.corner2"], window)
+        np.testing.assert_array_equal(in_worker[t]["observation.images.corner2"], window)
+
+
+def test_a_bad_crop_is_a_usage_error_naming_the_flag(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        main(["--tasks", "reach-v3", "--episodes", "1", "--crop", "0.5,0.5,0.8", "--root", str(tmp_path / "x")])
+    assert "`--crop` (top, left, side) = (0.5, 0.5, 0.8)" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

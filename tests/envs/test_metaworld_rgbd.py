@@ -124,3 +124,53 @@ def test_episode_length_truncates_without_success():
         assert flags == [(False, False), (False, False), (False, True)]
     finally:
         env.close()
+
+
+@pytest.mark.parametrize("camera", ["corner2", "topview"])  # corner2 renders upside down: cropped once upright
+def test_a_cropped_view_is_the_window_of_a_larger_render_with_that_windows_camera_matrix(camera):
+    from lerobot_videoglue.camera import crop_camera_matrix
+
+    full = MetaWorldRGBDEnv("push-v3", cameras=(camera,), image_size=80)
+    cropped = MetaWorldRGBDEnv("push-v3", cameras=(camera,), image_size=40, crop=(0.25, 0.5, 0.5))
+    try:
+        assert cropped.render_size == 80 and cropped.crop_offset == (20, 40)
+        whole, _ = full.reset(seed=2)
+        window, _ = cropped.reset(seed=2)
+        rows, cols = slice(20, 60), slice(40, 80)
+        np.testing.assert_array_equal(window["pixels"][camera], whole["pixels"][camera][rows, cols])
+        for key in (f"depth.{camera}", f"object_mask.{camera}"):
+            assert window[key].shape == (40, 40)
+            np.testing.assert_array_equal(window[key], whole[key][rows, cols])
+        full_matrix, crop_matrix = (o[f"camera_matrix.{camera}"].astype(np.float64) for o in (whole, window))
+        np.testing.assert_allclose(crop_matrix, crop_camera_matrix(full_matrix, 20, 40), rtol=1e-5)
+        uv_full, _ = project(full_matrix, cropped.object_position())
+        uv_crop, _ = project(crop_matrix, cropped.object_position())
+        np.testing.assert_allclose(uv_crop, uv_full - [40, 20], atol=1e-3)  # (u, v): columns, rows
+        assert cropped.observation_space["pixels"][camera].shape == (40, 40, 3)
+    finally:
+        full.close()
+        cropped.close()
+
+
+def test_a_crop_outside_the_frame_or_not_three_fractions_is_refused_naming_the_field():
+    from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
+    from lerobot_videoglue.envs.metaworld_tasks import crop_window, parse_crop
+
+    with pytest.raises(ValueError, match=r"`env.crop` \(top, left, side\) = \(0.6, 0.0, 0.5\) must have"):
+        MetaWorldRGBDEnvConfig(crop=[0.6, 0.0, 0.5])
+    with pytest.raises(ValueError, match="`crop` must be"):
+        MetaWorldRGBDEnv("push-v3", crop=(0.1, 0.1))
+    with pytest.raises(ValueError, match="`--crop`: expected three numbers"):
+        parse_crop("0.1,a,0.5", "--crop")
+    with pytest.raises(ValueError, match="0 < side <= 1"):
+        parse_crop("0,0,0", "--crop")
+    assert parse_crop("0.1,0.2,0.5") == (0.1, 0.2, 0.5)
+    assert crop_window(64, None) == (64, (0, 0)) and crop_window(64, (0.0, 0.5, 0.5)) == (128, (0, 64))
+    assert crop_window(30, (0.5, 0.5, 0.5)) == (60, (30, 30))  # the window ends at the frame's edge
+    config = MetaWorldRGBDEnvConfig(crop=[0.25, 0.5, 0.5], image_size=40)
+    assert config.gym_kwargs["crop"] == [0.25, 0.5, 0.5]
+    env = config.create_envs(1)["door-open-v3"][0]
+    try:
+        assert env.envs[0].unwrapped.crop_offset == (20, 40)
+    finally:
+        env.close()
