@@ -98,9 +98,11 @@ class Demos:
     image_size: int
 
 
-def make_demos(work: Path, tasks: Sequence[str], episodes: int, image_size: int, in_process: bool = False) -> Demos:
-    """`episodes` successful expert demos per task from env seeds DEMO_SEED.., CAMERA only, then depth, object
-    masks and camera matrices removed (`lerobot-edit-dataset remove_feature`). Reuses `work/demos` if present."""
+def make_demos(work: Path, tasks: Sequence[str], episodes: int, image_size: int, in_process: bool = False,
+               crop: Sequence[float] | None = None) -> Demos:
+    """`episodes` successful expert demos per task from env seeds DEMO_SEED.., CAMERA only (its `crop` window, when
+    given: `videoglue-metaworld-demos --crop`), then depth, object masks and camera matrices removed
+    (`lerobot-edit-dataset remove_feature`). Reuses `work/demos` if present."""
     raw, root = work / "demos_raw", work / "demos"
     name = f"local/{work.name}"
     if not root.exists():
@@ -108,7 +110,8 @@ def make_demos(work: Path, tasks: Sequence[str], episodes: int, image_size: int,
         work.mkdir(parents=True, exist_ok=True)
         run_script("videoglue-metaworld-demos", ["--tasks", ",".join(tasks), "--episodes", str(episodes),
              "--cameras", CAMERA, "--size", str(image_size), "--seed", str(DEMO_SEED), "--root", str(raw),
-             "--repo-id", f"{name}_raw"], work / "demos.log", in_process)
+             "--repo-id", f"{name}_raw", *(["--crop", ",".join(map(str, crop))] if crop else [])],
+                   work / "demos.log", in_process)
         keys = camera_keys(CAMERA)
         dropped = [keys.depth, keys.object_mask, keys.camera_matrix]
         run_script("lerobot-edit-dataset", ["--repo_id", f"{name}_raw", "--root", str(raw),

@@ -14,6 +14,10 @@ from benchmarks.videoglue_runs import CAMERA, DEMO_SEED  # noqa: F401
 from dataset_tools.metaworld_demos import MAX_ATTEMPTS_FACTOR, STEPS_AFTER_SUCCESS  # noqa: F401
 
 IMAGE_SIZE = 64
+# The `-window` variants' camera window (top, left, side), from benchmarks/results/workspace_crop.json: the square
+# around the experts' hand and object paths on the suite's tasks (demo seeds), where the full frame gives them
+# about a sixth of its width.
+WORKSPACE_CROP = (0.356, 0.374, 0.333)
 EPISODE_LENGTH = 200
 DEMOS_PER_TASK = 10
 EVAL_SEEDS = 25

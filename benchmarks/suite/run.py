@@ -9,10 +9,11 @@ stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no
 trains the low level and the classifier with synchronized augmentation, `-reg` trains the low level with the
 regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts with the oracle run's controller
 (`--policy.tuned_controller=true`, AVDC's checkpoint), `avdc-k4` imagines 4 videos per plan and follows the one its
-fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint). Every policy gets the same budget: CPU time
-for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not
-change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded
-beside it. Training and each task's evaluation are kept under `--work` and reused, so a
+fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint), and `<policy>-window` trains on demos
+of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`). Every policy gets the
+same budget: CPU time for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs
+on the machine do not change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it
+reached are recorded beside it. Training and each task's evaluation are kept under `--work` and reused, so a
 stopped run continues where it stopped (`--resume` is the default; `--fresh` starts over).
 
     python -m benchmarks.suite.run --policy videoglue-susie --training-seed 0 [--budget cpu|gpu] [--smoke]
@@ -69,6 +70,7 @@ class PolicySpec:
     train_options: tuple[str, ...]
     dataset: str = "actions"
     eval_options: tuple[str, ...] = ()
+    crop: tuple[float, float, float] | None = None  # the camera window of demos and evaluation (None: whole frame)
 
 
 def _config(name: str) -> str:
@@ -91,6 +93,7 @@ class Variant:
     bases: tuple[str, ...]
     train_options: tuple[str, ...] = ()
     eval_options: tuple[str, ...] = ()
+    crop: tuple[float, float, float] | None = None  # trained and evaluated on this camera window
 
 
 VIDEOGLUE = ("videoglue-susie", "videoglue-unipi")
@@ -100,6 +103,7 @@ VARIANTS: dict[str, Variant] = {
     "reg": Variant(VIDEOGLUE, ("--policy.lowlevel.action_head=regression",)),  # the low level's MSE head
     "tuned": Variant(("avdc",), eval_options=("--policy.tuned_controller=true",)),  # the oracle's controller
     "k4": Variant(("avdc",), eval_options=("--policy.num_videos=4",)),  # 4 imagined videos, the most consistent
+    "window": Variant(tuple(POLICIES), crop=p.WORKSPACE_CROP),  # demos and evaluation on the workspace's window
 }
 
 
@@ -113,9 +117,10 @@ def resolve(policy: str) -> tuple[PolicySpec, str]:
         names = [f"{b}-{s}" for s, v in VARIANTS.items() for b in v.bases]
         raise SystemExit(f"--policy {policy!r}: one of {sorted(POLICIES)} or {', '.join(names)}")
     spec = POLICIES[base]
-    trained = policy if variant.train_options else base  # an eval-only variant acts with the base's checkpoint
+    # an eval-only variant acts with the base's checkpoint
+    trained = policy if variant.train_options or variant.crop else base
     return PolicySpec((*spec.train_options, *variant.train_options), spec.dataset,
-                      (*spec.eval_options, *variant.eval_options)), trained
+                      (*spec.eval_options, *variant.eval_options), variant.crop or spec.crop), trained
 
 
 def suite_tasks(smoke: bool) -> list[str]:
@@ -127,12 +132,16 @@ def suite_tasks(smoke: bool) -> list[str]:
     return json.loads(path.read_text())["tasks"]
 
 
-def demos_for(work: Path, tasks: list[str], kind: str, smoke: bool) -> Demos:
-    """The suite's demos (camera, state, action) or, for `kind` "video", the same without `action`."""
-    demos = make_demos(work / "demos", tasks, 2 if smoke else p.DEMOS_PER_TASK, p.IMAGE_SIZE, in_process=smoke)
+def demos_for(work: Path, tasks: list[str], kind: str, smoke: bool,
+              crop: tuple[float, float, float] | None = None) -> Demos:
+    """The suite's demos (camera, state, action) or, for `kind` "video", the same without `action`; with `crop`,
+    of that camera window (in their own folders)."""
+    window = "_window" if crop else ""
+    demos = make_demos(work / f"demos{window}", tasks, 2 if smoke else p.DEMOS_PER_TASK, p.IMAGE_SIZE,
+                       in_process=smoke, crop=crop)
     if kind == "actions":
         return demos
-    root = work / "demos_video"
+    root = work / f"demos{window}_video"
     if not root.exists():
         run_script("lerobot-edit-dataset", ["--repo_id", demos.repo_id, "--root", str(demos.root),
                    "--new_repo_id", f"{demos.repo_id}_video", "--new_root", str(root), "--operation.type",
@@ -153,7 +162,8 @@ def evaluate_task(model: Path, task: str, budget: Budget, spec: PolicySpec, out:
                    f"--env.task={task}", f"--env.episode_length={30 if smoke else p.EPISODE_LENGTH}",
                    f"--eval.n_episodes={episodes}", f"--eval.batch_size={min(budget.eval_batch, episodes)}",
                    f"--eval.use_async_envs={'false' if smoke else 'true'}", "--seed=0", f"--output_dir={out}",
-                   *spec.eval_options], out.with_name(f"{out.name}.log"), smoke)
+                   *([f"--env.crop={list(spec.crop)}"] if spec.crop else []), *spec.eval_options],
+                   out.with_name(f"{out.name}.log"), smoke)
     info = json.loads(info_path.read_text())
     return [{"task": task, "seed": int(e["seed"]), "success": bool(e["success"])}
             for group in info["per_task"] for e in _episodes(group)]
@@ -183,7 +193,7 @@ def main(argv: list[str] | None = None) -> Path:
     if args.fresh:
         shutil.rmtree(run_dir, ignore_errors=True)
     load_start, start = os.getloadavg(), time.perf_counter()
-    demos = demos_for(args.work / budget.name, tasks, spec.dataset, args.smoke)
+    demos = demos_for(args.work / budget.name, tasks, spec.dataset, args.smoke, spec.crop)
     trained = train(demos, run_dir / "train", spec.train_options, budget.steps, budget.batch_size,
                     args.training_seed, num_workers=0 if args.smoke else 1, device=budget.device,
                     max_cpu_seconds=budget.train_cpu_seconds, save_freq=None if args.smoke else 250,
@@ -198,6 +208,7 @@ def main(argv: list[str] | None = None) -> Path:
         "load_average_start": load_start, "load_average_end": os.getloadavg(),
         "config": {"train_options": list(spec.train_options), "eval_options": list(spec.eval_options),
                    "dataset": spec.dataset, "demos_per_task": demos.episodes, "image_size": demos.image_size,
+                   "crop": list(spec.crop) if spec.crop else None,
                    "episode_length": 30 if args.smoke else p.EPISODE_LENGTH},
         "training": {"steps": trained.steps, "samples": trained.steps * budget.batch_size,
                      "wall_s": round(trained.wall_s, 1), "reused": trained.reused},

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
 from scipy import stats
 
 from benchmarks.suite import blind, report, run
@@ -213,14 +214,21 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     assert trained == "avdc" and spec.dataset == "video" and spec.eval_options == ("--policy.tuned_controller=true",)
     spec, trained = run.resolve("avdc-k4")
     assert trained == "avdc" and spec.eval_options == ("--policy.num_videos=4",)
+    spec, trained = run.resolve("act-window")
+    assert trained == "act-window" and spec.crop == p.WORKSPACE_CROP
+    assert spec.train_options == run.POLICIES["act"].train_options
+    assert run.resolve("avdc-window")[0].dataset == "video" and run.resolve("avdc")[0].crop is None
     for bad in ("avdc-k1", "videoglue-susie-k4", "videoglue-susie-tuned", "videoglue-susie-k9", "pi0"):
         with pytest.raises(SystemExit, match="one of"):
             run.resolve(bad)
 
 
-def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(tmp_path: Path) -> None:
+def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(tmp_path: Path, monkeypatch) -> None:
+    commands, run_script = [], run.run_script
+    monkeypatch.setattr(run, "run_script", lambda name, args, *rest: (commands.append((name, args)),
+                                                                      run_script(name, args, *rest))[1])
     outs = {}
-    for policy in ("videoglue-susie", "videoglue-susie-k1", "diffusion"):
+    for policy in ("videoglue-susie", "videoglue-susie-k1", "diffusion", "diffusion-window"):
         outs[policy] = json.loads(run.main(["--policy", policy, "--training-seed", "0", "--smoke", "--work",
                                             str(tmp_path), "--out", str(tmp_path / f"{policy}.json")]).read_text())
     for policy, result in outs.items():
@@ -229,6 +237,21 @@ def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(
         assert result["training"]["samples"] == result["training"]["steps"] * result["budget"]["batch_size"]
     assert outs["videoglue-susie-k1"]["training"]["reused"] and not outs["diffusion"]["training"]["reused"]
     assert outs["videoglue-susie-k1"]["config"]["eval_options"] == ["--policy.filter_subgoals=false"]
+    assert outs["diffusion-window"]["config"]["crop"] == list(p.WORKSPACE_CROP)
+    assert outs["diffusion"]["config"]["crop"] is None
+    assert not outs["diffusion-window"]["training"]["reused"]  # its own demos and training
+    window_demos = LeRobotDataset("local/demos_window", root=tmp_path / "smoke" / "demos_window" / "demos")
+    whole_demos = LeRobotDataset("local/demos", root=tmp_path / "smoke" / "demos" / "demos")
+    assert window_demos.meta.total_frames == whole_demos.meta.total_frames  # the same episodes, another view
+    window = f"--env.crop={list(p.WORKSPACE_CROP)}"
+    cropped = [args for name, args in commands if name == "lerobot-eval" and window in args]
+    assert len(cropped) == 1 and any("diffusion-window_seed0" in a for a in cropped[0])  # only the window run's
+
+
+def test_the_window_variants_crop_is_the_committed_workspace_crop() -> None:
+    committed = json.loads(Path("benchmarks/results/workspace_crop.json").read_text())
+    suite = report.load_results()[1]
+    assert list(p.WORKSPACE_CROP) == committed["crop"] and set(committed["tasks"]) == set(suite["tasks"])
 
 
 def test_the_learned_flow_is_validated_on_tasks_outside_the_suite_and_avdcs() -> None:
