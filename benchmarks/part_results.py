@@ -17,8 +17,10 @@ from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
 ORACLE_SUBGOALS_BASELINE = "oracle_subgoals_regression_15k.json"  # the tiny config's regression head, 15000 steps
-# every oracle-subgoal run is paired with each of these: the tiny config, and the best 64x64 low level (state, no crop)
-ORACLE_SUBGOALS_REFERENCES = (ORACLE_SUBGOALS_BASELINE, "oracle_subgoals_state_nocrop_15k.json")
+# every oracle-subgoal run is paired with each of these: the tiny config, the best 64x64 low level (state, no crop)
+# and the same at 128x128
+ORACLE_SUBGOALS_REFERENCES = (ORACLE_SUBGOALS_BASELINE, "oracle_subgoals_state_nocrop_15k.json",
+                              "oracle_subgoals_res128_state_nocrop_15k.json")
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -189,7 +191,9 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
         lines += [(f"`{name}` (commit {result.get('commit') or 'not recorded'}): the true frame {result['horizon']} "
                    f"steps ahead as the subgoal, a new one every {result['subgoal_interval']} steps, env seeds "
                    f"{result['eval_seeds'][0]}-{result['eval_seeds'][-1]}, at most {result['max_steps']} steps, "
-                   f"{result['image_size']}x{result['image_size']} images; "
+                   f"{result['image_size']}x{result['image_size']} images"
+                   + (f" of the camera window (top, left, side) {tuple(result['crop'])}" if result.get("crop") else "")
+                   + "; "
                    f"training steps: {', '.join(f'{v} {variants[v]['train_steps']}' for v in variants)}."), "",
                   "| task | " + " | ".join(variants) + " |", "|---" * (len(variants) + 1) + "|"]
         every: dict[str, list[bool]] = {v: [] for v in variants}

@@ -199,6 +199,12 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
                             "diffusion - `oracle_subgoals_state_nocrop_15k.json` on the 10 episodes both ran",
                             "regression - `oracle_subgoals_state_nocrop_15k.json` on the 10 episodes both ran"]
     assert sum("`oracle_subgoals_regression_15k.json` on the" in line for line in lines) == 3  # result's 2, best's 1
+    # the 128x128 low level is a reference too; a run on a camera window says which
+    windowed = {**result, "crop": [0.3, 0.4, 0.25]}
+    lines = oracle_subgoals_section({"oracle_subgoals.json": windowed,
+                                     "oracle_subgoals_res128_state_nocrop_15k.json": best})
+    assert "64x64 images of the camera window (top, left, side) (0.3, 0.4, 0.25); training" in "\n".join(lines)
+    assert sum("`oracle_subgoals_res128_state_nocrop_15k.json` on the 10 episodes" in line for line in lines) == 2
 
 
 def test_action_agreement_is_the_median_cosine_and_norm_ratio_where_the_expert_moves():
