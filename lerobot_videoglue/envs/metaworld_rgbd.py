@@ -6,9 +6,9 @@ Observation (for every camera `<cam>` of the env):
     object_mask.<cam>      (H, W) uint8, 1 on the task object's geoms (MuJoCo segmentation, chosen by name: the
                            part to grasp or push for AVDC's tasks, `MASK_GEOMS`, else the object's bodies).
     camera_matrix.<cam>    (3, 4) float32 world-to-pixel projection, consistent with the upright image.
+    agent_pos              (4,) float32 hand xyz (metres) and gripper opening.
 With `crop`, every view is a window of a larger render (more pixels on the workspace at the same image size), and
 the camera matrix is the window's.
-    agent_pos              (4,) float32 hand xyz (metres) and gripper opening.
 LeRobot's `preprocess_observation` turns these into `observation.images.<cam>`, `observation.depth.<cam>`,
 `observation.object_mask.<cam>`, `observation.camera_matrix.<cam>` and `observation.state`.
 
@@ -121,6 +121,8 @@ class MetaWorldRGBDEnv(gym.Env):
             sim.model.vis.quality.shadowsize = 0
             sim.model.vis.quality.offsamples = 0
         self._sim = sim
+        frame = sim.model.vis.global_  # the offscreen buffer (Meta-World's: 640 x 480) must hold the render
+        frame.offwidth, frame.offheight = max(frame.offwidth, self.render_size), max(frame.offheight, self.render_size)
         self._renderer = mujoco.Renderer(sim.model, self.render_size, self.render_size)
         self._object_geoms = object_geom_ids(sim.model, OBJECT_BODIES[self.task])
         if self.task in MASK_GEOMS:

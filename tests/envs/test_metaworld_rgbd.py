@@ -152,6 +152,16 @@ def test_a_cropped_view_is_the_window_of_a_larger_render_with_that_windows_camer
         cropped.close()
 
 
+def test_a_crop_renders_beyond_meta_worlds_offscreen_buffer():
+    env = MetaWorldRGBDEnv("push-v3", cameras=("corner2",), image_size=128, crop=(0.3, 0.3, 0.25))
+    try:
+        obs, _ = env.reset(seed=0)  # the frame is rendered at 512 x 512, above Meta-World's 640 x 480 buffer
+        assert env.render_size == 512 and obs["pixels"]["corner2"].shape == (128, 128, 3)
+        assert obs["pixels"]["corner2"].std() > 5  # a picture, not an empty buffer
+    finally:
+        env.close()
+
+
 def test_a_crop_outside_the_frame_or_not_three_fractions_is_refused_naming_the_field():
     from lerobot_videoglue.envs.configuration_metaworld_rgbd import MetaWorldRGBDEnvConfig
     from lerobot_videoglue.envs.metaworld_tasks import crop_window, parse_crop
