@@ -9,10 +9,11 @@ For each task the expert runs from the demo seeds (`--first-seed`, default the s
 evaluation seeds) without rendering; every step's hand position and object position (Meta-World's
 `_get_pos_objects`) are projected with the camera's matrix. The crop is the smallest square, centred on the box of
 every projected point, that holds the box grown by `--margin` (a fraction of the frame) on each side, moved inside
-the frame. The JSON holds each task's box, the crop and the share of points inside it.
+the frame. The JSON holds each task's box, the crop and the share of points inside it; `--picture` draws, per task,
+the full 64x64 frame with the window outlined beside the window's own 64x64 view (first demo seed).
 
     PYTHONPATH=. python benchmarks/workspace_crop.py --tasks basketball-v3,... [--camera corner2] [--seeds 5]
-        [--margin 0.08] [--out benchmarks/results/workspace_crop.json]
+        [--margin 0.08] [--out benchmarks/results/workspace_crop.json] [--picture benchmarks/results/workspace_crop.png]
 """
 
 import argparse
@@ -78,6 +79,31 @@ def inside(points: np.ndarray, crop: tuple[float, float, float]) -> float:
     return float(((x >= left) & (x <= left + side) & (y >= top) & (y <= top + side)).mean())
 
 
+def comparison_picture(tasks: Sequence[str], camera: str, seed: int, crop: tuple[float, float, float],
+                       size: int = 64) -> np.ndarray:
+    """Per task a row: the full `size` frame at `reset(seed)` with the `crop` window outlined, then the window's own
+    `size` view; both shown at 2x."""
+    import cv2
+
+    from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+    from lerobot_videoglue.viz import image_grid
+
+    rows = []
+    for task in tasks:
+        views = []
+        for window in (None, crop):
+            env = MetaWorldRGBDEnv(task, cameras=[camera], image_size=size, crop=window)
+            try:
+                obs, _ = env.reset(seed=seed)
+            finally:
+                env.close()
+            views.append(cv2.resize(obs["pixels"][camera], None, fx=2, fy=2, interpolation=cv2.INTER_NEAREST))
+        top, left, side = (round(2 * size * v) for v in crop)
+        cv2.rectangle(views[0], (left, top), (left + side - 1, top + side - 1), (255, 255, 0), 1)
+        rows.append(views)
+    return image_grid(rows, row_labels=list(tasks))
+
+
 def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", required=True, help="comma list of Meta-World v3 tasks")
@@ -86,6 +112,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--first-seed", type=int, default=DEMO_SEED)
     parser.add_argument("--margin", type=float, default=0.08, help="fraction of the frame added on each side")
     parser.add_argument("--out", default="benchmarks/results/workspace_crop.json")
+    parser.add_argument("--picture", type=Path, help="also draw the full frames and the windows (PNG)")
     args = parser.parse_args(argv)
     try:
         tasks, (camera,) = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.camera, "--camera")
@@ -109,6 +136,10 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
               "inside": {task: inside(points, crop) for task, points in per_task.items()},
               "crop": list(crop), "total_wall_s": round(time.perf_counter() - t0, 1)}
     write_result(Path(args.out), result, load_start)
+    if args.picture:
+        from lerobot_videoglue.viz import save_image
+
+        save_image(args.picture, comparison_picture(tasks, camera, args.first_seed, crop))
     return result
 
 

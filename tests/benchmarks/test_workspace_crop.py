@@ -1,5 +1,6 @@
 """workspace_crop: the square window around the experts' hand and object paths, in closed form and on the env."""
 
+import cv2
 import numpy as np
 import pytest
 
@@ -29,7 +30,13 @@ def test_expert_points_follow_the_hand_from_where_the_camera_shows_it(tmp_path):
         env.close()
     np.testing.assert_allclose(points[0], (uv[0] + 0.5) / 32, atol=1e-9)  # the first hand position, as fractions
     assert len(points) > 10 and (points > 0).all() and (points < 1).all()
-    result = wc.main(["--tasks", "reach-v3", "--seeds", "1", "--first-seed", "1000", "--out", str(tmp_path / "c.json")])
+    result = wc.main(["--tasks", "reach-v3", "--seeds", "1", "--first-seed", "1000", "--out", str(tmp_path / "c.json"),
+                      "--picture", str(tmp_path / "c.png")])
     assert result["inside"] == {"reach-v3": 1.0} and 0 < result["crop"][2] < 1
+    picture = cv2.imread(str(tmp_path / "c.png"))[..., ::-1]
+    assert picture.shape[0] == 2 + 128 + 2  # one task: the full frame and the window, each 64 x 64 shown at 2x
+    top, left, side = (round(128 * v) for v in result["crop"])
+    full_frame = picture[2:130, picture.shape[1] - 2 * 130:picture.shape[1] - 130]
+    assert (full_frame[top, left + side // 2] == (255, 255, 0)).all()  # the window's outline, on its top edge
     with pytest.raises(SystemExit):
         wc.main(["--tasks", "reach-v3", "--first-seed", "3", "--out", str(tmp_path / "c.json")])
