@@ -10,11 +10,12 @@ trains the low level and the classifier with synchronized augmentation, `-reg` t
 regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts with the oracle run's controller
 (`--policy.tuned_controller=true`, AVDC's checkpoint), `avdc-k4` imagines 4 videos per plan and follows the one its
 fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint), and `<policy>-window` trains on demos
-of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`). Every policy gets the
-same budget: CPU time for training on this machine (`--budget cpu`: lerobot-train's process tree, so other jobs
-on the machine do not change it) or the paper-scale steps (`--budget gpu`); the steps, samples and wall time it
-reached are recorded beside it. Training and each task's evaluation are kept under `--work` and reused, so a
-stopped run continues where it stopped (`--resume` is the default; `--fresh` starts over).
+of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`); variants stack
+(`videoglue-susie-reg-window`). Every policy gets the same budget: CPU time for training on this machine
+(`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not change it) or the paper-scale
+steps (`--budget gpu`); the steps, samples and wall time it reached are recorded beside it. Training and each
+task's evaluation are kept under `--work` and reused, so a stopped run continues where it stopped (`--resume` is
+the default; `--fresh` starts over).
 
     python -m benchmarks.suite.run --policy videoglue-susie --training-seed 0 [--budget cpu|gpu] [--smoke]
 """
@@ -108,17 +109,20 @@ VARIANTS: dict[str, Variant] = {
 
 
 def resolve(policy: str) -> tuple[PolicySpec, str]:
-    """The spec of `policy` (a base name or `<base>-<variant>`) and the name of the training it shares."""
+    """The spec of `policy` (a base name, `<base>-<variant>`, or variants stacked: `<base>-reg-window`) and the name
+    of the training it shares."""
     if policy in POLICIES:
         return POLICIES[policy], policy
     base, _, suffix = policy.rpartition("-")
     variant = VARIANTS.get(suffix)
-    if variant is None or base not in variant.bases:
+    root = next((name for name in POLICIES if base == name or base.startswith(f"{name}-")), None)
+    if variant is None or root not in variant.bases:
         names = [f"{b}-{s}" for s, v in VARIANTS.items() for b in v.bases]
-        raise SystemExit(f"--policy {policy!r}: one of {sorted(POLICIES)} or {', '.join(names)}")
-    spec = POLICIES[base]
-    # an eval-only variant acts with the base's checkpoint
-    trained = policy if variant.train_options or variant.crop else base
+        raise SystemExit(f"--policy {policy!r}: one of {sorted(POLICIES)} or {', '.join(names)} (variants stack: "
+                         "<base>-reg-window)")
+    spec, trained = resolve(base)
+    if variant.train_options or variant.crop:  # a variant that trains has its own checkpoint; the others act with
+        trained = policy                       # the base's
     return PolicySpec((*spec.train_options, *variant.train_options), spec.dataset,
                       (*spec.eval_options, *variant.eval_options), variant.crop or spec.crop), trained
 

@@ -218,6 +218,14 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     assert trained == "act-window" and spec.crop == p.WORKSPACE_CROP
     assert spec.train_options == run.POLICIES["act"].train_options
     assert run.resolve("avdc-window")[0].dataset == "video" and run.resolve("avdc")[0].crop is None
+    spec, trained = run.resolve("videoglue-susie-reg-window")  # stacked: both trainings' options, the window
+    assert trained == "videoglue-susie-reg-window" and spec.crop == p.WORKSPACE_CROP
+    assert spec.train_options == run.resolve("videoglue-susie-reg")[0].train_options
+    spec, trained = run.resolve("videoglue-susie-window-k1")  # an eval-only variant on top acts with its checkpoint
+    assert trained == "videoglue-susie-window" and spec.crop == p.WORKSPACE_CROP
+    assert spec.eval_options == ("--policy.filter_subgoals=false",)
+    with pytest.raises(SystemExit, match="one of"):
+        run.resolve("avdc-window-reg")  # -reg is VideoGlue's
     for bad in ("avdc-k1", "videoglue-susie-k4", "videoglue-susie-tuned", "videoglue-susie-k9", "pi0"):
         with pytest.raises(SystemExit, match="one of"):
             run.resolve(bad)
