@@ -53,7 +53,7 @@ from benchmarks.videoglue_runs import (
     to_images,
     train_desync_variants,
 )
-from lerobot_videoglue.envs.metaworld_tasks import parse_crop
+from lerobot_videoglue.envs.metaworld_tasks import Crop, parse_crop
 
 HORIZON = 20  # the oracle subgoal's steps ahead (SuSIE / VideoGlue subgoal_horizon)
 SUBGOAL_INTERVAL = 20  # env steps between subgoals (VideoGlue's default in 'susie')
@@ -139,7 +139,7 @@ def oracle_episode(policy: Any, env: Any, seed: int, text: str, max_steps: int,
 
 def evaluate(model: Path, tasks: Sequence[str], seeds: Sequence[int], image_size: int, max_steps: int,
              label: str, pictures: Path | None = None,
-             crop: tuple[float, float, float] | None = None) -> dict[str, list[dict[str, Any]]]:
+             crop: Crop | None = None) -> dict[str, list[dict[str, Any]]]:
     """Per task, the oracle episodes of the low-level checkpoint on env seeds `seeds`, the camera's `crop` window
     (`MetaWorldRGBDEnv`'s) at `image_size` (with `pictures`, each episode's picture under `pictures / label`)."""
     import lerobot_policy_videoglue  # noqa: F401  (registers the part types)

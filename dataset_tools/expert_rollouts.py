@@ -17,6 +17,7 @@ import numpy as np
 
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
+from lerobot_videoglue.envs.metaworld_tasks import Crop
 from lerobot_videoglue.keys import STATE_KEY, camera_keys, env_key
 
 Frame = dict[str, Any]
@@ -75,12 +76,11 @@ def record_from(env: MetaWorldRGBDEnv, obs: dict[str, Any], max_steps: int, step
     return frames, solved_at is not None
 
 
-Crop = tuple[float, float, float] | None  # MetaWorldRGBDEnv's `crop`
-_worker_env: dict[tuple[str, tuple[str, ...], int, Crop], MetaWorldRGBDEnv] = {}
+_worker_env: dict[tuple[str, tuple[str, ...], int, Crop | None], MetaWorldRGBDEnv] = {}
 
 
 def _record_in_worker(
-    task: str, cameras: tuple[str, ...], image_size: int, crop: Crop, seed: int, steps_after_success: int,
+    task: str, cameras: tuple[str, ...], image_size: int, crop: Crop | None, seed: int, steps_after_success: int,
     action_noise: float,
 ) -> tuple[list[Frame], bool]:
     """Runs in a worker process: reuse that process's env for the task, or replace it by one for a new task."""
@@ -101,7 +101,7 @@ class ExpertRollouts:
     """
 
     def __init__(self, cameras: Sequence[str], image_size: int, steps_after_success: int, workers: int = 0,
-                 action_noise: float = 0.0, crop: Crop = None) -> None:
+                 action_noise: float = 0.0, crop: Crop | None = None) -> None:
         if workers < 0:
             raise ValueError(f"`workers` must be >= 0, got {workers}")
         self.cameras, self.image_size, self.crop = tuple(cameras), image_size, crop

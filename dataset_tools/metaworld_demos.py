@@ -23,6 +23,7 @@ from dataset_tools.summary import RunSummary, empty_shard_note
 from lerobot_videoglue.envs.metaworld_tasks import (
     DEFAULT_CAMERA,
     META_WORLD_FPS,
+    Crop,
     parse_cameras,
     parse_crop,
     parse_tasks,
@@ -72,7 +73,7 @@ def generate_demos(
     steps_after_success: int = STEPS_AFTER_SUCCESS,
     keep_failures: bool = False,
     action_noise: float = 0.0,
-    crop: tuple[float, float, float] | None = None,
+    crop: Crop | None = None,
 ) -> DemoReport:
     """Write `episodes` expert demos of every task (of `out.shard`'s slice of `tasks`) to a LeRobotDataset.
 

@@ -34,6 +34,7 @@ from benchmarks.common import RUN_COMMIT
 from benchmarks.suite import protocol as p
 from benchmarks.videoglue_ablation import CPU_DIFFUSION
 from benchmarks.videoglue_runs import REPO, Demos, make_demos, run_script, set_run_environment, train
+from lerobot_videoglue.envs.metaworld_tasks import Crop
 
 RUNS = Path("benchmarks/results/suite/runs")
 
@@ -71,7 +72,7 @@ class PolicySpec:
     train_options: tuple[str, ...]
     dataset: str = "actions"
     eval_options: tuple[str, ...] = ()
-    crop: tuple[float, float, float] | None = None  # the camera window of demos and evaluation (None: whole frame)
+    crop: Crop | None = None  # the camera window of demos and evaluation (None: whole frame)
 
 
 def _config(name: str) -> str:
@@ -94,7 +95,7 @@ class Variant:
     bases: tuple[str, ...]
     train_options: tuple[str, ...] = ()
     eval_options: tuple[str, ...] = ()
-    crop: tuple[float, float, float] | None = None  # trained and evaluated on this camera window
+    crop: Crop | None = None  # trained and evaluated on this camera window
 
 
 VIDEOGLUE = ("videoglue-susie", "videoglue-unipi")
@@ -137,7 +138,7 @@ def suite_tasks(smoke: bool) -> list[str]:
 
 
 def demos_for(work: Path, tasks: list[str], kind: str, smoke: bool,
-              crop: tuple[float, float, float] | None = None) -> Demos:
+              crop: Crop | None = None) -> Demos:
     """The suite's demos (camera, state, action) or, for `kind` "video", the same without `action`; with `crop`,
     of that camera window (in their own folders)."""
     window = "_window" if crop else ""

@@ -153,7 +153,10 @@ def parse_cameras(spec: str, field_name: str = "camera") -> list[str]:
     return cameras
 
 
-def check_crop(crop: Sequence[float], field_name: str = "crop") -> tuple[float, float, float]:
+Crop = tuple[float, float, float]  # a camera window (top, left, side), fractions of the full frame
+
+
+def check_crop(crop: Sequence[float], field_name: str = "crop") -> Crop:
     """A view's crop (top, left, side), fractions of the full frame, as floats.
 
     Raises:
@@ -168,7 +171,7 @@ def check_crop(crop: Sequence[float], field_name: str = "crop") -> tuple[float, 
     return top, left, side
 
 
-def parse_crop(spec: str, field_name: str = "crop") -> tuple[float, float, float]:
+def parse_crop(spec: str, field_name: str = "crop") -> Crop:
     """"top,left,side" (fractions of the frame) -> `check_crop`'s tuple."""
     try:
         values = [float(v) for v in spec.split(",")]
