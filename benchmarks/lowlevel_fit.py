@@ -84,11 +84,11 @@ def load_demos(root: Path) -> Demos:
 
 
 def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int],
-                  action_offsets: Sequence[int]) -> dict[str, torch.Tensor]:
+                  action_offsets: Sequence[int], state_offsets: Sequence[int] | None = None) -> dict[str, torch.Tensor]:
     """The batch `lerobot-train` would give the policy for dataset rows `rows`: frames at `frame_offsets`
     (B, T, 3, H, W) in [0, 1], actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
-    its last frame and flagged in `<key>_is_pad`, the current state (B, S) when the demos have one and each row's
-    instruction ("task")."""
+    its last frame and flagged in `<key>_is_pad`, the state when the demos have one (B, S) at the current frame,
+    or (B, T', S) at `state_offsets`) and each row's instruction ("task")."""
     def gather(offsets: Sequence[int]) -> tuple[torch.Tensor, torch.Tensor]:
         wanted = rows[:, None] + torch.tensor(list(offsets))[None]
         last = demos.last[rows][:, None]
@@ -98,7 +98,10 @@ def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int]
     action_rows, action_pad = gather(action_offsets)
     batch = {demos.camera_key: demos.frames[frame_rows].float() / 255, f"{demos.camera_key}_is_pad": frame_pad,
              "action": demos.actions[action_rows], "action_is_pad": action_pad}
-    if demos.states is not None:
+    if demos.states is not None and state_offsets is not None:
+        state_rows, batch[f"{OBS_STATE}_is_pad"] = gather(state_offsets)
+        batch[OBS_STATE] = demos.states[state_rows]
+    elif demos.states is not None:
         batch[OBS_STATE] = demos.states[rows]
     if demos.tasks:
         batch["task"] = [demos.tasks[int(r)] for r in rows]
@@ -189,7 +192,8 @@ def train_part(policy: Any, demos: Demos, train_rows: torch.Tensor, steps: int, 
     for step in tqdm(range(1, steps + 1), desc=f"train {label}", unit="step"):
         policy.train()
         rows = train_rows[torch.randint(len(train_rows), (batch_size,), generator=generator)]
-        batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices or [0])
+        batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices or [0],
+                              config.state_delta_indices)
         loss = policy.forward(batch)[0]
         optimizer.zero_grad()
         loss.backward()

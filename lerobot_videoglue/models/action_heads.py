@@ -19,6 +19,12 @@ diffusion head's `loss` / `sample` interface. Not SuSIE's: a measured deviation 
 (`benchmarks/lowlevel_fit.py`: on the suite's demos it fits its training actions in far fewer steps); a
 deterministic expert's demos are unimodal, which is where a mean-squared error loses nothing.
 
+With `goal_state_dim > 0` the regression head also reads where the goal puts the robot: a linear readout of the
+image features predicts the goal frame's state minus the current one (B, goal_state_dim, normalised units), trained
+by MSE against the dataset's states (`loss(goal_displacement=...)`), and the prediction joins the MLP-ResNet's input.
+At acting time only images are needed. Not SuSIE's: an auxiliary target that makes the features read the goal image
+(a low level that ignores its goal still fits on-path demos), measured in `benchmarks/oracle_subgoals.py`.
+
 `InverseDynamicsHead` (UniPi's low level): the regression head with a chunk of one, (s_t, s_{t+1}) -> a_t, for
 plans made of consecutive frames.
 """
@@ -226,39 +232,62 @@ class DiffusionActionHead(nn.Module):
 
 class RegressionActionHead(nn.Module):
     """(obs, goal) images (B, 3, H, W) in [0, 1] and the optional state (B, state_dim) -> a chunk of normalised
-    actions (B, chunk_size, A) by MSE."""
+    actions (B, chunk_size, A) by MSE; with `goal_state_dim`, also the goal's state displacement (module doc),
+    its MSE weighted by `goal_state_weight` in `loss`."""
 
-    def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0):
+    def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0,
+                 goal_state_dim: int = 0, goal_state_weight: float = 1.0):
         super().__init__()
-        if action_dim < 1 or chunk_size < 1 or state_dim < 0:
-            raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim >= 0, got {action_dim}, "
-                             f"{chunk_size} and {state_dim}")
+        if action_dim < 1 or chunk_size < 1 or state_dim < 0 or goal_state_dim < 0:
+            raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim, goal_state_dim >= 0, got "
+                             f"{action_dim}, {chunk_size}, {state_dim} and {goal_state_dim}")
         self.config = config
         self.action_dim = action_dim
         self.chunk_size = chunk_size
         self.state_dim = state_dim
+        self.goal_state_dim = goal_state_dim
+        self.goal_state_weight = goal_state_weight
         self.encoder = ResNet(config.encoder)
-        self.mlp = MLPResNet(self.encoder.out_dim + state_dim, chunk_size * action_dim, config.hidden_dim,
-                             config.num_blocks, config.dropout)
+        self.goal_state = nn.Linear(self.encoder.out_dim, goal_state_dim) if goal_state_dim else None
+        self.mlp = MLPResNet(self.encoder.out_dim + state_dim + goal_state_dim, chunk_size * action_dim,
+                             config.hidden_dim, config.num_blocks, config.dropout)
+
+    def predict(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> tuple[Tensor, Tensor | None]:
+        """The chunk (B, chunk_size, A), unclamped, and the predicted goal displacement (B, goal_state_dim) (None
+        without `goal_state_dim`)."""
+        image = self.encoder(stack_images(obs, goal))
+        features = with_state(image, state, self.state_dim)
+        displacement = None if self.goal_state is None else self.goal_state(image)
+        if displacement is not None:
+            features = torch.cat([features, displacement], dim=-1)
+        return self.mlp(features).view(-1, self.chunk_size, self.action_dim), displacement
 
     def chunk(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         """(B, chunk_size, A), unclamped."""
-        features = with_state(self.encoder(stack_images(obs, goal)), state, self.state_dim)
-        return self.mlp(features).view(-1, self.chunk_size, self.action_dim)
+        return self.predict(obs, goal, state)[0]
 
     def forward(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         return self.chunk(obs, goal, state)
 
     def loss(self, obs: Tensor, goal: Tensor, actions: Tensor, mask: Tensor | None = None,
-             state: Tensor | None = None) -> Tensor:
+             state: Tensor | None = None, goal_displacement: Tensor | None = None) -> Tensor:
         """Scalar MSE. actions: (B, chunk, A) normalised; mask: optional (B, chunk) bool, True where the action
         is real; each row's error is averaged over its real actions, as the diffusion head's; state: (B,
-        state_dim) when the head reads one."""
-        errors = (self.chunk(obs, goal, state) - actions).pow(2).mean(dim=-1)
+        state_dim) when the head reads one; goal_displacement: (B, goal_state_dim), the goal's state minus the
+        current one (normalised), required with `goal_state_dim`, its MSE added with weight `goal_state_weight`."""
+        if (goal_displacement is None) != (self.goal_state is None):
+            raise ValueError(f"this head predicts a goal displacement of width {self.goal_state_dim}: pass "
+                             "goal_displacement exactly when goal_state_dim > 0")
+        chunk, displacement = self.predict(obs, goal, state)
+        errors = (chunk - actions).pow(2).mean(dim=-1)
         if mask is None:
-            return errors.mean()
-        weights = mask.to(errors.dtype)
-        return ((errors * weights).sum(dim=1) / weights.sum(dim=1).clamp(min=1.0)).mean()
+            loss = errors.mean()
+        else:
+            weights = mask.to(errors.dtype)
+            loss = ((errors * weights).sum(dim=1) / weights.sum(dim=1).clamp(min=1.0)).mean()
+        if displacement is None:
+            return loss
+        return loss + self.goal_state_weight * (displacement - goal_displacement.to(displacement.dtype)).pow(2).mean()
 
     @torch.no_grad()
     def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,

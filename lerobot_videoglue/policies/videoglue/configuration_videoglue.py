@@ -176,6 +176,11 @@ class LowLevelConfig:
         features. SuSIE's low level reads images only (false); true is a deviation, measured in
         `benchmarks/lowlevel_fit.py`.
     state_dim: the state's width, filled from the dataset when `state_input` is on.
+    goal_state_weight: > 0: the regression head also predicts, from the images, the goal frame's state minus the
+        current one (normalised) and reads its prediction, trained by MSE with this weight against the dataset's
+        `observation.state` at the goal's offset (so training decodes the state at every goal offset); needs
+        `state_input` and the regression head. 0 (SuSIE): off. A deviation that makes the low level read its goal,
+        measured in `benchmarks/oracle_subgoals.py`.
     action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
         kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
     lr, weight_decay: AdamW (SuSIE: Adam, 3e-4).
@@ -195,6 +200,7 @@ class LowLevelConfig:
     action_dim: int | None = None
     state_input: bool = False
     state_dim: int | None = None
+    goal_state_weight: float = 0.0
     action_normalization: ActionNormalization = "min_max"
     lr: float = 3e-4
     weight_decay: float = 0.0
@@ -213,6 +219,12 @@ class LowLevelConfig:
         if self.state_input and mode != "susie":
             raise ValueError("lowlevel.state_input feeds the state to mode 'susie''s action head; mode 'unipi''s "
                              "inverse dynamics reads two frames only (set --policy.lowlevel.state_input=false)")
+        if self.goal_state_weight < 0:
+            raise ValueError(f"lowlevel.goal_state_weight must be >= 0, got {self.goal_state_weight}")
+        if self.goal_state_weight and not (self.state_input and self.action_head == "regression"):
+            raise ValueError("lowlevel.goal_state_weight > 0 trains the regression head to predict the goal's state: "
+                             "set --policy.lowlevel.state_input=true and --policy.lowlevel.action_head=regression "
+                             "(or lowlevel.goal_state_weight=0)")
 
     def offsets(self, mode: Mode, stride: int) -> list[int]:
         """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
@@ -346,6 +358,14 @@ class VideoGlueBaseConfig(PreTrainedConfig):
         return self.lowlevel.action_offsets(self.mode) if "lowlevel" in self.trained_parts else None
 
     @property
+    def state_delta_indices(self) -> list[int] | None:
+        """The state's offsets when the trained low level learns the goal's state (`lowlevel.goal_state_weight`):
+        the camera's; None: the current state only."""
+        if "lowlevel" in self.trained_parts and self.lowlevel.goal_state_weight > 0:
+            return self.observation_delta_indices
+        return None
+
+    @property
     def reward_delta_indices(self) -> None:
         return None
 
@@ -400,8 +420,8 @@ class VideoGlueBaseConfig(PreTrainedConfig):
     def delta_timestamps(self, ds_meta: Any) -> dict[str, list[float]]:
         """Per-key delta timestamps for LeRobot's dataset (`policies.delta_timestamps`): the trained parts' frame
         offsets for the one camera the policy reads (chosen here when `camera` is unset, as
-        `validate_features` would), the low level's action chunk; every other key (other cameras, depth, masks,
-        state) at the current frame only."""
+        `validate_features` would), the low level's action chunk, the state at `state_delta_indices` when set;
+        every other key (other cameras, depth, masks, the state otherwise) at the current frame only."""
         if self.camera is None:
             cameras = rgb_cameras(dataset_to_policy_features(ds_meta.features))
             self.camera = camera_name(cameras[0]) if cameras else None
@@ -410,6 +430,8 @@ class VideoGlueBaseConfig(PreTrainedConfig):
             out[self.image_key] = [offset / ds_meta.fps for offset in self.observation_delta_indices]
         if self.action_delta_indices is not None and ACTION in ds_meta.features:
             out[ACTION] = [offset / ds_meta.fps for offset in self.action_delta_indices]
+        if self.state_delta_indices is not None and OBS_STATE in ds_meta.features:
+            out[OBS_STATE] = [offset / ds_meta.fps for offset in self.state_delta_indices]
         return out
 
     def _select_camera(self) -> None:
@@ -610,7 +632,7 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
 }
 _NESTED_ONLY: set[tuple[Part, str]] = {  # added after the flat spellings were gone
     ("lowlevel", "action_head"), ("lowlevel", "regression_head"), ("lowlevel", "state_input"),
-    ("lowlevel", "state_dim")}
+    ("lowlevel", "state_dim"), ("lowlevel", "goal_state_weight")}
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls) if (part, f.name) not in _NESTED_ONLY

@@ -152,7 +152,8 @@ class LowLevelPart(PartModule):
             self.head: nn.Module = DiffusionActionHead(config.diffusion_head, dim, state_dim)
         elif mode == "susie":
             self.head = RegressionActionHead(config.regression_head, dim, config.regression_head.chunk_size,
-                                             state_dim)
+                                             state_dim, state_dim if config.goal_state_weight else 0,
+                                             config.goal_state_weight)
         else:
             self.head = InverseDynamicsHead(config.inverse_dynamics, dim)
         self.ema = EMA(self.head, decay=config.ema_decay, update_every=1)
@@ -187,15 +188,40 @@ class LowLevelPart(PartModule):
         c = self.config
         return augment_pair(resize(obs, self.image_size), resize(goal, self.image_size), c.augment, desync=c.desync_aug)
 
+    def training_states(self, window: FrameWindow, state: Tensor | None,
+                        drawn: Tensor) -> tuple[Tensor | None, Tensor | None]:
+        """The normalised current state (B, S) the head reads (None without `state_input`) and, with
+        `goal_state_weight`, the goal's normalised state minus it (B, S), from a state (B, S) at offset 0 or
+        (B, T, S) at the window's offsets; `drawn` (B,) are the goals' offsets."""
+        needs_goal = self.config.goal_state_weight > 0
+        if state is not None and state.ndim == 3:
+            if state.shape[1] != len(window.offsets):
+                raise ValueError(f"observation.state must be (B, T={len(window.offsets)}, S) at the camera's offsets "
+                                 f"{window.offsets}, got {tuple(state.shape)}")
+            columns = torch.tensor([window.column(int(o)) for o in drawn], device=state.device)
+            goal_state = state[torch.arange(state.shape[0], device=state.device), columns]
+            state = state[:, window.column(0)]
+        elif needs_goal:
+            raise ValueError("lowlevel.goal_state_weight learns the goal's state: the batch needs observation.state "
+                             f"(B, T, S) at the camera's offsets {window.offsets} (lerobot-train decodes them from "
+                             "the config's delta_timestamps)")
+        current = self.normalize_state(state)
+        if not needs_goal:
+            return current, None
+        return current, self.normalize_state(goal_state) - current
+
     def loss(self, window: FrameWindow, actions: Tensor, action_is_pad: Tensor | None,
              goal_offsets: Sequence[int], state: Tensor | None = None) -> tuple[Tensor, Logs]:
         """actions: (B, chunk, A) from offset 0 on (susie) or (B, 1, A) (unipi); goal_offsets: the decoded offsets
-        susie draws goals from; state: (B, S) at offset 0, read with `state_input`."""
+        susie draws goals from; state: (B, S) at offset 0, or (B, T, S) at the window's offsets (with
+        `goal_state_weight`), read with `state_input`."""
         if self.mode == "susie":
-            goal, _ = window.random_among(goal_offsets)
+            goal, drawn = window.random_among(goal_offsets)
             obs, goal = self.augment(window.at(0), goal)
             mask = None if action_is_pad is None else ~action_is_pad.bool()
-            loss = self.head.loss(obs, goal, self.normalize(actions), mask, state=self.normalize_state(state))
+            current, displacement = self.training_states(window, state, drawn)
+            extra = {} if displacement is None else {"goal_displacement": displacement}
+            loss = self.head.loss(obs, goal, self.normalize(actions), mask, state=current, **extra)
         else:
             obs, nxt = self.augment(window.at(0), window.at(1))
             loss = self.head.loss(obs, nxt, self.normalize(actions[:, 0]), ~window.padded(1))
