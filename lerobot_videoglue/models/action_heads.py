@@ -238,9 +238,11 @@ class RegressionActionHead(nn.Module):
     def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0,
                  goal_state_dim: int = 0, goal_state_weight: float = 1.0):
         super().__init__()
-        if action_dim < 1 or chunk_size < 1 or state_dim < 0 or goal_state_dim < 0:
-            raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim, goal_state_dim >= 0, got "
-                             f"{action_dim}, {chunk_size}, {state_dim} and {goal_state_dim}")
+        if action_dim < 1 or chunk_size < 1 or state_dim < 0:
+            raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim >= 0, got {action_dim}, "
+                             f"{chunk_size} and {state_dim}")
+        if goal_state_dim < 0:
+            raise ValueError(f"goal_state_dim must be >= 0, got {goal_state_dim}")
         self.config = config
         self.action_dim = action_dim
         self.chunk_size = chunk_size
@@ -252,7 +254,8 @@ class RegressionActionHead(nn.Module):
         self.mlp = MLPResNet(self.encoder.out_dim + state_dim + goal_state_dim, chunk_size * action_dim,
                              config.hidden_dim, config.num_blocks, config.dropout)
 
-    def predict(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> tuple[Tensor, Tensor | None]:
+    def chunk_and_goal_state(self, obs: Tensor, goal: Tensor,
+                             state: Tensor | None = None) -> tuple[Tensor, Tensor | None]:
         """The chunk (B, chunk_size, A), unclamped, and the predicted goal displacement (B, goal_state_dim) (None
         without `goal_state_dim`)."""
         image = self.encoder(stack_images(obs, goal))
@@ -264,7 +267,7 @@ class RegressionActionHead(nn.Module):
 
     def chunk(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         """(B, chunk_size, A), unclamped."""
-        return self.predict(obs, goal, state)[0]
+        return self.chunk_and_goal_state(obs, goal, state)[0]
 
     def forward(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         return self.chunk(obs, goal, state)
@@ -278,7 +281,7 @@ class RegressionActionHead(nn.Module):
         if (goal_displacement is None) != (self.goal_state is None):
             raise ValueError(f"this head predicts a goal displacement of width {self.goal_state_dim}: pass "
                              "goal_displacement exactly when goal_state_dim > 0")
-        chunk, displacement = self.predict(obs, goal, state)
+        chunk, displacement = self.chunk_and_goal_state(obs, goal, state)
         errors = (chunk - actions).pow(2).mean(dim=-1)
         if mask is None:
             loss = errors.mean()

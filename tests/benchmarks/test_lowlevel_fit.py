@@ -32,6 +32,23 @@ def test_in_memory_batches_equal_lerobots_for_the_same_delta_timestamps(small_de
     assert ours["action_is_pad"].any() and ours[f"{CAMERA}_is_pad"].any()
 
 
+def test_in_memory_states_at_offsets_equal_lerobots(small_demos_root):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    demos = lowlevel_fit.load_demos(small_demos_root)
+    offsets = [0, 4, 8]
+    reference = LeRobotDataset("local/fit", root=small_demos_root, delta_timestamps={
+        "observation.state": [o / FPS for o in offsets]})
+    rows = torch.arange(len(reference))
+    ours = lowlevel_fit.lerobot_batch(demos, rows, [0], [0], state_offsets=offsets)
+    assert ours["observation.state"].shape == (len(rows), 3, demos.states.shape[1])
+    for row in rows.tolist():
+        item = reference[row]
+        assert torch.equal(ours["observation.state"][row], item["observation.state"])
+        assert torch.equal(ours["observation.state_is_pad"][row], item["observation.state_is_pad"])
+    assert ours["observation.state_is_pad"].any()
+
+
 def test_each_tasks_last_demo_is_held_out(small_demos_root):
     demos = lowlevel_fit.load_demos(small_demos_root)
     train, held = lowlevel_fit.split(demos)

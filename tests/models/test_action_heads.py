@@ -323,3 +323,49 @@ def test_a_residual_block_is_x_plus_linear_silu_linear_of_the_normed_dropped_inp
     expected = x + down(torch.nn.functional.silu(up(norm(x))))
     assert torch.allclose(block.eval()(x), expected, atol=1e-6)
     assert not torch.allclose(block.train()(x), expected, atol=1e-3)  # training drops inputs
+
+
+def test_a_goal_state_head_learns_the_displacement_only_the_goal_image_explains():
+    """The goal displacement to predict is the goal square's centre, the observation is noise: the readout gets far
+    below the error of predicting the mean, on new images."""
+    torch.manual_seed(0)
+    generator = torch.Generator().manual_seed(0)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=1)
+    head = RegressionActionHead(config, action_dim=1, chunk_size=1, goal_state_dim=2, goal_state_weight=1.0)
+    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
+    for _ in range(300):
+        goal, centre = square_goals(32, generator)
+        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, torch.zeros(32, 1, 1),
+                         goal_displacement=centre)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    head.eval()
+    goal, centre = square_goals(64, generator)
+    with torch.no_grad():
+        _, displacement = head.chunk_and_goal_state(torch.rand(64, 3, 32, 32, generator=generator), goal)
+    error = (displacement - centre).pow(2).mean()
+    assert error < 0.1 * (centre - centre.mean(0)).pow(2).mean(), error
+
+
+def test_the_goal_state_loss_adds_its_weighted_error_and_the_mlp_reads_the_prediction():
+    obs, goal, actions = fixed_batch(chunk=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=2)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2,
+                                goal_state_weight=0.5).eval()
+    state, target = torch.rand(4, 2) * 2 - 1, torch.rand(4, 2) * 2 - 1
+    with torch.no_grad():
+        chunk, displacement = head.chunk_and_goal_state(obs, goal, state)
+        assert displacement.shape == (4, 2) and torch.equal(head(obs, goal, state), chunk)
+        expected = (chunk - actions).pow(2).mean() + 0.5 * (displacement - target).pow(2).mean()
+        assert torch.allclose(head.loss(obs, goal, actions, state=state, goal_displacement=target), expected,
+                              atol=1e-6)
+        head.goal_state.bias.add_(3.0)  # the readout's prediction is an input of the action MLP
+        assert not torch.allclose(head(obs, goal, state), chunk)
+    without = RegressionActionHead(config, action_dim=3, chunk_size=2)
+    assert without.goal_state is None and without.chunk_and_goal_state(obs, goal)[1] is None
+    for model, extra in ((head, {}), (without, {"goal_displacement": target})):
+        with pytest.raises(ValueError, match="pass goal_displacement exactly when goal_state_dim > 0"):
+            model.loss(obs, goal, actions, state=state if model is head else None, **extra)
+    with pytest.raises(ValueError, match="goal_state_dim must be >= 0"):
+        RegressionActionHead(config, action_dim=3, chunk_size=2, goal_state_dim=-1)

@@ -8,27 +8,12 @@ import pytest
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.utils.constants import OBS_STATE
-from videoglue_fixtures import EPISODE_LENGTH, camera_batch, tiny_config
+from videoglue_fixtures import EPISODE_LENGTH, STATS, acting_batch, state_config, tiny_config
 
 import lerobot_policy_videoglue  # noqa: F401
 from benchmarks.videoglue_runs import part_options
-from lerobot_videoglue.keys import SUBGOAL_KEY
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig, VideoGlueLowLevelConfig
 from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
-
-STATS = {"action": {"min": -torch.ones(4), "max": torch.ones(4)},
-         OBS_STATE: {"min": torch.zeros(4), "max": torch.full((4,), 2.0)}}
-
-
-def state_config(**lowlevel):
-    config = tiny_config(VideoGlueLowLevelConfig, lowlevel={"state_input": True, **lowlevel})
-    config.input_features[OBS_STATE] = PolicyFeature(FeatureType.STATE, (4,))
-    return config
-
-
-def acting_batch(state: torch.Tensor) -> dict:
-    batch = camera_batch(2)
-    return {**batch, SUBGOAL_KEY: batch[next(iter(batch))].flip(0), OBS_STATE: state}
 
 
 @pytest.mark.parametrize("head", ["regression", "diffusion"])

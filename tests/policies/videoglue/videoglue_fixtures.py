@@ -76,3 +76,27 @@ def camera_batch(batch_size: int = 2, size: int = SIZE) -> dict:
     if size != SIZE:
         frames = torch.nn.functional.interpolate(frames, size=(size, size))
     return {CAMERA: frames, "task": [INSTRUCTIONS[e % 2] for e in range(batch_size)]}
+
+
+# A 4-D state whose training range is [0, 2] in every dimension, and the action box [-1, 1].
+STATS = {"action": {"min": -torch.ones(4), "max": torch.ones(4)},
+         "observation.state": {"min": torch.zeros(4), "max": torch.full((4,), 2.0)}}
+
+
+def state_config(**lowlevel):
+    """The tiny `VideoGlueLowLevelConfig` reading a 4-D `observation.state`, with the `lowlevel` overrides."""
+    from lerobot.configs import FeatureType, PolicyFeature
+
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueLowLevelConfig
+
+    config = tiny_config(VideoGlueLowLevelConfig, lowlevel={"state_input": True, **lowlevel})
+    config.input_features["observation.state"] = PolicyFeature(FeatureType.STATE, (4,))
+    return config
+
+
+def acting_batch(state: torch.Tensor) -> dict:
+    """Two toy frames, their flipped copy as each row's subgoal, and the state (2, 4)."""
+    from lerobot_videoglue.keys import SUBGOAL_KEY
+
+    batch = camera_batch(2)
+    return {**batch, SUBGOAL_KEY: batch[next(iter(batch))].flip(0), "observation.state": state}

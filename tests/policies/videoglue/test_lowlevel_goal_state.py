@@ -1,0 +1,79 @@
+"""The low level's goal-state target (`lowlevel.goal_state_weight`): training decodes `observation.state` at the
+camera's offsets, the part takes each row's goal state at the offset its goal was drawn from, lerobot-train runs it
+and the checkpoint acts from images and the current state alone; a config that cannot use it is refused by name."""
+
+import sys
+from types import SimpleNamespace
+
+import pytest
+import torch
+from lerobot.datasets import factory
+from lerobot.utils.constants import OBS_STATE
+from videoglue_fixtures import STATS, acting_batch, state_config
+
+import lerobot_policy_videoglue  # noqa: F401  (installs the delta-timestamps hook)
+from benchmarks.videoglue_runs import part_options
+from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig
+from lerobot_videoglue.policies.videoglue.frames import FrameWindow
+from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
+
+GOAL_STATE = {"action_head": "regression", "goal_state_weight": 1.0}
+
+
+def test_training_decodes_the_state_at_the_cameras_offsets_only_with_the_goal_state():
+    features = {"observation.images.corner2": {"dtype": "video", "shape": (32, 32, 3),
+                                              "names": ["height", "width", "channels"]},
+                OBS_STATE: {"dtype": "float32", "shape": (4,), "names": None},
+                "action": {"dtype": "float32", "shape": (4,), "names": None}}
+    meta = SimpleNamespace(features=features, fps=10)
+    config = state_config(**GOAL_STATE)
+    assert config.state_delta_indices == config.observation_delta_indices and len(config.observation_delta_indices) > 1
+    timestamps = factory.resolve_delta_timestamps(config, meta)
+    assert timestamps[OBS_STATE] == timestamps[config.image_key]
+    assert OBS_STATE not in factory.resolve_delta_timestamps(state_config(action_head="regression"), meta)
+    assert state_config(action_head="regression").state_delta_indices is None
+
+
+def test_each_rows_goal_state_is_the_one_at_its_goals_offset():
+    part = VideoGlueLowLevelPolicy(state_config(**GOAL_STATE), dataset_stats=STATS).lowlevel
+    offsets = [0, 4, 8]
+    window = FrameWindow(torch.zeros(3, 3, 3, 8, 8), None, offsets)
+    state = torch.arange(3 * 3 * 4, dtype=torch.float32).view(3, 3, 4) / 18  # inside the stats' box [0, 2]
+    current, displacement = part.training_states(window, state, torch.tensor([8, 0, 4]))
+    normalised = state - 1  # (2 s / 2) - 1
+    assert torch.allclose(current, normalised[:, 0])
+    expected = torch.stack([normalised[0, 2], normalised[1, 0], normalised[2, 1]]) - normalised[:, 0]
+    assert torch.allclose(displacement, expected)
+    with pytest.raises(ValueError, match=r"observation.state \(B, T, S\) at the camera's offsets \[0, 4, 8\]"):
+        part.training_states(window, state[:, 0], torch.tensor([8, 0, 4]))
+    with pytest.raises(ValueError, match=r"must be \(B, T=3, S\)"):
+        part.training_states(window, state[:, :2], torch.tensor([8, 0, 4]))
+    plain = VideoGlueLowLevelPolicy(state_config(action_head="regression"), dataset_stats=STATS).lowlevel
+    current, displacement = plain.training_states(window, state[:, 0], torch.tensor([8, 0, 4]))
+    assert displacement is None and torch.allclose(current, normalised[:, 0])
+
+
+def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
+    for fields in ({"goal_state_weight": 1.0, "state_input": True},
+                   {"goal_state_weight": 1.0, "action_head": "regression"}):
+        with pytest.raises(ValueError, match="state_input=true and --policy.lowlevel.action_head=regression"):
+            LowLevelConfig(**fields).check("susie")
+    with pytest.raises(ValueError, match="goal_state_weight must be >= 0"):
+        LowLevelConfig(goal_state_weight=-1.0).check("susie")
+
+
+def test_lerobot_train_learns_the_goal_state_and_the_checkpoint_acts_from_images(toy_dataset, tmp_path, monkeypatch):
+    from lerobot.scripts import lerobot_train
+
+    repo_id, root = toy_dataset
+    out = tmp_path / "train"
+    monkeypatch.setattr(sys, "argv", [
+        "lerobot-train", *part_options("videoglue_lowlevel"), "--policy.device=cpu", "--policy.push_to_hub=false",
+        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}", f"--output_dir={out}", "--steps=2",
+        "--policy.text_encoder=hashed", "--num_workers=0", "--batch_size=4", "--save_freq=2",
+        "--policy.lowlevel.state_input=true", "--policy.lowlevel.action_head=regression",
+        "--policy.lowlevel.goal_state_weight=0.5"])
+    lerobot_train.main()
+    policy = VideoGlueLowLevelPolicy.from_pretrained(out / "checkpoints" / "last" / "pretrained_model").eval()
+    assert policy.config.lowlevel.goal_state_weight == 0.5 and policy.lowlevel.head.goal_state is not None
+    assert policy.predict_action_chunk(acting_batch(torch.rand(2, 4))).shape[-1] == 4
