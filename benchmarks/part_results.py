@@ -21,6 +21,10 @@ ORACLE_SUBGOALS_BASELINE = "oracle_subgoals_regression_15k.json"  # the tiny con
 # and the same at 128x128
 ORACLE_SUBGOALS_REFERENCES = (ORACLE_SUBGOALS_BASELINE, "oracle_subgoals_state_nocrop_15k.json",
                               "oracle_subgoals_res128_state_nocrop_15k.json")
+# an oracle-subgoal run that changes one thing from another run is also paired with that run
+ORACLE_SUBGOALS_CHANGED_FROM = {
+    "oracle_subgoals_window64_goalstate_state_nocrop_15k.json": "oracle_subgoals_window64_state_nocrop_15k.json",
+}
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -178,12 +182,12 @@ def _agreement_table(result: dict[str, Any]) -> list[str]:
 def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
     future frame as its subgoal (at the run's image size), over all episodes (Wilson 95 %) against the goal, and
-    each variant's paired difference with each reference run (`ORACLE_SUBGOALS_REFERENCES`) on the episodes both
-    ran."""
+    each variant's paired difference with each reference run (`ORACLE_SUBGOALS_REFERENCES`, and the run it changes
+    one thing from, `ORACLE_SUBGOALS_CHANGED_FROM`) on the episodes both ran."""
     from benchmarks.suite.stats import wilson
 
-    references = {ref: subgoal_outcomes(next(iter(results[ref]["variants"].values())))
-                  for ref in ORACLE_SUBGOALS_REFERENCES if ref in results}
+    def outcomes(ref: str) -> dict[tuple[str, int], bool]:
+        return subgoal_outcomes(next(iter(results[ref]["variants"].values())))
 
     lines = ["## VideoGlue's low level towards oracle subgoals", ""]
     for name, result in results.items():
@@ -210,11 +214,11 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
             verdict = "met" if r.rate >= LOWLEVEL_GOAL else "missed"
             cells.append(f"{r.rate:.1%} [{r.low:.1%}, {r.high:.1%}] (goal >= {LOWLEVEL_GOAL:.0%}: {verdict})")
         lines += ["| all | " + " | ".join(cells) + " |", "", *_agreement_table(result)]
-        for ref, base in references.items():
-            if ref == name:
-                continue
+        refs = (*ORACLE_SUBGOALS_REFERENCES, *([ORACLE_SUBGOALS_CHANGED_FROM[name]]
+                                               if name in ORACLE_SUBGOALS_CHANGED_FROM else []))
+        for ref in dict.fromkeys(r for r in refs if r in results and r != name):
             for v, run in variants.items():
-                d = _paired_on_shared(subgoal_outcomes(run), base)
+                d = _paired_on_shared(subgoal_outcomes(run), outcomes(ref))
                 if d is not None:
                     lines += [(f"{v} - `{ref}` on the {d.n} episodes both ran: {d.mean:+.1%} "
                                f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]

@@ -165,7 +165,7 @@ def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_h
 
 
 def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against_the_goal():
-    from benchmarks.part_results import oracle_subgoals_section
+    from benchmarks.part_results import ORACLE_SUBGOALS_CHANGED_FROM, oracle_subgoals_section
 
     def variant(successes: dict[str, list[bool]], steps: int) -> dict:
         return {"train_steps": steps, "episodes": {t: [{"seed": s, "success": ok} for s, ok in enumerate(oks)]
@@ -205,6 +205,12 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
                                      "oracle_subgoals_res128_state_nocrop_15k.json": best})
     assert "64x64 images of the camera window (top, left, side) (0.3, 0.4, 0.25); training" in "\n".join(lines)
     assert sum("`oracle_subgoals_res128_state_nocrop_15k.json` on the 10 episodes" in line for line in lines) == 2
+    # a run that changes one thing from another is paired with that run as well (and the other not with itself)
+    changed, source = next(iter(ORACLE_SUBGOALS_CHANGED_FROM.items()))
+    lines = oracle_subgoals_section({changed: result, source: best, "oracle_subgoals_other.json": best})
+    assert [line.split(":")[0] for line in lines if f"`{source}` on the" in line] == [
+        f"regression - `{source}` on the 10 episodes both ran", f"diffusion - `{source}` on the 10 episodes both ran"]
+    assert not any("`oracle_subgoals_other.json` on the" in line for line in lines)
 
 
 def test_action_agreement_is_the_median_cosine_and_norm_ratio_where_the_expert_moves():
