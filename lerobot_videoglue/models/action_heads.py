@@ -134,6 +134,10 @@ def with_state(features: Tensor, state: Tensor | None, state_dim: int) -> Tensor
     return torch.cat([features, state.to(features.dtype)], dim=-1)
 
 
+def _mean_squared(predicted: Tensor, target: Tensor) -> Tensor:
+    return (predicted - target.to(predicted.dtype)).pow(2).mean()
+
+
 class FourierFeatures(nn.Module):
     """(B, 1) scalars -> (B, dim) [cos(2 pi x W), sin(2 pi x W)] with a learnable (dim / 2,) frequency vector
     W ~ N(0, 0.2^2) (jaxrl_m's learnable Fourier features)."""
@@ -290,7 +294,15 @@ class RegressionActionHead(nn.Module):
             loss = ((errors * weights).sum(dim=1) / weights.sum(dim=1).clamp(min=1.0)).mean()
         if displacement is None:
             return loss
-        return loss + self.goal_state_weight * (displacement - goal_displacement.to(displacement.dtype)).pow(2).mean()
+        return loss + self.goal_state_weight * _mean_squared(displacement, goal_displacement)
+
+    def goal_state_loss(self, obs: Tensor, goal: Tensor, goal_displacement: Tensor) -> Tensor:
+        """The readout's weighted MSE alone, for pairs whose actions are unknown (an observation and another
+        row's goal): images (B, 3, H, W) in [0, 1], goal_displacement (B, goal_state_dim) normalised."""
+        if self.goal_state is None:
+            raise ValueError("this head has no goal-state readout (goal_state_dim=0)")
+        predicted = self.goal_state(self.encoder(stack_images(obs, goal)))
+        return self.goal_state_weight * _mean_squared(predicted, goal_displacement)
 
     @torch.no_grad()
     def sample(self, obs: Tensor, goal: Tensor, denoiser: nn.Module | None = None,

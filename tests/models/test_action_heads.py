@@ -369,3 +369,8 @@ def test_the_goal_state_loss_adds_its_weighted_error_and_the_mlp_reads_the_predi
             model.loss(obs, goal, actions, state=state if model is head else None, **extra)
     with pytest.raises(ValueError, match="goal_state_dim must be >= 0"):
         RegressionActionHead(config, action_dim=3, chunk_size=2, goal_state_dim=-1)
+    with torch.no_grad():  # the readout alone, for pairs without actions: its weighted error
+        readout = head.goal_state(head.encoder(stack_images(obs, goal)))
+        assert torch.allclose(head.goal_state_loss(obs, goal, target), 0.5 * (readout - target).pow(2).mean())
+    with pytest.raises(ValueError, match="no goal-state readout"):
+        without.goal_state_loss(obs, goal, target)

@@ -181,6 +181,10 @@ class LowLevelConfig:
         `observation.state` at the goal's offset (so training decodes the state at every goal offset); needs
         `state_input` and the regression head. 0 (SuSIE): off. A deviation that makes the low level read its goal,
         measured in `benchmarks/oracle_subgoals.py`.
+    goal_state_other_goals: with `goal_state_weight`, the readout also learns from each observation paired with
+        another row's goal frame (another moment, episode or task; the state displacement is still exact), so that
+        it reads where a goal puts the hand off the demos' paths too; one more encoder pass per step. False: only
+        the demos' own (observation, goal) pairs.
     action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
         kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
     lr, weight_decay: AdamW (SuSIE: Adam, 3e-4).
@@ -201,6 +205,7 @@ class LowLevelConfig:
     state_input: bool = False
     state_dim: int | None = None
     goal_state_weight: float = 0.0
+    goal_state_other_goals: bool = False
     action_normalization: ActionNormalization = "min_max"
     lr: float = 3e-4
     weight_decay: float = 0.0
@@ -225,6 +230,9 @@ class LowLevelConfig:
             raise ValueError("lowlevel.goal_state_weight > 0 trains the regression head to predict the goal's state: "
                              "set --policy.lowlevel.state_input=true and --policy.lowlevel.action_head=regression "
                              "(or lowlevel.goal_state_weight=0)")
+        if self.goal_state_other_goals and not self.goal_state_weight:
+            raise ValueError("lowlevel.goal_state_other_goals trains the goal-state readout: set "
+                             "--policy.lowlevel.goal_state_weight > 0")
 
     def offsets(self, mode: Mode, stride: int) -> list[int]:
         """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
@@ -632,7 +640,8 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
 }
 _NESTED_ONLY: set[tuple[Part, str]] = {  # added after the flat spellings were gone
     ("lowlevel", "action_head"), ("lowlevel", "regression_head"), ("lowlevel", "state_input"),
-    ("lowlevel", "state_dim"), ("lowlevel", "goal_state_weight")}
+    ("lowlevel", "state_dim"), ("lowlevel", "goal_state_weight"),
+    ("lowlevel", "goal_state_other_goals")}
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls) if (part, f.name) not in _NESTED_ONLY

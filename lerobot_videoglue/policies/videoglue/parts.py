@@ -222,6 +222,9 @@ class LowLevelPart(PartModule):
             current, displacement = self.training_states(window, state, drawn)
             extra = {} if displacement is None else {"goal_displacement": displacement}
             loss = self.head.loss(obs, goal, self.normalize(actions), mask, state=current, **extra)
+            if self.config.goal_state_other_goals:
+                other = torch.roll(torch.arange(goal.shape[0], device=goal.device), 1)
+                loss = loss + self.head.goal_state_loss(obs, goal[other], (displacement + current)[other] - current)
         else:
             obs, nxt = self.augment(window.at(0), window.at(1))
             loss = self.head.loss(obs, nxt, self.normalize(actions[:, 0]), ~window.padded(1))

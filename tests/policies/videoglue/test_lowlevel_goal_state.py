@@ -53,6 +53,31 @@ def test_each_rows_goal_state_is_the_one_at_its_goals_offset():
     assert displacement is None and torch.allclose(current, normalised[:, 0])
 
 
+def test_other_goals_train_the_readout_on_each_observation_with_the_previous_rows_goal(monkeypatch):
+    part = VideoGlueLowLevelPolicy(state_config(**GOAL_STATE, goal_state_other_goals=True),
+                                   dataset_stats=STATS).lowlevel
+    offsets = [0, 8]
+    window = FrameWindow(torch.rand(3, 2, 3, 32, 32), None, offsets)
+    state = torch.rand(3, 2, 4) * 2  # inside the stats' box [0, 2]: normalised = state - 1
+    seen = {}
+
+    def head_loss(obs, goal, actions, mask, state, goal_displacement):
+        seen["goal"] = goal
+        return torch.tensor(1.0)
+
+    def readout_loss(obs, goal, goal_displacement):
+        seen["other"], seen["target"] = goal, goal_displacement
+        return torch.tensor(2.0)
+
+    monkeypatch.setattr(part.head, "loss", head_loss)
+    monkeypatch.setattr(part.head, "goal_state_loss", readout_loss)
+    loss, _ = part.loss(window, torch.zeros(3, 4, 4), None, [8], state)
+    assert loss.item() == 3.0
+    assert torch.equal(seen["other"], seen["goal"][[2, 0, 1]])
+    normalised = state - 1
+    assert torch.allclose(seen["target"], normalised[[2, 0, 1], 1] - normalised[:, 0])
+
+
 def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
     for fields in ({"goal_state_weight": 1.0, "state_input": True},
                    {"goal_state_weight": 1.0, "action_head": "regression"}):
@@ -60,6 +85,8 @@ def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
             LowLevelConfig(**fields).check("susie")
     with pytest.raises(ValueError, match="goal_state_weight must be >= 0"):
         LowLevelConfig(goal_state_weight=-1.0).check("susie")
+    with pytest.raises(ValueError, match="goal_state_other_goals trains the goal-state readout"):
+        LowLevelConfig(goal_state_other_goals=True, state_input=True, action_head="regression").check("susie")
 
 
 def test_lerobot_train_learns_the_goal_state_and_the_checkpoint_acts_from_images(toy_dataset, tmp_path, monkeypatch):
