@@ -2,17 +2,15 @@
 camera's offsets, the part takes each row's goal state at the offset its goal was drawn from, lerobot-train runs it
 and the checkpoint acts from images and the current state alone; a config that cannot use it is refused by name."""
 
-import sys
 from types import SimpleNamespace
 
 import pytest
 import torch
 from lerobot.datasets import factory
 from lerobot.utils.constants import OBS_STATE
-from videoglue_fixtures import STATS, acting_batch, state_config
+from videoglue_fixtures import STATS, acting_batch, state_config, train_state_lowlevel
 
 import lerobot_policy_videoglue  # noqa: F401  (installs the delta-timestamps hook)
-from benchmarks.videoglue_runs import part_options
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig
 from lerobot_videoglue.policies.videoglue.frames import FrameWindow
 from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
@@ -90,17 +88,10 @@ def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
 
 
 def test_lerobot_train_learns_the_goal_state_and_the_checkpoint_acts_from_images(toy_dataset, tmp_path, monkeypatch):
-    from lerobot.scripts import lerobot_train
-
-    repo_id, root = toy_dataset
-    out = tmp_path / "train"
-    monkeypatch.setattr(sys, "argv", [
-        "lerobot-train", *part_options("videoglue_lowlevel"), "--policy.device=cpu", "--policy.push_to_hub=false",
-        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}", f"--output_dir={out}", "--steps=2",
-        "--policy.text_encoder=hashed", "--num_workers=0", "--batch_size=4", "--save_freq=2",
-        "--policy.lowlevel.state_input=true", "--policy.lowlevel.action_head=regression",
-        "--policy.lowlevel.goal_state_weight=0.5"])
-    lerobot_train.main()
-    policy = VideoGlueLowLevelPolicy.from_pretrained(out / "checkpoints" / "last" / "pretrained_model").eval()
+    checkpoint = train_state_lowlevel(toy_dataset, tmp_path / "train", monkeypatch,
+                                      "--policy.lowlevel.goal_state_weight=0.5",
+                                      "--policy.lowlevel.goal_state_other_goals=true")
+    policy = VideoGlueLowLevelPolicy.from_pretrained(checkpoint).eval()
     assert policy.config.lowlevel.goal_state_weight == 0.5 and policy.lowlevel.head.goal_state is not None
+    assert policy.config.lowlevel.goal_state_other_goals
     assert policy.predict_action_chunk(acting_batch(torch.rand(2, 4))).shape[-1] == 4

@@ -2,16 +2,21 @@
 part keeps the state's range in its weights; acting reads the state, the saved checkpoint acts the same, and a
 dataset, batch or mode without a state is refused by name."""
 
-import sys
 
 import pytest
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.utils.constants import OBS_STATE
-from videoglue_fixtures import EPISODE_LENGTH, STATS, acting_batch, state_config, tiny_config
+from videoglue_fixtures import (
+    EPISODE_LENGTH,
+    STATS,
+    acting_batch,
+    state_config,
+    tiny_config,
+    train_state_lowlevel,
+)
 
 import lerobot_policy_videoglue  # noqa: F401
-from benchmarks.videoglue_runs import part_options
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import LowLevelConfig, VideoGlueLowLevelConfig
 from lerobot_videoglue.policies.videoglue.modeling_videoglue import VideoGlueLowLevelPolicy
 
@@ -56,17 +61,8 @@ def test_a_low_level_without_state_input_drops_the_state():
 
 
 def test_lerobot_train_feeds_the_state_and_the_part_keeps_its_range(toy_dataset, tmp_path, monkeypatch):
-    from lerobot.scripts import lerobot_train
-
-    repo_id, root = toy_dataset
-    out = tmp_path / "train"
-    monkeypatch.setattr(sys, "argv", [
-        "lerobot-train", *part_options("videoglue_lowlevel"), "--policy.device=cpu", "--policy.push_to_hub=false",
-        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}", f"--output_dir={out}", "--steps=2",
-        "--policy.text_encoder=hashed", "--num_workers=0", "--batch_size=4", "--save_freq=2",
-        "--policy.lowlevel.state_input=true", "--policy.lowlevel.action_head=regression"])
-    lerobot_train.main()
-    policy = VideoGlueLowLevelPolicy.from_pretrained(out / "checkpoints" / "last" / "pretrained_model")
+    policy = VideoGlueLowLevelPolicy.from_pretrained(train_state_lowlevel(toy_dataset, tmp_path / "train",
+                                                                          monkeypatch))
     assert policy.config.training_metrics["lowlevel_steps"] == 2
     # the toy dataset's state is t / 30 in every dimension, t = 0 .. EPISODE_LENGTH - 1
     assert torch.allclose(policy.lowlevel.state_low, torch.zeros(4))

@@ -100,3 +100,22 @@ def acting_batch(state: torch.Tensor) -> dict:
 
     batch = camera_batch(2)
     return {**batch, SUBGOAL_KEY: batch[next(iter(batch))].flip(0), "observation.state": state}
+
+
+def train_state_lowlevel(toy_dataset: tuple[str, Path], out: Path, monkeypatch, *options: str) -> Path:
+    """Two lerobot-train steps of a `videoglue_lowlevel` with the regression head reading the state (and `options`)
+    on the toy dataset; the last checkpoint's pretrained_model folder."""
+    import sys
+
+    from lerobot.scripts import lerobot_train
+
+    from benchmarks.videoglue_runs import part_options
+
+    repo_id, root = toy_dataset
+    monkeypatch.setattr(sys, "argv", [
+        "lerobot-train", *part_options("videoglue_lowlevel"), "--policy.device=cpu", "--policy.push_to_hub=false",
+        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}", f"--output_dir={out}", "--steps=2",
+        "--policy.text_encoder=hashed", "--num_workers=0", "--batch_size=4", "--save_freq=2",
+        "--policy.lowlevel.state_input=true", "--policy.lowlevel.action_head=regression", *options])
+    lerobot_train.main()
+    return out / "checkpoints" / "last" / "pretrained_model"
