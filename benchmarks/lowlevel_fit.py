@@ -87,7 +87,7 @@ def lerobot_batch(demos: Demos, rows: torch.Tensor, frame_offsets: Sequence[int]
                   action_offsets: Sequence[int], state_offsets: Sequence[int] | None = None) -> dict[str, torch.Tensor]:
     """The batch `lerobot-train` would give the policy for dataset rows `rows`: frames at `frame_offsets`
     (B, T, 3, H, W) in [0, 1], actions at `action_offsets` (B, C, A), offsets past the episode's end clamped to
-    its last frame and flagged in `<key>_is_pad`, the state when the demos have one (B, S) at the current frame,
+    its last frame and flagged in `<key>_is_pad`, the state when the demos have one ((B, S) at the current frame,
     or (B, T', S) at `state_offsets`) and each row's instruction ("task")."""
     def gather(offsets: Sequence[int]) -> tuple[torch.Tensor, torch.Tensor]:
         wanted = rows[:, None] + torch.tensor(list(offsets))[None]
