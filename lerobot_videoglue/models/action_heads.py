@@ -24,6 +24,11 @@ image features predicts the goal frame's state minus the current one (B, goal_st
 by MSE against the dataset's states (`loss(goal_displacement=...)`), and the prediction joins the MLP-ResNet's input.
 At acting time only images are needed. Not SuSIE's: an auxiliary target that makes the features read the goal image
 (a low level that ignores its goal still fits on-path demos), measured in `benchmarks/oracle_subgoals.py`.
+With `goal_state_from="goal_image"` the prediction comes instead from the goal image alone: a second ResNet (the
+encoder's config on 3 channels) and a linear layer read the goal frame's own state (normalised), and the
+displacement is that minus the current state, so the reading cannot depend on where the observation is (off the
+demos' path the pair's features are unfamiliar, the goal frame is not); it needs the state (`state_dim ==
+goal_state_dim`).
 
 `InverseDynamicsHead` (UniPi's low level): the regression head with a chunk of one, (s_t, s_{t+1}) -> a_t, for
 plans made of consecutive frames.
@@ -32,8 +37,8 @@ plans made of consecutive frames.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal, get_args
 
 import torch
 from torch import Tensor, nn
@@ -47,6 +52,10 @@ def susie_action_diffusion() -> DiffusionConfig:
     [-1, 1] (the normalised action box)."""
     return DiffusionConfig(num_train_timesteps=20, schedule="cosine", objective="eps", min_snr_gamma=None,
                            clip_sample=True, clip_sample_range=1.0)
+
+
+GoalStateSource = Literal["pair", "goal_image"]
+GOAL_STATE_SOURCES: tuple[GoalStateSource, ...] = get_args(GoalStateSource)
 
 
 def stacked_encoder() -> ResNetConfig:
@@ -237,16 +246,23 @@ class DiffusionActionHead(nn.Module):
 class RegressionActionHead(nn.Module):
     """(obs, goal) images (B, 3, H, W) in [0, 1] and the optional state (B, state_dim) -> a chunk of normalised
     actions (B, chunk_size, A) by MSE; with `goal_state_dim`, also the goal's state displacement (module doc),
-    its MSE weighted by `goal_state_weight` in `loss`."""
+    its MSE weighted by `goal_state_weight` in `loss`, read from the pair's features or, with
+    `goal_state_from="goal_image"`, from the goal image alone (`goal_reader`)."""
 
     def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0,
-                 goal_state_dim: int = 0, goal_state_weight: float = 1.0):
+                 goal_state_dim: int = 0, goal_state_weight: float = 1.0, goal_state_from: GoalStateSource = "pair"):
         super().__init__()
         if action_dim < 1 or chunk_size < 1 or state_dim < 0:
             raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim >= 0, got {action_dim}, "
                              f"{chunk_size} and {state_dim}")
         if goal_state_dim < 0:
             raise ValueError(f"goal_state_dim must be >= 0, got {goal_state_dim}")
+        if goal_state_from not in GOAL_STATE_SOURCES:
+            raise ValueError(f"goal_state_from must be one of {GOAL_STATE_SOURCES}, got {goal_state_from!r}")
+        reads_goal_image = goal_state_from == "goal_image"
+        if reads_goal_image and not 0 < goal_state_dim == state_dim:
+            raise ValueError("goal_state_from='goal_image' predicts the goal's own state and subtracts the current "
+                             f"one: it needs state_dim == goal_state_dim > 0, got {state_dim} and {goal_state_dim}")
         self.config = config
         self.action_dim = action_dim
         self.chunk_size = chunk_size
@@ -254,7 +270,12 @@ class RegressionActionHead(nn.Module):
         self.goal_state_dim = goal_state_dim
         self.goal_state_weight = goal_state_weight
         self.encoder = ResNet(config.encoder)
-        self.goal_state = nn.Linear(self.encoder.out_dim, goal_state_dim) if goal_state_dim else None
+        self.goal_state = (nn.Linear(self.encoder.out_dim, goal_state_dim)
+                           if goal_state_dim and not reads_goal_image else None)
+        self.goal_reader = None
+        if reads_goal_image:
+            reader = ResNet(replace(config.encoder, in_channels=3))
+            self.goal_reader = nn.Sequential(reader, nn.Linear(reader.out_dim, goal_state_dim))
         self.mlp = MLPResNet(self.encoder.out_dim + state_dim + goal_state_dim, chunk_size * action_dim,
                              config.hidden_dim, config.num_blocks, config.dropout)
 
@@ -265,9 +286,18 @@ class RegressionActionHead(nn.Module):
         image = self.encoder(stack_images(obs, goal))
         features = with_state(image, state, self.state_dim)
         displacement = None if self.goal_state is None else self.goal_state(image)
+        if self.goal_reader is not None:
+            displacement = self.read_goal_state(goal) - state.to(image.dtype)
         if displacement is not None:
             features = torch.cat([features, displacement], dim=-1)
         return self.mlp(features).view(-1, self.chunk_size, self.action_dim), displacement
+
+    def read_goal_state(self, goal: Tensor) -> Tensor:
+        """`goal_state_from="goal_image"`: the goal frame's own normalised state (B, goal_state_dim) from its image
+        (B, 3, H, W) in [0, 1] alone."""
+        if self.goal_reader is None:
+            raise ValueError("this head reads no state from the goal image (goal_state_from='pair')")
+        return self.goal_reader(goal * 2 - 1)
 
     def chunk(self, obs: Tensor, goal: Tensor, state: Tensor | None = None) -> Tensor:
         """(B, chunk_size, A), unclamped."""
@@ -282,7 +312,7 @@ class RegressionActionHead(nn.Module):
         is real; each row's error is averaged over its real actions, as the diffusion head's; state: (B,
         state_dim) when the head reads one; goal_displacement: (B, goal_state_dim), the goal's state minus the
         current one (normalised), required with `goal_state_dim`, its MSE added with weight `goal_state_weight`."""
-        if (goal_displacement is None) != (self.goal_state is None):
+        if (goal_displacement is None) != (self.goal_state_dim == 0):
             raise ValueError(f"this head predicts a goal displacement of width {self.goal_state_dim}: pass "
                              "goal_displacement exactly when goal_state_dim > 0")
         chunk, displacement = self.chunk_and_goal_state(obs, goal, state)
@@ -300,7 +330,8 @@ class RegressionActionHead(nn.Module):
         """The readout's weighted MSE alone, for pairs whose actions are unknown (an observation and another
         row's goal): images (B, 3, H, W) in [0, 1], goal_displacement (B, goal_state_dim) normalised."""
         if self.goal_state is None:
-            raise ValueError("this head has no goal-state readout (goal_state_dim=0)")
+            raise ValueError("this head has no goal-state readout of the pair (goal_state_dim=0, or "
+                             "goal_state_from='goal_image')")
         predicted = self.goal_state(self.encoder(stack_images(obs, goal)))
         return self.goal_state_weight * _mean_squared(predicted, goal_displacement)
 

@@ -374,3 +374,59 @@ def test_the_goal_state_loss_adds_its_weighted_error_and_the_mlp_reads_the_predi
         assert torch.allclose(head.goal_state_loss(obs, goal, target), 0.5 * (readout - target).pow(2).mean())
     with pytest.raises(ValueError, match="no goal-state readout"):
         without.goal_state_loss(obs, goal, target)
+
+
+def test_a_goal_image_reader_learns_the_goals_own_state_and_subtracts_the_current_one():
+    """goal_state_from='goal_image': the goal square's centre is the goal frame's state, the observation is noise
+    and the current state is random; trained on the displacement, the reader of the goal image alone gets far below
+    the error of predicting the mean on new images, whatever the current state."""
+    torch.manual_seed(0)
+    generator = torch.Generator().manual_seed(0)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=1)
+    head = RegressionActionHead(config, action_dim=1, chunk_size=1, state_dim=2, goal_state_dim=2,
+                                goal_state_weight=1.0, goal_state_from="goal_image")
+    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
+    for _ in range(300):
+        goal, centre = square_goals(32, generator)
+        state = torch.rand(32, 2, generator=generator) * 2 - 1
+        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, torch.zeros(32, 1, 1), state=state,
+                         goal_displacement=centre - state)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    head.eval()
+    goal, centre = square_goals(64, generator)
+    with torch.no_grad():
+        read = head.read_goal_state(goal)
+    error = (read - centre).pow(2).mean()
+    assert error < 0.1 * (centre - centre.mean(0)).pow(2).mean(), error
+
+
+def test_a_goal_image_readers_displacement_is_its_reading_minus_the_state_and_ignores_the_observation():
+    obs, goal, actions = fixed_batch(chunk=2)
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=2)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2,
+                                goal_state_weight=0.5, goal_state_from="goal_image").eval()
+    assert head.goal_state is None and head.goal_reader[0].config.in_channels == 3
+    state, target = torch.rand(4, 2) * 2 - 1, torch.rand(4, 2) * 2 - 1
+    with torch.no_grad():
+        chunk, displacement = head.chunk_and_goal_state(obs, goal, state)
+        assert torch.allclose(displacement, head.read_goal_state(goal) - state)
+        assert torch.allclose(head.chunk_and_goal_state(torch.rand(4, 3, 32, 32), goal, state)[1], displacement)
+        assert torch.allclose(head.read_goal_state(goal), head.goal_reader(goal * 2 - 1))
+        expected = (chunk - actions).pow(2).mean() + 0.5 * (displacement - target).pow(2).mean()
+        assert torch.allclose(head.loss(obs, goal, actions, state=state, goal_displacement=target), expected,
+                              atol=1e-6)
+        head.goal_reader[1].bias.add_(3.0)  # the reading is an input of the action MLP
+        assert not torch.allclose(head(obs, goal, state), chunk)
+    with pytest.raises(ValueError, match="no goal-state readout of the pair"):
+        head.goal_state_loss(obs, goal, target)
+    pair = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2)
+    with pytest.raises(ValueError, match="reads no state from the goal image"):
+        pair.read_goal_state(goal)
+    for state_dim, goal_state_dim in ((0, 2), (2, 0), (3, 2)):
+        with pytest.raises(ValueError, match="needs state_dim == goal_state_dim > 0"):
+            RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=state_dim,
+                                 goal_state_dim=goal_state_dim, goal_state_from="goal_image")
+    with pytest.raises(ValueError, match=r"goal_state_from must be one of \('pair', 'goal_image'\), got 'obs'"):
+        RegressionActionHead(config, action_dim=3, chunk_size=2, goal_state_from="obs")

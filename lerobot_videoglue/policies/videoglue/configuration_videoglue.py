@@ -44,7 +44,9 @@ from lerobot.utils.feature_utils import dataset_to_policy_features
 
 from lerobot_videoglue.augment import AugmentConfig
 from lerobot_videoglue.models.action_heads import (
+    GOAL_STATE_SOURCES,
     DiffusionActionHeadConfig,
+    GoalStateSource,
     InverseDynamicsConfig,
     RegressionActionHeadConfig,
 )
@@ -185,6 +187,11 @@ class LowLevelConfig:
         another row's goal frame (another moment, episode or task; the state displacement is still exact), so that
         it reads where a goal puts the hand off the demos' paths too; one more encoder pass per step. False: only
         the demos' own (observation, goal) pairs.
+    goal_state_from: with `goal_state_weight`, what predicts the goal's state: 'pair' (a readout of the stacked
+        observation and goal's features predicts the displacement) or 'goal_image' (a second ResNet of the goal
+        image alone reads the goal frame's own state; the displacement is that minus the current state, so it does
+        not depend on the observation; every goal is then already "another" goal, and `goal_state_other_goals` is
+        refused). A deviation, measured in `benchmarks/oracle_subgoals.py`.
     action_normalization: 'min_max' maps each action dimension to [-1, 1] with the training data's min and max,
         kept inside the model (so a part keeps its statistics wherever it is plugged in); 'none' uses raw actions.
     lr, weight_decay: AdamW (SuSIE: Adam, 3e-4).
@@ -206,6 +213,7 @@ class LowLevelConfig:
     state_dim: int | None = None
     goal_state_weight: float = 0.0
     goal_state_other_goals: bool = False
+    goal_state_from: GoalStateSource = "pair"
     action_normalization: ActionNormalization = "min_max"
     lr: float = 3e-4
     weight_decay: float = 0.0
@@ -233,6 +241,15 @@ class LowLevelConfig:
         if self.goal_state_other_goals and not self.goal_state_weight:
             raise ValueError("lowlevel.goal_state_other_goals trains the goal-state readout: set "
                              "--policy.lowlevel.goal_state_weight > 0")
+        if self.goal_state_from not in GOAL_STATE_SOURCES:
+            raise ValueError(f"lowlevel.goal_state_from must be one of {GOAL_STATE_SOURCES}, "
+                             f"got {self.goal_state_from!r}")
+        if self.goal_state_from == "goal_image" and not self.goal_state_weight:
+            raise ValueError("lowlevel.goal_state_from='goal_image' chooses what predicts the goal's state: set "
+                             "--policy.lowlevel.goal_state_weight > 0")
+        if self.goal_state_from == "goal_image" and self.goal_state_other_goals:
+            raise ValueError("lowlevel.goal_state_from='goal_image' reads the goal image alone, so every goal is "
+                             "already another observation's: set --policy.lowlevel.goal_state_other_goals=false")
 
     def offsets(self, mode: Mode, stride: int) -> list[int]:
         """Frame offsets its training reads: the observation and its goals (susie) or the next frame (unipi)."""
@@ -641,7 +658,7 @@ _OLD_SPECIAL: dict[tuple[Part, str], str] = {
 _NESTED_ONLY: set[tuple[Part, str]] = {  # added after the flat spellings were gone
     ("lowlevel", "action_head"), ("lowlevel", "regression_head"), ("lowlevel", "state_input"),
     ("lowlevel", "state_dim"), ("lowlevel", "goal_state_weight"),
-    ("lowlevel", "goal_state_other_goals")}
+    ("lowlevel", "goal_state_other_goals"), ("lowlevel", "goal_state_from")}
 RENAMED_FIELDS: dict[str, str] = {
     _OLD_SPECIAL.get((part, f.name), f"{part}_{f.name}"): f"{part}.{f.name}"
     for part, cls in PART_CONFIGS.items() for f in dataclasses.fields(cls) if (part, f.name) not in _NESTED_ONLY

@@ -1,6 +1,7 @@
 """The low level's goal-state target (`lowlevel.goal_state_weight`): training decodes `observation.state` at the
 camera's offsets, the part takes each row's goal state at the offset its goal was drawn from, lerobot-train runs it
-and the checkpoint acts from images and the current state alone; a config that cannot use it is refused by name."""
+and the checkpoint acts from images and the current state alone; a config that cannot use it is refused by name;
+with `goal_state_from='goal_image'` a reader of the goal image alone learns it and survives a checkpoint."""
 
 from types import SimpleNamespace
 
@@ -85,6 +86,29 @@ def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
         LowLevelConfig(goal_state_weight=-1.0).check("susie")
     with pytest.raises(ValueError, match="goal_state_other_goals trains the goal-state readout"):
         LowLevelConfig(goal_state_other_goals=True, state_input=True, action_head="regression").check("susie")
+    reads_state = {"state_input": True, "action_head": "regression"}
+    with pytest.raises(ValueError, match="goal_state_from='goal_image' chooses what predicts the goal's state"):
+        LowLevelConfig(goal_state_from="goal_image", **reads_state).check("susie")
+    with pytest.raises(ValueError, match="set --policy.lowlevel.goal_state_other_goals=false"):
+        LowLevelConfig(goal_state_from="goal_image", goal_state_other_goals=True, goal_state_weight=1.0,
+                       **reads_state).check("susie")
+    with pytest.raises(ValueError, match=r"lowlevel.goal_state_from must be one of \('pair', 'goal_image'\)"):
+        LowLevelConfig(goal_state_from="observation", goal_state_weight=1.0, **reads_state).check("susie")
+
+
+def test_a_low_level_reading_the_goal_image_alone_trains_its_reader_and_keeps_it_through_a_checkpoint(tmp_path):
+    policy = VideoGlueLowLevelPolicy(state_config(**GOAL_STATE, goal_state_from="goal_image"), dataset_stats=STATS)
+    part = policy.lowlevel
+    assert part.head.goal_state is None and part.head.goal_reader is not None
+    window = FrameWindow(torch.rand(3, 2, 3, 32, 32), None, [0, 8])
+    loss, _ = part.loss(window, torch.zeros(3, 4, 4), None, [8], torch.rand(3, 2, 4) * 2)
+    loss.backward()
+    assert part.head.goal_reader[1].weight.grad.abs().sum() > 0
+    policy.save_pretrained(tmp_path)
+    loaded = VideoGlueLowLevelPolicy.from_pretrained(tmp_path)
+    assert loaded.config.lowlevel.goal_state_from == "goal_image"
+    reader = loaded.lowlevel.head.goal_reader.state_dict()
+    assert all(torch.equal(v, reader[k]) for k, v in part.head.goal_reader.state_dict().items())
 
 
 def test_lerobot_train_learns_the_goal_state_and_the_checkpoint_acts_from_images(toy_dataset, tmp_path, monkeypatch):
