@@ -8,6 +8,7 @@ import os
 import signal
 import subprocess
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -68,28 +69,39 @@ def cpu_seconds(process: psutil.Process) -> float:
         return 0.0
 
 
-def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float | None) -> int | None:
-    """The exit code, or None when the wall time or the CPU time (process tree) ran out first."""
-    if cpu_budget_s is None:
+POLL_S = 2.0  # seconds between two looks at a budgeted process tree
+
+
+def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float | None,
+          on_poll: Callable[[float], None] | None = None) -> int | None:
+    """The exit code, or None when the wall time or the CPU time (process tree) ran out first; `on_poll` gets the
+    tree's CPU seconds at each look."""
+    if cpu_budget_s is None and on_poll is None:
         try:
             return proc.wait(timeout=timeout_s)
         except subprocess.TimeoutExpired:
             return None
     tree, start = psutil.Process(proc.pid), time.monotonic()
     while proc.poll() is None:
-        if cpu_seconds(tree) >= cpu_budget_s or (timeout_s is not None and time.monotonic() - start >= timeout_s):
+        used = cpu_seconds(tree)
+        if on_poll is not None:
+            on_poll(used)
+        if ((cpu_budget_s is not None and used >= cpu_budget_s)
+                or (timeout_s is not None and time.monotonic() - start >= timeout_s)):
             return None
-        time.sleep(2.0)
+        time.sleep(POLL_S)
     return proc.returncode
 
 
-def run(cmd: list[str], log: Path, timeout_s: float | None = None, cpu_budget_s: float | None = None) -> bool:
+def run(cmd: list[str], log: Path, timeout_s: float | None = None, cpu_budget_s: float | None = None,
+        on_poll: Callable[[float], None] | None = None) -> bool:
     """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s` (wall
     time) or `cpu_budget_s` (CPU time of its process tree: the same compute whatever else the machine runs), stop
-    it when one runs out (SIGTERM to its process group, SIGKILL a minute later) and return True."""
+    it when one runs out (SIGTERM to its process group, SIGKILL a minute later) and return True. `on_poll` is
+    called every POLL_S seconds with the tree's CPU seconds so far (to record progress)."""
     with log.open("w") as f:
         proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
-        code = _wait(proc, timeout_s, cpu_budget_s)
+        code = _wait(proc, timeout_s, cpu_budget_s, on_poll)
         if code is None:  # time is up (lerobot-train does not stop on SIGINT)
             os.killpg(proc.pid, signal.SIGTERM)
             try:

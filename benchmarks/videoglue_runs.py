@@ -147,6 +147,43 @@ class Trained:
     reused: bool
 
 
+def checkpoint_step(checkpoint: Path) -> int | None:
+    """The step of a lerobot-train checkpoint folder (`checkpoints/last`), None when it has none yet."""
+    step_file = checkpoint / "training_state" / "training_step.json"
+    return json.loads(step_file.read_text())["step"] if step_file.exists() else None
+
+
+class CheckpointProgress:
+    """Records, each time lerobot-train's `last` checkpoint moves on, its step and the CPU and wall seconds spent to
+    reach it (this sitting's on top of `spent`, the earlier sittings') in `path` (JSON, written whole): what a
+    budgeted run stopped by the end of a sitting resumes from. Called with the process tree's CPU seconds."""
+
+    def __init__(self, checkpoint: Path, path: Path, spent: dict[str, float]):
+        self.checkpoint, self.path, self.spent, self.start = checkpoint, path, spent, time.perf_counter()
+        self.step = spent["step"]
+
+    def __call__(self, cpu_s: float) -> None:
+        step = checkpoint_step(self.checkpoint)
+        if step is None or step == self.step:
+            return
+        self.step = step
+        record = {"step": step, "cpu_s": self.spent["cpu_s"] + cpu_s,
+                  "wall_s": self.spent["wall_s"] + time.perf_counter() - self.start}
+        tmp = self.path.with_name(f".{self.path.name}.tmp")
+        tmp.write_text(json.dumps(record))
+        os.replace(tmp, self.path)
+
+
+def resumable(out: Path, progress: Path) -> dict[str, float] | None:
+    """The progress of an unfinished budgeted run in `out` whose `last` checkpoint is the one `progress` recorded
+    (so the CPU and wall seconds it holds are that checkpoint's), None when there is none to resume."""
+    config = out / "checkpoints" / "last" / "pretrained_model" / "train_config.json"
+    if not (progress.exists() and config.exists()):
+        return None
+    spent = json.loads(progress.read_text())
+    return spent if checkpoint_step(out / "checkpoints" / "last") == spent["step"] else None
+
+
 def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, batch_size: int, seed: int,
           num_workers: int = 1, device: str = "cpu", max_seconds: float | None = None, save_freq: int | None = None,
           in_process: bool = False, max_cpu_seconds: float | None = None) -> Trained:
@@ -154,28 +191,44 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
 
     With `max_seconds` (wall time) or `max_cpu_seconds` (CPU time of lerobot-train and its loader workers), the run
     is stopped when that runs out and its last checkpoint (saved every `save_freq` steps) is the result ("the same
-    time" as another run); `steps` still sets LeRobot's schedule."""
+    time" as another run); `steps` still sets LeRobot's schedule. Such a run stopped before its end (the sitting
+    ended) resumes from its last checkpoint (`lerobot-train --resume`) with what is left of its budget, counting
+    the seconds that reached that checkpoint (`CheckpointProgress`, `out`.progress.json)."""
     checkpoint = out / "checkpoints" / "last"
     timing = out.with_name(f"{out.name}.time.json")
+    progress = out.with_name(f"{out.name}.progress.json")
     reused = (checkpoint / "pretrained_model" / "model.safetensors").exists() and timing.exists()
     if not reused:
-        shutil.rmtree(out, ignore_errors=True)
+        budgeted = max_seconds is not None or max_cpu_seconds is not None
+        spent = resumable(out, progress) if budgeted else None
+        if spent is None:
+            shutil.rmtree(out, ignore_errors=True)
+            progress.unlink(missing_ok=True)
+            spent = {"step": 0, "cpu_s": 0.0, "wall_s": 0.0}
+            args = [*policy_options, f"--dataset.repo_id={demos.repo_id}",
+                    f"--dataset.root={demos.root}", "--dataset.video_backend=pyav", f"--output_dir={out}",
+                    f"--steps={steps}", f"--batch_size={batch_size}", f"--seed={seed}",
+                    f"--num_workers={num_workers}", f"--save_freq={save_freq or steps}",
+                    f"--log_freq={max(1, min(50, steps // 4))}", "--wandb.enable=false",
+                    "--policy.push_to_hub=false", f"--policy.device={device}"]
+        else:
+            print(f"resuming {out} from step {spent['step']} ({spent['cpu_s']:.0f} CPU s spent)")
+            args = [f"--config_path={checkpoint / 'pretrained_model' / 'train_config.json'}", "--resume=true"]
         out.parent.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
-        args = [*policy_options, f"--dataset.repo_id={demos.repo_id}",
-             f"--dataset.root={demos.root}", "--dataset.video_backend=pyav", f"--output_dir={out}",
-             f"--steps={steps}", f"--batch_size={batch_size}", f"--seed={seed}", f"--num_workers={num_workers}",
-             f"--save_freq={save_freq or steps}", f"--log_freq={max(1, min(50, steps // 4))}",
-             "--wandb.enable=false", "--policy.push_to_hub=false", f"--policy.device={device}"]
-        log = out.with_name(f"{out.name}.log")
-        if max_seconds is None and max_cpu_seconds is None:
+        log = out.with_name(f"{out.name}.log" if not spent["step"] else f"{out.name}.resumed{spent['step']}.log")
+        if not budgeted:
             run_script("lerobot-train", args, log, in_process)
         else:
-            run([str(BIN / "lerobot-train"), *args], log, timeout_s=max_seconds, cpu_budget_s=max_cpu_seconds)
-        timing.write_text(json.dumps({"wall_s": time.perf_counter() - start}))
-    if not (checkpoint / "training_state" / "training_step.json").exists():
+            left = {name: None if limit is None else max(0.0, limit - spent[key])
+                    for name, limit, key in (("timeout_s", max_seconds, "wall_s"),
+                                             ("cpu_budget_s", max_cpu_seconds, "cpu_s"))}
+            run([str(BIN / "lerobot-train"), *args], log, **left,
+                on_poll=CheckpointProgress(checkpoint, progress, spent))
+        timing.write_text(json.dumps({"wall_s": spent["wall_s"] + time.perf_counter() - start}))
+    step = checkpoint_step(checkpoint)
+    if step is None:
         raise RuntimeError(f"{out} has no checkpoint (stopped by its time budget before step {save_freq}?)")
-    step = json.loads((checkpoint / "training_state" / "training_step.json").read_text())["step"]
     return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"], reused)
 
 

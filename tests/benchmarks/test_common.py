@@ -59,3 +59,12 @@ def test_a_result_records_the_commit_and_whether_a_tracked_file_differs_from_it(
     written = json.loads((tmp_path / "r.json").read_text())
     assert written["commit"] == f"{head}+dirty" and written["x"] == 1 and written["cpu_count"] > 0
     assert json.loads((tmp_path / "kept.json").read_text())["commit"] == "given"
+
+
+def test_a_budgeted_run_reports_its_growing_cpu_time_at_each_look(tmp_path: Path) -> None:
+    seen: list[float] = []
+    run([sys.executable, "-c", SPIN.format(s=5)], tmp_path / "log", cpu_budget_s=60, on_poll=seen.append)
+    assert len(seen) >= 2 and seen == sorted(seen) and seen[-1] >= 2.0
+    seen.clear()
+    run([sys.executable, "-c", SPIN.format(s=3)], tmp_path / "log", on_poll=seen.append)  # no budget: still looked at
+    assert seen and seen[-1] >= 0.5
