@@ -325,26 +325,35 @@ def test_a_residual_block_is_x_plus_linear_silu_linear_of_the_normed_dropped_inp
     assert not torch.allclose(block.train()(x), expected, atol=1e-3)  # training drops inputs
 
 
-def test_a_goal_state_head_learns_the_displacement_only_the_goal_image_explains():
-    """The goal displacement to predict is the goal square's centre, the observation is noise: the readout gets far
-    below the error of predicting the mean, on new images."""
+@pytest.mark.parametrize("goal_state_from", ["pair", "goal_image"])
+def test_a_goal_state_head_learns_the_displacement_only_the_goal_image_explains(goal_state_from):
+    """The goal square's centre is where the goal puts the robot, the observation is noise: trained on the
+    displacement, the readout gets far below the error of predicting the mean, on new images. 'pair': the
+    displacement is the centre itself (no state); 'goal_image': the current state is random and the displacement is
+    the centre minus it, and the reader of the goal image alone learns the centre, whatever the state."""
     torch.manual_seed(0)
     generator = torch.Generator().manual_seed(0)
+    reads_goal_image = goal_state_from == "goal_image"
     config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=1)
-    head = RegressionActionHead(config, action_dim=1, chunk_size=1, goal_state_dim=2, goal_state_weight=1.0)
+    head = RegressionActionHead(config, action_dim=1, chunk_size=1, state_dim=2 if reads_goal_image else 0,
+                                goal_state_dim=2, goal_state_weight=1.0, goal_state_from=goal_state_from)
     optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
     for _ in range(300):
         goal, centre = square_goals(32, generator)
-        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, torch.zeros(32, 1, 1),
-                         goal_displacement=centre)
+        state = torch.rand(32, 2, generator=generator) * 2 - 1 if reads_goal_image else None
+        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, torch.zeros(32, 1, 1), state=state,
+                         goal_displacement=centre if state is None else centre - state)
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
     head.eval()
     goal, centre = square_goals(64, generator)
     with torch.no_grad():
-        _, displacement = head.chunk_and_goal_state(torch.rand(64, 3, 32, 32, generator=generator), goal)
-    error = (displacement - centre).pow(2).mean()
+        if reads_goal_image:
+            read = head.read_goal_state(goal)
+        else:
+            read = head.chunk_and_goal_state(torch.rand(64, 3, 32, 32, generator=generator), goal)[1]
+    error = (read - centre).pow(2).mean()
     assert error < 0.1 * (centre - centre.mean(0)).pow(2).mean(), error
 
 
@@ -374,32 +383,6 @@ def test_the_goal_state_loss_adds_its_weighted_error_and_the_mlp_reads_the_predi
         assert torch.allclose(head.goal_state_loss(obs, goal, target), 0.5 * (readout - target).pow(2).mean())
     with pytest.raises(ValueError, match="no goal-state readout"):
         without.goal_state_loss(obs, goal, target)
-
-
-def test_a_goal_image_reader_learns_the_goals_own_state_and_subtracts_the_current_one():
-    """goal_state_from='goal_image': the goal square's centre is the goal frame's state, the observation is noise
-    and the current state is random; trained on the displacement, the reader of the goal image alone gets far below
-    the error of predicting the mean on new images, whatever the current state."""
-    torch.manual_seed(0)
-    generator = torch.Generator().manual_seed(0)
-    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=1)
-    head = RegressionActionHead(config, action_dim=1, chunk_size=1, state_dim=2, goal_state_dim=2,
-                                goal_state_weight=1.0, goal_state_from="goal_image")
-    optimizer = torch.optim.Adam(head.parameters(), lr=2e-3)
-    for _ in range(300):
-        goal, centre = square_goals(32, generator)
-        state = torch.rand(32, 2, generator=generator) * 2 - 1
-        loss = head.loss(torch.rand(32, 3, 32, 32, generator=generator), goal, torch.zeros(32, 1, 1), state=state,
-                         goal_displacement=centre - state)
-        optimizer.zero_grad()
-        loss.backward()
-        optimizer.step()
-    head.eval()
-    goal, centre = square_goals(64, generator)
-    with torch.no_grad():
-        read = head.read_goal_state(goal)
-    error = (read - centre).pow(2).mean()
-    assert error < 0.1 * (centre - centre.mean(0)).pow(2).mean(), error
 
 
 def test_a_goal_image_readers_displacement_is_its_reading_minus_the_state_and_ignores_the_observation():
