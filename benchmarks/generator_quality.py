@@ -9,7 +9,9 @@ and scores them against the true frame `horizon` steps ahead, at the generator's
 - roughness: the mean absolute difference of vertically adjacent pixels (in [0, 1]), beside the true frames' own
   (a sample noisier than a camera frame scores above it);
 - PSNR (dB) and SSIM against the true future frame (`benchmarks.image_metrics`);
-- diversity: the mean absolute difference between two candidates of one frame (0-255).
+- diversity: the mean absolute difference between two candidates of one frame (0-255);
+- beside them, the same scores of the current frame itself taken as the prediction (`copy_current`): a generator
+  that predicts the future beats it, one that copies its input does not.
 
 A sampler that converges gets cleaner with more steps on a trained model (the diffusion core's tests check it
 against diffusers and an exact denoiser); if more steps make samples rougher only early in training and not later,
@@ -73,15 +75,31 @@ def score(candidates: np.ndarray, truth: np.ndarray) -> dict[str, float]:
             "diversity": float(np.mean([diversity(cs) for cs in candidates]))}
 
 
-def sample_quality(policy: Any, demos: Demos, rows: torch.Tensor, sampling_steps: Sequence[int], candidates: int,
-                   seed: int) -> dict[str, Any]:
-    """The candidates' metrics at each DDIM step count, and the true future frames' roughness."""
+def held_out_pairs(policy: Any, demos: Demos, rows: torch.Tensor) -> tuple[dict[str, Any], np.ndarray]:
+    """The rows' batch (current frames at offset 0 and `horizon`, tasks) and their true future frames (N, h, w, 3)
+    uint8 at the generator's resolution."""
     from lerobot_videoglue.policies.resize import resize
 
     part = policy.subgoal
     batch = lerobot_batch(demos, rows, [0, part.config.horizon], [0])
+    return batch, to_uint8(resize(batch[demos.camera_key][:, 1], part.image_size))
+
+
+def copy_current(policy: Any, demos: Demos, rows: torch.Tensor) -> dict[str, float]:
+    """The scores of each current frame taken as its own prediction (one candidate), at the generator's resolution."""
+    from lerobot_videoglue.policies.resize import resize
+
+    batch, truth = held_out_pairs(policy, demos, rows)
+    current = to_uint8(resize(batch[demos.camera_key][:, 0], policy.subgoal.image_size))
+    return score(current[:, None], truth)
+
+
+def sample_quality(policy: Any, demos: Demos, rows: torch.Tensor, sampling_steps: Sequence[int], candidates: int,
+                   seed: int) -> dict[str, Any]:
+    """The candidates' metrics at each DDIM step count, and the true future frames' roughness."""
+    part = policy.subgoal
+    batch, truth = held_out_pairs(policy, demos, rows)
     frames = batch[demos.camera_key]
-    truth = to_uint8(resize(frames[:, 1], part.image_size))
     out: dict[str, Any] = {"true_roughness": roughness(truth), "by_sampling_steps": {}}
     default = part.config.sampling_steps
     try:
@@ -127,14 +145,18 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
     table = [{"step": point["step"], "loss": f"{point['loss']:.3f}", "ddim": steps,
               **{k: f"{v:.3f}" for k, v in metrics.items()}, "true": f"{point['true_roughness']:.3f}"}
              for point in curve for steps, metrics in point["by_sampling_steps"].items()]
-    print_table("subgoal candidates against the true future frame (held-out demos)",
+    baseline = copy_current(policy, demos, rows)
+    table.append({"step": "copy", "loss": "-", "ddim": "-", **{k: f"{v:.3f}" for k, v in baseline.items()},
+                  "true": table[-1]["true"] if table else "-"})
+    print_table("subgoal candidates against the true future frame (held-out demos; copy: the current frame)",
                 [("step", "step", 6), ("loss", "loss", 7), ("DDIM", "ddim", 5), ("rough", "roughness", 7),
                  ("true rough", "true", 11), ("PSNR", "psnr_db", 7), ("SSIM", "ssim", 6),
                  ("diversity", "diversity", 10)], table)
     result = {"demos": str(args.demos), "episodes": int(demos.episode.unique().numel()),
               "eval_frames": len(rows), "candidates": args.candidates, "sampling_steps": sampling_steps,
               "steps": args.steps, "batch_size": args.batch_size, "seed": args.seed, "overrides": args.overrides,
-              "subgoal": asdict(policy.config.subgoal), "curve": curve, "model": str(args.work / "subgoal"),
+              "subgoal": asdict(policy.config.subgoal), "copy_current": baseline,
+              "curve": curve, "model": str(args.work / "subgoal"),
               "total_wall_s": round(time.perf_counter() - t0, 1)}
     write_result(args.out, result, load_start)
     return result

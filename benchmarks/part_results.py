@@ -1,6 +1,7 @@
 """RESULTS.md's sections on the methods' parts, from their committed JSONs under `benchmarks/results/`:
 VideoGlue's low level (`lowlevel_fit*.json`, its dev sweep `lowlevel_fit_variants/`, and towards oracle subgoals
-`oracle_subgoals*.json`), its candidates (`candidate_ranking.json`) and the learned flow
+`oracle_subgoals*.json`), its candidates (`candidate_ranking.json`), its generator's samples
+(`generator_quality.json`) and the learned flow
 (`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
 `avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes), AVDC's pipeline
 driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`) against its goals, and the
@@ -93,6 +94,31 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
          f"frame {s['candidate_ssim_to_current']:.3f}, logits spread over {s['logit_spread']:.3f} within a decision."),
         "",
     ]
+
+
+def generator_quality_section(result: dict[str, Any]) -> list[str]:
+    """The subgoal generator's candidates against the true future frame at each evaluation and DDIM step count."""
+    lines = [
+        "## VideoGlue's subgoal generator: where the grain comes from",
+        "",
+        (f"`benchmarks/generator_quality.py` (commit {result['commit']}): the tiny config's generator "
+         f"({result['subgoal']['image_size'][0]}x{result['subgoal']['image_size'][1]}) trained on "
+         f"{result['episodes']} demos of the suite (each task's last one held out); K = {result['candidates']} "
+         f"candidates for {result['eval_frames']} held-out frames, scored against the true frame "
+         f"{result['subgoal']['horizon']} steps ahead. Roughness: mean absolute difference of vertically adjacent "
+         "pixels (0-1); diversity: mean pairwise difference of a frame's candidates (0-255)."),
+        "",
+        "| step | DDIM steps | roughness (true frames) | PSNR (dB) | SSIM | diversity |",
+        "|---|---|---|---|---|---|",
+    ]
+    for point in result["curve"]:
+        for steps, m in point["by_sampling_steps"].items():
+            lines.append(f"| {point['step']} | {steps} | {m['roughness']:.3f} ({point['true_roughness']:.3f}) | "
+                         f"{m['psnr_db']:.1f} | {m['ssim']:.3f} | {m['diversity']:.1f} |")
+    copy = result["copy_current"]
+    lines.append(f"| the current frame as the prediction | - | {copy['roughness']:.3f} | {copy['psnr_db']:.1f} | "
+                 f"{copy['ssim']:.3f} | - |")
+    return [*lines, ""]
 
 
 def lowlevel_fit_section(result: dict[str, Any], name: str = "lowlevel_fit.json", heading: bool = True) -> list[str]:
@@ -349,6 +375,9 @@ def part_sections(root: Path) -> list[str]:
     ranking = _load(root / "candidate_ranking.json")
     if ranking is not None:
         lines += candidate_section(ranking)
+    quality = _load(root / "generator_quality.json")
+    if quality is not None:
+        lines += generator_quality_section(quality)
     lines += flow_section(_load(root / "learned_flow_curve.json"), _load(root / "bench_flow_held_out.json"))
     learned = _load(root / "avdc_oracle_learned_flow.json")
     if learned is not None:

@@ -1,5 +1,6 @@
 """benchmarks/generator_quality.py: its grain and diversity measures in closed form, the held-out frames it scores,
-and a short run that writes each evaluation's metrics per DDIM step count and leaves the config as it was."""
+a short run that writes each evaluation's metrics per DDIM step count and leaves the config as it was, and the
+current frame's own scores as the prediction to beat."""
 
 import json
 
@@ -55,5 +56,35 @@ def test_a_short_run_writes_metrics_per_sampling_steps(small_demos_root, tmp_pat
         for metrics in point["by_sampling_steps"].values():
             assert set(metrics) == {"roughness", "psnr_db", "ssim", "diversity"} and metrics["diversity"] > 0
     assert result["subgoal"]["sampling_steps"] == 10 and result["subgoal"]["horizon"] == 2  # the config restored
-    assert (tmp_path / "m" / "subgoal" / "model.safetensors").is_file()
+    assert (tmp_path / "m" / "subgoal" / "model.safetensors").is_file() and result["copy_current"]["diversity"] == 0.0
     assert result["eval_frames"] == 10 + 4  # the held-out frames with one 2 steps ahead: of 12 and of 6
+
+
+def test_copying_the_current_frame_is_scored_against_the_frame_horizon_steps_later(small_demos_root, one_thread):
+    from benchmarks.image_metrics import psnr
+    from benchmarks.lowlevel_fit import load_demos, make_part_policy, split
+    from lerobot_videoglue.policies.resize import resize
+
+    demos = load_demos(small_demos_root)
+    policy = make_part_policy("videoglue_subgoal", demos, 0, ["subgoal.horizon=2"])
+    rows = gq.eval_rows(demos, split(demos)[1], horizon=2, count=3)
+    frames = demos.frames.float() / 255  # (N, 3, H, W), rows in dataset order
+    size = policy.subgoal.image_size
+    current, future = (gq.to_uint8(resize(frames[r], size)) for r in (rows, rows + 2))
+    baseline = gq.copy_current(policy, demos, rows)
+    assert baseline["psnr_db"] == pytest.approx(np.mean([psnr(c, f) for c, f in zip(current, future, strict=True)]))
+    assert baseline["diversity"] == 0.0 and baseline["roughness"] == pytest.approx(gq.roughness(current))
+
+
+def test_the_results_section_lists_every_evaluation_beside_the_copy_of_the_current_frame():
+    from benchmarks.part_results import generator_quality_section
+
+    metrics = {"roughness": 0.04, "psnr_db": 30.0, "ssim": 0.9, "diversity": 3.0}
+    result = {"commit": "abc", "subgoal": {"image_size": [32, 32], "horizon": 20}, "episodes": 60,
+              "candidates": 4, "eval_frames": 24,
+              "curve": [{"step": s, "true_roughness": 0.035, "by_sampling_steps": {"5": metrics, "50": metrics}}
+                        for s in (2000, 4000)],
+              "copy_current": {**metrics, "psnr_db": 33.3, "diversity": 0.0}}
+    text = "\n".join(generator_quality_section(result))
+    assert text.count("| 30.0 | 0.900 | 3.0 |") == 4 and "| 4000 | 50 | 0.040 (0.035) |" in text
+    assert "| the current frame as the prediction | - | 0.040 | 33.3 | 0.900 | - |" in text
