@@ -27,6 +27,8 @@ ORACLE_SUBGOALS_CHANGED_FROM = {
     "oracle_subgoals_window64_goalstate_state_nocrop_15k.json": "oracle_subgoals_window64_state_nocrop_15k.json",
     "oracle_subgoals_window64_goalstate_other_state_nocrop_15k.json":
         "oracle_subgoals_window64_goalstate_state_nocrop_15k.json",
+    "oracle_subgoals_window64_goalimage_state_nocrop_15k.json":
+        "oracle_subgoals_window64_goalstate_state_nocrop_15k.json",
 }
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
