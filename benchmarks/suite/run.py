@@ -12,11 +12,11 @@ regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts 
 fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint), and `<policy>-window` trains on demos
 of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`); variants stack
 (`videoglue-susie-reg-window`). Every policy gets the same budget: CPU time for training on this machine
-(`--budget cpu`: lerobot-train's process tree, so other jobs on the machine do not change it) or the paper-scale
-steps (`--budget gpu`); the steps, samples and wall time it reached are recorded beside it. Training and each
-task's evaluation are kept under `--work` and reused, so a stopped run continues where it stopped (`--resume` is
-the default; `--fresh` starts over): a training stopped mid-way (the sitting ended) resumes from its last
-checkpoint (every 250 steps) with the CPU time left, counting the seconds that reached it
+(`--budget cpu`: lerobot-train's process tree, so other jobs on the machine change it far less than wall time) or
+the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded beside it.
+Training and each task's evaluation are kept under `--work` and reused, so a stopped run continues where it
+stopped (`--resume` is the default; `--fresh` starts over): a training stopped mid-way (the sitting ended) resumes
+from its last checkpoint (every 250 steps) with the CPU time left, counting the seconds that reached it
 (`videoglue_runs.train`).
 
     python -m benchmarks.suite.run --policy videoglue-susie --training-seed 0 [--budget cpu|gpu] [--smoke]
