@@ -30,6 +30,11 @@ displacement is that minus the current state, so the reading cannot depend on wh
 demos' path the pair's features are unfamiliar, the goal frame is not); it needs the state (`state_dim ==
 goal_state_dim`).
 
+`image_dropout` (regression head, training only) zeroes the image features of that share of rows before the action
+MLP (the goal-state readout still reads them), so that the MLP learns to act from the state and the goal's
+displacement as well: off the demos' path the image features are unfamiliar and the displacement is what is left.
+Not SuSIE's; measured in `benchmarks/oracle_subgoals.py`.
+
 `InverseDynamicsHead` (UniPi's low level): the regression head with a chunk of one, (s_t, s_{t+1}) -> a_t, for
 plans made of consecutive frames.
 """
@@ -114,14 +119,19 @@ class InverseDynamicsConfig:
 @dataclass
 class RegressionActionHeadConfig(InverseDynamicsConfig):
     """The goal-conditioned regression head: `InverseDynamicsConfig`'s encoder and MLP-ResNet, and chunk_size
-    actions predicted per call (4, as SuSIE's diffusion head)."""
+    actions predicted per call (4, as SuSIE's diffusion head). image_dropout: the share of training rows whose image
+    features the action MLP does not see (zeroed; the goal-state readout still reads them), so that it learns to act
+    from the state and the goal's displacement too (0: off, as SuSIE; needs a state input)."""
 
     chunk_size: int = 4
+    image_dropout: float = 0.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.chunk_size < 1:
             raise ValueError(f"chunk_size must be >= 1, got {self.chunk_size}")
+        if not 0.0 <= self.image_dropout < 1.0:
+            raise ValueError(f"image_dropout must be in [0, 1), got {self.image_dropout}")
 
 
 def stack_images(obs: Tensor, goal: Tensor) -> Tensor:
@@ -250,7 +260,8 @@ class RegressionActionHead(nn.Module):
     `goal_state_from="goal_image"`, from the goal image alone (`goal_reader`)."""
 
     def __init__(self, config: InverseDynamicsConfig, action_dim: int, chunk_size: int, state_dim: int = 0,
-                 goal_state_dim: int = 0, goal_state_weight: float = 1.0, goal_state_from: GoalStateSource = "pair"):
+                 goal_state_dim: int = 0, goal_state_weight: float = 1.0, goal_state_from: GoalStateSource = "pair",
+                 image_dropout: float = 0.0):
         super().__init__()
         if action_dim < 1 or chunk_size < 1 or state_dim < 0:
             raise ValueError(f"action_dim and chunk_size must be >= 1 and state_dim >= 0, got {action_dim}, "
@@ -263,12 +274,16 @@ class RegressionActionHead(nn.Module):
         if reads_goal_image and not 0 < goal_state_dim == state_dim:
             raise ValueError("goal_state_from='goal_image' predicts the goal's own state and subtracts the current "
                              f"one: it needs state_dim == goal_state_dim > 0, got {state_dim} and {goal_state_dim}")
+        if image_dropout and not state_dim:
+            raise ValueError("image_dropout hides the image features from the action MLP: it needs a state to act "
+                             "from (state_dim > 0)")
         self.config = config
         self.action_dim = action_dim
         self.chunk_size = chunk_size
         self.state_dim = state_dim
         self.goal_state_dim = goal_state_dim
         self.goal_state_weight = goal_state_weight
+        self.image_dropout = image_dropout
         self.encoder = ResNet(config.encoder)
         self.goal_state = (nn.Linear(self.encoder.out_dim, goal_state_dim)
                            if goal_state_dim and not reads_goal_image else None)
@@ -284,10 +299,12 @@ class RegressionActionHead(nn.Module):
         """The chunk (B, chunk_size, A), unclamped, and the predicted goal displacement (B, goal_state_dim) (None
         without `goal_state_dim`)."""
         image = self.encoder(stack_images(obs, goal))
-        features = with_state(image, state, self.state_dim)
         displacement = None if self.goal_state is None else self.goal_state(image)
         if self.goal_reader is not None:
             displacement = self.read_goal_state(goal) - state.to(image.dtype)
+        if self.training and self.image_dropout:
+            image = image * (torch.rand(image.shape[0], 1, device=image.device) >= self.image_dropout)
+        features = with_state(image, state, self.state_dim)
         if displacement is not None:
             features = torch.cat([features, displacement], dim=-1)
         return self.mlp(features).view(-1, self.chunk_size, self.action_dim), displacement

@@ -413,3 +413,28 @@ def test_a_goal_image_readers_displacement_is_its_reading_minus_the_state_and_ig
                                  goal_state_dim=goal_state_dim, goal_state_from="goal_image")
     with pytest.raises(ValueError, match=r"goal_state_from must be one of \('pair', 'goal_image'\), got 'obs'"):
         RegressionActionHead(config, action_dim=3, chunk_size=2, goal_state_from="obs")
+
+
+def test_image_dropout_hides_a_share_of_rows_image_features_from_the_mlp_in_training_only():
+    config = RegressionActionHeadConfig(encoder=SMALL, hidden_dim=32, num_blocks=1, dropout=0.0, chunk_size=2,
+                                        image_dropout=0.25)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2,
+                                goal_state_weight=1.0, image_dropout=0.25)
+    seen = []
+    head.mlp.register_forward_pre_hook(lambda module, args: seen.append(args[0].detach()))
+    obs, goal = torch.rand(64, 3, 32, 32), torch.rand(64, 3, 32, 32)
+    state = torch.rand(64, 2) * 2 - 1
+    torch.manual_seed(0)
+    _, displacement = head.chunk_and_goal_state(obs, goal, state)
+    width = head.encoder.out_dim
+    hidden = (seen[0][:, :width] == 0).all(dim=1)
+    assert 6 <= int(hidden.sum()) <= 28  # about a quarter of the rows
+    assert torch.equal(seen[0][:, width:width + 2], state) and torch.equal(seen[0][:, width + 2:], displacement)
+    head.eval()
+    _, kept = head.chunk_and_goal_state(obs, goal, state)
+    assert not (seen[1][:, :width] == 0).all(dim=1).any() and torch.allclose(kept, displacement, atol=1e-6)
+    assert torch.allclose(seen[1][~hidden], seen[0][~hidden], atol=1e-6)  # the other rows are untouched
+    with pytest.raises(ValueError, match="it needs a state to act from"):
+        RegressionActionHead(config, action_dim=3, chunk_size=2, image_dropout=0.5)
+    with pytest.raises(ValueError, match=r"image_dropout must be in \[0, 1\), got 1.0"):
+        RegressionActionHeadConfig(image_dropout=1.0)

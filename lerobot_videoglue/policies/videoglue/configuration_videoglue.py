@@ -162,7 +162,9 @@ class LowLevelConfig:
         `RegressionActionHead`).
     diffusion_head: SuSIE's diffusion policy: ResNet-34 on obs || goal with coordinate channels, MLP-ResNet
         denoiser over a chunk of 4 actions, 20 DDPM steps, cosine, eps-prediction.
-    regression_head: the regression head's encoder, MLP-ResNet and chunk.
+    regression_head: the regression head's encoder, MLP-ResNet and chunk, and `image_dropout` (the share of
+        training rows whose image features its action MLP does not see, so that it acts from the state and the
+        goal's displacement too; 0, as SuSIE has no such thing; needs `state_input`).
     inverse_dynamics: (s_t, s_{t+1}) -> a_t (mode 'unipi').
     goal_range: (low, high) frames ahead of the observation its goal is drawn from, uniformly, both ends included
         (SuSIE: 0..24). Goals past the episode's end are its last frame (hindsight).
@@ -241,6 +243,11 @@ class LowLevelConfig:
         if self.goal_state_other_goals and not self.goal_state_weight:
             raise ValueError("lowlevel.goal_state_other_goals trains the goal-state readout: set "
                              "--policy.lowlevel.goal_state_weight > 0")
+        if self.regression_head.image_dropout and not (self.state_input and self.action_head == "regression"):
+            raise ValueError("lowlevel.regression_head.image_dropout hides the image features from the regression "
+                             "head's action MLP, which then acts from the state: set "
+                             "--policy.lowlevel.state_input=true and --policy.lowlevel.action_head=regression "
+                             "(or image_dropout=0)")
         if self.goal_state_from not in GOAL_STATE_SOURCES:
             raise ValueError(f"lowlevel.goal_state_from must be one of {GOAL_STATE_SOURCES}, "
                              f"got {self.goal_state_from!r}")

@@ -153,7 +153,8 @@ class LowLevelPart(PartModule):
         elif mode == "susie":
             self.head = RegressionActionHead(config.regression_head, dim, config.regression_head.chunk_size,
                                              state_dim, state_dim if config.goal_state_weight else 0,
-                                             config.goal_state_weight, config.goal_state_from)
+                                             config.goal_state_weight, config.goal_state_from,
+                                             config.regression_head.image_dropout)
         else:
             self.head = InverseDynamicsHead(config.inverse_dynamics, dim)
         self.ema = EMA(self.head, decay=config.ema_decay, update_every=1)

@@ -92,8 +92,18 @@ def test_a_config_that_cannot_learn_the_goal_state_is_refused_by_name():
     with pytest.raises(ValueError, match="set --policy.lowlevel.goal_state_other_goals=false"):
         LowLevelConfig(goal_state_from="goal_image", goal_state_other_goals=True, goal_state_weight=1.0,
                        **reads_state).check("susie")
+    with pytest.raises(ValueError, match="image_dropout hides the image features"):
+        config = LowLevelConfig(action_head="regression")
+        config.regression_head.image_dropout = 0.5
+        config.check("susie")
     with pytest.raises(ValueError, match=r"lowlevel.goal_state_from must be one of \('pair', 'goal_image'\)"):
         LowLevelConfig(goal_state_from="observation", goal_state_weight=1.0, **reads_state).check("susie")
+
+
+def test_the_regression_heads_image_dropout_reaches_the_head():
+    config = state_config(action_head="regression")
+    config.lowlevel.regression_head.image_dropout = 0.25
+    assert VideoGlueLowLevelPolicy(config, dataset_stats=STATS).lowlevel.head.image_dropout == 0.25
 
 
 def test_a_low_level_reading_the_goal_image_alone_trains_its_reader_and_keeps_it_through_a_checkpoint(tmp_path):
