@@ -299,12 +299,13 @@ class RegressionActionHead(nn.Module):
         """The chunk (B, chunk_size, A), unclamped, and the predicted goal displacement (B, goal_state_dim) (None
         without `goal_state_dim`)."""
         image = self.encoder(stack_images(obs, goal))
+        seen = image  # what the action MLP reads of the images
+        if self.training and self.image_dropout:
+            seen = image * (torch.rand(image.shape[0], 1, device=image.device) >= self.image_dropout)
+        features = with_state(seen, state, self.state_dim)
         displacement = None if self.goal_state is None else self.goal_state(image)
         if self.goal_reader is not None:
             displacement = self.read_goal_state(goal) - state.to(image.dtype)
-        if self.training and self.image_dropout:
-            image = image * (torch.rand(image.shape[0], 1, device=image.device) >= self.image_dropout)
-        features = with_state(image, state, self.state_dim)
         if displacement is not None:
             features = torch.cat([features, displacement], dim=-1)
         return self.mlp(features).view(-1, self.chunk_size, self.action_dim), displacement

@@ -404,6 +404,8 @@ def test_a_goal_image_readers_displacement_is_its_reading_minus_the_state_and_ig
         assert not torch.allclose(head(obs, goal, state), chunk)
     with pytest.raises(ValueError, match="no goal-state readout of the pair"):
         head.goal_state_loss(obs, goal, target)
+    with pytest.raises(ValueError, match=r"reads a state of shape \(B=4, 2\), got None"):
+        head.chunk_and_goal_state(obs, goal)
     pair = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2)
     with pytest.raises(ValueError, match="reads no state from the goal image"):
         pair.read_goal_state(goal)
