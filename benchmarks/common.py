@@ -96,7 +96,8 @@ def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float |
 def run(cmd: list[str], log: Path, timeout_s: float | None = None, cpu_budget_s: float | None = None,
         on_poll: Callable[[float], None] | None = None) -> bool:
     """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s` (wall
-    time) or `cpu_budget_s` (CPU time of its process tree: the same compute whatever else the machine runs), stop
+    time) or `cpu_budget_s` (CPU time of its process tree: far steadier than wall time on a loaded machine, not
+    wholly: threads that wait on a busy machine still burn CPU time), stop
     it when one runs out (SIGTERM to its process group, SIGKILL a minute later) and return True. `on_poll` is
     called every POLL_S seconds with the tree's CPU seconds so far (to record progress)."""
     with log.open("w") as f:
