@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.videoglue_runs import BIN, CAMERA, DEMO_SEED, REPO
+from lerobot_videoglue.atomic_files import replace_atomically, write_text_atomic
 from lerobot_videoglue.envs.metaworld_tasks import MUJOCO_GL_DEFAULT
 from lerobot_videoglue.keys import VIDEO_BACKEND
 
@@ -200,11 +201,10 @@ def plot_curves(curves: dict[str, list[float]], path: Path) -> Path:
             ax.set_yscale("log")
         ax.grid(alpha=0.3)
     fig.tight_layout()
-    tmp = path.with_name(f".{path.stem}.tmp.png")
-    fig.savefig(tmp, dpi=100)
-    plt.close(fig)
-    os.replace(tmp, path)
-    return path
+    try:
+        return replace_atomically(path, lambda tmp: fig.savefig(tmp, dpi=100))
+    finally:
+        plt.close(fig)
 
 
 def eval_results(eval_dir: Path) -> dict[str, dict[str, Any]]:
@@ -312,11 +312,7 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
         lines += [f"- {task}: " + ", ".join(f"[{Path(v).name}]({v})" for v in r["videos"])]
     lines.append("")
     (out / "report.json").write_text(json.dumps(summary, indent=1))
-    path = out / "report.md"
-    tmp = out / ".report.md.tmp"
-    tmp.write_text("\n".join(lines))
-    os.replace(tmp, path)
-    return path
+    return write_text_atomic(out / "report.md", "\n".join(lines))
 
 
 def fmt_load(load: list[float]) -> str:

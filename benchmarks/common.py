@@ -3,7 +3,6 @@
 its log within a wall-time or CPU-time budget."""
 
 import contextlib
-import json
 import os
 import signal
 import subprocess
@@ -13,6 +12,8 @@ from pathlib import Path
 from typing import Any
 
 import psutil
+
+from lerobot_videoglue.atomic_files import write_json_atomic
 
 REPO = Path(__file__).resolve().parents[1]  # the checkout the benchmarks run from
 
@@ -49,10 +50,7 @@ def write_result(path: Path, result: dict[str, Any], load_average_start: tuple[f
     averages as JSON to `path` (a temporary file moved into place)."""
     result = {"commit": RUN_COMMIT, **result, "cpu_count": os.cpu_count(), "load_average_start": load_average_start,
               "load_average_end": os.getloadavg()}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    os.replace(tmp, path)
+    write_json_atomic(path, result)
 
 
 def cpu_seconds(process: psutil.Process) -> float:

@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from benchmarks.common import REPO, run, write_result
+from lerobot_videoglue.atomic_files import write_json_atomic
 from lerobot_videoglue.envs.metaworld_tasks import DEFAULT_CAMERA, use_default_mujoco_gl
 from lerobot_videoglue.keys import camera_keys
 from lerobot_videoglue.policies.videoglue.configuration_videoglue import PART_TYPES, VideoGlueBaseConfig
@@ -169,9 +170,7 @@ class CheckpointProgress:
         self.step = step
         record = {"step": step, "cpu_s": self.spent["cpu_s"] + cpu_s,
                   "wall_s": self.spent["wall_s"] + time.perf_counter() - self.start}
-        tmp = self.path.with_name(f".{self.path.name}.tmp")
-        tmp.write_text(json.dumps(record))
-        os.replace(tmp, self.path)
+        write_json_atomic(self.path, record, indent=None)
 
 
 def resumable(out: Path, progress: Path) -> dict[str, float] | None:

@@ -78,8 +78,9 @@ def merge_shards(out: OutputOptions, count: int) -> None:
     """
     from lerobot.datasets.aggregate import aggregate_datasets
 
-    from dataset_tools.staging import SOURCES_FILE, move_into_place, read_sources, staging_path, write_json_atomic
+    from dataset_tools.staging import SOURCES_FILE, move_into_place, read_sources, staging_path
     from dataset_tools.writer import push_to_hub
+    from lerobot_videoglue.atomic_files import write_json_atomic
 
     shards = [shard_options(out, rank, count) for rank in range(count)]
     written = [shard for shard in shards if (shard.root / "meta" / "info.json").is_file()]

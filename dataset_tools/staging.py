@@ -26,6 +26,7 @@ from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from dataset_tools.errors import ConversionError
 from dataset_tools.options import VideoEncoding
+from lerobot_videoglue.atomic_files import write_json_atomic
 from lerobot_videoglue.keys import VIDEO_BACKEND
 
 SOURCES_FILE = Path("meta") / "videoglue_sources.json"
@@ -54,13 +55,6 @@ def read_sources(dataset_root: Path) -> list[str]:
     """Source id of every episode of a dataset written by this module, in episode order."""
     path = Path(dataset_root) / SOURCES_FILE
     return list(json.loads(path.read_text())["episodes"]) if path.exists() else []
-
-
-def write_json_atomic(path: Path, payload: Any) -> None:
-    """Write `payload` as JSON to `path` through a temporary file, so `path` is never half-written."""
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(payload, indent=1))
-    os.replace(tmp, path)
 
 
 def staging_path(root: Path) -> Path:

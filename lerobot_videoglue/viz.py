@@ -1,13 +1,14 @@
 """Pictures a person would rather look at than read: labelled image grids (contact sheets, ranked subgoals), and
 AVDC's plans (flow as colour, tracked points and projected subgoals, the executed hand path, animated plans)."""
 
-import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
+
+from lerobot_videoglue.atomic_files import replace_atomically
 
 if TYPE_CHECKING:
     from lerobot_videoglue.correspondence.object_plan import ObjectPlan
@@ -61,13 +62,13 @@ def image_grid(
 
 def save_image(path: str | Path, image: np.ndarray) -> Path:
     """Write an (H, W, 3) RGB uint8 image as PNG, atomically (a temporary file renamed into place)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    if not cv2.imwrite(str(tmp), cv2.cvtColor(to_uint8_hwc(image), cv2.COLOR_RGB2BGR)):
-        raise OSError(f"could not write image {tmp}")
-    os.replace(tmp, path)
-    return path
+    bgr = cv2.cvtColor(to_uint8_hwc(image), cv2.COLOR_RGB2BGR)
+
+    def write(tmp: Path) -> None:
+        if not cv2.imwrite(str(tmp), bgr):
+            raise OSError(f"could not write image {path}")
+
+    return replace_atomically(Path(path), write)
 
 
 # -- AVDC plans: flow, tracked points, subgoals, hand paths ---------------------------------------------------------
@@ -172,13 +173,9 @@ def save_animation(path: str | Path, frames: Sequence[np.ndarray], fps: float = 
 
     if not frames:
         raise ValueError("save_animation needs at least one frame")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.gif")
     images = [Image.fromarray(to_uint8_hwc(f)) for f in frames]
-    images[0].save(tmp, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
-    os.replace(tmp, path)
-    return path
+    return replace_atomically(Path(path), lambda tmp: images[0].save(tmp, save_all=True, append_images=images[1:],
+                                                                     duration=int(1000 / fps), loop=0))
 
 
 CHOSEN_COLOUR = (40, 200, 40)

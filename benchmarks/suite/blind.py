@@ -37,6 +37,7 @@ import numpy as np
 from benchmarks.common import RUN_COMMIT, write_result
 from benchmarks.suite import protocol as p
 from benchmarks.suite.tasks import select_suite
+from lerobot_videoglue.atomic_files import write_json_atomic
 from lerobot_videoglue.envs.metaworld_experts import expert_action
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import parse_tasks, task_names
@@ -234,9 +235,7 @@ def main(argv: list[str] | None = None) -> None:
     if result["complete"]:
         suite = select_suite(result)
         suite_path = args.out.with_name("suite.json")
-        tmp = suite_path.with_name(f".{suite_path.name}.tmp")
-        tmp.write_text(json.dumps(asdict(suite), indent=1))
-        os.replace(tmp, suite_path)
+        write_json_atomic(suite_path, asdict(suite))
         print(f"suite ({len(suite.tasks)} tasks): {', '.join(suite.tasks)} -> {suite_path}")
 
 

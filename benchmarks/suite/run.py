@@ -36,6 +36,7 @@ from benchmarks.common import RUN_COMMIT
 from benchmarks.suite import protocol as p
 from benchmarks.videoglue_ablation import CPU_DIFFUSION
 from benchmarks.videoglue_runs import REPO, Demos, make_demos, run_script, set_run_environment, train
+from lerobot_videoglue.atomic_files import write_json_atomic
 from lerobot_videoglue.envs.metaworld_tasks import Crop
 
 RUNS = Path("benchmarks/results/suite/runs")
@@ -223,10 +224,7 @@ def main(argv: list[str] | None = None) -> Path:
         "tasks": tasks, "episodes": episodes,
     }
     out = args.out or RUNS / f"{args.policy}_seed{args.training_seed}.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    os.replace(tmp, out)
+    write_json_atomic(out, result)
     rate = sum(e["success"] for e in episodes) / max(1, len(episodes))
     print(f"{args.policy} seed {args.training_seed}: {rate:.0%} of {len(episodes)} episodes -> {out}")
     return out

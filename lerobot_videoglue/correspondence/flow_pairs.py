@@ -13,7 +13,6 @@ into place, and read back without pickle), so an interrupted generation resumes 
 """
 
 import logging
-import os
 import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -22,6 +21,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from lerobot_videoglue.atomic_files import replace_atomically
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import FIXED_CAMERAS
@@ -96,9 +96,7 @@ def scene_pairs(env: MetaWorldRGBDEnv, cameras: Sequence[str], seeds: Sequence[i
 
 def save_scene_pairs(path: Path, pairs: ScenePairs) -> None:
     """Write `pairs` to `path` (.npz) through a temporary file, so `path` is never half-written."""
-    tmp = path.with_name(f".{path.name}.tmp.npz")
-    np.savez_compressed(tmp, **{name: getattr(pairs, name) for name in _ARRAYS})
-    os.replace(tmp, path)
+    replace_atomically(path, lambda tmp: np.savez_compressed(tmp, **{name: getattr(pairs, name) for name in _ARRAYS}))
 
 
 def load_scene_pairs(path: Path) -> ScenePairs:

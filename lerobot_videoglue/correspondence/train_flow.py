@@ -34,6 +34,7 @@ import torch
 from torch import nn
 from tqdm import tqdm
 
+from lerobot_videoglue.atomic_files import replace_atomically, write_json_atomic
 from lerobot_videoglue.correspondence.flow import RAFT_MIN_SIDE, raft_input
 from lerobot_videoglue.correspondence.flow_pairs import ScenePairs, generate_pairs, load_scene_pairs
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, FIXED_CAMERAS, parse_cameras, parse_tasks, task_names
@@ -177,7 +178,7 @@ def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarra
     def save(final: bool) -> None:
         weights = {k: v.half() if v.is_floating_point() else v for k, v in net.state_dict().items()}
         _write_atomic(out / WEIGHTS_FILE, weights)
-        _write_json_atomic(out / CURVE_FILE, curve)
+        write_json_atomic(out / CURVE_FILE, curve)
         if not final:
             _write_atomic(checkpoint, {"model": net.state_dict(), "optimizer": optimizer.state_dict(),
                                        "schedule": schedule.state_dict(), "step": step, "curve": json.dumps(curve)})
@@ -218,15 +219,7 @@ def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarra
 
 
 def _write_atomic(path: Path, payload: Any) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    torch.save(payload, tmp)
-    os.replace(tmp, path)
-
-
-def _write_json_atomic(path: Path, payload: Any) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(payload, indent=1))
-    os.replace(tmp, path)
+    replace_atomically(path, lambda tmp: torch.save(payload, tmp))
 
 
 def load_pairs(folder: Path, tasks: list[str], seeds: list[int], cameras: list[str], image_size: int,

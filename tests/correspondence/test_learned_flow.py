@@ -1,7 +1,9 @@
 """The learned flow backend: exact training flow with its visibility, the trainer's loss and resume, the backend."""
 
 import json
+import zlib
 from pathlib import Path
+from typing import ClassVar
 
 import cv2
 import numpy as np
@@ -88,23 +90,88 @@ def test_the_true_flow_warps_the_next_render_onto_the_first_where_it_is_visible(
     assert warped_error < 0.5 * still_error and hidden_error > 2 * warped_error
 
 
-def test_generation_resumes_to_what_an_uninterrupted_run_writes_and_files_are_read_without_pickle(tmp_path):
-    kwargs = {"seeds": [0], "image_size": 32, "cameras": ["corner2"]}
+class _FakeEnv:
+    """Stands in for MetaWorldRGBDEnv in `generate_pairs`: records what it was built with and that it was closed."""
+
+    made: ClassVar[list[tuple[str, list[str], int]]] = []
+    closed: ClassVar[list[str]] = []
+
+    def __init__(self, task: str, cameras: list[str], image_size: int) -> None:
+        self.task, self.image_size = task, image_size
+        _FakeEnv.made.append((task, cameras, image_size))
+
+    def close(self) -> None:
+        _FakeEnv.closed.append(self.task)
+
+
+def _fake_scene_pairs(env: _FakeEnv, cameras, seeds, perturb: bool, rng: np.random.Generator) -> ScenePairs:
+    """A scene per (seed, camera) of AVDC's 8 frames, drawn from `rng` (so a file shows which generator made it);
+    the flow is 1 px right where `perturb` is set, else 0."""
+    n, size = len(seeds) * len(cameras), env.image_size
+    if env.task == "broken-v3":
+        raise RuntimeError("simulator failed")
+    return ScenePairs(frames=rng.integers(0, 256, (n, 8, size, size, 3), dtype=np.uint8),
+                      flows=np.full((n, 7, size, size, 2), float(perturb), np.float32),
+                      visible=np.ones((n, 7, size, size), bool), object_mask=np.ones((n, 8, size, size), bool),
+                      cameras=np.array([c for _ in seeds for c in cameras]),
+                      seeds=np.array([s for s in seeds for _ in cameras]))
+
+
+@pytest.fixture
+def fake_simulator(monkeypatch: pytest.MonkeyPatch) -> type[_FakeEnv]:
+    from lerobot_videoglue.correspondence import flow_pairs
+
+    monkeypatch.setattr(flow_pairs, "MetaWorldRGBDEnv", _FakeEnv)
+    monkeypatch.setattr(flow_pairs, "scene_pairs", _fake_scene_pairs)
+    _FakeEnv.made, _FakeEnv.closed = [], []
+    return _FakeEnv
+
+
+def test_generation_resumes_at_the_first_missing_task_and_each_task_draws_from_its_own_generator(tmp_path,
+                                                                                                  fake_simulator):
+    """No simulator: a resumed generation builds only the missing task's env (closed after), writes what an
+    uninterrupted run writes, and a task's draws come from `default_rng([rng_seed, crc32(task)])` alone."""
+    kwargs = {"seeds": [3, 4], "image_size": 32, "cameras": ["corner2", "corner3"], "rng_seed": 5}
     first = generate_pairs(tmp_path / "a", ["reach-v3", "push-v3"], **kwargs)
+    assert first == [tmp_path / "a" / "reach-v3.npz", tmp_path / "a" / "push-v3.npz"]
+    assert fake_simulator.made == [("reach-v3", ["corner2", "corner3"], 32), ("push-v3", ["corner2", "corner3"], 32)]
+    assert fake_simulator.closed == ["reach-v3", "push-v3"]
     stamp = first[0].stat().st_mtime_ns
     first[1].unlink()  # as if stopped after the first task
+    fake_simulator.made.clear()
     again = generate_pairs(tmp_path / "a", ["reach-v3", "push-v3"], **kwargs)
-    assert again[0].stat().st_mtime_ns == stamp  # not redone
-    whole = generate_pairs(tmp_path / "b", ["reach-v3", "push-v3"], **kwargs)
-    for x, y in zip(again, whole, strict=True):
-        a, b = load_scene_pairs(x), load_scene_pairs(y)
-        assert np.array_equal(a.frames, b.frames) and np.array_equal(a.flows, b.flows)
-        assert list(a.cameras) == ["corner2"] and list(a.seeds) == [0]
-    (alone,) = generate_pairs(tmp_path / "c", ["push-v3"], **kwargs)  # a task's file does not depend on the others
-    assert np.array_equal(load_scene_pairs(alone).frames, load_scene_pairs(whole[1]).frames)
-    pairs = load_scene_pairs(whole[1])
-    save_scene_pairs(tmp_path / "copy.npz", pairs)
-    assert np.array_equal(load_scene_pairs(tmp_path / "copy.npz").visible, pairs.visible)
+    assert again == first and again[0].stat().st_mtime_ns == stamp and [m[0] for m in fake_simulator.made] == [
+        "push-v3"]
+    (alone,) = generate_pairs(tmp_path / "c", ["push-v3"], **kwargs)
+    for task, path in (("reach-v3", again[0]), ("push-v3", again[1]), ("push-v3", alone)):
+        expected = np.random.default_rng([5, zlib.crc32(task.encode())]).integers(0, 256, (4, 8, 32, 32, 3),
+                                                                                  dtype=np.uint8)
+        pairs = load_scene_pairs(path)
+        assert np.array_equal(pairs.frames, expected), (task, path)
+        assert pairs.cameras.tolist() == ["corner2", "corner3"] * 2 and pairs.seeds.tolist() == [3, 3, 4, 4]
+        assert pairs.flows.min() == 1.0  # perturbed by default
+    (still,) = generate_pairs(tmp_path / "d", ["push-v3"], **kwargs, perturb=False)
+    assert load_scene_pairs(still).flows.max() == 0.0
+    with pytest.raises(RuntimeError, match="simulator failed"):
+        generate_pairs(tmp_path / "e", ["broken-v3"], **kwargs)
+    assert fake_simulator.closed[-1] == "broken-v3" and not (tmp_path / "e" / "broken-v3.npz").exists()
+
+
+@pytest.mark.slow
+def test_a_generated_task_file_holds_the_simulators_scenes_with_the_tasks_own_perturbations(tmp_path):
+    (path,) = generate_pairs(tmp_path, ["push-v3"], seeds=[0], image_size=32, cameras=["corner2"])
+    env = MetaWorldRGBDEnv("push-v3", cameras=["corner2"], image_size=32)
+    try:
+        direct = scene_pairs(env, ["corner2"], [0], True, np.random.default_rng([0, zlib.crc32(b"push-v3")]))
+    finally:
+        env.close()
+    stored = load_scene_pairs(path)
+    assert stored.frames.shape == (1, 8, 32, 32, 3)
+    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds"):
+        assert np.array_equal(getattr(stored, name), getattr(direct, name)), name
+
+
+def test_a_pairs_file_that_holds_objects_or_lacks_an_array_is_refused_by_name(tmp_path):
     np.savez(tmp_path / "evil.npz", **{name: np.array([object()], dtype=object) for name in
                                       ("frames", "flows", "visible", "object_mask", "cameras", "seeds")})
     with pytest.raises(ValueError, match="allow_pickle"):
@@ -295,7 +362,8 @@ def test_the_learned_backend_without_weights_says_how_to_train_them(tmp_path, mo
         make_flow_estimator("learned")
 
 
-def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, capsys, one_thread):
+def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, capsys, one_thread, fake_simulator):
+    """The command's plumbing on the fake simulator (the real one's files are checked above)."""
     out = tmp_path / "run"
     args = ["--out", str(out), "--tasks", "reach-v3", "--seeds", "1", "--val-seeds", "1", "--cameras", "corner2",
             "--steps", "1", "--batch-size", "1", "--num-flow-updates", "1", "--eval-every", "1", "--threads", "1"]
