@@ -146,13 +146,15 @@ def beats_share(decisions: list[dict[str, Any]], key: str, seed: int = 0) -> dic
                                                          float(np.percentile(boot, 97.5))], "decisions": len(scores)}
 
 
-def rank_correlation(decisions: list[dict[str, Any]], field: str) -> float | None:
-    """Mean Spearman correlation between the logits and a quality, over decisions where both vary."""
+def rank_correlation(decisions: list[dict[str, Any]], field: str, by: str | None = None) -> float | None:
+    """Mean Spearman correlation between the candidates' quality `field` and `by` (another quality of theirs; None:
+    the classifier's logits), over decisions where both vary."""
     values = []
     for d in decisions:
         quality = [c[field] for c in d["candidates"]]
-        if np.ptp(quality) > 1e-9 and np.ptp(d["logits"]) > 0:
-            values.append(spearmanr(d["logits"], quality).statistic)
+        score = d["logits"] if by is None else [c[by] for c in d["candidates"]]
+        if np.ptp(quality) > 1e-9 and np.ptp(score) > 1e-9:
+            values.append(spearmanr(score, quality).statistic)
     return float(np.mean(values)) if values else None
 
 

@@ -67,8 +67,11 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
     progress, similarity = s["mean_progress"], s["mean_similarity"]
     met = (s["pick_beats_random"] is not None and s["pick_beats_random"] >= PICK_GOAL
            and s["pick_beats_random_ci"][0] > PICK_LOWER)
+    from benchmarks.candidate_ranking import rank_correlation
+
     corr = {k: "n/a" if s[k] is None else f"{s[k]:+.2f}" for k in ("rank_correlation_logit_progress",
                                                                       "rank_correlation_logit_similarity")}
+    picture_helps = rank_correlation(result["decisions"], "reward", by="ssim")
     return [
         "## VideoGlue's candidates",
         "",
@@ -94,6 +97,10 @@ def candidate_section(result: dict[str, Any]) -> list[str]:
          f"{corr['rank_correlation_logit_similarity']} (Spearman, mean over decisions)."),
         (f"- The candidates: mean pairwise difference {s['candidate_diversity']:.1f} (0-255), SSIM to the current "
          f"frame {s['candidate_ssim_to_current']:.3f}, logits spread over {s['logit_spread']:.3f} within a decision."),
+        ("- How much a truer picture helps the low level: rank correlation of the candidates' similarity with their "
+         f"progress {'n/a' if picture_helps is None else f'{picture_helps:+.2f}'} (Spearman, mean over decisions). "
+         "A pick that judged similarity perfectly would gain no more than that allows; the true future itself leads "
+         f"to {progress['true_subgoal']:.2f} against the best candidate's {progress['best']:.2f}."),
         "",
     ]
 

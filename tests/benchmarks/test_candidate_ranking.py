@@ -34,6 +34,16 @@ def test_rank_correlation_is_one_when_the_logits_order_the_candidates_as_their_q
     assert cr.rank_correlation([_decision(0, 0, [0.5, 0.5, 0.5], [3.0, 2.0, 1.0])], "reward") is None
 
 
+def test_rank_correlation_between_two_qualities_ignores_the_logits():
+    decision = _decision(0, 0, [0.1, 0.5, 0.9], [1.0, 2.0, 3.0])
+    for candidate, ssim in zip(decision["candidates"], (0.9, 0.2, 0.5), strict=True):
+        candidate["ssim"] = ssim
+    assert cr.rank_correlation([decision], "reward", by="ssim") == pytest.approx(-0.5)
+    for candidate in decision["candidates"]:
+        candidate["ssim"] = 0.7
+    assert cr.rank_correlation([decision], "reward", by="ssim") is None  # the pictures are alike
+
+
 def test_similarity_of_the_true_frame_is_perfect_and_a_copy_of_now_is_penalised_where_things_move():
     true = np.zeros((8, 8, 3), np.uint8)
     true[2:5, 2:5] = 200
@@ -93,8 +103,11 @@ def test_the_results_section_says_whether_the_pick_goal_is_met(share, ci, verdic
     from benchmarks.part_results import candidate_section
 
     result = {"commit": "abc", "k": 8, "seeds": [200, 201], "decision_steps": [0, 20], "tasks": ["push-v3"],
-              "model": "m", "horizon": 20, "summary": _summary(share, ci)}
+              "model": "m", "horizon": 20, "summary": _summary(share, ci),
+              "decisions": [_decision(0, 0, [0.1, 0.5, 0.9]), _decision(0, 0, [0.3, 0.2, 0.1])]}
     text = "\n".join(candidate_section(result))
+    assert "similarity with their progress +1.00 (Spearman" in text
+    assert "leads to 2.50 against the best candidate's 3.00." in text
     assert f"{share:.0%} [{ci[0]:.0%}, {ci[1]:.0%}] of the 4 decisions" in text and f": {verdict});" in text
     assert "| progress (reward, 0-10) | 2.00 | 1.50 | 3.00 | 2.50 |" in text and "similarity n/a" in text
 
