@@ -35,6 +35,7 @@ import torch
 from benchmarks.common import print_table, write_result
 from benchmarks.image_metrics import psnr, ssim
 from benchmarks.lowlevel_fit import (
+    RESUME_SUFFIX,
     Demos,
     add_training_arguments,
     lerobot_batch,
@@ -140,7 +141,7 @@ def main(argv: Sequence[str] | None = None) -> dict[str, Any]:
         return sample_quality(trained, demos, rows, sampling_steps, args.candidates, args.seed)
 
     curve = train_part(policy, demos, train_rows, args.steps, args.eval_every, args.batch_size, args.seed, evaluate,
-                       "subgoal")
+                       "subgoal", resume=args.work / f"subgoal{RESUME_SUFFIX}")
     policy.save_pretrained(args.work / "subgoal")
     table = [{"step": point["step"], "loss": f"{point['loss']:.3f}", "ddim": steps,
               **{k: f"{v:.3f}" for k, v in metrics.items()}, "true": f"{point['true_roughness']:.3f}"}

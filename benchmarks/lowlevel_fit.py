@@ -9,7 +9,9 @@ demo of every task is held out. Every `--eval-every` steps the EMA head acts on 
 the held-out episodes, towards three goals: the true frame HORIZON steps ahead, the current frame, and another
 frame's true goal; the score is the mean squared error per action dimension, normalised to [-1, 1], of the
 sampled chunk against the demo's, beside the error of always predicting the mean action. A head that ignores its
-goal scores the same on all three; one that has not learnt the motion scores near the mean's error.
+goal scores the same on all three; one that has not learnt the motion scores near the mean's error. A stopped
+run resumes at its last evaluation when it is run again with the same `--work` (`train_part`); a larger `--steps`
+trains a finished head further.
 
     PYTHONPATH=. python benchmarks/lowlevel_fit.py [--heads diffusion,regression] [--steps 5000]
         [--eval-every 1000] [--set lowlevel.desync_aug=false ...] [--demos outputs/suite/cpu/demos/demos]
@@ -18,6 +20,8 @@ goal scores the same on all three; one that has not learnt the motion scores nea
 
 import argparse
 import dataclasses
+import hashlib
+import logging
 import os
 import time
 from collections.abc import Callable, Sequence
@@ -29,13 +33,17 @@ import torch
 from lerobot.utils.constants import OBS_STATE
 from tqdm import tqdm
 
-from benchmarks.common import print_table, write_result
+from benchmarks.common import RUN_COMMIT, print_table, write_result
 from benchmarks.videoglue_runs import part_options, set_run_environment
+from lerobot_videoglue.atomic_files import replace_atomically
+
+log = logging.getLogger(__name__)
 
 HORIZON = 20  # the subgoal's steps ahead (SuSIE / VideoGlue subgoal horizon)
 EVAL_FRAMES = 256  # fixed frames per split the fit is measured on
 GOALS = ("true", "current", "other")
 SUITE_DEMOS = "outputs/suite/cpu/demos/demos"  # the suite's demos, where `benchmarks.suite.run` writes them
+RESUME_SUFFIX = ".training.pt"  # beside a trained part's folder: its training state, so a stopped run resumes
 
 
 @dataclass
@@ -178,18 +186,52 @@ def fit(policy: Any, demos: Demos, rows: torch.Tensor, seed: int) -> dict[str, l
     return out
 
 
+def training_fingerprint(policy: Any, train_rows: torch.Tensor, batch_size: int, seed: int, label: str) -> str:
+    """What a resumed training must share with the one that wrote its state: the part's whole config, the training
+    rows, batch, seed and label (not the step count: a finished run can be trained further)."""
+    text = repr((label, batch_size, seed, repr(policy.config), train_rows.tolist()))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
 def train_part(policy: Any, demos: Demos, train_rows: torch.Tensor, steps: int, eval_every: int, batch_size: int,
-               seed: int, evaluate: Callable[[Any], dict[str, Any]], label: str) -> list[dict[str, Any]]:
+               seed: int, evaluate: Callable[[Any], dict[str, Any]], label: str,
+               resume: Path | None = None) -> list[dict[str, Any]]:
     """Train a VideoGlue part policy as `lerobot-train` would (AdamW over its groups, linear warm-up, gradient
     clipping, EMA after every step) on batches of `train_rows`; every `eval_every` steps (and at the end) the curve
-    gets the running loss and `evaluate(policy)` (called in eval mode)."""
+    gets the running loss, the commit of the code that trained it (`RUN_COMMIT`) and `evaluate(policy)` (called in
+    eval mode).
+
+    With `resume`, the training state (the weights with their EMA, optimiser, schedule, both random generators, the
+    curve and the wall time so far) is written there (`torch.save`, read back with `weights_only`) at every
+    evaluation, and a training that finds one there goes on from it: stopped and resumed, it ends with the weights
+    and the curve of an uninterrupted run (on one thread), and `steps` beyond a finished run's trains it further.
+
+    Raises:
+        ValueError: the state at `resume` is from other settings (`training_fingerprint`) or has more steps.
+    """
     config = policy.config
     optimizer = torch.optim.AdamW(policy.get_optim_params())
     warmup = config.warmup_steps
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda s: min(1.0, (s + 1) / warmup))
     generator = torch.Generator().manual_seed(seed)
-    curve, running, start = [], None, time.perf_counter()
-    for step in tqdm(range(1, steps + 1), desc=f"train {label}", unit="step"):
+    curve, running, first, spent = [], None, 1, 0.0
+    fingerprint = training_fingerprint(policy, train_rows, batch_size, seed, label) if resume is not None else ""
+    if resume is not None and resume.is_file():
+        state = torch.load(resume, weights_only=True)
+        if state["fingerprint"] != fingerprint:
+            raise ValueError(f"{resume}: the training state of other settings (config, demos, batch, seed); "
+                             "delete it or train in another --work folder")
+        if state["step"] > steps:
+            raise ValueError(f"{resume}: already trained {state['step']} steps, more than the {steps} asked for")
+        policy.load_state_dict(state["policy"])
+        optimizer.load_state_dict(state["optimizer"])
+        scheduler.load_state_dict(state["scheduler"])
+        generator.set_state(state["generator"])
+        torch.set_rng_state(state["torch_rng"])
+        curve, running, first, spent = state["curve"], state["running"], state["step"] + 1, state["wall_s"]
+        log.info("%s: resuming at step %d of %d from %s", label, first, steps, resume)
+    start = time.perf_counter() - spent
+    for step in tqdm(range(first, steps + 1), desc=f"train {label}", unit="step", initial=first - 1, total=steps):
         policy.train()
         rows = train_rows[torch.randint(len(train_rows), (batch_size,), generator=generator)]
         batch = lerobot_batch(demos, rows, config.observation_delta_indices, config.action_delta_indices or [0],
@@ -205,7 +247,13 @@ def train_part(policy: Any, demos: Demos, train_rows: torch.Tensor, steps: int, 
         if step % eval_every == 0 or step == steps:
             policy.eval()
             curve.append({"step": step, "loss": running, "wall_s": round(time.perf_counter() - start, 1),
-                          **evaluate(policy)})
+                          "commit": RUN_COMMIT, **evaluate(policy)})
+            if resume is not None:
+                state = {"fingerprint": fingerprint, "step": step, "policy": policy.state_dict(),
+                         "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(),
+                         "generator": generator.get_state(), "torch_rng": torch.get_rng_state(), "curve": curve,
+                         "running": running, "wall_s": time.perf_counter() - start}
+                replace_atomically(resume, lambda tmp, state=state: torch.save(state, tmp))
     return curve
 
 
@@ -220,7 +268,8 @@ def train_head(head: str, demos: Demos, train_rows: torch.Tensor, eval_rows: dic
     def evaluate(trained: Any) -> dict[str, Any]:
         return {"fit": {name: fit(trained, demos, rows_, seed) for name, rows_ in eval_rows.items()}}
 
-    curve = train_part(policy, demos, train_rows, steps, eval_every, batch_size, seed, evaluate, head)
+    curve = train_part(policy, demos, train_rows, steps, eval_every, batch_size, seed, evaluate, head,
+                       resume=save.with_name(f"{save.name}{RESUME_SUFFIX}"))
     policy.save_pretrained(save)
     return {"head": head, "curve": curve, "lowlevel": dataclasses.asdict(policy.config.lowlevel), "model": str(save)}
 

@@ -103,3 +103,37 @@ def test_fit_counts_only_real_actions_and_the_mean_is_the_mean_of_real_actions(s
     for goal in lowlevel_fit.GOALS:
         assert fit[goal] == pytest.approx(real.pow(2).mean(0).tolist(), abs=1e-5)
     assert fit["mean"] == pytest.approx(real.var(0, unbiased=False).tolist(), abs=1e-5)
+
+
+def _train(demos, rows, steps: int, resume) -> tuple[dict, list]:
+    """A fresh regression head (seed 0) trained `steps` steps on `rows`, evaluated every 2 steps by its loss only."""
+    policy = lowlevel_fit.make_policy("regression", demos, seed=0)
+    curve = lowlevel_fit.train_part(policy, demos, rows, steps, 2, 4, 0, lambda trained: {}, "regression",
+                                    resume=resume)
+    return policy.state_dict(), curve
+
+
+def test_a_stopped_training_resumes_to_the_weights_and_curve_of_an_uninterrupted_one(small_demos_root, tmp_path,
+                                                                                     one_thread):
+    """Stopped after 2 of 6 steps, then run again to 4 and to 6 (the schedule, optimiser, EMA and both random
+    generators come back): the weights (with the EMA's) and the losses equal one 6-step run's exactly."""
+    demos = lowlevel_fit.load_demos(small_demos_root)
+    rows = lowlevel_fit.split(demos)[0]
+    whole, whole_curve = _train(demos, rows, 6, None)
+    state = tmp_path / f"regression{lowlevel_fit.RESUME_SUFFIX}"
+    _train(demos, rows, 2, state)
+    _, to_four = _train(demos, rows, 4, state)
+    resumed, curve = _train(demos, rows, 6, state)
+    assert [p["step"] for p in to_four] == [2, 4] and [p["step"] for p in curve] == [2, 4, 6]
+    assert [p["loss"] for p in curve] == [p["loss"] for p in whole_curve]
+    assert all(p["commit"] == lowlevel_fit.RUN_COMMIT for p in curve)
+    assert any(key.startswith("lowlevel.ema.") for key in whole)
+    for key, value in whole.items():
+        assert torch.equal(resumed[key], value), key
+    again, again_curve = _train(demos, rows, 6, state)  # finished: nothing more to train, the same head back
+    assert again_curve == curve and all(torch.equal(again[key], value) for key, value in whole.items())
+    with pytest.raises(ValueError, match="already trained 6 steps, more than the 4 asked for"):
+        _train(demos, rows, 4, state)
+    with pytest.raises(ValueError, match=r"regression\.training\.pt: the training state of other settings"):
+        lowlevel_fit.train_part(lowlevel_fit.make_policy("regression", demos, seed=0), demos, rows[1:], 6, 2, 4, 0,
+                                lambda trained: {}, "regression", resume=state)
