@@ -133,6 +133,7 @@ def test_gradient_checkpointing_gives_the_same_gradients() -> None:
 
 
 def test_forward_and_backward_under_bf16_autocast_on_cpu_match_fp32() -> None:
+    torch.manual_seed(0)  # the same weights whatever ran before: bf16's error on small gradients varies with them
     model = VideoUNet(VideoUNetConfig.tiny(num_frames=2)).eval()  # no random condition dropout between the two
     randomize_weights(model)
     reference = model(**_inputs(2, 2, size=8))
