@@ -4,20 +4,20 @@ commit, the machine and its load, the budget, the training command, the steps an
 episode (task, env seed, success).
 
 Policies (`POLICIES`): VideoGlue in SuSIE and UniPi mode (the tiny configs), AVDC (the tiny config, on the demos
-stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no pretrained backbone). Variants:
-`-k1` acts with one unranked subgoal (`--policy.filter_subgoals=false`, the same trained checkpoint), `-sync`
-trains the low level and the classifier with synchronized augmentation, `-reg` trains the low level with the
-regression head (`--policy.lowlevel.action_head=regression`), `avdc-tuned` acts with the oracle run's controller
-(`--policy.tuned_controller=true`, AVDC's checkpoint), `avdc-k4` imagines 4 videos per plan and follows the one its
-fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint), and `<policy>-window` trains on demos
-of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`); variants stack
-(`videoglue-susie-reg-window`). Every policy gets the same budget: CPU time for training on this machine
-(`--budget cpu`: lerobot-train's process tree, so other jobs on the machine change it far less than wall time) or
-the paper-scale steps (`--budget gpu`); the steps, samples and wall time it reached are recorded beside it.
-Training and each task's evaluation are kept under `--work` and reused, so a stopped run continues where it
-stopped (`--resume` is the default; `--fresh` starts over): a training stopped mid-way (the sitting ended) resumes
-from its last checkpoint (every 250 steps) with the CPU time left, counting the seconds that reached it
-(`videoglue_runs.train`).
+stripped to video and instruction), LeRobot's `diffusion` and `act` (offline: no pretrained backbone). Variants: `-k1`
+acts with one unranked subgoal (`--policy.filter_subgoals=false`, the same trained checkpoint), `-sync` trains the low
+level and the classifier with synchronized augmentation, `-reg` trains the low level with the regression head
+(`--policy.lowlevel.action_head=regression`), `-goalstate` trains the low level that reads its goal
+(`GOAL_READING_LOWLEVEL`: regression head, robot state input, goal-state readout, no crop), `avdc-tuned` acts with the
+oracle run's controller (`--policy.tuned_controller=true`, AVDC's checkpoint), `avdc-k4` imagines 4 videos per plan and
+follows the one its fit finds most consistent (`--policy.num_videos=4`, AVDC's checkpoint), and `<policy>-window` trains
+on demos of the workspace's camera window and acts on it (`protocol.WORKSPACE_CROP`, `--env.crop`); variants stack
+(`videoglue-susie-reg-window`). Every policy gets the same budget: CPU time for training on this machine (`--budget
+cpu`: lerobot-train's process tree, so other jobs on the machine change it far less than wall time) or the paper-scale
+steps (`--budget gpu`); the steps, samples and wall time it reached are recorded beside it. Training and each task's
+evaluation are kept under `--work` and reused, so a stopped run continues where it stopped (`--resume` is the default;
+`--fresh` starts over): a training stopped mid-way (the sitting ended) resumes from its last checkpoint (every 250
+steps) with the CPU time left, counting the seconds that reached it (`videoglue_runs.train`).
 
     python -m benchmarks.suite.run --policy videoglue-susie --training-seed 0 [--budget cpu|gpu] [--smoke]
 """
@@ -102,10 +102,15 @@ class Variant:
 
 
 VIDEOGLUE = ("videoglue-susie", "videoglue-unipi")
+# The low level that reads its goal (docs/benchmarks.md, "Does the low level read its goal?"): the regression head
+# with the robot state as input, a readout of the goal's state displacement, and no random crop.
+GOAL_READING_LOWLEVEL = ("--policy.lowlevel.action_head=regression", "--policy.lowlevel.state_input=true",
+                         "--policy.lowlevel.goal_state_weight=1.0", "--policy.lowlevel.augment.crop_scale=[1.0,1.0]")
 VARIANTS: dict[str, Variant] = {
     "k1": Variant(VIDEOGLUE, eval_options=("--policy.filter_subgoals=false",)),
     "sync": Variant(VIDEOGLUE, ("--policy.lowlevel.desync_aug=false", "--policy.classifier.desync_aug=false")),
     "reg": Variant(VIDEOGLUE, ("--policy.lowlevel.action_head=regression",)),  # the low level's MSE head
+    "goalstate": Variant(VIDEOGLUE, GOAL_READING_LOWLEVEL),  # the oracle runs' best low level
     "tuned": Variant(("avdc",), eval_options=("--policy.tuned_controller=true",)),  # the oracle's controller
     "k4": Variant(("avdc",), eval_options=("--policy.num_videos=4",)),  # 4 imagined videos, the most consistent
     "window": Variant(tuple(POLICIES), crop=p.WORKSPACE_CROP),  # demos and evaluation on the workspace's window

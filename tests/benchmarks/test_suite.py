@@ -202,6 +202,24 @@ def test_the_committed_results_md_is_what_the_committed_jsons_give() -> None:
     assert report.main(["--check"]) == 0, "run python -m benchmarks.suite.report and commit benchmarks/RESULTS.md"
 
 
+@pytest.mark.parametrize("suffix", ["sync", "reg", "goalstate"])
+def test_videoglue_training_variants_set_the_fields_they_name(suffix: str) -> None:
+    """Each training variant's options parse into VideoGlue's config as lerobot-train would parse them (draccus),
+    and every field they name takes the value they give."""
+    import draccus
+
+    from lerobot_videoglue.policies.videoglue.configuration_videoglue import VideoGlueConfig
+
+    options = run.VARIANTS[suffix].train_options
+    config = draccus.parse(VideoGlueConfig, args=[o.replace("--policy.", "--", 1) for o in options])
+    for option in options:
+        path, value = option.removeprefix("--policy.").split("=")
+        field = config
+        for name in path.split("."):
+            field = getattr(field, name)
+        assert str(list(field) if isinstance(field, tuple) else field).replace(" ", "").lower() == value.lower(), option
+
+
 def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     spec, trained = run.resolve("videoglue-unipi-k1")
     assert trained == "videoglue-unipi" and spec.eval_options == ("--policy.filter_subgoals=false",)
@@ -209,6 +227,8 @@ def test_policy_names_resolve_to_their_training_and_variants_share_it() -> None:
     assert trained == "videoglue-susie-sync" and "--policy.lowlevel.desync_aug=false" in spec.train_options
     spec, trained = run.resolve("videoglue-susie-reg")
     assert trained == "videoglue-susie-reg" and spec.train_options[-1] == "--policy.lowlevel.action_head=regression"
+    spec, trained = run.resolve("videoglue-susie-goalstate")  # a training of its own, every option of the low level
+    assert trained == "videoglue-susie-goalstate" and spec.train_options[1:] == run.GOAL_READING_LOWLEVEL
     assert run.resolve("avdc")[0].dataset == "video"
     spec, trained = run.resolve("avdc-tuned")
     assert trained == "avdc" and spec.dataset == "video" and spec.eval_options == ("--policy.tuned_controller=true",)
