@@ -14,9 +14,12 @@ from lerobot_videoglue.correspondence import flow as flow_module
 from lerobot_videoglue.correspondence import train_flow as tf
 from lerobot_videoglue.correspondence.flow import make_flow_estimator, rigid_flow_and_depth, visible_after_motion
 from lerobot_videoglue.correspondence.flow_pairs import (
+    ARM_STEPS_MAX,
+    OBJECT_SHIFT_M,
     ScenePairs,
     generate_pairs,
     load_scene_pairs,
+    perturb_scene,
     save_scene_pairs,
     scene_pairs,
 )
@@ -60,8 +63,111 @@ def test_a_point_moving_away_from_the_camera_stays_visible_at_its_new_depth():
     assert not visible_after_motion(flow, moved_depth, np.full((SIZE, SIZE), 2.0)).any()  # something in front
 
 
+_TWO_PUCKS_AND_A_HINGE = """<mujoco><worldbody>
+  <body name="arm"><joint name="shoulder" type="hinge"/><geom size="0.05"/></body>
+  <body name="puck" pos="0.1 0.2 0.3"><freejoint/><geom size="0.02"/></body>
+  <body name="block" pos="-0.1 0.0 0.3"><freejoint/><geom type="box" size="0.02 0.02 0.02"/></body>
+</worldbody></mujoco>"""
+
+
+class _PhysicsEnv:
+    """Just what `perturb_scene` touches: MuJoCo's model and data of a scene with two loose objects and a hinged
+    arm, and the arm actions it is given (not applied)."""
+
+    def __init__(self) -> None:
+        import mujoco
+
+        model = mujoco.MjModel.from_xml_string(_TWO_PUCKS_AND_A_HINGE)
+        self.sim = type("Sim", (), {"model": model, "data": mujoco.MjData(model)})()
+        self.actions: list[np.ndarray] = []
+
+    def step_without_render(self, action: np.ndarray) -> None:
+        self.actions.append(np.asarray(action))
+
+
+def test_a_perturbation_shifts_each_loose_object_in_x_and_y_only_then_takes_a_few_random_arm_actions():
+    import mujoco
+
+    shifts, counts, actions = [], set(), []
+    for seed in range(200):
+        env = _PhysicsEnv()
+        model, data = env.sim.model, env.sim.data
+        before = data.qpos.copy()
+        perturb_scene(env, np.random.default_rng(seed))
+        free = [model.jnt_qposadr[j] for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
+        hinge = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "shoulder")]
+        assert data.qpos[hinge] == before[hinge]
+        for address, body in zip(free, ("puck", "block"), strict=True):
+            shift = data.qpos[address:address + 2] - before[address:address + 2]
+            assert np.all(np.abs(shift) <= OBJECT_SHIFT_M) and np.all(shift != 0)
+            assert np.array_equal(data.qpos[address + 2:address + 7], before[address + 2:address + 7])  # z, rotation
+            position = data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)]
+            assert np.allclose(position[:2], data.qpos[address:address + 2])  # the poses follow (mj_forward)
+            shifts.append(shift)
+        assert 1 <= len(env.actions) <= ARM_STEPS_MAX
+        assert all(a.shape == (4,) and np.all(np.abs(a) <= 1.0) for a in env.actions)
+        counts.add(len(env.actions))
+        actions.extend(env.actions)
+    assert counts == set(range(1, ARM_STEPS_MAX + 1))
+    assert np.min(actions) < -0.95 and np.max(actions) > 0.95  # the whole action box
+    shifts = np.array(shifts)
+    assert shifts.min() < -0.9 * OBJECT_SHIFT_M and shifts.max() > 0.9 * OBJECT_SHIFT_M
+    assert not np.allclose(shifts[0::2], shifts[1::2])  # each object its own shift
+    again = _PhysicsEnv()
+    perturb_scene(again, np.random.default_rng(0))
+    first = _PhysicsEnv()
+    perturb_scene(first, np.random.default_rng(0))
+    assert np.array_equal(again.sim.data.qpos, first.sim.data.qpos)
+    assert all(np.array_equal(a, b) for a, b in zip(again.actions, first.actions, strict=True))
+
+
+class _RecordingEnv:
+    """An env whose resets and perturbations are written down in order (`events`)."""
+
+    def __init__(self) -> None:
+        self.events: list[tuple[str, object]] = []
+
+    def reset_without_render(self, seed: int) -> None:
+        self.events.append(("reset", seed))
+
+
+def test_scene_pairs_hold_one_scene_per_seed_and_camera_in_order_each_reset_and_perturbed_only_when_asked(
+        monkeypatch):
+    from lerobot_videoglue.correspondence import flow_pairs
+
+    calls = []
+
+    def fake_video(env, frame_steps, camera, views, poses):
+        calls.append((frame_steps, camera, tuple(views), poses))
+        env.events.append(("video", camera))
+        seed = env.events[-2][1] if env.events[-2][0] == "reset" else env.events[-3][1]
+        value = 10 * seed + ["corner", "corner2"].index(camera)
+        frames = np.full((8, 4, 4, 3), value, np.uint8)
+        flows, visible = np.full((7, 4, 4, 2), value, np.float32), np.full((7, 4, 4), value % 2 == 0)
+        return type("Video", (), {"views": {"rgb": frames, "mask": np.full((8, 4, 4), value % 2, np.uint8)},
+                                  "true_flows_and_visibility": lambda self: (flows, visible)})()
+
+    monkeypatch.setattr(flow_pairs, "expert_video", fake_video)
+    monkeypatch.setattr(flow_pairs, "perturb_scene", lambda env, rng: env.events.append(("perturb", rng)))
+    rng = np.random.default_rng(0)
+    for perturb in (True, False):
+        env, calls[:] = _RecordingEnv(), []
+        pairs = scene_pairs(env, ["corner", "corner2"], [3, 5], perturb=perturb, rng=rng)
+        assert pairs.seeds.tolist() == [3, 3, 5, 5] and pairs.cameras.tolist() == ["corner", "corner2"] * 2
+        values = [30, 31, 50, 51]
+        assert [int(f[0, 0, 0, 0]) for f in pairs.frames] == values and pairs.frames.shape == (4, 8, 4, 4, 3)
+        assert [float(f[0, 0, 0, 0]) for f in pairs.flows] == values
+        assert pairs.visible[:, 0, 0, 0].tolist() == [v % 2 == 0 for v in values]
+        assert pairs.object_mask.dtype == bool
+        assert pairs.object_mask[:, 0, 0, 0].tolist() == [v % 2 == 1 for v in values]
+        scene = [("reset", 3), *([("perturb", rng)] if perturb else []), ("video", "corner")]
+        assert env.events[:len(scene)] == scene and len(env.events) == 4 * len(scene)
+        assert calls[0] == (flow_pairs.avdc_frame_steps, "corner", ("rgb", "depth", "mask", "segmentation"), True)
+
+
 @pytest.fixture(scope="module")
 def door_scenes() -> "object":
+    """A real scene (rendered: its tests are `slow`, as under mutmut every mutant they covered ran to its timeout)."""
     env = MetaWorldRGBDEnv("door-open-v3", cameras=["corner2"], image_size=64)
     try:
         return scene_pairs(env, ["corner2"], [0], perturb=True, rng=np.random.default_rng(0))
@@ -69,6 +175,7 @@ def door_scenes() -> "object":
         env.close()
 
 
+@pytest.mark.slow
 def test_the_true_flow_warps_the_next_render_onto_the_first_where_it_is_visible(door_scenes):
     """An independent check of flow and visibility: sampling frame k+1 where the flow says each pixel went gives
     frame k back on visible moving pixels (up to shading), far better than no flow, and not on hidden ones."""

@@ -1,6 +1,9 @@
 """Text encoders: cached per string, never in a checkpoint, MiniLM equal to sentence-transformers; Perceiver pooling."""
 
+import json
+import string
 import tempfile
+from pathlib import Path
 
 import pytest
 import torch
@@ -12,6 +15,7 @@ from lerobot_videoglue.models.text import (
     HashedWordTextEncoder,
     LazyTextEncoder,
     MiniLMTextEncoder,
+    TextEmbedding,
     make_text_encoder,
 )
 
@@ -63,6 +67,75 @@ def test_unknown_encoder_name_is_rejected() -> None:
 def test_clip_offline_without_cache_raises_a_clear_error() -> None:
     with tempfile.TemporaryDirectory() as empty_cache, pytest.raises(RuntimeError, match="text_encoder='minilm'"):
         CLIPTextEncoder(local_files_only=True, cache_dir=empty_cache)
+
+
+@pytest.fixture(scope="module")
+def tiny_clip(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A CLIP text tower and tokenizer saved as the Hub holds them, at toy size (random weights, 12 tokens at most,
+    16-d): a vocabulary of letters, letters ending a word, one merge ("op") and the special tokens."""
+    from transformers import CLIPTextConfig, CLIPTextModel, CLIPTokenizer
+
+    folder = tmp_path_factory.mktemp("tiny_clip")
+    letters = list(string.ascii_lowercase)
+    names = [*letters, *(f"{c}</w>" for c in letters), "op", "<|startoftext|>", "<|endoftext|>", "<|pad|>"]
+    vocab = {name: i for i, name in enumerate(names)}
+    (folder / "vocab.json").write_text(json.dumps(vocab))
+    (folder / "merges.txt").write_text("#version: 0.2\no p\n")
+    tokenizer = CLIPTokenizer(str(folder / "vocab.json"), str(folder / "merges.txt"), pad_token="<|pad|>",
+                              model_max_length=12)
+    config = CLIPTextConfig(vocab_size=len(vocab), hidden_size=16, intermediate_size=32, num_hidden_layers=1,
+                            num_attention_heads=2, max_position_embeddings=12, bos_token_id=vocab["<|startoftext|>"],
+                            eos_token_id=vocab["<|endoftext|>"], pad_token_id=vocab["<|pad|>"])
+    torch.manual_seed(0)
+    CLIPTextModel(config).save_pretrained(folder)
+    tokenizer.save_pretrained(folder)
+    return folder
+
+
+def test_clip_tokens_are_each_strings_last_hidden_states_and_pooled_its_end_token_output(tiny_clip: Path) -> None:
+    """Against the same model run on each string alone (no padding): a padded, an exactly full and a truncated one."""
+    from transformers import CLIPTextModel, CLIPTokenizer
+    from transformers.utils import logging as hf_logging
+
+    verbosity = hf_logging.get_verbosity()
+    encoder = make_text_encoder("clip", model_name=str(tiny_clip), local_files_only=True)
+    assert hf_logging.get_verbosity() == verbosity  # the quiet load gives the verbosity back
+    assert isinstance(encoder, CLIPTextEncoder) and encoder.dim == 16 and encoder.max_length == 12
+    assert not encoder.model.training and not any(p.requires_grad for p in encoder.model.parameters())
+    texts = ["push", "open the door", "put the puck on the shelf"]
+    out = encoder.encode(texts)
+    tokenizer, model = CLIPTokenizer.from_pretrained(tiny_clip), CLIPTextModel.from_pretrained(tiny_clip)
+    lengths = []
+    for i, text in enumerate(texts):
+        ids = tokenizer(text, truncation=True, max_length=12, return_tensors="pt")
+        with torch.no_grad():
+            reference = model(**ids)
+        n = ids["input_ids"].shape[1]
+        lengths.append(n)
+        assert int(out.mask[i].sum()) == n and not out.mask[i, n:].any()
+        assert torch.allclose(out.tokens[i, :n], reference.last_hidden_state[0], atol=1e-5)
+        assert torch.all(out.tokens[i, n:] == 0)
+        assert torch.allclose(out.pooled[i], reference.pooler_output[0], atol=1e-5)
+    assert lengths == [6, 12, 12]  # "push" is padded; the long instruction is cut at the tokenizer's 12
+
+
+def test_the_encoders_are_built_by_their_names_with_their_arguments(tiny_clip: Path) -> None:
+    assert type(make_text_encoder("hashed", dim=8)) is HashedWordTextEncoder
+    assert make_text_encoder("hashed", dim=8).dim == 8
+    assert type(make_text_encoder("minilm")) is MiniLMTextEncoder
+    assert type(make_text_encoder("clip", model_name=str(tiny_clip), local_files_only=True)) is CLIPTextEncoder
+    for wrong in ("MINILM", "Clip", "hash"):
+        with pytest.raises(ValueError, match="text_encoder must be one of"):
+            make_text_encoder(wrong)  # type: ignore[arg-type]
+
+
+def test_an_embedding_moves_every_field_to_the_device_and_keeps_their_order() -> None:
+    out = HashedWordTextEncoder(dim=16).encode(["a b c", "d"])
+    moved = out.to("meta")
+    assert isinstance(moved, TextEmbedding)
+    assert [t.device.type for t in (moved.tokens, moved.mask, moved.pooled)] == ["meta"] * 3
+    assert (moved.tokens.shape, moved.mask.shape, moved.pooled.shape) == ((2, 3, 16), (2, 3), (2, 16))
+    assert (moved.tokens.dtype, moved.mask.dtype, moved.pooled.dtype) == (torch.float32, torch.bool, torch.float32)
 
 
 def test_perceiver_pools_to_fixed_latents_and_ignores_padding() -> None:
