@@ -98,22 +98,22 @@ def test_perceiver_matches_a_hand_written_reference(layout, masked):
     kwargs = {} if layout == "videoglue" else {"scale": 8.0}  # videoglue: the default temperature, 16
     perceiver = PerceiverResampler(input_dim=12, dim=16, depth=2, num_latents=3, num_mean_latents=2, heads=2,
                                    dim_head=8, max_seq_len=8, layout=layout, **kwargs)
-    randomize_weights(perceiver, std=0.3)
-    tokens = torch.randn(2, 5, 12, generator=torch.Generator().manual_seed(1))
+    randomize_weights(perceiver, std=0.3).double()  # float64: the two orders of summation agree to 1e-13
+    tokens = torch.randn(2, 5, 12, generator=torch.Generator().manual_seed(1), dtype=torch.float64)
     mask = torch.tensor([[True] * 5, [True, True, False, True, False]]) if masked else None
     with torch.no_grad():
         expected = _reference_perceiver(perceiver, tokens, mask, scale=16.0 if layout == "videoglue" else 8.0)
-        assert torch.allclose(perceiver(tokens, mask), expected, atol=1e-5)
+        assert torch.allclose(perceiver(tokens, mask), expected, rtol=0.0, atol=1e-10)
 
 
 def test_attention_temperature_defaults_to_16():
-    attention = randomize_weights(PerceiverAttention(dim=16, heads=2, dim_head=8), std=0.3)
+    attention = randomize_weights(PerceiverAttention(dim=16, heads=2, dim_head=8), std=0.3).double()
     g = torch.Generator().manual_seed(0)
-    tokens, latents = torch.randn(2, 5, 16, generator=g), torch.randn(2, 3, 16, generator=g)
+    tokens, latents = (torch.randn(2, n, 16, generator=g, dtype=torch.float64) for n in (5, 3))
     mask = torch.tensor([[True] * 5, [False, True, True, True, False]])
     with torch.no_grad():
         assert torch.allclose(attention(tokens, latents, mask),
-                              _reference_attention(attention, tokens, latents, mask, scale=16.0), atol=1e-5)
+                              _reference_attention(attention, tokens, latents, mask, scale=16.0), rtol=0.0, atol=1e-10)
 
 
 def test_perceiver_defaults_are_avdcs_depth_2_and_64_plus_4_latents_of_8_heads_of_64():
