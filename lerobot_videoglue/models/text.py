@@ -129,8 +129,7 @@ class MiniLMTextEncoder(TextEncoder):
             self.tokenizer = AutoTokenizer.from_pretrained(path)
             model = AutoModel.from_pretrained(path)
         self.model = model.to(self.device).eval().requires_grad_(False)
-        st_config = path / "sentence_bert_config.json"
-        self.max_length = json.loads(st_config.read_text())["max_seq_length"] if st_config.exists() else 256
+        self.max_length = json.loads((path / "sentence_bert_config.json").read_text())["max_seq_length"]
 
     def _encode_batch(self, texts: list[str]) -> list[tuple[Tensor, Tensor]]:
         batch = self.tokenizer(
@@ -178,12 +177,10 @@ class CLIPTextEncoder(TextEncoder):
             ) from err
         self.model = model.to(self.device).eval().requires_grad_(False)
         self.dim = self.model.config.hidden_size
-        self.max_length = self.tokenizer.model_max_length
 
     def _encode_batch(self, texts: list[str]) -> list[tuple[Tensor, Tensor]]:
-        batch = self.tokenizer(
-            texts, padding=True, truncation=True, max_length=self.max_length, return_tensors="pt"
-        ).to(self.device)
+        # truncated at the tokenizer's model_max_length (77 tokens for CLIP)
+        batch = self.tokenizer(texts, padding=True, truncation=True, return_tensors="pt").to(self.device)
         out = self.model(**batch)
         mask = batch["attention_mask"].bool()
         return [(out.last_hidden_state[i, mask[i]], out.pooler_output[i]) for i in range(len(texts))]

@@ -97,8 +97,10 @@ def test_a_perturbation_shifts_each_loose_object_in_x_and_y_only_then_takes_a_fe
         free = [model.jnt_qposadr[j] for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         hinge = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "shoulder")]
         assert data.qpos[hinge] == before[hinge]
+        draws = np.random.default_rng(seed)  # the same generator: each object's x and y shift, in joint order
         for address, body in zip(free, ("puck", "block"), strict=True):
             shift = data.qpos[address:address + 2] - before[address:address + 2]
+            assert np.allclose(shift, draws.uniform(-OBJECT_SHIFT_M, OBJECT_SHIFT_M, 2)) and shift[0] != shift[1]
             assert np.all(np.abs(shift) <= OBJECT_SHIFT_M) and np.all(shift != 0)
             assert np.array_equal(data.qpos[address + 2:address + 7], before[address + 2:address + 7])  # z, rotation
             position = data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)]
@@ -262,6 +264,24 @@ def test_generation_resumes_at_the_first_missing_task_and_each_task_draws_from_i
     with pytest.raises(RuntimeError, match="simulator failed"):
         generate_pairs(tmp_path / "e", ["broken-v3"], **kwargs)
     assert fake_simulator.closed[-1] == "broken-v3" and not (tmp_path / "e" / "broken-v3.npz").exists()
+
+
+def test_generation_defaults_are_128_pixels_every_fixed_camera_perturbed_from_seed_0_and_it_says_what_it_resumes(
+        tmp_path, fake_simulator, caplog, capsys):
+    from lerobot_videoglue.envs.metaworld_tasks import FIXED_CAMERAS
+
+    with caplog.at_level("INFO", logger="lerobot_videoglue.correspondence.flow_pairs"):
+        (path,) = generate_pairs(tmp_path, ["reach-v3"], seeds=[1])
+    assert fake_simulator.made == [("reach-v3", list(FIXED_CAMERAS), 128)]
+    pairs = load_scene_pairs(path)
+    n = len(FIXED_CAMERAS)
+    expected = np.random.default_rng([0, zlib.crc32(b"reach-v3")]).integers(0, 256, (n, 8, 128, 128, 3), np.uint8)
+    assert np.array_equal(pairs.frames, expected) and pairs.flows.min() == 1.0
+    assert "flow pairs" in capsys.readouterr().err  # the progress bar's name
+    assert not caplog.records  # nothing was there before
+    with caplog.at_level("INFO", logger="lerobot_videoglue.correspondence.flow_pairs"):
+        generate_pairs(tmp_path, ["reach-v3", "push-v3"], seeds=[1])
+    assert [r.getMessage() for r in caplog.records] == [f"flow pairs: 1 of 2 tasks already in {tmp_path}"]
 
 
 @pytest.mark.slow
