@@ -71,9 +71,9 @@ POLL_S = 2.0  # seconds between two looks at a budgeted process tree
 
 
 def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float | None,
-          on_poll: Callable[[float], None] | None = None) -> int | None:
-    """The exit code, or None when the wall time or the CPU time (process tree) ran out first; `on_poll` gets the
-    tree's CPU seconds at each look."""
+          on_poll: Callable[[float], bool | None] | None = None) -> int | None:
+    """The exit code, or None when the wall time or the CPU time (process tree) ran out first or `on_poll`, which
+    gets the tree's CPU seconds at each look, returned True (enough)."""
     if cpu_budget_s is None and on_poll is None:
         try:
             return proc.wait(timeout=timeout_s)
@@ -82,8 +82,8 @@ def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float |
     tree, start = psutil.Process(proc.pid), time.monotonic()
     while proc.poll() is None:
         used = cpu_seconds(tree)
-        if on_poll is not None:
-            on_poll(used)
+        if on_poll is not None and on_poll(used):
+            return None
         if ((cpu_budget_s is not None and used >= cpu_budget_s)
                 or (timeout_s is not None and time.monotonic() - start >= timeout_s)):
             return None
@@ -92,12 +92,13 @@ def _wait(proc: subprocess.Popen, timeout_s: float | None, cpu_budget_s: float |
 
 
 def run(cmd: list[str], log: Path, timeout_s: float | None = None, cpu_budget_s: float | None = None,
-        on_poll: Callable[[float], None] | None = None) -> bool:
+        on_poll: Callable[[float], bool | None] | None = None) -> bool:
     """Run a command with its output in `log`; raise with the log's tail if it fails. With `timeout_s` (wall
     time) or `cpu_budget_s` (CPU time of its process tree: far steadier than wall time on a loaded machine, not
     wholly: threads that wait on a busy machine still burn CPU time), stop
     it when one runs out (SIGTERM to its process group, SIGKILL a minute later) and return True. `on_poll` is
-    called every POLL_S seconds with the tree's CPU seconds so far (to record progress)."""
+    called every POLL_S seconds with the tree's CPU seconds so far (to record progress); it stops the command the
+    same way when it returns True."""
     with log.open("w") as f:
         proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=os.environ, start_new_session=True)
         code = _wait(proc, timeout_s, cpu_budget_s, on_poll)

@@ -18,6 +18,7 @@ import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from unittest import mock
 
 import numpy as np
@@ -156,21 +157,36 @@ def checkpoint_step(checkpoint: Path) -> int | None:
 
 class CheckpointProgress:
     """Records, each time lerobot-train's `last` checkpoint moves on, its step and the CPU and wall seconds spent to
-    reach it (this sitting's on top of `spent`, the earlier sittings') in `path` (JSON, written whole): what a
-    budgeted run stopped by the end of a sitting resumes from. Called with the process tree's CPU seconds."""
+    reach it (this sitting's on top of `spent`, the earlier sittings') in `path` (JSON, written whole), with every
+    earlier checkpoint's under "history": what a budgeted run stopped by the end of a sitting resumes from. Called
+    with the process tree's CPU seconds; returns True (stop) once the checkpoint reached `stop_at_step`."""
 
-    def __init__(self, checkpoint: Path, path: Path, spent: dict[str, float]):
+    def __init__(self, checkpoint: Path, path: Path, spent: dict[str, Any], stop_at_step: int | None = None):
         self.checkpoint, self.path, self.spent, self.start = checkpoint, path, spent, time.perf_counter()
-        self.step = spent["step"]
+        self.step, self.stop_at_step = spent["step"], stop_at_step
+        self.history = [*spent.get("history", []), *([_record(spent)] if spent["step"] else [])]
 
-    def __call__(self, cpu_s: float) -> None:
+    def __call__(self, cpu_s: float) -> bool:
         step = checkpoint_step(self.checkpoint)
-        if step is None or step == self.step:
-            return
-        self.step = step
-        record = {"step": step, "cpu_s": self.spent["cpu_s"] + cpu_s,
-                  "wall_s": self.spent["wall_s"] + time.perf_counter() - self.start}
-        write_json_atomic(self.path, record, indent=None)
+        if step is not None and step != self.step:
+            self.step = step
+            record = {"step": step, "cpu_s": self.spent["cpu_s"] + cpu_s,
+                      "wall_s": self.spent["wall_s"] + time.perf_counter() - self.start}
+            write_json_atomic(self.path, {**record, "history": self.history}, indent=None)
+            self.history.append(record)
+        return self.stop_at_step is not None and self.step >= self.stop_at_step
+
+
+def _record(progress: dict[str, Any]) -> dict[str, Any]:
+    return {key: progress[key] for key in ("step", "cpu_s", "wall_s")}
+
+
+def seconds_at(progress: Path, step: int) -> dict[str, Any] | None:
+    """The CPU and wall seconds `progress` (a `CheckpointProgress` file) recorded at checkpoint `step`, if any."""
+    if not progress.exists():
+        return None
+    recorded = json.loads(progress.read_text())
+    return next((r for r in [*recorded.get("history", []), _record(recorded)] if r["step"] == step), None)
 
 
 def resumable(out: Path, progress: Path) -> dict[str, float] | None:
@@ -185,20 +201,28 @@ def resumable(out: Path, progress: Path) -> dict[str, float] | None:
 
 def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, batch_size: int, seed: int,
           num_workers: int = 1, device: str = "cpu", max_seconds: float | None = None, save_freq: int | None = None,
-          in_process: bool = False, max_cpu_seconds: float | None = None) -> Trained:
+          in_process: bool = False, max_cpu_seconds: float | None = None, stop_at_step: int | None = None) -> Trained:
     """One `lerobot-train` run on the demos (log in `out`.log); reuses a finished run's checkpoint in `out`.
 
     With `max_seconds` (wall time) or `max_cpu_seconds` (CPU time of lerobot-train and its loader workers), the run
     is stopped when that runs out and its last checkpoint (saved every `save_freq` steps) is the result ("the same
     time" as another run); `steps` still sets LeRobot's schedule. Such a run stopped before its end (the sitting
     ended) resumes from its last checkpoint (`lerobot-train --resume`) with what is left of its budget, counting
-    the seconds that reached that checkpoint (`CheckpointProgress`, `out`.progress.json)."""
-    checkpoint = out / "checkpoints" / "last"
+    the seconds that reached that checkpoint (`CheckpointProgress`, `out`.progress.json). With `stop_at_step` too
+    (a multiple of `save_freq`), a budgeted run also stops at that checkpoint, which is then the result with the
+    seconds recorded there ("the same steps" as another run, on the same schedule), also when it went past it."""
+    budgeted = max_seconds is not None or max_cpu_seconds is not None
+    if stop_at_step is not None and (not budgeted or save_freq is None or stop_at_step % save_freq):
+        raise ValueError(f"stop_at_step={stop_at_step} needs a time budget and a multiple of save_freq={save_freq}")
+    last = out / "checkpoints" / "last"
     timing = out.with_name(f"{out.name}.time.json")
     progress = out.with_name(f"{out.name}.progress.json")
-    reused = (checkpoint / "pretrained_model" / "model.safetensors").exists() and timing.exists()
-    if not reused:
-        budgeted = max_seconds is not None or max_cpu_seconds is not None
+    reused = timing.exists() and (_result(out, last, stop_at_step) / "pretrained_model" / "model.safetensors").exists()
+    reached = None if stop_at_step is None else seconds_at(progress, stop_at_step)
+    if not reused and reached is not None and (out / "checkpoints" / f"{stop_at_step:06d}").exists():
+        print(f"{out} reached step {stop_at_step} in an earlier sitting: that checkpoint is the result")
+        timing.write_text(json.dumps({"wall_s": reached["wall_s"]}))
+    elif not reused:
         spent = resumable(out, progress) if budgeted else None
         if spent is None:
             shutil.rmtree(out, ignore_errors=True)
@@ -212,7 +236,7 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
                     "--policy.push_to_hub=false", f"--policy.device={device}"]
         else:
             print(f"resuming {out} from step {spent['step']} ({spent['cpu_s']:.0f} CPU s spent)")
-            args = [f"--config_path={checkpoint / 'pretrained_model' / 'train_config.json'}", "--resume=true"]
+            args = [f"--config_path={last / 'pretrained_model' / 'train_config.json'}", "--resume=true"]
         out.parent.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
         log = out.with_name(f"{out.name}.log" if not spent["step"] else f"{out.name}.resumed{spent['step']}.log")
@@ -223,12 +247,21 @@ def train(demos: Demos, out: Path, policy_options: Sequence[str], steps: int, ba
                     for name, limit, key in (("timeout_s", max_seconds, "wall_s"),
                                              ("cpu_budget_s", max_cpu_seconds, "cpu_s"))}
             run([str(BIN / "lerobot-train"), *args], log, **left,
-                on_poll=CheckpointProgress(checkpoint, progress, spent))
-        timing.write_text(json.dumps({"wall_s": spent["wall_s"] + time.perf_counter() - start}))
+                on_poll=CheckpointProgress(last, progress, spent, stop_at_step))
+        reached = None if stop_at_step is None else seconds_at(progress, stop_at_step)
+        timing.write_text(json.dumps({"wall_s": reached["wall_s"] if reached else
+                                      spent["wall_s"] + time.perf_counter() - start}))
+    checkpoint = _result(out, last, stop_at_step)
     step = checkpoint_step(checkpoint)
     if step is None:
         raise RuntimeError(f"{out} has no checkpoint (stopped by its time budget before step {save_freq}?)")
     return Trained((checkpoint / "pretrained_model").resolve(), step, json.loads(timing.read_text())["wall_s"], reused)
+
+
+def _result(out: Path, last: Path, stop_at_step: int | None) -> Path:
+    """The checkpoint a run gives: the one at `stop_at_step` once there is one, else its last."""
+    stop = None if stop_at_step is None else out / "checkpoints" / f"{stop_at_step:06d}"
+    return stop if stop is not None and stop.exists() else last
 
 
 def to_images(frames: np.ndarray) -> torch.Tensor:

@@ -40,6 +40,7 @@ from lerobot_videoglue.atomic_files import write_json_atomic
 from lerobot_videoglue.envs.metaworld_tasks import Crop
 
 RUNS = Path("benchmarks/results/suite/runs")
+SAVE_FREQ = 250  # a checkpoint every this many steps: where a stopped training resumes, or stops to match another
 
 
 @dataclass(frozen=True)
@@ -182,6 +183,17 @@ def evaluate_task(model: Path, task: str, budget: Budget, spec: PolicySpec, out:
             for group in info["per_task"] for e in _episodes(group)]
 
 
+def matched_steps(policy: str, training_seed: int) -> int:
+    """The steps that `policy`'s committed run of `training_seed` trained (`RUNS`), a multiple of SAVE_FREQ."""
+    path = RUNS / f"{policy}_seed{training_seed}.json"
+    if not path.exists():
+        raise SystemExit(f"--match-steps {policy}: no committed run {path}")
+    steps = json.loads(path.read_text())["training"]["steps"]
+    if steps % SAVE_FREQ:
+        raise SystemExit(f"--match-steps {policy}: {path} trained {steps} steps, not a multiple of {SAVE_FREQ}")
+    return steps
+
+
 def _episodes(group: dict[str, Any]) -> list[dict[str, Any]]:
     """(seed, success) of one task group of eval_info.json: LeRobot seeds episode i with start seed + i."""
     successes = group["metrics"]["successes"]
@@ -195,6 +207,9 @@ def main(argv: list[str] | None = None) -> Path:
     parser.add_argument("--budget", choices=("cpu", "gpu"), default="cpu")
     parser.add_argument("--smoke", action="store_true", help="one task, 2 demos, 2 steps, 1 short episode (CI)")
     parser.add_argument("--fresh", action="store_true", help="remove this run's work folder first")
+    parser.add_argument("--match-steps", metavar="POLICY",
+                        help="also stop at the steps that POLICY's committed run of this training seed reached (a "
+                             "variant compared with its base at the same steps, on the same schedule)")
     parser.add_argument("--work", type=Path, default=Path("outputs/suite"))
     parser.add_argument("--out", type=Path, help=f"result JSON (default: {RUNS}/<policy>_seed<k>.json)")
     args = parser.parse_args(argv)
@@ -206,11 +221,12 @@ def main(argv: list[str] | None = None) -> Path:
     if args.fresh:
         shutil.rmtree(run_dir, ignore_errors=True)
     load_start, start = os.getloadavg(), time.perf_counter()
+    stop_at_step = None if args.match_steps is None else matched_steps(args.match_steps, args.training_seed)
     demos = demos_for(args.work / budget.name, tasks, spec.dataset, args.smoke, spec.crop)
     trained = train(demos, run_dir / "train", spec.train_options, budget.steps, budget.batch_size,
                     args.training_seed, num_workers=0 if args.smoke else 1, device=budget.device,
-                    max_cpu_seconds=budget.train_cpu_seconds, save_freq=None if args.smoke else 250,
-                    in_process=args.smoke)
+                    max_cpu_seconds=budget.train_cpu_seconds, save_freq=None if args.smoke else SAVE_FREQ,
+                    in_process=args.smoke, stop_at_step=stop_at_step)
     eval_dir = args.work / budget.name / f"{args.policy}_seed{args.training_seed}" / "eval"
     eval_start = time.perf_counter()
     episodes = [e for task in tasks
@@ -224,7 +240,8 @@ def main(argv: list[str] | None = None) -> Path:
                    "crop": list(spec.crop) if spec.crop else None,
                    "episode_length": 30 if args.smoke else p.EPISODE_LENGTH},
         "training": {"steps": trained.steps, "samples": trained.steps * budget.batch_size,
-                     "wall_s": round(trained.wall_s, 1), "reused": trained.reused},
+                     "wall_s": round(trained.wall_s, 1), "reused": trained.reused,
+                     **({"steps_of": args.match_steps, "stop_at_step": stop_at_step} if stop_at_step else {})},
         "eval_wall_s": round(time.perf_counter() - eval_start, 1), "total_wall_s": round(time.perf_counter() - start),
         "tasks": tasks, "episodes": episodes,
     }

@@ -276,6 +276,17 @@ def test_a_smoke_run_writes_the_run_interface_and_a_variant_reuses_the_training(
     assert len(cropped) == 1 and any("diffusion-window_seed0" in a for a in cropped[0])  # only the window run's
 
 
+def test_matched_steps_are_the_committed_runs_and_must_fall_on_a_checkpoint(tmp_path: Path, monkeypatch) -> None:
+    committed = json.loads((run.RUNS / "videoglue-susie_seed0.json").read_text())["training"]["steps"]
+    assert run.matched_steps("videoglue-susie", 0) == committed
+    monkeypatch.setattr(run, "RUNS", tmp_path)
+    (tmp_path / "act_seed1.json").write_text(json.dumps({"training": {"steps": 260}}))
+    with pytest.raises(SystemExit, match="260 steps, not a multiple of 250"):
+        run.matched_steps("act", 1)
+    with pytest.raises(SystemExit, match="no committed run"):
+        run.matched_steps("act", 2)
+
+
 def test_the_window_variants_crop_is_the_committed_workspace_crop() -> None:
     committed = json.loads(Path("benchmarks/results/workspace_crop.json").read_text())
     suite = report.load_results()[1]

@@ -91,3 +91,46 @@ def test_a_record_of_another_checkpoint_or_an_unbudgeted_run_starts_afresh(tmp_p
     monkeypatch.setattr(videoglue_runs, "run_script", lambda script, args, log, in_process: fake_checkpoint(out, 2))
     assert train(DEMOS, out, ["--policy.type=act"], 2, 16, 0).steps == 2
     assert not (out / "checkpoints" / "000250").exists()
+
+
+def test_a_run_stopped_at_a_step_gives_that_checkpoint_with_the_seconds_recorded_there(tmp_path, monkeypatch):
+    out, polls = tmp_path / "train", []
+
+    def sitting(cmd, log, timeout_s=None, cpu_budget_s=None, on_poll=None):
+        for step, cpu_s in ((250, 100.0), (500, 200.0)):
+            fake_checkpoint(output_dir(cmd, out), step)
+            polls.append(on_poll(cpu_s))
+        fake_checkpoint(out, 750)  # written before the stop took effect
+        return True
+
+    monkeypatch.setattr(videoglue_runs, "run", sitting)
+    trained = train(DEMOS, out, ["--policy.type=act"], 10_000, 16, 0, max_cpu_seconds=2400, save_freq=250,
+                    stop_at_step=500)
+    assert polls == [False, True]  # the stop is asked for at step 500, not before
+    recorded = json.loads(out.with_name("train.progress.json").read_text())
+    at_500 = videoglue_runs.seconds_at(out.with_name("train.progress.json"), 500)
+    assert recorded["step"] == 500 and [r["step"] for r in recorded["history"]] == [250] and at_500["cpu_s"] == 200.0
+    assert trained.steps == 500 and trained.model == (out / "checkpoints" / "000500" / "pretrained_model").resolve()
+    assert trained.wall_s == at_500["wall_s"] and not trained.reused
+    again = train(DEMOS, out, ["--policy.type=act"], 10_000, 16, 0, max_cpu_seconds=2400, save_freq=250,
+                  stop_at_step=500)
+    assert again.reused and again.steps == 500
+    assert videoglue_runs.seconds_at(out.with_name("train.progress.json"), 750) is None
+
+
+def test_a_run_that_went_past_its_stop_in_an_earlier_sitting_gives_the_stops_checkpoint_without_training(
+        tmp_path, monkeypatch):
+    out = tmp_path / "train"
+    for step in (250, 500, 750):
+        fake_checkpoint(out, step)
+    out.with_name("train.progress.json").write_text(json.dumps(
+        {"step": 750, "cpu_s": 300.0, "wall_s": 330.0,
+         "history": [{"step": 250, "cpu_s": 100.0, "wall_s": 110.0}, {"step": 500, "cpu_s": 200.0, "wall_s": 220.0}]}))
+    monkeypatch.setattr(videoglue_runs, "run", lambda *a, **k: pytest.fail("trained again"))
+    trained = train(DEMOS, out, ["--policy.type=act"], 10_000, 16, 0, max_cpu_seconds=2400, save_freq=250,
+                    stop_at_step=500)
+    assert (trained.steps, trained.wall_s) == (500, 220.0)
+    for bad in ({"stop_at_step": 400, "save_freq": 250, "max_cpu_seconds": 1.0},
+                {"stop_at_step": 500, "save_freq": 250}):
+        with pytest.raises(ValueError, match="stop_at_step"):
+            train(DEMOS, out, ["--policy.type=act"], 10_000, 16, 0, **bad)
