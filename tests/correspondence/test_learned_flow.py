@@ -1,6 +1,7 @@
 """The learned flow backend: exact training flow with its visibility, the trainer's loss and resume, the backend."""
 
 import json
+import re
 import zlib
 from pathlib import Path
 from typing import ClassVar
@@ -277,7 +278,8 @@ def test_generation_defaults_are_128_pixels_every_fixed_camera_perturbed_from_se
     n = len(FIXED_CAMERAS)
     expected = np.random.default_rng([0, zlib.crc32(b"reach-v3")]).integers(0, 256, (n, 8, 128, 128, 3), np.uint8)
     assert np.array_equal(pairs.frames, expected) and pairs.flows.min() == 1.0
-    assert "flow pairs" in capsys.readouterr().err  # the progress bar's name
+    bar = capsys.readouterr().err  # the progress bar: its name, and tasks as its unit
+    assert re.search(r"(^|\r)flow pairs: 100%", bar) and re.search(r"\d(task/s|s/task)\]", bar), bar
     assert not caplog.records  # nothing was there before
     with caplog.at_level("INFO", logger="lerobot_videoglue.correspondence.flow_pairs"):
         generate_pairs(tmp_path, ["reach-v3", "push-v3"], seeds=[1])

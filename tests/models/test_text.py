@@ -48,6 +48,21 @@ def test_batch_is_padded_with_a_mask_and_pooled_is_unit_norm() -> None:
     assert torch.equal(out.tokens[0, 0], out.tokens[1, 0])
 
 
+def test_hashed_tokens_are_rows_of_a_seeded_table_picked_by_each_words_crc32() -> None:
+    """Defaults 32-d, 4096 rows, seed 0: against the table drawn here and the words' CRC32 computed here."""
+    import zlib
+
+    table = torch.randn(4096, 32, generator=torch.Generator().manual_seed(0))
+    out = HashedWordTextEncoder().encode(["Open the DOOR!"])
+    rows = table[[zlib.crc32(w.encode()) % 4096 for w in ("open", "the", "door")]]
+    assert torch.equal(out.tokens[0], rows)
+    assert torch.allclose(out.pooled[0], rows.mean(0) / rows.mean(0).norm())
+    assert HashedWordTextEncoder(dim=1, num_buckets=1).encode(["a b"]).tokens.shape == (1, 2, 1)  # the smallest
+    for bad in ({"dim": 0}, {"num_buckets": 0}):
+        with pytest.raises(ValueError, match=r"^HashedWordTextEncoder needs dim >= 1 and num_buckets >= 1, got "):
+            HashedWordTextEncoder(**bad)
+
+
 def test_hashed_vectors_are_the_same_in_a_fresh_encoder() -> None:
     a = HashedWordTextEncoder(dim=8, seed=3).encode(["close the drawer"]).pooled
     b = HashedWordTextEncoder(dim=8, seed=3).encode(["close the drawer"]).pooled
