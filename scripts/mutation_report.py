@@ -24,8 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 EQUIVALENTS = ROOT / "tests" / "mutation" / "equivalent_mutants.toml"
 # Files whose report covers only some functions (mutmut mutates whole files): file -> function-name regex.
-SCOPES = {"lerobot_videoglue/models/text.py": r"^masked_mean$",
-          "lerobot_videoglue/policies/avdc/configuration_avdc.py": r"^(episode_lengths|stride_for_episodes)$"}
+SCOPES = {"lerobot_videoglue/policies/avdc/configuration_avdc.py": r"^(episode_lengths|stride_for_episodes)$"}
 # mutmut's exit codes; a mutant that makes the tests run past their time limit (a loop that never ends, a sampler
 # that runs 1000 steps instead of 10) is caught, so timeouts count as killed (and are counted on their own too).
 STATUS = {1: "killed", 3: "killed", 0: "survived", 36: "timeout", 24: "timeout", -24: "timeout", 152: "timeout",

@@ -63,6 +63,27 @@ def test_hashed_tokens_are_rows_of_a_seeded_table_picked_by_each_words_crc32() -
             HashedWordTextEncoder(**bad)
 
 
+def test_encode_refuses_a_bare_string_and_an_empty_list_and_an_encoder_that_loses_a_string() -> None:
+    encoder = HashedWordTextEncoder(dim=4)
+    with pytest.raises(TypeError, match=r"^encode expects a sequence of strings, got a single str; wrap it in a list$"):
+        encoder.encode("open the door")
+    with pytest.raises(ValueError, match=r"^encode got an empty list of texts$"):
+        encoder.encode([])
+
+    class Lossy(HashedWordTextEncoder):
+        def _encode_batch(self, texts: list[str]) -> list[tuple[torch.Tensor, torch.Tensor]]:
+            return super()._encode_batch(texts)[:-1]
+
+    with pytest.raises(ValueError, match="zip"):
+        Lossy(dim=4).encode(["a", "b"])
+
+
+def test_encode_gives_the_device_asked_for_and_cpu_by_default() -> None:
+    encoder = HashedWordTextEncoder(dim=4)
+    assert {t.device.type for t in vars(encoder.encode(["a b"])).values()} == {"cpu"}
+    assert {t.device.type for t in vars(encoder.encode(["a b"], device="meta")).values()} == {"meta"}
+
+
 def test_hashed_vectors_are_the_same_in_a_fresh_encoder() -> None:
     a = HashedWordTextEncoder(dim=8, seed=3).encode(["close the drawer"]).pooled
     b = HashedWordTextEncoder(dim=8, seed=3).encode(["close the drawer"]).pooled
