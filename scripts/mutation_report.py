@@ -5,7 +5,10 @@ apart from the original, and `accepted`, which an input could but the tests do n
 Survivors that are not listed are printed with their diff; the exit status is 1 if any file stays
 below the goal without every survivor explained.
 
-    python scripts/mutation_report.py [--skip-run] [--max-children N] [--goal 0.9] [--json PATH]
+Each file's counts go to tests/mutation/results.json with the day and commit of its run (other files' rows are
+kept), and the table in tests/mutation/README.md is written from that file (`render_table`; a test checks it).
+
+    python scripts/mutation_report.py [--skip-run] [--max-children N] [--goal 0.9] [--json PATH] [--files F ...]
 """
 
 from __future__ import annotations
@@ -19,10 +22,17 @@ import subprocess
 import sys
 import tomllib
 from dataclasses import dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
+
+from lerobot_videoglue.atomic_files import write_text_atomic
 
 ROOT = Path(__file__).resolve().parent.parent
 EQUIVALENTS = ROOT / "tests" / "mutation" / "equivalent_mutants.toml"
+README = ROOT / "tests" / "mutation" / "README.md"
+DEFAULT_JSON = ROOT / "tests" / "mutation" / "results.json"
+TABLE_START = "<!-- the mutation table: scripts/mutation_report.py writes it from results.json -->"
+TABLE_END = "<!-- end of the mutation table -->"
 # Files whose report covers only some functions (mutmut mutates whole files): file -> function-name regex.
 SCOPES = {"lerobot_videoglue/policies/avdc/configuration_avdc.py": r"^(episode_lengths|stride_for_episodes)$"}
 # mutmut's exit codes; a mutant that makes the tests run past their time limit (a loop that never ends, a sampler
@@ -121,12 +131,48 @@ def report(paths: list[str]) -> list[FileReport]:
     return reports
 
 
+def render_table(rows: list[dict]) -> str:
+    """The README's table of `results.json` rows (one per file, in file order) and its totals line."""
+    header = ("| file | run | mutants | killed | equivalent (listed) | accepted (listed) | unexplained | killed % | "
+              "killed + listed % |")
+    lines = [header, "|---|---|---|---|---|---|---|---|---|"]
+    for row in rows:
+        listed = row["killed"] + row["equivalent"] + row.get("accepted", 0)
+        run = f"{row['date']}, {row['commit']}" if "date" in row else "before 2026-12-23"
+        lines.append(f"| `{row['file']}` | {run} | {row['mutants']} | {row['killed']} | {row['equivalent']} | "
+                     f"{row.get('accepted', 0)} | {len(row['unexplained'])} | {100 * row['kill_rate']:.1f} % | "
+                     f"{100 * listed / max(1, row['mutants']):.1f} % |")
+    total, killed = sum(r["mutants"] for r in rows), sum(r["killed"] for r in rows)
+    listed = sum(r["equivalent"] + r.get("accepted", 0) for r in rows)
+    unexplained = sum(len(r["unexplained"]) for r in rows)
+    summary = (f"In all, {total} mutants: {killed} killed ({100 * killed / max(1, total):.1f} %), {listed} listed "
+               f"as equivalent or accepted, {unexplained} unexplained.")
+    lines += ["", summary]
+    return "\n".join(lines)
+
+
+def with_table(readme: str, rows: list[dict]) -> str:
+    """`readme` with the text between its table markers replaced by `render_table(rows)`."""
+    start, end = readme.find(TABLE_START), readme.find(TABLE_END)
+    if start < 0 or end < start:
+        raise ValueError(f"{README} lacks the table markers {TABLE_START!r} ... {TABLE_END!r}")
+    return f"{readme[:start + len(TABLE_START)]}\n{render_table(rows)}\n{readme[end:]}"
+
+
+def run_commit() -> str:
+    """This checkout's short commit, `+dirty` when its tracked files differ from it."""
+    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                          check=True).stdout.strip()
+    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD"], cwd=ROOT, check=False).returncode != 0
+    return f"{head}+dirty" if dirty else head
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-run", action="store_true", help="report on the last run only")
     parser.add_argument("--max-children", type=int, default=1, help="parallel mutant runs (cores)")
     parser.add_argument("--goal", type=float, default=0.9, help="kill rate every file must reach or explain")
-    parser.add_argument("--json", type=Path, default=ROOT / "tests" / "mutation" / "results.json")
+    parser.add_argument("--json", type=Path, default=DEFAULT_JSON)
     parser.add_argument("--files", nargs="+", default=None, help="only these files of [tool.mutmut] only_mutate")
     args = parser.parse_args(argv)
     paths = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mutmut"]["only_mutate"]
@@ -135,6 +181,7 @@ def main(argv: list[str] | None = None) -> int:
         if unknown:
             parser.error(f"--files {unknown} are not in pyproject's [tool.mutmut] only_mutate: {paths}")
         paths = args.files
+    commit = run_commit()
     if not args.skip_run:
         # A fresh copy: mutmut does not notice that a file joined `only_mutate` after an earlier run.
         shutil.rmtree(ROOT / "mutants", ignore_errors=True)
@@ -162,12 +209,15 @@ def main(argv: list[str] | None = None) -> int:
             print(f"\nunexplained survivor {key} ({function_of(key)}):\n{diff.strip()}")
     args.json.parent.mkdir(parents=True, exist_ok=True)
     rows = {row["file"]: row for row in (json.loads(args.json.read_text()) if args.json.exists() else [])}
-    rows.update({r.path: {"file": r.path, "mutants": r.total, "killed": r.killed,
-                                      "of_which_timeouts": r.timeouts, "equivalent": r.equivalent,
-                                      "accepted": r.accepted, "other": r.other,
-                                      "unexplained": [k for k, _ in r.unexplained],
-                           "kill_rate": round(r.kill_rate, 4)} for r in reports})
-    args.json.write_text(json.dumps([rows[p] for p in sorted(rows)], indent=2) + "\n")  # other files' rows kept
+    run = {"date": datetime.now(UTC).date().isoformat(), "commit": commit}
+    rows.update({r.path: {"file": r.path, **run, "mutants": r.total, "killed": r.killed,
+                          "of_which_timeouts": r.timeouts, "equivalent": r.equivalent, "accepted": r.accepted,
+                          "other": r.other, "unexplained": [k for k, _ in r.unexplained],
+                          "kill_rate": round(r.kill_rate, 4)} for r in reports})
+    ordered = [rows[p] for p in sorted(rows)]  # other files' rows kept
+    write_text_atomic(args.json, json.dumps(ordered, indent=2) + "\n")
+    if args.json == DEFAULT_JSON:
+        write_text_atomic(README, with_table(README.read_text(), ordered))
     failing = [r.path for r in reports if r.kill_rate < args.goal and r.unexplained]
     if failing:
         print(f"\nbelow {args.goal:.0%} with unexplained survivors: {', '.join(failing)}")
