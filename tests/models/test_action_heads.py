@@ -381,6 +381,10 @@ def test_the_goal_state_loss_adds_its_weighted_error_and_the_mlp_reads_the_predi
     with torch.no_grad():  # the readout alone, for pairs without actions: its weighted error
         readout = head.goal_state(head.encoder(stack_images(obs, goal)))
         assert torch.allclose(head.goal_state_loss(obs, goal, target), 0.5 * (readout - target).pow(2).mean())
+        assert head.goal_state_loss(obs, goal, target.double()).dtype == torch.float32  # the target is cast
+        default = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2).eval()
+        readout = default.goal_state(default.encoder(stack_images(obs, goal)))
+        assert torch.allclose(default.goal_state_loss(obs, goal, target), (readout - target).pow(2).mean())  # 1.0
     with pytest.raises(ValueError, match="no goal-state readout"):
         without.goal_state_loss(obs, goal, target)
 
@@ -402,15 +406,21 @@ def test_a_goal_image_readers_displacement_is_its_reading_minus_the_state_and_ig
                               atol=1e-6)
         head.goal_reader[1].bias.add_(3.0)  # the reading is an input of the action MLP
         assert not torch.allclose(head(obs, goal, state), chunk)
-    with pytest.raises(ValueError, match="no goal-state readout of the pair"):
+    with pytest.raises(ValueError, match=r"^this head has no goal-state readout of the pair \(goal_state_dim=0, or "
+                       r"goal_state_from='goal_image'\)$"):
         head.goal_state_loss(obs, goal, target)
+    with torch.no_grad():  # a float64 state is read as the images' dtype
+        assert head.chunk_and_goal_state(obs, goal, state.double())[1].dtype == torch.float32
     with pytest.raises(ValueError, match=r"reads a state of shape \(B=4, 2\), got None"):
         head.chunk_and_goal_state(obs, goal)
     pair = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, goal_state_dim=2)
-    with pytest.raises(ValueError, match="reads no state from the goal image"):
+    with pytest.raises(ValueError, match=r"^this head reads no state from the goal image \(goal_state_from='pair'\)$"):
         pair.read_goal_state(goal)
-    for state_dim, goal_state_dim in ((0, 2), (2, 0), (3, 2)):
-        with pytest.raises(ValueError, match="needs state_dim == goal_state_dim > 0"):
+    RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=1, goal_state_dim=1,
+                         goal_state_from="goal_image")  # the smallest state it can read
+    for state_dim, goal_state_dim in ((0, 2), (2, 0), (3, 2), (0, 0)):
+        with pytest.raises(ValueError, match=r"^goal_state_from='goal_image' predicts the goal's own state and "
+                           r"subtracts the current one: it needs state_dim == goal_state_dim > 0, got "):
             RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=state_dim,
                                  goal_state_dim=goal_state_dim, goal_state_from="goal_image")
     with pytest.raises(ValueError, match=r"goal_state_from must be one of \('pair', 'goal_image'\), got 'obs'"):
@@ -424,19 +434,23 @@ def test_image_dropout_hides_a_share_of_rows_image_features_from_the_mlp_in_trai
                                 goal_state_weight=1.0, image_dropout=0.25)
     seen = []
     head.mlp.register_forward_pre_hook(lambda module, args: seen.append(args[0].detach()))
-    obs, goal = torch.rand(64, 3, 32, 32), torch.rand(64, 3, 32, 32)
-    state = torch.rand(64, 2) * 2 - 1
+    obs, goal = torch.rand(48, 3, 32, 32), torch.rand(48, 3, 32, 32)  # 48 rows: not the encoder's width
+    state = torch.rand(48, 2) * 2 - 1
     torch.manual_seed(0)
     _, displacement = head.chunk_and_goal_state(obs, goal, state)
     width = head.encoder.out_dim
+    assert width != 48
     hidden = (seen[0][:, :width] == 0).all(dim=1)
-    assert 6 <= int(hidden.sum()) <= 28  # about a quarter of the rows
+    torch.manual_seed(0)
+    assert torch.equal(hidden, torch.rand(48) < 0.25)  # the rows of the first draw below the share
+    assert 4 <= int(hidden.sum()) <= 20  # about a quarter of the rows
     assert torch.equal(seen[0][:, width:width + 2], state) and torch.equal(seen[0][:, width + 2:], displacement)
     head.eval()
     _, kept = head.chunk_and_goal_state(obs, goal, state)
     assert not (seen[1][:, :width] == 0).all(dim=1).any() and torch.allclose(kept, displacement, atol=1e-6)
     assert torch.allclose(seen[1][~hidden], seen[0][~hidden], atol=1e-6)  # the other rows are untouched
-    with pytest.raises(ValueError, match="it needs a state to act from"):
+    with pytest.raises(ValueError, match=r"^image_dropout hides the image features from the action MLP: it needs a "
+                       r"state to act from \(state_dim > 0\)$"):
         RegressionActionHead(config, action_dim=3, chunk_size=2, image_dropout=0.5)
     with pytest.raises(ValueError, match=r"image_dropout must be in \[0, 1\), got 1.0"):
         RegressionActionHeadConfig(image_dropout=1.0)

@@ -47,3 +47,14 @@ def test_augmentation_parameters_follow_the_images_device():
     obs, goal = augment_pair(torch.empty(2, 3, 16, 16, device=META), torch.empty(2, 3, 16, 16, device=META),
                              desync=True)
     assert obs.device == goal.device == META
+
+
+def test_the_regression_heads_image_dropout_is_drawn_on_the_features_device():
+    from lerobot_videoglue.models.action_heads import RegressionActionHead, RegressionActionHeadConfig
+    from lerobot_videoglue.models.resnet import ResNetConfig
+
+    config = RegressionActionHeadConfig(encoder=ResNetConfig(depth=18, in_channels=6, base_width=8, norm_groups=4),
+                                        hidden_dim=16, num_blocks=1, dropout=0.0, chunk_size=2, image_dropout=0.5)
+    head = RegressionActionHead(config, action_dim=3, chunk_size=2, state_dim=2, image_dropout=0.5).to(META).train()
+    images = torch.empty(4, 3, 16, 16, device=META)
+    assert head.chunk(images, images, torch.empty(4, 2, device=META)).device == META
