@@ -160,10 +160,11 @@ def with_table(readme: str, rows: list[dict]) -> str:
 
 
 def run_commit() -> str:
-    """This checkout's short commit, `+dirty` when its tracked files differ from it."""
+    """This checkout's short commit, `+dirty` when its tracked files (but the report's own two) differ from it."""
     head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
                           check=True).stdout.strip()
-    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD"], cwd=ROOT, check=False).returncode != 0
+    mine = [f":!{path.relative_to(ROOT)}" for path in (DEFAULT_JSON, README)]
+    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", ".", *mine], cwd=ROOT, check=False).returncode != 0
     return f"{head}+dirty" if dirty else head
 
 
