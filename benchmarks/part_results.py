@@ -30,6 +30,10 @@ ORACLE_SUBGOALS_CHANGED_FROM = {
     "oracle_subgoals_window64_goalimage_state_nocrop_15k.json":
         "oracle_subgoals_window64_goalstate_state_nocrop_15k.json",
 }
+# oracle-subgoal variants that drive a suite run's checkpoint: also paired with that run's own episodes (the same
+# weights with their generator's subgoals), which tells the generator's share of the failure from the low level's
+ORACLE_SUBGOALS_OF_SUITE_RUNS = {"suite_goalstate_seed0": "videoglue-susie-goalstate_seed0.json",
+                                 "suite_sync_seed0": "videoglue-susie-sync_seed0.json"}
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
@@ -216,11 +220,13 @@ def _agreement_table(result: dict[str, Any]) -> list[str]:
     return [*lines, ""]
 
 
-def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
+def oracle_subgoals_section(results: dict[str, dict[str, Any]],
+                            suite_runs: dict[str, dict[str, Any]] | None = None) -> list[str]:
     """`oracle_subgoals.py`'s runs (file name -> result): each low level's success per task when driven by the true
     future frame as its subgoal (at the run's image size), over all episodes (Wilson 95 %) against the goal, and
     each variant's paired difference with each reference run (`ORACLE_SUBGOALS_REFERENCES`, and the run it changes
-    one thing from, `ORACLE_SUBGOALS_CHANGED_FROM`) on the episodes both ran."""
+    one thing from, `ORACLE_SUBGOALS_CHANGED_FROM`) on the episodes both ran; a variant that drives a suite run's
+    checkpoint (`ORACLE_SUBGOALS_OF_SUITE_RUNS`) is also paired with that run (`suite_runs`: file name -> run)."""
     from benchmarks.suite.stats import wilson
 
     def outcomes(ref: str) -> dict[tuple[str, int], bool]:
@@ -259,6 +265,14 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]]) -> list[str]:
                 if d is not None:
                     lines += [(f"{v} - `{ref}` on the {d.n} episodes both ran: {d.mean:+.1%} "
                                f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
+        for v, run in variants.items():
+            suite = (suite_runs or {}).get(ORACLE_SUBGOALS_OF_SUITE_RUNS.get(v, ""))
+            d = None if suite is None else _paired_on_shared(
+                subgoal_outcomes(run), {(e["task"], e["seed"]): bool(e["success"]) for e in suite["episodes"]})
+            if d is not None:
+                lines += [(f"{v} - the same checkpoint on the suite with its own generator's subgoals "
+                           f"(`suite/runs/{ORACLE_SUBGOALS_OF_SUITE_RUNS[v]}`) on the {d.n} episodes both ran: "
+                           f"{d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}]."), ""]
     return lines
 
 
@@ -380,7 +394,8 @@ def part_sections(root: Path) -> list[str]:
     subgoal_runs = {path.name: _load(path) for path in sorted(root.glob("oracle_subgoals*.json"))}
     suite_runs = {name: run for name, run in subgoal_runs.items() if run is not None and "episodes" in run}
     if suite_runs:
-        lines += oracle_subgoals_section(suite_runs)
+        checkpoints = {name: _load(root / "suite" / "runs" / name) for name in ORACLE_SUBGOALS_OF_SUITE_RUNS.values()}
+        lines += oracle_subgoals_section(suite_runs, {n: r for n, r in checkpoints.items() if r is not None})
     ranking = _load(root / "candidate_ranking.json")
     if ranking is not None:
         lines += candidate_section(ranking)

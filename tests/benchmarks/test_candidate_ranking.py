@@ -178,7 +178,11 @@ def test_the_true_flow_oracle_run_gives_rates_with_intervals_and_the_goals_per_h
 
 
 def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against_the_goal():
-    from benchmarks.part_results import ORACLE_SUBGOALS_CHANGED_FROM, oracle_subgoals_section
+    from benchmarks.part_results import (
+        ORACLE_SUBGOALS_CHANGED_FROM,
+        ORACLE_SUBGOALS_OF_SUITE_RUNS,
+        oracle_subgoals_section,
+    )
 
     def variant(successes: dict[str, list[bool]], steps: int) -> dict:
         return {"train_steps": steps, "episodes": {t: [{"seed": s, "success": ok} for s, ok in enumerate(oks)]
@@ -224,6 +228,18 @@ def test_oracle_subgoal_runs_give_success_per_task_and_over_all_episodes_against
     assert [line.split(":")[0] for line in lines if f"`{source}` on the" in line] == [
         f"regression - `{source}` on the 10 episodes both ran", f"diffusion - `{source}` on the 10 episodes both ran"]
     assert not any("`oracle_subgoals_other.json` on the" in line for line in lines)
+    # a variant that drives a suite run's checkpoint is paired with that run's own episodes (its generator's
+    # subgoals), on the (task, seed) pairs both hold: here push 5 of 5 against 2 of 5 on seeds 0-4, dial 4 against 4
+    (name, suite_file), = list(ORACLE_SUBGOALS_OF_SUITE_RUNS.items())[:1]
+    suite = {"episodes": [{"task": "push-v3", "seed": s, "success": s < 2} for s in range(10)]
+             + [{"task": "dial-turn-v3", "seed": s, "success": s < 4} for s in range(5)]}
+    checkpoint = {**result, "variants": {name: result["variants"]["regression"]}}
+    lines = oracle_subgoals_section({"oracle_subgoals_x.json": checkpoint}, {suite_file: suite})
+    (line,) = [line for line in lines if "with its own generator's subgoals" in line]
+    assert line.startswith(f"{name} - the same checkpoint on the suite with its own generator's subgoals "
+                           f"(`suite/runs/{suite_file}`) on the 10 episodes both ran: +30.0% [")
+    assert not any("its own generator" in line for line in oracle_subgoals_section({"oracle_subgoals_x.json": result},
+                                                                                  {suite_file: suite}))
 
 
 def test_action_agreement_is_the_median_cosine_and_norm_ratio_where_the_expert_moves():
