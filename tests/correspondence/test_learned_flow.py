@@ -54,6 +54,40 @@ def test_visibility_hides_what_a_moving_patch_covers_and_what_leaves_the_frame()
     assert np.array_equal(visible, ~hidden)
 
 
+def test_visibility_reads_the_next_depth_where_the_flow_lands_up_to_each_edge_of_the_frame():
+    """Each pixel of a 4x5 frame moves one step; the next frame's depth differs row by row and column by column,
+    so a read one row or column off fails the match; landing on any border pixel counts, one beyond it never (even
+    where the depth at the nearest border pixel would match)."""
+    h, w = 4, 5
+    next_depth = 1.0 + 0.1 * np.arange(h)[:, None] + 0.01 * np.arange(w)[None, :]
+    for du, dv in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+        flow = np.broadcast_to(np.array([du, dv], np.float32), (h, w, 2))
+        v, u = np.mgrid[0:h, 0:w]
+        lu, lv = u + du, v + dv
+        inside = (lu >= 0) & (lu < w) & (lv >= 0) & (lv < h)
+        moved_depth = next_depth[np.clip(lv, 0, h - 1), np.clip(lu, 0, w - 1)]
+        visible = visible_after_motion(flow, moved_depth.astype(np.float32), next_depth, tolerance_m=0.001,
+                                       relative=0.0)
+        assert np.array_equal(visible, inside), (du, dv)
+        assert not visible_after_motion(flow, moved_depth + 0.005, next_depth, tolerance_m=0.001, relative=0.0).any()
+
+
+def test_the_depth_tolerance_is_inclusive_and_grows_with_the_depth():
+    still = np.zeros((1, 1, 2), np.float32)
+    assert visible_after_motion(still, np.array([[1.0]]), np.array([[1.5]]), tolerance_m=0.5, relative=0.0).all()
+    assert not visible_after_motion(still, np.array([[1.0]]), np.array([[1.5]]), tolerance_m=0.25, relative=0.0).any()
+    # 0.125 m off at 2 m: within 0.0625 * 2 = 0.125 (all exact in binary), but not within 0.0625 / 2
+    assert visible_after_motion(still, np.array([[2.0]]), np.array([[2.125]]), tolerance_m=0.0, relative=0.0625).all()
+
+
+def test_rigid_flow_leaves_the_given_depth_alone_and_gives_float32():
+    depth = np.full((SIZE, SIZE), 2.0, np.float32)
+    labels = np.zeros((SIZE, SIZE), int)
+    flow, moved_depth = rigid_flow_and_depth(depth, synthetic_camera(), labels, np.eye(3)[None],
+                                             np.array([[0.0, 0.0, 0.5]]))
+    assert np.all(depth == 2.0) and moved_depth.dtype == np.float32 and flow.dtype == np.float32
+
+
 def test_a_point_moving_away_from_the_camera_stays_visible_at_its_new_depth():
     depth = np.full((SIZE, SIZE), 2.0)
     labels = np.zeros((SIZE, SIZE), int)
@@ -483,6 +517,14 @@ def test_the_learned_backend_is_raft_small_with_the_shipped_or_given_weights_and
     given = make_flow_estimator("learned", weights=tmp_path / "other.pt")(frames)
     np.testing.assert_allclose(given[0], _torchvision_raft_small(other, frames, 12), atol=1e-4)
     assert np.abs(given - flows).max() > 0.1
+
+
+def test_the_learned_backend_builds_raft_small_with_the_settings_and_device_it_is_given(tmp_path, monkeypatch):
+    built = []
+    monkeypatch.setattr(flow_module, "raft_flow", lambda *args: built.append(args) or type("E", (), {})())
+    (tmp_path / "w.pt").write_bytes(b"")
+    estimator = flow_module.learned_flow(tmp_path / "w.pt", upsample=2.0, num_flow_updates=6, device="cuda:1")
+    assert built == [(tmp_path / "w.pt", "small", 2.0, 6, "cuda:1")] and estimator.name == "learned"
 
 
 def test_the_learned_backend_without_weights_says_how_to_train_them(tmp_path, monkeypatch):

@@ -10,7 +10,7 @@ import torch
 from model_weights import randomize_weights
 from torch import Tensor, nn
 
-from lerobot_videoglue.models.diffusion import EMA, DiffusionConfig, GaussianDiffusion, make_betas
+from lerobot_videoglue.models.diffusion import EMA, DiffusionConfig, GaussianDiffusion, check_sampling, make_betas
 from lerobot_videoglue.models.video_unet import VideoUNet, VideoUNetConfig
 
 
@@ -518,3 +518,16 @@ def test_samplers_with_the_exact_denoiser_reach_the_data_distribution_and_ddim_s
         assert abs(x.mean().item() - mu) < 0.01
         spreads.append(x.std().item())
     assert spreads == sorted(spreads) and spreads[0] < 0.6 * s and abs(spreads[-1] - s) < 0.015
+
+
+def test_sampler_settings_that_cannot_mean_what_they_say_are_refused_by_field():
+    for sampler, steps in (("ddim", 1), ("ddim", 100), ("ddpm", 100)):  # the edges that are allowed
+        check_sampling(sampler, steps, 100, "p.")
+    refused = {("DDIM", 10): "p.sampler must be 'ddpm' or 'ddim', got 'DDIM'",
+               ("euler", 10): "p.sampler must be 'ddpm' or 'ddim', got 'euler'",
+               ("ddim", 0): "p.sampling_steps must be in [1, diffusion.num_train_timesteps=100], got 0",
+               ("ddim", 101): "p.sampling_steps must be in [1, diffusion.num_train_timesteps=100], got 101",
+               ("ddpm", 10): "p.sampler='ddpm' runs all 100 steps; for p.sampling_steps=10 set p.sampler=ddim"}
+    for (sampler, steps), message in refused.items():
+        with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
+            check_sampling(sampler, steps, 100, "p.")
