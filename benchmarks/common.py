@@ -7,7 +7,7 @@ import os
 import signal
 import subprocess
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -28,14 +28,15 @@ def print_table(title: str, columns: list[tuple[str, str, int]], rows: list[dict
         print(" ".join(f"{row[key]!s:{a}{width}}" for (_, key, width), a in zip(columns, aligns, strict=True)))
 
 
-def git_commit(repo: Path | None = None) -> str:
+def git_commit(repo: Path | None = None, ignore: Sequence[str] = ()) -> str:
     """The short commit of `repo` (default: the checkout the benchmarks run from), "+dirty" appended when a tracked
-    file differs from it ("unknown" outside git)."""
+    file differs from it, other than the paths in `ignore` (relative to `repo`) ("unknown" outside git)."""
     repo = REPO if repo is None else repo
     try:
         commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "--short", "HEAD"], capture_output=True,
                                 text=True, check=True).stdout.strip()
-        changed = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--untracked-files=no"],
+        changed = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                  *(f":!{path}" for path in ignore)],
                                  capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"

@@ -25,9 +25,12 @@ from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))  # benchmarks/ is not installed: run as `python scripts/mutation_report.py`
+
+from benchmarks.common import git_commit
 from lerobot_videoglue.atomic_files import write_text_atomic
 
-ROOT = Path(__file__).resolve().parent.parent
 EQUIVALENTS = ROOT / "tests" / "mutation" / "equivalent_mutants.toml"
 README = ROOT / "tests" / "mutation" / "README.md"
 DEFAULT_JSON = ROOT / "tests" / "mutation" / "results.json"
@@ -159,15 +162,6 @@ def with_table(readme: str, rows: list[dict]) -> str:
     return f"{readme[:start + len(TABLE_START)]}\n{render_table(rows)}\n{readme[end:]}"
 
 
-def run_commit() -> str:
-    """This checkout's short commit, `+dirty` when its tracked files (but the report's own two) differ from it."""
-    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
-                          check=True).stdout.strip()
-    mine = [f":!{path.relative_to(ROOT)}" for path in (DEFAULT_JSON, README)]
-    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", ".", *mine], cwd=ROOT, check=False).returncode != 0
-    return f"{head}+dirty" if dirty else head
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-run", action="store_true", help="report on the last run only")
@@ -182,7 +176,8 @@ def main(argv: list[str] | None = None) -> int:
         if unknown:
             parser.error(f"--files {unknown} are not in pyproject's [tool.mutmut] only_mutate: {paths}")
         paths = args.files
-    commit = run_commit()
+    # the commit of the sources mutated, `+dirty` when a tracked file but this report's own two differs from it
+    commit = git_commit(ROOT, ignore=[str(path.relative_to(ROOT)) for path in (DEFAULT_JSON, README)])
     if not args.skip_run:
         # A fresh copy: mutmut does not notice that a file joined `only_mutate` after an earlier run.
         shutil.rmtree(ROOT / "mutants", ignore_errors=True)

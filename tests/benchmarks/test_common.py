@@ -50,6 +50,7 @@ def test_a_result_records_the_commit_and_whether_a_tracked_file_differs_from_it(
     assert common.git_commit(repo) == head
     (repo / "a.txt").write_text("2")
     assert common.git_commit(repo) == f"{head}+dirty"
+    assert common.git_commit(repo, ignore=["a.txt"]) == head  # a file the caller writes itself does not count
     assert common.git_commit(tmp_path / "not-a-repo") == "unknown"
 
     assert common.RUN_COMMIT == common.git_commit()  # this checkout's, read when the module was imported
