@@ -1,23 +1,25 @@
 """`videoglue-train-flow`: RAFT-small trained from scratch on Meta-World renders whose flow is exact.
 
     videoglue-train-flow --out outputs/flow [--pairs outputs/flow/pairs] [--seeds 4] [--steps 100000]
-        [--batch-size 10] [--device cuda]
+        [--batch-size 10] [--device cuda] [--init WEIGHTS] [--object-weight 1]
 
 It generates the training pairs first where they are missing (`flow_pairs`: every task but `HELD_OUT_TASKS`, the
 fixed cameras, perturbed scenes; the held-out tasks' unperturbed scenes for validation), then trains, keeping
 `<out>/checkpoint.pt` (model, optimizer, schedule, step, curve) every `--checkpoint-every` steps: rerun the same
-command to continue a stopped run. It writes `<out>/flow_weights.pt` (the model's state dict in float16, what
-`make_flow_estimator("learned", weights=...)` loads; copy it to `correspondence.flow.LEARNED_FLOW_WEIGHTS` to ship
-it), and `<out>/curve.json` (training loss, and the validation end-point error on the object and on all moving
-pixels, at every `--eval-every` steps).
+command to continue a stopped run. `--init` starts from a weights file (a fine-tune) instead of random weights. It
+writes `<out>/flow_weights.pt` (the model's state dict in float16, what `make_flow_estimator("learned",
+weights=...)` loads; copy it to `correspondence.flow.LEARNED_FLOW_WEIGHTS` to ship it), and `<out>/curve.json`
+(training loss, and the validation end-point error on the object and on all moving pixels, at every `--eval-every`
+steps).
 
 Recipe: RAFT's (Teed & Deng, 2020; its FlyingChairs stage): AdamW at 4e-4 with weight decay 1e-4 on a one-cycle
 schedule, batch 10, 12 flow updates, the sequence loss (L1 of every update, weighted 0.8^(N - i)) over the pixels
 with a known flow, gradients clipped at 1. One departure, for our scenes: a frame is about 95 % static background,
-so the loss averages the moving pixels (flow > 0.5 px) and the static ones separately and adds the two halves;
-a plain mean first teaches zero flow everywhere. Augmentation is photometric only (brightness, contrast and
-saturation, the same for both frames; the camera never moves, so spatial augmentation would teach motions the
-scenes cannot have).
+so the loss averages the moving pixels (flow > 0.5 px) and the static ones separately and adds the two halves; a
+plain mean first teaches zero flow everywhere. `--object-weight` adds a third mean, over the object's pixels (what
+AVDC tracks; the arm dominates the moving half), with that weight. Augmentation is photometric only (brightness,
+contrast and saturation, the same for both frames; the camera never moves, so spatial augmentation would teach
+motions the scenes cannot have).
 """
 
 import argparse
@@ -66,6 +68,7 @@ class FlowTrainConfig:
     eval_every: int = 500
     checkpoint_every: int = 250
     eval_pairs: int = 64  # validation pairs (the same ones every time)
+    object_weight: float = 0.0  # weight of a third term: the mean error over the visible object pixels (0: off)
 
 
 def build_flow_net() -> nn.Module:
@@ -76,19 +79,23 @@ def build_flow_net() -> nn.Module:
 
 
 def sequence_loss(predictions: list[torch.Tensor], target: torch.Tensor, visible: torch.Tensor,
-                  gamma: float) -> torch.Tensor:
-    """RAFT's sequence loss with the moving/static halves averaged separately (see the module docstring).
+                  gamma: float, object_mask: torch.Tensor | None = None, object_weight: float = 0.0) -> torch.Tensor:
+    """RAFT's sequence loss with the moving/static halves averaged separately (see the module docstring), plus
+    `object_weight` times the mean over the visible object pixels when `object_mask` is given.
 
     Args:
-        predictions: the N flow updates, each (B, 2, H, W) pixels; target: (B, 2, H, W); visible: (B, H, W) bool.
+        predictions: the N flow updates, each (B, 2, H, W) pixels; target: (B, 2, H, W); visible and object_mask:
+            (B, H, W) bool.
     """
     speed = target.norm(dim=1)
     known = visible & (speed < MAX_FLOW_PX)
-    halves = [known & (speed > MOVING_PX), known & (speed <= MOVING_PX)]
+    parts = [(1.0, known & (speed > MOVING_PX)), (1.0, known & (speed <= MOVING_PX))]
+    if object_mask is not None and object_weight:
+        parts.append((object_weight, known & object_mask))
     total = target.new_zeros(())
     for i, flow in enumerate(predictions):
         error = (flow - target).abs().sum(dim=1)
-        term = sum(error[half].mean() for half in halves if half.any())
+        term = sum(weight * error[part].mean() for weight, part in parts if part.any())
         total = total + gamma ** (len(predictions) - 1 - i) * term
     return total
 
@@ -127,13 +134,14 @@ def photometric_jitter(frames: torch.Tensor, generator: torch.Generator) -> torc
 
 
 def batch_tensors(pairs: list[dict[str, np.ndarray]], device: str) -> tuple[torch.Tensor, ...]:
-    """Pairs -> frames (B, 2, 3, H, W) in [-1, 1], flow (B, 2, H, W), visible (B, H, W) bool."""
+    """Pairs -> frames (B, 2, 3, H, W) in [-1, 1], flow (B, 2, H, W), visible and object_mask (B, H, W) bool."""
     frames = torch.from_numpy(np.stack([p["frames"] for p in pairs])).to(device)
     b, t = frames.shape[:2]
     frames = raft_input(frames.flatten(0, 1)).unflatten(0, (b, t))
     flow = torch.from_numpy(np.stack([p["flow"] for p in pairs])).permute(0, 3, 1, 2).to(device)
     visible = torch.from_numpy(np.stack([p["visible"] for p in pairs])).to(device)
-    return frames, flow, visible
+    object_mask = torch.from_numpy(np.stack([p["object_mask"] for p in pairs])).to(device)
+    return frames, flow, visible, object_mask
 
 
 @torch.no_grad()
@@ -144,23 +152,28 @@ def predict(net: nn.Module, pairs: list[dict[str, np.ndarray]], num_flow_updates
     net.eval()
     out = []
     for start in range(0, len(pairs), batch_size):
-        frames, _, _ = batch_tensors(pairs[start:start + batch_size], device)
+        frames = batch_tensors(pairs[start:start + batch_size], device)[0]
         out.append(net(frames[:, 0], frames[:, 1], num_flow_updates=num_flow_updates)[-1].permute(0, 2, 3, 1).cpu())
     net.train(was_training)
     return torch.cat(out).numpy()
 
 
 def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarray]], out: Path,
-               config: FlowTrainConfig, device: str = "cpu", about: dict[str, Any] | None = None) -> dict[str, Any]:
+               config: FlowTrainConfig, device: str = "cpu", about: dict[str, Any] | None = None,
+               init: Path | None = None) -> dict[str, Any]:
     """Train (or continue `<out>/checkpoint.pt`) and write the weights and the curve; returns the curve. `about`
-    (the data the pairs came from) is recorded in the curve beside the config and the machine."""
+    (the data the pairs came from) is recorded in the curve beside the config and the machine. `init`: a weights
+    file (`flow_weights.pt`) to start from instead of random weights (a continuing checkpoint wins over it)."""
     out.mkdir(parents=True, exist_ok=True)
     torch.manual_seed(config.seed)
     net = build_flow_net().to(device).train()
+    if init is not None:
+        net.load_state_dict({k: v.float() for k, v in torch.load(init, map_location=device, weights_only=True).items()})
     optimizer = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay, eps=1e-8)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimizer, config.lr, total_steps=config.steps + 100,
                                                    pct_start=0.05, cycle_momentum=False, anneal_strategy="linear")
-    curve: dict[str, Any] = {"config": asdict(config), "data": about or {}, "train": [], "eval": [],
+    curve: dict[str, Any] = {"config": asdict(config), "data": about or {}, "init": str(init) if init else None,
+                             "train": [], "eval": [],
                              "machine": {"cpu_count": os.cpu_count(), "device": device,
                                          "torch_threads": torch.get_num_threads()},
                              "load_average_start": os.getloadavg()}
@@ -188,10 +201,10 @@ def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarra
     while step < config.steps:
         rng = np.random.default_rng([config.seed, step])  # the batch of a step does not depend on a resume
         batch = [train[i] for i in rng.choice(len(train), config.batch_size, replace=False)]
-        frames, flow, visible = batch_tensors(batch, device)
+        frames, flow, visible, object_mask = batch_tensors(batch, device)
         frames = photometric_jitter(frames, torch.Generator().manual_seed(int(rng.integers(2**31))))
         predictions = net(frames[:, 0], frames[:, 1], num_flow_updates=config.num_flow_updates)
-        loss = sequence_loss(predictions, flow, visible, config.gamma)
+        loss = sequence_loss(predictions, flow, visible, config.gamma, object_mask, config.object_weight)
         optimizer.zero_grad(set_to_none=True)
         loss.backward()
         nn.utils.clip_grad_norm_(net.parameters(), config.grad_clip)
@@ -241,6 +254,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--image-size", type=int, default=RAFT_MIN_SIDE, help=f"render size, >= {RAFT_MIN_SIDE}")
     parser.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     parser.add_argument("--threads", type=int, help="CPU threads for torch (default: torch's, every core)")
+    parser.add_argument("--init", type=Path, help="a flow_weights.pt to start from (default: random weights)")
     for field in fields(FlowTrainConfig):
         parser.add_argument(f"--{field.name.replace('_', '-')}", type=type(getattr(defaults, field.name)),
                             default=getattr(defaults, field.name))
@@ -257,6 +271,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--cameras: {sorted(set(cameras) - set(FIXED_CAMERAS))} move with the hand; use {FIXED_CAMERAS}")
     if args.image_size < RAFT_MIN_SIDE:
         parser.error(f"--image-size {args.image_size}: RAFT's correlation pyramid needs >= {RAFT_MIN_SIDE} pixels")
+    if args.init is not None and not args.init.is_file():
+        parser.error(f"--init {args.init}: no such weights file")
     if args.threads:
         torch.set_num_threads(args.threads)
     pairs = args.pairs or args.out / "pairs"
@@ -270,7 +286,7 @@ def main(argv: list[str] | None = None) -> int:
     about = {"train_tasks": train_tasks, "train_seeds": args.seeds, "train_pairs": len(train),
              "val_tasks": list(HELD_OUT_TASKS), "val_pairs": len(val), "cameras": cameras,
              "image_size": args.image_size}
-    curve = train_flow(train, val, args.out, config, args.device, about)
+    curve = train_flow(train, val, args.out, config, args.device, about, args.init)
     last = curve["eval"][-1] if curve["eval"] else {}
     print(f"videoglue-train-flow: {config.steps} steps -> {args.out / WEIGHTS_FILE} (validation EPE "
           f"{last.get('epe_object_px', float('nan')):.3f} px on the object)")

@@ -2,6 +2,7 @@
 
 import json
 import re
+import shutil
 import zlib
 from pathlib import Path
 from typing import ClassVar
@@ -393,6 +394,24 @@ def test_the_loss_averages_moving_and_static_pixels_separately_and_weights_later
     assert tf.sequence_loss([off, off, target], target, visible, 0.5).item() == pytest.approx(0.25 * 1.5 + 0.5 * 1.5)
 
 
+def test_the_object_term_adds_its_weight_times_the_mean_error_over_the_visible_object_pixels():
+    target, visible = _target()
+    on_object = torch.zeros_like(visible)
+    on_object[:, 6:, :4] = True  # 8 static object pixels, 2 of them hidden
+    visible[:, 7, :2] = False
+    off = target.clone()
+    off[:, 0, 6:, :2] += 3.0  # 4 object pixels 3 px off, 2 of them hidden
+    static = 3.0 * 2 / (6 * 8 - 2)  # the static half's mean: 2 visible pixels 3 px off
+    assert tf.sequence_loss([off], target, visible, 0.8).item() == pytest.approx(static)
+    assert tf.sequence_loss([off], target, visible, 0.8, on_object).item() == pytest.approx(static)  # weight 0: off
+    with_object = tf.sequence_loss([off], target, visible, 0.8, on_object, object_weight=2.0).item()
+    assert with_object == pytest.approx(static + 2.0 * 3.0 * 2 / 6)
+    assert tf.sequence_loss([off, target], target, visible, 0.8, on_object, 2.0).item() == pytest.approx(
+        0.8 * with_object)
+    nothing = torch.zeros_like(visible)
+    assert tf.sequence_loss([off], target, visible, 0.8, nothing, 2.0).item() == pytest.approx(static)
+
+
 def test_the_loss_skips_hidden_pixels_and_flows_beyond_rafts_limit():
     target, visible = _target()
     wrong = target.clone()
@@ -544,7 +563,19 @@ def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, caps
     curve = json.loads((out / tf.CURVE_FILE).read_text())
     assert curve["data"]["train_tasks"] == ["reach-v3"] and curve["data"]["train_pairs"] == 7
     assert curve["machine"]["torch_threads"] == 1 and len(curve["load_average_end"]) == 3
-    for bad, message in ((["--tasks", "window-open-v3"], "held out for validation"),
+    assert curve["init"] is None
+    first = torch.load(out / tf.WEIGHTS_FILE, weights_only=True)
+    again = [*args[2:], "--out", str(tmp_path / "again"), "--pairs", str(out / "pairs"), "--lr", "1e-12"]
+    assert tf.main([*again, "--init", str(out / tf.WEIGHTS_FILE)]) == 0  # one step of a vanishing rate: unchanged
+    assert json.loads((tmp_path / "again" / tf.CURVE_FILE).read_text())["init"] == str(out / tf.WEIGHTS_FILE)
+    started = torch.load(tmp_path / "again" / tf.WEIGHTS_FILE, weights_only=True)
+    assert all(torch.equal(first[k], started[k]) for k in first)
+    shutil.rmtree(tmp_path / "again")
+    assert tf.main(again) == 0  # random weights instead
+    fresh = torch.load(tmp_path / "again" / tf.WEIGHTS_FILE, weights_only=True)
+    assert not all(torch.equal(first[k], fresh[k]) for k in first)
+    for bad, message in ((["--init", str(tmp_path / "none.pt")], "no such weights file"),
+                         (["--tasks", "window-open-v3"], "held out for validation"),
                          (["--cameras", "gripperPOV"], "move with the hand"),
                          (["--image-size", "64"], "needs >= 128 pixels"),
                          (["--tasks", "no-such-v3"], "unknown")):
