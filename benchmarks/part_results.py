@@ -280,8 +280,12 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
     lines = ["## Learned flow", ""]
     if curve is not None:
         c, last = curve["config"], curve["eval"][-1]
-        lines += [(f"`videoglue-train-flow` (RAFT-small from scratch on exact-flow Meta-World renders): {last['step']} "
-                   f"steps of batch {c['batch_size']}, {c['num_flow_updates']} flow updates; validation on the "
+        start = f"fine-tuned from `{Path(curve['init']).name}`" if curve.get("init") else "from scratch"
+        extra = f", the object term weighted {c['object_weight']:g}" if c.get("object_weight") else ""
+        pairs = f" ({curve['data']['train_pairs']} training pairs)" if "train_pairs" in curve.get("data", {}) else ""
+        lines += [(f"`videoglue-train-flow` (RAFT-small {start} on exact-flow Meta-World renders{pairs}): "
+                   f"{last['step']} steps of batch {c['batch_size']} at peak rate {c['lr']:g}, "
+                   f"{c['num_flow_updates']} flow updates{extra}; validation on the "
                    f"held-out tasks: EPE {last['epe_object_px']:.2f} px on the object, {last['epe_moving_px']:.2f} px "
                    "on all moving pixels (`learned_flow_curve.json`; object / moving EPE at each evaluation: "
                    + ", ".join(f"{e['step']}: {e['epe_object_px']:.2f} / {e['epe_moving_px']:.2f}"

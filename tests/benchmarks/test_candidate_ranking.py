@@ -122,6 +122,20 @@ def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
     text = "\n".join(flow_section(None, bench))
     assert "EPE < 0.5 px on the object at 128x128: met (0.41 px)." in text and "| 128x128 | dis-medium |" in text
     assert flow_section(None, None) == []
+    config = {"batch_size": 8, "lr": 3e-4, "num_flow_updates": 8, "object_weight": 1.0}
+    curve = {"config": config, "init": "a/raft_small_metaworld.pt", "data": {"train_pairs": 7560},
+             "eval": [{"step": 500, "epe_object_px": 0.9, "epe_moving_px": 1.2},
+                      {"step": 5000, "epe_object_px": 0.6, "epe_moving_px": 0.8}]}
+    text = flow_section(curve, None)[2]
+    assert text.startswith("`videoglue-train-flow` (RAFT-small fine-tuned from `raft_small_metaworld.pt` on "
+                           "exact-flow Meta-World renders (7560 training pairs)): 5000 steps of batch 8 at peak rate "
+                           "0.0003, 8 flow updates, the object term weighted 1; validation on the held-out tasks: "
+                           "EPE 0.60 px on the object, 0.80 px on all moving pixels"), text
+    assert text.endswith("500: 0.90 / 1.20, 5000: 0.60 / 0.80).")
+    old = {"config": {"batch_size": 4, "lr": 4e-4, "num_flow_updates": 8}, "eval": curve["eval"]}
+    assert flow_section(old, None)[2].startswith("`videoglue-train-flow` (RAFT-small from scratch on exact-flow "
+                                                 "Meta-World renders): 5000 steps of batch 4 at peak rate 0.0004, 8 "
+                                                 "flow updates; validation")
 
 
 def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_five_point_goal():
