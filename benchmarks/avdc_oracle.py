@@ -48,7 +48,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 from benchmarks.common import RUN_COMMIT, write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
-from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.points import LOOKUPS, Lookup
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
@@ -80,7 +80,7 @@ class OracleSettings:
     num_points: int = 500
     max_color_change: float | None = None  # drop points whose colour changes by more (RGB); None: no check
     carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
-    consistency_px: float | None = 1.0  # forward-backward flow check (None: off); true flow: the true backward flow
+    consistency_px: float | None = CONSISTENCY_PX  # forward-backward check (None: off); true flow: the true backward
     flow_lookup: Lookup | None = None  # None: nearest for the true flow, bilinear otherwise
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
     thresholds: ControllerThresholds = field(default_factory=ControllerThresholds.tuned)
@@ -393,7 +393,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                         help=f"drop points whose colour changes by more than this, RGB distance (<= 0: off; default: "
                              f"{COLOUR_CHECK_RGB:g} for --flow true, else off)")
     parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
-    parser.add_argument("--consistency", type=float, default=1.0, help="forward-backward check, px (<= 0: off)")
+    parser.add_argument("--consistency", type=float, default=CONSISTENCY_PX,
+                        help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--flow-lookup", choices=LOOKUPS, default=None,
                         help="how points read the flow (default: nearest for --flow true, else bilinear)")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/avdc_oracle.json"))

@@ -4,9 +4,11 @@ the simulator's true flow, for each backend and setting at 64^2, 128^2 and 320x2
 The pairs are consecutive frames of AVDC's 8-frame oracle videos (the expert rolled forward from reset, frames at
 `avdc_frame_steps`), for the 11 AVDC tasks on corner2: the displacements a video model's frames have. The true flow
 comes from the first frame's depth, segmentation and every body's pose in both frames (`ExpertVideo.true_flows`);
-the error is measured on the pixels of the object mask that are still visible in the second frame's mask, and on
-the whole arm-and-object region (pixels that move). 320x240 is the middle of a 320x320 render. All backends run on
-the same pairs in one process, one OpenCV thread unless `--threads`.
+the error is measured on the pixels of the object mask that are still visible in the second frame's mask, and on the
+whole arm-and-object region (pixels that move). `object_round_trip` is the share of those object pixels that pass
+AVDC's forward-backward check (`object_plan.round_trip_consistent` at its default tolerance, with the backward flow
+of the same backend): the points a plan keeps, a pair at a time. 320x240 is the middle of a 320x320 render. All
+backends run on the same pairs in one process, one OpenCV thread unless `--threads`.
 
     python benchmarks/bench_flow.py [--tasks ...] [--seeds 1] [--sizes 64,128,320x240] [--repeats 3]
         [--json benchmarks/results/bench_flow.json]
@@ -32,6 +34,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 
 from benchmarks.common import print_table, write_result
 from lerobot_videoglue.correspondence.flow import LEARNED_FLOW_WEIGHTS, make_flow_estimator
+from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, round_trip_consistent
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_tasks
@@ -92,7 +95,7 @@ def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[
              repeats: int) -> dict[str, Any]:
     estimator = make_flow_estimator(backend, **options)
     estimator(pairs[0]["frames"])  # warm-up
-    errors_object, errors_moving, seconds = [], [], []
+    errors_object, errors_moving, seconds, round_trips = [], [], [], []
     for pair in pairs:
         best = np.inf
         for _ in range(repeats):
@@ -108,6 +111,10 @@ def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[
         still_visible[ok] = pair["mask_next"][landed[ok, 1], landed[ok, 0]]
         if still_visible.any():
             errors_object.append(error[pair["mask"]][still_visible])
+            uv = np.argwhere(pair["mask"])[still_visible][:, ::-1].astype(np.float64)
+            backward = estimator(pair["frames"][::-1])[0]
+            round_trips.append(round_trip_consistent(uv, uv + flow[pair["mask"]][still_visible], backward,
+                                                     CONSISTENCY_PX))
         moving = np.linalg.norm(pair["flow"], axis=-1) > 0.5
         if moving.any():
             errors_moving.append(error[moving])
@@ -116,6 +123,7 @@ def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[
         "setting": name, "ms_per_pair": round(1e3 * float(np.median(seconds)), 2),
         "epe_object_px": round(float(obj.mean()), 3), "epe_object_median_px": round(float(np.median(obj)), 3),
         "object_within_1px": round(float((obj < 1.0).mean()), 3),
+        "object_round_trip": round(float(np.concatenate(round_trips).mean()), 3),
         "epe_moving_px": round(float(np.concatenate(errors_moving).mean()), 3),
     }
 
@@ -160,7 +168,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     print_table("Optical flow on Meta-World oracle frames (EPE against the simulator's true flow)", [
         ("size", "size", 8), ("setting", "setting", 18), ("ms/pair", "ms_per_pair", 8),
         ("EPE obj px", "epe_object_px", 10), ("median px", "epe_object_median_px", 9),
-        ("obj <1px", "object_within_1px", 8), ("EPE moving px", "epe_moving_px", 13)], rows)
+        ("obj <1px", "object_within_1px", 8), ("round trip", "object_round_trip", 10),
+        ("EPE moving px", "epe_moving_px", 13)], rows)
     result = {"rows": rows, "tasks": tasks, "seeds": args.seeds, "threads": args.threads,
               "raft": "not measured: needs a weights file (nothing can be downloaded here)",
               "learned_weights": str(args.learned_weights) if "learned" in names else None}

@@ -292,13 +292,17 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
                                for e in curve["eval"]) + ")."), ""]
     if bench is not None:
         seeds = "seed 0" if bench["seeds"] == 1 else f"seeds 0-{bench['seeds'] - 1}"
+        round_trip = all("object_round_trip" in r for r in bench["rows"])
         lines += [(f"`benchmarks/bench_flow.py` on {', '.join(bench['tasks'])} ({seeds}, consecutive AVDC oracle "
-                   "frames, corner2; error on the object pixels still visible next, and on every moving pixel):"), "",
+                   "frames, corner2; error on the object pixels still visible next, and on every moving pixel"
+                   + ("; the share of those object pixels that pass the plan's forward-backward check"
+                      if round_trip else "") + "):"), "",
                   ("| size | setting | ms per pair | EPE object px (mean / median) | object pixels < 1 px | "
-                   "EPE moving px |"),
-                  "|---|---|---|---|---|---|"]
+                   + ("object pixels kept by the round trip | " if round_trip else "") + "EPE moving px |"),
+                  "|---|---|---|---|---|---|" + ("---|" if round_trip else "")]
         lines += [f"| {r['size']} | {r['setting']} | {r['ms_per_pair']} | {r['epe_object_px']:.2f} / "
-                  f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} | {r['epe_moving_px']:.2f} |"
+                  f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} | "
+                  + (f"{r['object_round_trip']:.0%} | " if round_trip else "") + f"{r['epe_moving_px']:.2f} |"
                   for r in bench["rows"]]
         learned = [r["epe_object_px"] for r in bench["rows"] if r["setting"] == "learned" and r["size"] == "128x128"]
         if learned:

@@ -21,6 +21,17 @@ from lerobot_videoglue.correspondence.flow import FlowEstimator
 from lerobot_videoglue.correspondence.points import Lookup, bilinear, inside, medoid, sample_mask, warp
 from lerobot_videoglue.correspondence.rigid import FitOptions, RigidFit, fit_object_motion
 
+CONSISTENCY_PX = 1.0  # the forward-backward check's tolerance, video pixels (`plan_object_motion`'s default)
+CONSISTENCY_SLOPE = 0.05  # the tolerance grows by this share of a point's displacement
+
+
+def round_trip_consistent(uv: np.ndarray, landed: np.ndarray, backward_flow: np.ndarray, consistency_px: float,
+                          lookup: Lookup = "bilinear") -> np.ndarray:
+    """(N,) bool: points at `uv` (N, 2) that the forward flow sent to `landed` (N, 2) and that `backward_flow`
+    (h, w, 2), read at `landed`, brings back within `consistency_px` + `CONSISTENCY_SLOPE` x displacement pixels."""
+    miss = np.linalg.norm(warp(backward_flow, landed, lookup) - uv, axis=1)
+    return miss <= consistency_px + CONSISTENCY_SLOPE * np.linalg.norm(landed - uv, axis=1)
+
 
 @dataclass
 class PlanTiming:
@@ -118,7 +129,7 @@ def plan_object_motion(
     frames: np.ndarray, depth: np.ndarray, mask: np.ndarray, camera_matrix: np.ndarray,
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
-    consistency_px: float | None = 1.0, backward_flows: np.ndarray | None = None, carry_hidden: bool = False,
+    consistency_px: float | None = CONSISTENCY_PX, backward_flows: np.ndarray | None = None, carry_hidden: bool = False,
     keep_flows: bool = True, flow_lookup: Lookup = "bilinear",
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
@@ -216,8 +227,7 @@ def plan_object_motion(
         landed = warp(flows[k], uv, flow_lookup)
         visible = inside(landed, video_hw)
         if check_back:
-            miss = np.linalg.norm(warp(backward_flows[k], landed, flow_lookup) - uv, axis=1)
-            visible &= miss <= consistency_px + 0.05 * np.linalg.norm(landed - uv, axis=1)
+            visible &= round_trip_consistent(uv, landed, backward_flows[k], consistency_px, flow_lookup)
         if check_color:
             visible &= np.linalg.norm(bilinear(frames[k + 1], landed) - colors, axis=1) <= max_color_change
         timing.tracking_s += time.perf_counter() - t0

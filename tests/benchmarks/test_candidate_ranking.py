@@ -121,6 +121,13 @@ def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
                                                                       "epe_object_px": 1.7}]}
     text = "\n".join(flow_section(None, bench))
     assert "EPE < 0.5 px on the object at 128x128: met (0.41 px)." in text and "| 128x128 | dis-medium |" in text
+    assert "round trip" not in text
+    kept = {**bench, "rows": [{**r, "object_round_trip": share} for r, share in zip(bench["rows"], (0.9, 0.35))]}
+    text = "\n".join(flow_section(None, kept))
+    header = ("| object pixels < 1 px | object pixels kept by the round trip | EPE moving px |\n"
+              "|---|---|---|---|---|---|---|")
+    assert header in text
+    assert "| 128x128 | learned | 200.0 | 0.41 / 0.20 | 90% | 90% | 1.00 |" in text and "| 35% | 1.00 |" in text
     assert flow_section(None, None) == []
     config = {"batch_size": 8, "lr": 3e-4, "num_flow_updates": 8, "object_weight": 1.0}
     curve = {"config": config, "init": "a/raft_small_metaworld.pt", "data": {"train_pairs": 7560},

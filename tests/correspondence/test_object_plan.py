@@ -146,3 +146,18 @@ def test_consistency_ranks_a_rigid_video_above_a_torn_one_and_a_lost_one_last():
     assert sorted(scores, key=scores.__getitem__, reverse=True) == ["rigid", "noisy", "torn", "lost"]
     with pytest.raises(ValueError, match="no tracks"):
         plan_consistency(ObjectPlan.from_motions(np.zeros(3), np.tile(np.eye(4), (2, 1, 1))))
+
+
+def test_a_round_trip_passes_within_the_tolerance_plus_five_percent_of_the_displacement():
+    from lerobot_videoglue.correspondence.object_plan import round_trip_consistent
+
+    uv = np.array([[10.0, 10.0], [20.0, 12.0]])
+    landed = uv + (3.0, 4.0)  # 5 px: a tolerance of 1 + 0.25 px
+    for miss, expected in ((1.24, True), (1.26, False)):
+        backward = np.zeros((32, 32, 2))
+        backward[...] = (-3.0 + miss, -4.0)
+        assert round_trip_consistent(uv, landed, backward, 1.0).tolist() == [expected, expected]
+    backward = np.zeros((32, 32, 2))
+    backward[...] = (-3.0, -4.0)
+    backward[16, 23] = (10.0, 0.0)  # only the second point's landing pixel sends it elsewhere (nearest lookup)
+    assert round_trip_consistent(uv, landed, backward, 0.0, "nearest").tolist() == [True, False]
