@@ -7,8 +7,10 @@ comes from the first frame's depth, segmentation and every body's pose in both f
 the error is measured on the pixels of the object mask that are still visible in the second frame's mask, and on the
 whole arm-and-object region (pixels that move). `object_round_trip` is the share of those object pixels that pass
 AVDC's forward-backward check (`object_plan.round_trip_consistent` at its default tolerance, with the backward flow
-of the same backend): the points a plan keeps, a pair at a time. 320x240 is the middle of a 320x320 render. All
-backends run on the same pairs in one process, one OpenCV thread unless `--threads`.
+of the same backend): the points a plan keeps, a pair at a time; `epe_object_backward_px` is the backend's error on
+the reversed pair against the true backward flow, on the second frame's object pixels that were visible in the
+first. 320x240 is the middle of a 320x320 render. All backends run on the same pairs in one process, one OpenCV
+thread unless `--threads`.
 
     python benchmarks/bench_flow.py [--tasks ...] [--seeds 1] [--sizes 64,128,320x240] [--repeats 3]
         [--json benchmarks/results/bench_flow.json]
@@ -81,22 +83,32 @@ def collect_pairs(tasks: list[str], seeds: int, size_hw: tuple[int, int]) -> lis
                 env.reset(seed=seed)
                 video = expert_video(env, avdc_frame_steps, views=("rgb", "depth", "mask", "segmentation"),
                                      poses=True)
-                flows = video.true_flows()
                 crop = (slice(None), slice(top, top + h), slice(0, w))
-                rgb, masks, flows = (x[crop] for x in (video.views["rgb"], video.views["mask"], flows))
+                rgb, masks, flows, backs = (x[crop] for x in (video.views["rgb"], video.views["mask"],
+                                                              video.true_flows(), video.true_flows(backward=True)))
                 for k in range(len(flows)):
-                    pairs.append({"frames": rgb[k:k + 2], "flow": flows[k], "mask": masks[k].astype(bool),
-                                  "mask_next": masks[k + 1].astype(bool)})
+                    pairs.append({"frames": rgb[k:k + 2], "flow": flows[k], "flow_back": backs[k],
+                                  "mask": masks[k].astype(bool), "mask_next": masks[k + 1].astype(bool)})
         finally:
             env.close()
     return pairs
+
+
+def lands_on(mask: np.ndarray, flow: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """(count of `mask`,) bool: the pixels of `mask` (H, W) that `flow` (H, W, 2) moves onto `target` (H, W)."""
+    landed = np.round(np.argwhere(mask)[:, ::-1] + flow[mask]).astype(int)
+    h, w = mask.shape
+    ok = (landed[:, 0] >= 0) & (landed[:, 0] < w) & (landed[:, 1] >= 0) & (landed[:, 1] < h)
+    hits = np.zeros(len(landed), bool)
+    hits[ok] = target[landed[ok, 1], landed[ok, 0]]
+    return hits
 
 
 def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[str, np.ndarray]],
              repeats: int) -> dict[str, Any]:
     estimator = make_flow_estimator(backend, **options)
     estimator(pairs[0]["frames"])  # warm-up
-    errors_object, errors_moving, seconds, round_trips = [], [], [], []
+    errors_object, errors_back, errors_moving, seconds, round_trips = [], [], [], [], []
     for pair in pairs:
         best = np.inf
         for _ in range(repeats):
@@ -104,18 +116,17 @@ def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[
             flow = estimator(pair["frames"])[0]
             best = min(best, time.perf_counter() - t0)
         seconds.append(best)
+        backward = estimator(pair["frames"][::-1])[0]
         error = np.linalg.norm(flow - pair["flow"], axis=-1)
-        landed = np.round(np.argwhere(pair["mask"])[:, ::-1] + pair["flow"][pair["mask"]]).astype(int)
-        h, w = pair["mask"].shape
-        ok = (landed[:, 0] >= 0) & (landed[:, 0] < w) & (landed[:, 1] >= 0) & (landed[:, 1] < h)
-        still_visible = np.zeros(len(landed), bool)
-        still_visible[ok] = pair["mask_next"][landed[ok, 1], landed[ok, 0]]
+        still_visible = lands_on(pair["mask"], pair["flow"], pair["mask_next"])
         if still_visible.any():
             errors_object.append(error[pair["mask"]][still_visible])
             uv = np.argwhere(pair["mask"])[still_visible][:, ::-1].astype(np.float64)
-            backward = estimator(pair["frames"][::-1])[0]
             round_trips.append(round_trip_consistent(uv, uv + flow[pair["mask"]][still_visible], backward,
                                                      CONSISTENCY_PX))
+        seen_before = lands_on(pair["mask_next"], pair["flow_back"], pair["mask"])
+        if seen_before.any():
+            errors_back.append(np.linalg.norm(backward - pair["flow_back"], axis=-1)[pair["mask_next"]][seen_before])
         moving = np.linalg.norm(pair["flow"], axis=-1) > 0.5
         if moving.any():
             errors_moving.append(error[moving])
@@ -125,6 +136,7 @@ def evaluate(name: str, backend: str, options: dict[str, Any], pairs: list[dict[
         "epe_object_px": round(float(obj.mean()), 3), "epe_object_median_px": round(float(np.median(obj)), 3),
         "object_within_1px": round(float((obj < 1.0).mean()), 3),
         "object_round_trip": round(float(np.concatenate(round_trips).mean()), 3),
+        "epe_object_backward_px": round(float(np.concatenate(errors_back).mean()), 3),
         "epe_moving_px": round(float(np.concatenate(errors_moving).mean()), 3),
     }
 
@@ -170,6 +182,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         ("size", "size", 8), ("setting", "setting", 18), ("ms/pair", "ms_per_pair", 8),
         ("EPE obj px", "epe_object_px", 10), ("median px", "epe_object_median_px", 9),
         ("obj <1px", "object_within_1px", 8), ("round trip", "object_round_trip", 10),
+        ("EPE obj back px", "epe_object_backward_px", 15),
         ("EPE moving px", "epe_moving_px", 13)], rows)
     result = {"rows": rows, "tasks": tasks, "seeds": args.seeds, "threads": args.threads,
               "raft": "not measured: needs a weights file (nothing can be downloaded here)",

@@ -293,16 +293,20 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
     if bench is not None:
         seeds = "seed 0" if bench["seeds"] == 1 else f"seeds 0-{bench['seeds'] - 1}"
         round_trip = all("object_round_trip" in r for r in bench["rows"])
+        back = all("epe_object_backward_px" in r for r in bench["rows"])
         lines += [(f"`benchmarks/bench_flow.py` on {', '.join(bench['tasks'])} ({seeds}, consecutive AVDC oracle "
                    "frames, corner2; error on the object pixels still visible next, and on every moving pixel"
                    + ("; the share of those object pixels that pass the plan's forward-backward check"
-                      if round_trip else "") + "):"), "",
+                      if round_trip else "")
+                   + ("; the error of the reversed pair against the true backward flow" if back else "") + "):"), "",
                   ("| size | setting | ms per pair | EPE object px (mean / median) | object pixels < 1 px | "
-                   + ("object pixels kept by the round trip | " if round_trip else "") + "EPE moving px |"),
-                  "|---|---|---|---|---|---|" + ("---|" if round_trip else "")]
+                   + ("object pixels kept by the round trip | " if round_trip else "")
+                   + ("EPE object px, backward | " if back else "") + "EPE moving px |"),
+                  "|---|---|---|---|---|---|" + ("---|" if round_trip else "") + ("---|" if back else "")]
         lines += [f"| {r['size']} | {r['setting']} | {r['ms_per_pair']} | {r['epe_object_px']:.2f} / "
                   f"{r['epe_object_median_px']:.2f} | {r['object_within_1px']:.0%} | "
-                  + (f"{r['object_round_trip']:.0%} | " if round_trip else "") + f"{r['epe_moving_px']:.2f} |"
+                  + (f"{r['object_round_trip']:.0%} | " if round_trip else "")
+                  + (f"{r['epe_object_backward_px']:.2f} | " if back else "") + f"{r['epe_moving_px']:.2f} |"
                   for r in bench["rows"]]
         learned = [r["epe_object_px"] for r in bench["rows"] if r["setting"] == "learned" and r["size"] == "128x128"]
         if learned:

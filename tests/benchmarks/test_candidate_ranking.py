@@ -128,6 +128,11 @@ def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
               "|---|---|---|---|---|---|---|")
     assert header in text
     assert "| 128x128 | learned | 200.0 | 0.41 / 0.20 | 90% | 90% | 1.00 |" in text and "| 35% | 1.00 |" in text
+    assert "EPE object px, backward" not in text
+    both = {**kept, "rows": [{**r, "epe_object_backward_px": e} for r, e in zip(kept["rows"], (0.52, 1.9))]}
+    text = "\n".join(flow_section(None, both))
+    assert "| object pixels kept by the round trip | EPE object px, backward | EPE moving px |" in text
+    assert "| 128x128 | learned | 200.0 | 0.41 / 0.20 | 90% | 90% | 0.52 | 1.00 |" in text and "| 1.90 | 1.00 |" in text
     assert flow_section(None, None) == []
     config = {"batch_size": 8, "lr": 3e-4, "num_flow_updates": 8, "object_weight": 1.0}
     curve = {"config": config, "init": "a/raft_small_metaworld.pt", "data": {"train_pairs": 7560},
