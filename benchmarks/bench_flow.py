@@ -37,6 +37,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 from benchmarks.common import print_table, write_result
 from lerobot_videoglue.correspondence.flow import LEARNED_FLOW_WEIGHTS, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, round_trip_consistent
+from lerobot_videoglue.correspondence.points import inside
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_tasks
@@ -97,8 +98,7 @@ def collect_pairs(tasks: list[str], seeds: int, size_hw: tuple[int, int]) -> lis
 def lands_on(mask: np.ndarray, flow: np.ndarray, target: np.ndarray) -> np.ndarray:
     """(count of `mask`,) bool: the pixels of `mask` (H, W) that `flow` (H, W, 2) moves onto `target` (H, W)."""
     landed = np.round(np.argwhere(mask)[:, ::-1] + flow[mask]).astype(int)
-    h, w = mask.shape
-    ok = (landed[:, 0] >= 0) & (landed[:, 0] < w) & (landed[:, 1] >= 0) & (landed[:, 1] < h)
+    ok = inside(landed, mask.shape)
     hits = np.zeros(len(landed), bool)
     hits[ok] = target[landed[ok, 1], landed[ok, 0]]
     return hits
