@@ -14,7 +14,9 @@ Stages, each announced by one line and closed by one with its wall time:
    `<out>/loss_curves.png`, the demos' frames `<out>/demos.png`, a ranked-subgoal grid of a real decision (the
    middle one saved), links to the eval videos) and the same numbers in `<out>/report.json`.
 
-`--scale tiny` (default) took 15.7 minutes on 2 shared CPU cores; `--scale paper` uses the paper's configs (a GPU).
+`--scale tiny` (default) runs on 2 CPU cores; its wall time on an idle machine, against the 20-minute budget, is in
+benchmarks/RESULTS.md (from `benchmarks/results/suite/demo_tiny.json`, a copy of a run's report.json). `--scale paper`
+uses the paper's configs (a GPU).
 Options after `--train-args` / `--eval-args` (one quoted string each) are appended to that command.
 """
 
@@ -33,8 +35,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from benchmarks.common import RUN_COMMIT
 from benchmarks.videoglue_runs import BIN, CAMERA, DEMO_SEED, REPO
-from lerobot_videoglue.atomic_files import replace_atomically, write_text_atomic
+from lerobot_videoglue.atomic_files import replace_atomically, write_json_atomic, write_text_atomic
 from lerobot_videoglue.envs.metaworld_tasks import MUJOCO_GL_DEFAULT
 from lerobot_videoglue.keys import VIDEO_BACKEND
 
@@ -262,7 +265,7 @@ def summarize(args: argparse.Namespace, plan: Plan, tasks: list[str], stages: li
         "blind": blind_results(tasks, plan.eval_episodes, episode_length(args)),
         "final_metrics": {k: v[-1] for k, v in curves.items() if k != "step"},
         "decision": os.path.relpath(decisions[len(decisions) // 2], out), "decisions_saved": len(decisions),
-        "cpu_count": os.cpu_count(),
+        "commit": RUN_COMMIT, "cpu_count": os.cpu_count(),
         "load_average_start": list(load_start), "load_average_end": list(os.getloadavg()),
         "total_s": time.perf_counter() - start,
     }
@@ -275,8 +278,9 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
         (f"`python -m apps.demo {summary['argv']}`: scale `{summary['scale']}`, mode `{summary['mode']}` "
         f"(`{summary['config']}`), {summary['train_steps']} training steps, tasks {', '.join(summary['tasks'])}, "
         f"camera {CAMERA}, {summary['image_size']}x{summary['image_size']} pixels."),
-        (f"Machine: {summary['cpu_count']} CPU cores, load average {fmt_load(summary['load_average_start'])} at the "
-        f"start, {fmt_load(summary['load_average_end'])} at the end; {summary['total_s']:.0f} s in all."), "",
+        (f"Commit {summary['commit']}. Machine: {summary['cpu_count']} CPU cores, load average "
+        f"{fmt_load(summary['load_average_start'])} at the start, {fmt_load(summary['load_average_end'])} at the "
+        f"end; {summary['total_s']:.0f} s in all."), "",
         "## Success per task (lerobot-eval)", "",
         (f"Episodes from env seeds {EVAL_SEED}.. (the demos used seeds {DEMO_SEED}..), at most "
         f"{summary['episode_length']} steps each."), "",
@@ -311,7 +315,7 @@ def write_report(out: Path, summary: dict[str, Any]) -> Path:
     for task, r in summary["success"].items():
         lines += [f"- {task}: " + ", ".join(f"[{Path(v).name}]({v})" for v in r["videos"])]
     lines.append("")
-    (out / "report.json").write_text(json.dumps(summary, indent=1))
+    write_json_atomic(out / "report.json", summary)
     return write_text_atomic(out / "report.md", "\n".join(lines))
 
 

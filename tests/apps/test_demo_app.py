@@ -8,6 +8,7 @@ import os
 import pytest
 
 from apps import demo
+from benchmarks.suite import report as results
 
 SMALLEST = ["--demos", "1", "--steps", "2", "--log-freq", "1", "--eval-episodes", "1", "--episode-length", "8",
             "--train-args", ("--policy.text_encoder=hashed --num_workers=0 --batch_size=4 --policy.num_candidates=2 "
@@ -35,7 +36,10 @@ def test_demo_writes_a_report_holding_the_measured_numbers(tmp_path, monkeypatch
         assert measured["videos"] and all((out / v).stat().st_size > 0 for v in measured["videos"])
         assert all(v in report for v in measured["videos"])
     assert (out / summary["decision"]).stat().st_size > 0 and summary["decision"] in report
+    assert summary["commit"] == demo.RUN_COMMIT != "unknown" and f"Commit {summary['commit']}." in report
     assert summary["blind"] == {} and "No blind baseline covers these tasks" in report  # 8-step episodes
+    section = "\n".join(results.demo_section(summary))  # RESULTS.md reads the report as it is written
+    assert all(f"| {task} | {r['successes']} / 1 |" in section for task, r in summary["success"].items())
 
     # The curves are lerobot-train's logged values: one line per step here, the last one in the report.
     logged = [line.split(" loss:")[1].split()[0] for line in (out / "train.log").read_text().splitlines()

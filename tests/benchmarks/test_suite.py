@@ -189,6 +189,25 @@ def test_results_md_pools_seeds_beside_blind_baselines_and_check_catches_drift(t
     assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out), "--check"]) == 1
 
 
+@pytest.mark.parametrize(("total_s", "verdict"), [(1199.0, "within"), (1201.0, "over")])
+def test_the_demo_section_weighs_its_wall_time_against_the_budget_beside_the_blind_baselines(
+        tmp_path: Path, total_s: float, verdict: str) -> None:
+    blind = {"episodes": 5, **{b: i for i, b in enumerate(p.BASELINES)}}
+    demo = {"argv": "--out outputs/demo", "scale": "tiny", "mode": "unipi", "train_steps": 500, "commit": "abc1234",
+            "cpu_count": 2, "load_average_start": [0.1, 0, 0], "load_average_end": [1.9, 0, 0], "total_s": total_s,
+            "stages": [{"stage": "train", "seconds": 600.4}], "success": {"push-v3": {"successes": 3, "episodes": 5}},
+            "blind": {"push-v3": blind}}
+    text = "\n".join(report.demo_section(demo))
+    assert f"**{total_s / 60:.1f} minutes**, {verdict} the 20-minute budget (train 600 s)" in text
+    assert "| push-v3 | 3 / 5 | 0 / 5 | 1 / 5 | 2 / 5 | 3 / 5 | 4 / 5 |" in text  # expert, still, ... in order
+    assert "commit abc1234, 2 cores, load average 0.1 -> 1.9" in text
+    _write_results(tmp_path / "suite", [_run("videoglue-susie", 0, 6)])
+    (tmp_path / "suite" / "demo_tiny.json").write_text(json.dumps(demo))
+    out = tmp_path / "RESULTS.md"
+    assert report.main(["--results", str(tmp_path / "suite"), "--out", str(out)]) == 0
+    assert "## The main job (`make demo`)" in out.read_text()
+
+
 def test_a_run_json_without_the_interface_fields_is_refused(tmp_path: Path) -> None:
     _write_results(tmp_path / "suite", [{"policy": "videoglue-susie", "episodes": []}])
     with pytest.raises(SystemExit, match=r"0.json: no \['training_seed', 'budget', 'commit'\]"):
