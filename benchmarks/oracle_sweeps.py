@@ -12,6 +12,8 @@ SWEEPS = {
                                  "holds while the gripper closes"), "shift0_close0.json"),
     "avdc_oracle_colour_sweep": ("the colour check (`--max-color-change`, RGB distance) with the true flow",
                                  "colour_none.json"),
+    "avdc_oracle_learned_consistency_sweep": (("the forward-backward check's tolerance (`--consistency`, px; off: "
+                                               "no check) with the learned flow"), "consistency_1.json"),
 }
 
 
@@ -23,6 +25,13 @@ def episode_outcomes(run: dict[str, Any]) -> dict[tuple[str, str, int], float]:
 def _flat_settings(run: dict[str, Any]) -> dict[str, Any]:
     settings = run.get("settings", {})
     return {**{k: v for k, v in settings.items() if k != "thresholds"}, **settings.get("thresholds", {})}
+
+
+def lost_at_first_pair(run: dict[str, Any]) -> tuple[int, int]:
+    """(plans whose tracking was lost at the first frame pair, all plans) of an oracle run: the points the flow
+    could not follow through even one pair (the forward-backward check, the colour check, the fit's outliers)."""
+    plans = [plan for e in run["episodes"] for plan in e.get("plans", [])]
+    return sum(plan.get("lost_at") == 0 for plan in plans), len(plans)
 
 
 def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[str, Any]:
@@ -46,8 +55,8 @@ def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
     intro = (f"Dev seeds {seeds[0]}-{seeds[-1]}, cameras {', '.join(baseline['cameras'])}, flow "
              f"`{baseline['settings']['flow']}`; each run paired with `{baseline_name}` on the episodes both hold.")
     columns = " | ".join(t.removesuffix("-v3") for t in tasks)
-    header = f"| run | commit | changes | {columns} | all | paired - baseline |"
-    lines = [f"### `{folder.name}/`: {varies}", "", intro, "", header, "|---" * (len(tasks) + 5) + "|"]
+    header = f"| run | commit | changes | {columns} | all | paired - baseline | plans lost at the first pair |"
+    lines = [f"### `{folder.name}/`: {varies}", "", intro, "", header, "|---" * (len(tasks) + 6) + "|"]
     base = episode_outcomes(baseline)
     for name, run in sorted(runs.items(), key=lambda item: item[0] != baseline_name):  # the baseline first
         mine = episode_outcomes(run)
@@ -63,8 +72,9 @@ def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
             d = paired_difference([mine[k] for k in shared], [base[k] for k in shared])
             paired = f"{d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] (n = {d.n})"
         changes = ", ".join(f"{k} = {v}" for k, v in differing_settings(run, baseline).items()) or "none"
+        lost, plans = lost_at_first_pair(run)
         lines.append(f"| `{name}` | {run.get('commit', 'not recorded')} | {changes} | " + " | ".join(per_task)
-                     + f" | {every.rate:.1%} [{every.low:.1%}, {every.high:.1%}] | {paired} |")
+                     + f" | {every.rate:.1%} [{every.low:.1%}, {every.high:.1%}] | {paired} | {lost} / {plans} |")
     return [*lines, ""]
 
 

@@ -21,16 +21,20 @@ def test_each_run_is_paired_with_the_baseline_and_named_by_what_it_changes(tmp_p
     folder.mkdir()
     base = oracle_run({"assembly-v3": [True, False, False, False], "hammer-v3": [True, True, True, False]}, None)
     checked = oracle_run({"assembly-v3": [True, True, True, False], "hammer-v3": [True, True, True, True]}, 40.0)
+    # plans as avdc_oracle.py records them: lost at a frame pair, never lost (None), or no tracking record at all
+    checked["episodes"][0]["plans"] = [{"lost_at": 0}, {"lost_at": 2}, {"lost_at": None}, {"step": 40}]
+    checked["episodes"][1]["plans"] = [{"lost_at": 0}]
     (folder / "colour_none.json").write_text(json.dumps(base))
     (folder / "colour_40.json").write_text(json.dumps(checked))
     lines = sweep_section(folder, "the colour check", "colour_none.json")
     rows = [line for line in lines if line.startswith("| `")]
     assert rows[0].startswith("| `colour_none.json` | abc1234 | none | 1 / 4 | 3 / 4 | 50.0% [")
-    assert rows[0].endswith("| baseline |")
+    assert rows[0].endswith("| baseline | 0 / 0 |")
     # 8 shared episodes, 3 better and none worse: +37.5 points
     assert rows[1].startswith("| `colour_40.json` | abc1234 | max_color_change = 40.0 | 3 / 4 | 4 / 4 | 87.5% [")
-    assert "| +37.5% [" in rows[1] and rows[1].endswith("(n = 8) |")
-    assert "| run | commit | changes | assembly | hammer | all | paired - baseline |" in lines
+    assert "| +37.5% [" in rows[1] and rows[1].endswith("(n = 8) | 2 / 5 |")
+    assert ("| run | commit | changes | assembly | hammer | all | paired - baseline | plans lost at the first pair |"
+            in lines)
     with pytest.raises(SystemExit, match="baseline colour_missing.json is missing"):
         sweep_section(folder, "the colour check", "colour_missing.json")
     assert sweep_sections(tmp_path)[0] == "## AVDC's pipeline on dev seeds: sweeps"
