@@ -1,16 +1,17 @@
 """`videoglue-train-flow`: RAFT-small trained from scratch on Meta-World renders whose flow is exact.
 
     videoglue-train-flow --out outputs/flow [--pairs outputs/flow/pairs] [--seeds 4] [--steps 100000]
-        [--batch-size 10] [--device cuda] [--init WEIGHTS] [--object-weight 1]
+        [--batch-size 10] [--device cuda] [--init WEIGHTS] [--object-weight 1] [--both-ways]
 
 It generates the training pairs first where they are missing (`flow_pairs`: every task but `HELD_OUT_TASKS`, the
 fixed cameras, perturbed scenes; the held-out tasks' unperturbed scenes for validation), then trains, keeping
 `<out>/checkpoint.pt` (model, optimizer, schedule, step, curve) every `--checkpoint-every` steps: rerun the same
-command to continue a stopped run. `--init` starts from a weights file (a fine-tune) instead of random weights. It
-writes `<out>/flow_weights.pt` (the model's state dict in float16, what `make_flow_estimator("learned",
-weights=...)` loads; copy it to `correspondence.flow.LEARNED_FLOW_WEIGHTS` to ship it), and `<out>/curve.json`
-(training loss, and the validation end-point error on the object and on all moving pixels, at every `--eval-every`
-steps).
+command to continue a stopped run. `--both-ways` adds every video played backwards to training and validation (in
+`train_both_ways/` and `val_both_ways/`): the backward pairs the plan's forward-backward check asks for. `--init`
+starts from a weights file (a fine-tune) instead of random weights. It writes `<out>/flow_weights.pt` (the model's
+state dict in float16, what `make_flow_estimator("learned", weights=...)` loads; copy it to
+`correspondence.flow.LEARNED_FLOW_WEIGHTS` to ship it), and `<out>/curve.json` (training loss, and the validation
+end-point error on the object and on all moving pixels, at every `--eval-every` steps).
 
 Recipe: RAFT's (Teed & Deng, 2020; its FlyingChairs stage): AdamW at 4e-4 with weight decay 1e-4 on a one-cycle
 schedule, batch 10, 12 flow updates, the sequence loss (L1 of every update, weighted 0.8^(N - i)) over the pixels
@@ -236,9 +237,10 @@ def _write_atomic(path: Path, payload: Any) -> None:
 
 
 def load_pairs(folder: Path, tasks: list[str], seeds: list[int], cameras: list[str], image_size: int,
-               perturb: bool) -> list[dict]:
+               perturb: bool, both_ways: bool = False) -> list[dict]:
     """Generate what is missing under `folder`, then read every task's pairs."""
-    paths = generate_pairs(folder, tasks, seeds, image_size=image_size, cameras=cameras, perturb=perturb)
+    paths = generate_pairs(folder, tasks, seeds, image_size=image_size, cameras=cameras, perturb=perturb,
+                           both_ways=both_ways)
     return flatten_pairs([load_scene_pairs(p) for p in paths])
 
 
@@ -255,6 +257,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     parser.add_argument("--threads", type=int, help="CPU threads for torch (default: torch's, every core)")
     parser.add_argument("--init", type=Path, help="a flow_weights.pt to start from (default: random weights)")
+    parser.add_argument("--both-ways", action="store_true",
+                        help="also train and validate on every video played backwards (its own pairs folders)")
     for field in fields(FlowTrainConfig):
         parser.add_argument(f"--{field.name.replace('_', '-')}", type=type(getattr(defaults, field.name)),
                             default=getattr(defaults, field.name))
@@ -278,14 +282,16 @@ def main(argv: list[str] | None = None) -> int:
     pairs = args.pairs or args.out / "pairs"
     if set(train_tasks) & set(HELD_OUT_TASKS):
         parser.error(f"--tasks: {sorted(set(train_tasks) & set(HELD_OUT_TASKS))} are held out for validation")
-    train = load_pairs(pairs / "train", train_tasks, list(range(args.seeds)), cameras, args.image_size, perturb=True)
-    val = load_pairs(pairs / "val", list(HELD_OUT_TASKS), list(range(1000, 1000 + args.val_seeds)), cameras,
-                     args.image_size, perturb=False)
+    ways = "_both_ways" if args.both_ways else ""
+    train = load_pairs(pairs / f"train{ways}", train_tasks, list(range(args.seeds)), cameras, args.image_size,
+                       perturb=True, both_ways=args.both_ways)
+    val = load_pairs(pairs / f"val{ways}", list(HELD_OUT_TASKS), list(range(1000, 1000 + args.val_seeds)), cameras,
+                     args.image_size, perturb=False, both_ways=args.both_ways)
     log.info("%d training pairs from %d tasks, %d validation pairs from %s", len(train), len(train_tasks),
              len(val), ", ".join(HELD_OUT_TASKS))
     about = {"train_tasks": train_tasks, "train_seeds": args.seeds, "train_pairs": len(train),
              "val_tasks": list(HELD_OUT_TASKS), "val_pairs": len(val), "cameras": cameras,
-             "image_size": args.image_size}
+             "image_size": args.image_size, "both_ways": args.both_ways}
     curve = train_flow(train, val, args.out, config, args.device, about, args.init)
     last = curve["eval"][-1] if curve["eval"] else {}
     print(f"videoglue-train-flow: {config.steps} steps -> {args.out / WEIGHTS_FILE} (validation EPE "

@@ -69,9 +69,13 @@ class ExpertVideo:
         """
         if not backward:
             return self.true_flows_and_visibility()[0]
-        reverse = {k: v[::-1] for k, v in self.views.items()}
-        poses = None if self.body_poses is None else self.body_poses[::-1]
-        return replace(self, views=reverse, body_poses=poses).true_flows()[::-1]
+        return self.reversed().true_flows()[::-1]
+
+    def reversed(self) -> "ExpertVideo":
+        """The same video played backwards: kept frames, views and body poses in reverse order (its flow from frame
+        k to k+1 is this video's backward flow from frame K-1-k to K-2-k)."""
+        return replace(self, steps=self.steps[::-1], views={k: v[::-1] for k, v in self.views.items()},
+                       body_poses=None if self.body_poses is None else self.body_poses[::-1])
 
     def true_flows_and_visibility(self) -> tuple[np.ndarray, np.ndarray]:
         """`true_flows`, and (K-1, H, W) bool: which pixels the next kept frame still shows where their flow lands

@@ -25,6 +25,7 @@ from lerobot_videoglue.correspondence.flow_pairs import (
     save_scene_pairs,
     scene_pairs,
 )
+from lerobot_videoglue.correspondence.points import warp
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 
 F, SIZE = 10.0, 12  # focal length (px) and side of the synthetic camera's image
@@ -182,8 +183,13 @@ def test_scene_pairs_hold_one_scene_per_seed_and_camera_in_order_each_reset_and_
         value = 10 * seed + ["corner", "corner2"].index(camera)
         frames = np.full((8, 4, 4, 3), value, np.uint8)
         flows, visible = np.full((7, 4, 4, 2), value, np.float32), np.full((7, 4, 4), value % 2 == 0)
-        return type("Video", (), {"views": {"rgb": frames, "mask": np.full((8, 4, 4), value % 2, np.uint8)},
-                                  "true_flows_and_visibility": lambda self: (flows, visible)})()
+        return fake_played(frames, np.full((8, 4, 4), value % 2, np.uint8), flows, visible)
+
+    def fake_played(frames, mask, flows, visible):
+        return type("Video", (), {"views": {"rgb": frames, "mask": mask},
+                                  "true_flows_and_visibility": lambda self: (flows, visible),
+                                  "reversed": lambda self: fake_played(frames[::-1] + 100, mask[::-1], -flows,
+                                                                       ~visible)})()
 
     monkeypatch.setattr(flow_pairs, "expert_video", fake_video)
     monkeypatch.setattr(flow_pairs, "perturb_scene", lambda env, rng: env.events.append(("perturb", rng)))
@@ -201,14 +207,22 @@ def test_scene_pairs_hold_one_scene_per_seed_and_camera_in_order_each_reset_and_
         scene = [("reset", 3), *([("perturb", rng)] if perturb else []), ("video", "corner")]
         assert env.events[:len(scene)] == scene and len(env.events) == 4 * len(scene)
         assert calls[0] == (flow_pairs.avdc_frame_steps, "corner", ("rgb", "depth", "mask", "segmentation"), True)
+        assert not pairs.reversed.any()
+    both = scene_pairs(_RecordingEnv(), ["corner", "corner2"], [3, 5], perturb=False, rng=rng, both_ways=True)
+    assert both.reversed.tolist() == [False, True] * 4 and both.seeds.tolist() == [3, 3, 3, 3, 5, 5, 5, 5]
+    assert both.cameras.tolist() == ["corner", "corner", "corner2", "corner2"] * 2
+    assert [int(f[0, 0, 0, 0]) for f in both.frames] == [30, 130, 31, 131, 50, 150, 51, 151]  # each, then backwards
+    assert [float(f[0, 0, 0, 0]) for f in both.flows] == [30, -30, 31, -31, 50, -50, 51, -51]
+    assert both.visible[:, 0, 0, 0].tolist() == [True, False, False, True] * 2
 
 
 @pytest.fixture(scope="module")
 def door_scenes() -> "object":
-    """A real scene (rendered: its tests are `slow`, as under mutmut every mutant they covered ran to its timeout)."""
+    """A real scene and its video played backwards (rendered: its tests are `slow`, as under mutmut every mutant they
+    covered ran to its timeout)."""
     env = MetaWorldRGBDEnv("door-open-v3", cameras=["corner2"], image_size=64)
     try:
-        return scene_pairs(env, ["corner2"], [0], perturb=True, rng=np.random.default_rng(0))
+        return scene_pairs(env, ["corner2"], [0], perturb=True, rng=np.random.default_rng(0), both_ways=True)
     finally:
         env.close()
 
@@ -218,7 +232,7 @@ def test_the_true_flow_warps_the_next_render_onto_the_first_where_it_is_visible(
     """An independent check of flow and visibility: sampling frame k+1 where the flow says each pixel went gives
     frame k back on visible moving pixels (up to shading), far better than no flow, and not on hidden ones."""
     s = door_scenes
-    assert s.frames.shape == (1, 8, 64, 64, 3) and s.flows.shape == (1, 7, 64, 64, 2) and s.num_pairs == 7
+    assert s.frames.shape == (2, 8, 64, 64, 3) and s.flows.shape == (2, 7, 64, 64, 2) and s.num_pairs == 14
     gy, gx = np.mgrid[0:64, 0:64].astype(np.float32)
     warped_error, still_error, hidden_error = [], [], []
     for k in range(7):
@@ -235,6 +249,31 @@ def test_the_true_flow_warps_the_next_render_onto_the_first_where_it_is_visible(
     assert warped_error < 0.5 * still_error and hidden_error > 2 * warped_error
 
 
+@pytest.mark.slow
+def test_the_backwards_video_is_the_scene_reversed_and_its_flow_brings_each_visible_pixel_back(door_scenes):
+    """The second scene is the first played backwards: its frames in reverse order, and its flow (computed from the
+    later frame's depth and the poses the other way round) takes every visible moving pixel of a forward pair back
+    to where it started, to a fraction of a pixel; the pair at the same index instead (the order not reversed)
+    misses by pixels."""
+    s = door_scenes
+    assert s.reversed.tolist() == [False, True] and np.array_equal(s.frames[1], s.frames[0, ::-1])
+    checked = 0
+    for k in range(7):
+        moving = (np.linalg.norm(s.flows[0, k], axis=-1) > 0.5) & s.visible[0, k]
+        ys, xs = np.nonzero(moving)
+        uv = np.stack([xs, ys], 1).astype(np.float64)
+        landed = uv + s.flows[0, k][ys, xs]
+        back = warp(s.flows[1, 6 - k], landed, "nearest")
+        if len(uv):
+            assert np.percentile(np.linalg.norm(back - uv, axis=1), 90) < 0.5, k
+            checked += 1
+    assert checked >= 3
+    first = np.nonzero((np.linalg.norm(s.flows[0, 0], axis=-1) > 0.5) & s.visible[0, 0])
+    uv = np.stack(first[::-1], 1).astype(np.float64)
+    unordered = warp(s.flows[1, 0], uv + s.flows[0, 0][first], "nearest")
+    assert np.median(np.linalg.norm(unordered - uv, axis=1)) > 1.0
+
+
 class _FakeEnv:
     """Stands in for MetaWorldRGBDEnv in `generate_pairs`: records what it was built with and that it was closed."""
 
@@ -249,9 +288,10 @@ class _FakeEnv:
         _FakeEnv.closed.append(self.task)
 
 
-def _fake_scene_pairs(env: _FakeEnv, cameras, seeds, perturb: bool, rng: np.random.Generator) -> ScenePairs:
+def _fake_scene_pairs(env: _FakeEnv, cameras, seeds, perturb: bool, rng: np.random.Generator,
+                      both_ways: bool = False) -> ScenePairs:
     """A scene per (seed, camera) of AVDC's 8 frames, drawn from `rng` (so a file shows which generator made it);
-    the flow is 1 px right where `perturb` is set, else 0."""
+    the flow is 1 px right where `perturb` is set, else 0; every scene marked backwards with `both_ways`."""
     n, size = len(seeds) * len(cameras), env.image_size
     if env.task == "broken-v3":
         raise RuntimeError("simulator failed")
@@ -259,7 +299,7 @@ def _fake_scene_pairs(env: _FakeEnv, cameras, seeds, perturb: bool, rng: np.rand
                       flows=np.full((n, 7, size, size, 2), float(perturb), np.float32),
                       visible=np.ones((n, 7, size, size), bool), object_mask=np.ones((n, 8, size, size), bool),
                       cameras=np.array([c for _ in seeds for c in cameras]),
-                      seeds=np.array([s for s in seeds for _ in cameras]))
+                      seeds=np.array([s for s in seeds for _ in cameras]), reversed=np.full(n, both_ways))
 
 
 @pytest.fixture
@@ -297,6 +337,12 @@ def test_generation_resumes_at_the_first_missing_task_and_each_task_draws_from_i
         assert pairs.flows.min() == 1.0  # perturbed by default
     (still,) = generate_pairs(tmp_path / "d", ["push-v3"], **kwargs, perturb=False)
     assert load_scene_pairs(still).flows.max() == 0.0
+    with pytest.raises(ValueError, match=r"push-v3.npz: made without the backwards videos, asked with: use another"):
+        generate_pairs(tmp_path / "d", ["push-v3"], **kwargs, perturb=False, both_ways=True)
+    (both,) = generate_pairs(tmp_path / "f", ["push-v3"], **kwargs, both_ways=True)
+    assert load_scene_pairs(both).reversed.all()
+    with pytest.raises(ValueError, match=r"push-v3.npz: made with the backwards videos, asked without: use another"):
+        generate_pairs(tmp_path / "f", ["push-v3"], **kwargs)
     with pytest.raises(RuntimeError, match="simulator failed"):
         generate_pairs(tmp_path / "e", ["broken-v3"], **kwargs)
     assert fake_simulator.closed[-1] == "broken-v3" and not (tmp_path / "e" / "broken-v3.npz").exists()
@@ -331,18 +377,21 @@ def test_a_generated_task_file_holds_the_simulators_scenes_with_the_tasks_own_pe
         env.close()
     stored = load_scene_pairs(path)
     assert stored.frames.shape == (1, 8, 32, 32, 3)
-    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds"):
+    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds", "reversed"):
         assert np.array_equal(getattr(stored, name), getattr(direct, name)), name
 
 
 def test_a_pairs_file_that_holds_objects_or_lacks_an_array_is_refused_by_name(tmp_path):
     np.savez(tmp_path / "evil.npz", **{name: np.array([object()], dtype=object) for name in
-                                      ("frames", "flows", "visible", "object_mask", "cameras", "seeds")})
+                                      ("frames", "flows", "visible", "object_mask", "cameras", "seeds",
+                                       "reversed")})
     with pytest.raises(ValueError, match="allow_pickle"):
         load_scene_pairs(tmp_path / "evil.npz")
     np.savez(tmp_path / "other.npz", frames=np.zeros(1))
     with pytest.raises(ValueError, match=r"other\.npz: not a flow-pairs file \(missing \['flows'"):
         load_scene_pairs(tmp_path / "other.npz")
+    with pytest.raises(ValueError, match=r"other\.npz: not a flow-pairs file \(missing \['reversed'\]\)"):
+        generate_pairs(tmp_path, ["other"], seeds=[0])  # a file from before the backwards videos: regenerate it
 
 
 def test_scene_pairs_round_trip_through_a_temporary_file_that_a_failed_write_never_puts_in_place(tmp_path,
@@ -353,11 +402,12 @@ def test_scene_pairs_round_trip_through_a_temporary_file_that_a_failed_write_nev
     pairs = ScenePairs(frames=rng.integers(0, 256, (2, 3, 4, 5, 3), dtype=np.uint8),
                        flows=rng.normal(size=(2, 2, 4, 5, 2)).astype(np.float32),
                        visible=rng.random((2, 2, 4, 5)) > 0.5, object_mask=rng.random((2, 3, 4, 5)) > 0.5,
-                       cameras=np.array(["corner2", "corner3"]), seeds=np.array([7, 8]))
+                       cameras=np.array(["corner2", "corner3"]), seeds=np.array([7, 8]),
+                       reversed=np.array([False, True]))
     path = tmp_path / "push-v3.npz"
     save_scene_pairs(path, pairs)
     back = load_scene_pairs(path)
-    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds"):
+    for name in ("frames", "flows", "visible", "object_mask", "cameras", "seeds", "reversed"):
         mine, theirs = getattr(pairs, name), getattr(back, name)
         assert mine.dtype == theirs.dtype and np.array_equal(mine, theirs), name
     assert [p.name for p in tmp_path.iterdir()] == ["push-v3.npz"]
@@ -563,7 +613,12 @@ def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, caps
     curve = json.loads((out / tf.CURVE_FILE).read_text())
     assert curve["data"]["train_tasks"] == ["reach-v3"] and curve["data"]["train_pairs"] == 7
     assert curve["machine"]["torch_threads"] == 1 and len(curve["load_average_end"]) == 3
-    assert curve["init"] is None
+    assert curve["init"] is None and curve["data"]["both_ways"] is False
+    assert tf.main([*args[:1], str(tmp_path / "both"), *args[2:], "--both-ways"]) == 0
+    both = json.loads((tmp_path / "both" / tf.CURVE_FILE).read_text())["data"]
+    assert both["both_ways"] is True and sorted(p.name for p in (tmp_path / "both" / "pairs").iterdir()) == [
+        "train_both_ways", "val_both_ways"]
+    assert load_scene_pairs(tmp_path / "both" / "pairs" / "train_both_ways" / "reach-v3.npz").reversed.all()
     first = torch.load(out / tf.WEIGHTS_FILE, weights_only=True)
     again = [*args[2:], "--out", str(tmp_path / "again"), "--pairs", str(out / "pairs"), "--lr", "1e-12"]
     assert tf.main([*again, "--init", str(out / tf.WEIGHTS_FILE)]) == 0  # one step of a vanishing rate: unchanged
