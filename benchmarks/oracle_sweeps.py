@@ -13,7 +13,9 @@ SWEEPS = {
     "avdc_oracle_colour_sweep": ("the colour check (`--max-color-change`, RGB distance) with the true flow",
                                  "colour_none.json"),
     "avdc_oracle_learned_consistency_sweep": (("the forward-backward check's tolerance (`--consistency`, px; off: "
-                                               "no check) with the learned flow"), "consistency_1.json"),
+                                               "no check) with the learned flow, and the flow fine-tuned both ways "
+                                               "(`consistency_1_both_ways.json`, the weights shipped at its commit)"),
+                                              "consistency_1.json"),
 }
 
 

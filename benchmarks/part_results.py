@@ -282,12 +282,15 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
         c, last = curve["config"], curve["eval"][-1]
         start = f"fine-tuned from `{Path(curve['init']).name}`" if curve.get("init") else "from scratch"
         extra = f", the object term weighted {c['object_weight']:g}" if c.get("object_weight") else ""
-        pairs = f" ({curve['data']['train_pairs']} training pairs)" if "train_pairs" in curve.get("data", {}) else ""
+        data = curve.get("data", {})
+        ways = ", each video also played backwards (`--both-ways`)" if data.get("both_ways") else ""
+        pairs = f" ({data['train_pairs']} training pairs{ways})" if "train_pairs" in data else ""
         lines += [(f"`videoglue-train-flow` (RAFT-small {start} on exact-flow Meta-World renders{pairs}): "
                    f"{last['step']} steps of batch {c['batch_size']} at peak rate {c['lr']:g}, "
                    f"{c['num_flow_updates']} flow updates{extra}; validation on the "
-                   f"held-out tasks: EPE {last['epe_object_px']:.2f} px on the object, {last['epe_moving_px']:.2f} px "
-                   "on all moving pixels (`learned_flow_curve.json`; object / moving EPE at each evaluation: "
+                   f"held-out tasks{' (both ways)' if ways else ''}: EPE {last['epe_object_px']:.2f} px on the "
+                   f"object, {last['epe_moving_px']:.2f} px on all moving pixels (`learned_flow_curve.json`; object / "
+                   "moving EPE at each evaluation: "
                    + ", ".join(f"{e['step']}: {e['epe_object_px']:.2f} / {e['epe_moving_px']:.2f}"
                                for e in curve["eval"]) + ")."), ""]
     if bench is not None:
@@ -330,7 +333,10 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
     mine = episode_outcomes(learned)
     lines = [(f"`benchmarks/avdc_oracle.py --flow learned` (AVDC's pipeline on the true future, 128x128): "
               f"{learned['summary']['mean_success']:.1f} % over {len(mine)} episodes "
-              f"(`avdc_oracle_learned_flow.json`{_partial(learned)}).")]
+              f"(`avdc_oracle_learned_flow.json`{_partial(learned)}; "
+              + (f"the weights shipped at its commit {learned['commit']}"
+                 if learned.get("settings", {}).get("flow_weights") is None
+                 else f"weights `{learned['settings']['flow_weights']}`") + ").")]
     for name, run in others.items():
         d = _paired_on_shared(mine, episode_outcomes(run))
         if d is None:

@@ -154,7 +154,7 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     from benchmarks.part_results import oracle_flow_lines
 
     def run(successes: list[bool], seeds: range) -> dict:
-        return {"summary": {"mean_success": 100.0 * sum(successes) / len(successes)},
+        return {"commit": "abc1234", "summary": {"mean_success": 100.0 * sum(successes) / len(successes)},
                 "episodes": [{"task": "t", "camera": "c", "seed": s, "success": ok} for s, ok in zip(seeds, successes,
                                                                                                    strict=True)]}
 
@@ -162,6 +162,9 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     true = run([True, True, True, False, True, True], range(6))  # seeds 4, 5 are not shared
     lines = oracle_flow_lines(learned, {"true flow": true})
     assert lines[0].startswith("`benchmarks/avdc_oracle.py --flow learned`") and "50.0 % over 4 episodes" in lines[0]
+    assert lines[0].endswith("(`avdc_oracle_learned_flow.json`; the weights shipped at its commit abc1234).")
+    other = oracle_flow_lines({**learned, "settings": {"flow_weights": "mine.pt"}}, {})[0]
+    assert other.endswith("weights `mine.pt`).")
     assert lines[1].startswith("- learned - true flow: -25.0% [")
     assert "over 4 shared episodes (goal: within 5%: missed)" in lines[1]
     assert "met" in oracle_flow_lines(learned, {"true flow": learned})[1]
@@ -175,7 +178,7 @@ def test_the_learned_flow_oracle_run_is_compared_on_shared_episodes_with_the_fiv
     assert oracle_flow_lines(unchecked, {"true flow": checked})[1].endswith(
         "(settings differ: max_color_change; controller thresholds differ: grasp_shift_m).")
     stopped = {**learned, "complete": False, "tasks": ["t", "u"], "cameras": ["c"], "seeds": [0, 1, 2, 3]}
-    assert "(`avdc_oracle_learned_flow.json`, a partial run: 4 of 8 episodes, to go on with `--resume`)." in (
+    assert "(`avdc_oracle_learned_flow.json`, a partial run: 4 of 8 episodes, to go on with `--resume`; the" in (
         oracle_flow_lines(stopped, {})[0])
 
 
