@@ -147,9 +147,19 @@ def _blind_rows(blind_by: dict[str, dict[Episode, bool]], episodes: list[Episode
     return rows
 
 
+def same_checkpoint_or_own(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    """Whether two runs of one training seed pair: when either acted with a training it reused (an eval-only variant
+    such as `-k1` acts with its base's checkpoint), only if both record that same training (steps and wall time);
+    a variant that trains (`-sync`) is paired with its base by training seed."""
+    if not (a.get("training", {}).get("reused") or b.get("training", {}).get("reused")):
+        return True
+    return all(a.get("training", {}).get(k) == b.get("training", {}).get(k) for k in ("steps", "wall_s"))
+
+
 def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any]) -> list[str]:
     tasks = suite["tasks"]
     outcomes = run_outcomes(runs)
+    by_run = {(run["policy"], run["training_seed"]): run for run in runs}
     blind_by = blind_outcomes(blind)
     lines = ["## Policies on the suite", ""]
     if not runs:
@@ -183,7 +193,9 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
             comparisons.append((f"best blind ({best})", mine, [float(blind_by[best][e]) for e in episodes],
                                 sorted(per_seed)))
         for other, other_seeds in sorted(outcomes.items()):
-            shared = sorted(set(per_seed) & set(other_seeds))  # a variant is paired on the training seeds both ran
+            # a variant is paired on the training seeds both ran, with one checkpoint where it reused one
+            shared = sorted(s for s in set(per_seed) & set(other_seeds)
+                            if same_checkpoint_or_own(by_run[policy, s], by_run[other, s]))
             both = sorted({e for s in shared for e in per_seed[s]})
             if other.startswith(f"{policy}-") and shared and all(e in other_seeds[s] for s in shared for e in both):
                 comparisons.append((other, _episode_means({s: per_seed[s] for s in shared}, both),

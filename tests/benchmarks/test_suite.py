@@ -208,6 +208,25 @@ def test_the_demo_section_weighs_its_wall_time_against_the_budget_beside_the_bli
     assert "## The main job (`make demo`)" in out.read_text()
 
 
+def test_an_eval_only_variant_pairs_with_its_base_only_where_both_acted_with_one_checkpoint() -> None:
+    trained, again = {"steps": 1250, "wall_s": 2504.4}, {"steps": 1250, "wall_s": 2364.3}
+    base, variant = _run("avdc", 0, 6), _run("avdc-k4", 0, 2)
+    base["training"], variant["training"] = {**trained, "reused": False}, {**trained, "reused": True}
+    assert report.same_checkpoint_or_own(base, variant) and report.same_checkpoint_or_own(variant, base)
+    variant["training"] = {**again, "reused": True}  # the base was retrained since: another checkpoint
+    assert not report.same_checkpoint_or_own(base, variant)
+    base["training"], variant["training"] = {**trained, "reused": False}, {**again, "reused": False}
+    assert report.same_checkpoint_or_own(base, variant)  # a variant that trains: paired by training seed
+    stale = _run("avdc-k4", 1, 2)
+    stale["training"] = {**again, "reused": True}
+    base_1 = {**_run("avdc", 1, 6), "training": {**trained, "reused": False}}
+    lines = report.runs_section([{**base, "training": {**trained, "reused": False}}, base_1,
+                                 {**variant, "training": {**trained, "reused": True}}, stale],
+                                {"tasks": ["push-v3"]}, {"episodes": []})
+    paired = next(line for line in lines if line.startswith("- avdc - avdc-k4:"))
+    assert "+40.0% [" in paired and paired.endswith("training seeds 0")  # seed 1's variant used another checkpoint
+
+
 def test_a_run_json_without_the_interface_fields_is_refused(tmp_path: Path) -> None:
     _write_results(tmp_path / "suite", [{"policy": "videoglue-susie", "episodes": []}])
     with pytest.raises(SystemExit, match=r"0.json: no \['training_seed', 'budget', 'commit'\]"):
