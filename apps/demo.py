@@ -76,8 +76,8 @@ class Scale:
 
 
 SCALES = {
-    # 500 steps, not the config's 600: 600 took 997 s of the first timed run's 1304 s (load 3-4.6); the curves
-    # flatten from about step 400 (subgoal and classifier losses).
+    # 500 steps, not the config's 600, so that the whole job fits its 20-minute budget (the measured wall time and
+    # stages: benchmarks/RESULTS.md, "The main job"); the loss curves flatten before the end.
     "tiny": Scale("_tiny", image_size=64, demos_per_task=4, eval_episodes=5, eval_batch=5, episode_length=200,
                   log_freq=10, steps=500),
     "paper": Scale("", image_size=128, demos_per_task=25, eval_episodes=25, eval_batch=5, episode_length=500,
