@@ -1,0 +1,77 @@
+"""flow_precision_bound's degradations of an exact flow, and the true subgoals it scores plans against."""
+
+import numpy as np
+import pytest
+
+from benchmarks.flow_precision_bound import best_convex_flow, cell_average_flow, true_subgoals
+from lerobot_videoglue.envs.metaworld_oracle import ExpertVideo
+
+
+def _object_on_background() -> np.ndarray:
+    """16x16 flow: a 3x3 object at rows/cols 5-7 moving (2, -1) px on a static background."""
+    flow = np.zeros((16, 16, 2), np.float32)
+    flow[5:8, 5:8] = (2.0, -1.0)
+    return flow
+
+
+def test_cell_averages_are_the_block_means_and_a_constant_flow_is_unchanged():
+    constant = np.full((16, 16, 2), 1.5, np.float32)
+    np.testing.assert_allclose(cell_average_flow(constant, 4), constant)
+    ramp = np.zeros((8, 8, 2), np.float32)
+    ramp[..., 0] = np.arange(8)[None, :]  # u = column index
+    # Block means of the ramp are 1.5 and 5.5 at block centres 1.5 and 5.5: the bilinear upsampling of a linear
+    # field is the field itself between those centres.
+    np.testing.assert_allclose(cell_average_flow(ramp, 4)[:, 2:6, 0], ramp[:, 2:6, 0], atol=1e-5)
+
+
+def test_a_small_object_is_blurred_by_its_cells_and_a_best_convex_pick_keeps_it_where_a_neighbour_holds_it():
+    flow = _object_on_background()
+    blurred = cell_average_flow(flow, 8)
+    assert np.linalg.norm(blurred[6, 6] - flow[6, 6]) > 1.0  # 9 of 64 pixels of its cell move
+    assert np.abs(blurred[0, 15]).max() < np.abs(blurred[6, 6]).max()
+    convex = best_convex_flow(flow, 8)
+    # Background pixels keep the zero flow of a static cell exactly; the object's pixels get the nearest block
+    # average, its own cell's 9/64 of the motion (every other cell is static), which bilinear upsampling dilutes.
+    np.testing.assert_allclose(convex[12:, 12:], 0.0)
+    np.testing.assert_allclose(convex[5:8, 5:8], np.broadcast_to(np.array([2.0, -1.0]) * 9 / 64, (3, 3, 2)),
+                               rtol=1e-5)
+    assert np.linalg.norm(convex[6, 6] - flow[6, 6]) < np.linalg.norm(blurred[6, 6] - flow[6, 6])
+    cells_of_one_pixel = best_convex_flow(flow, 1)
+    np.testing.assert_allclose(cells_of_one_pixel, flow)
+
+
+def test_the_best_convex_pick_is_never_farther_than_its_own_cell_average():
+    rng = np.random.default_rng(0)
+    flow = rng.normal(size=(16, 16, 2)).astype(np.float32)
+    own = flow.reshape(4, 4, 4, 4, 2).mean(axis=(1, 3)).repeat(4, 0).repeat(4, 1)
+    error = np.linalg.norm(best_convex_flow(flow, 4) - flow, axis=-1)
+    assert np.all(error <= np.linalg.norm(own - flow, axis=-1) + 1e-6)
+    assert np.any(error < np.linalg.norm(own - flow, axis=-1) - 1e-3)  # it does pick neighbours
+
+
+def test_sizes_that_do_not_split_into_cells_are_refused():
+    with pytest.raises(ValueError, match="10x16 pixels"):
+        cell_average_flow(np.zeros((10, 16, 2), np.float32), 4)
+    with pytest.raises(ValueError, match="10x16 pixels"):
+        best_convex_flow(np.zeros((10, 16, 2), np.float32), 4)
+
+
+def test_true_subgoals_carry_the_grasp_point_with_the_masks_body():
+    """Body 1 starts turned 90 degrees about z, turns 90 more and moves 0.1 m in x; the grasp point's offset turns
+    with it."""
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    start = np.concatenate([turn, [[0.5], [0.0], [0.2]]], axis=1)
+    end = np.concatenate([turn @ turn, [[0.6], [0.0], [0.2]]], axis=1)
+    static = np.concatenate([np.eye(3), np.zeros((3, 1))], axis=1)
+    poses = np.stack([np.stack([static, start]), np.stack([static, end])])  # (K=2, nbody=2, 3, 4)
+    seg = np.full((1, 4, 4), -1, np.int32)
+    seg[0, 1:3, 1:3] = 2  # geom 2 belongs to body 1
+    seg[0, 3, 3] = 0  # a geom of body 0, outside the mask
+    video = ExpertVideo(steps=np.array([0, 10]), views={"segmentation": np.concatenate([seg, seg])},
+                        camera_matrix=np.eye(3, 4), length=11, success_step=None, body_poses=poses,
+                        geom_bodies=np.array([0, 0, 1]))
+    mask = seg[0] >= 0
+    goals = true_subgoals(video, mask, np.array([0.55, 0.0, 0.2]))
+    np.testing.assert_allclose(goals, [[0.55, 0.0, 0.2], [0.6, 0.05, 0.2]], atol=1e-12)
+    with pytest.raises(ValueError, match="no body"):
+        true_subgoals(video, np.zeros((4, 4), bool), np.zeros(3))
