@@ -2,7 +2,8 @@
 VideoGlue's low level (`lowlevel_fit*.json`, its dev sweep `lowlevel_fit_variants/`, and towards oracle subgoals
 `oracle_subgoals*.json`), its candidates (`candidate_ranking.json`), its generator's samples
 (`generator_quality.json`) and the learned flow
-(`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, and
+(`learned_flow_curve.json`, written by `videoglue-train-flow`, `bench_flow_held_out.json`, how precise a flow the
+plan needs (`flow_precision_bound.json`), and
 `avdc_oracle_learned_flow.json` against the true-flow and DIS oracle runs on the same episodes), AVDC's pipeline
 driven by the true future and the simulator's flow (`avdc_oracle_true_flow.json`) against its goals, and the
 oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is not there is left out."""
@@ -318,6 +319,34 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
     return [*lines, ""] if len(lines) > 2 else []
 
 
+def precision_bound_section(bound: dict[str, Any]) -> list[str]:
+    """`flow_precision_bound.json`: per flow setting, how far the first plan's last subgoal lands from the truth."""
+    seeds = bound["seeds"]
+    episodes = bound["episodes"]
+    hard = [e for e in episodes if e["task"] in HARD_TASKS]
+    good_m = bound["good_plan_m"]
+    lines = ["## How precise the flow must be", "",
+             (f"`benchmarks/flow_precision_bound.py` (`flow_precision_bound.json`, commit {bound['commit']}): the "
+              f"first plan at reset of {len(bound['tasks'])} tasks x cameras {', '.join(bound['cameras'])} x dev seeds "
+              f"{seeds[0]}-{seeds[-1]} ({len(episodes)} plans, {bound['image_size']}x{bound['image_size']}), every "
+              f"setting with the forward-backward check at {bound['consistency_px']:g} px (its own backward flow) and "
+              f"the colour check at {bound['colour_check_rgb']:g}; the error of the last subgoal against the grasp "
+              "point carried by the object's true pose. `exact`: the simulator's flow read at the pixel a point falls "
+              "in; `bilinear`: read bilinearly; `cells N`: averaged over N x N cells and upsampled bilinearly (the "
+              "best a network predicting the 1/N grid can give; RAFT-small's is 1/8); `convex N`: each pixel takes "
+              "the nearest of the 3 x 3 cell averages around it (the best RAFT's convex upsampler can give with "
+              "one-hot weights)."), "",
+             (f"| setting | median error (m) | mean error (m) | within {good_m * 100:g} cm | "
+              f"within {good_m * 100:g} cm, {', '.join(t.removesuffix('-v3') for t in HARD_TASKS)} | plans lost |"),
+             "|---|---|---|---|---|---|"]
+    for name, row in bound["summary"].items():
+        hard_good = sum(e["rows"][name]["end_error_m"] < good_m for e in hard)
+        lines.append(f"| {name} | {row['median_error_m']:.3f} | {row['mean_error_m']:.3f} | "
+                     f"{row['good']} / {row['episodes']} [{row['good_low']:.0%}, {row['good_high']:.0%}] | "
+                     f"{hard_good} / {len(hard)} | {row['lost']} / {row['episodes']} |")
+    return [*lines, ""]
+
+
 def _partial(run: dict[str, Any]) -> str:
     """", a partial run of N of M episodes" for an oracle run stopped before the end (`complete` false)."""
     if run.get("complete", True):
@@ -427,6 +456,9 @@ def part_sections(root: Path) -> list[str]:
                                               ("DIS (the oracle's default)", _load(root / "avdc_oracle.json")))
                   if run is not None}
         lines += [*oracle_flow_lines(learned, others), ""]
+    bound = _load(root / "flow_precision_bound.json")
+    if bound is not None:
+        lines += precision_bound_section(bound)
     true_flow = _load(root / "avdc_oracle_true_flow.json")
     if true_flow is not None:
         earlier = {path.name: _load(path) for path in [root / EARLIER_TRUE_FLOW] if path.is_file()}

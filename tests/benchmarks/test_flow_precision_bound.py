@@ -75,3 +75,23 @@ def test_true_subgoals_carry_the_grasp_point_with_the_masks_body():
     np.testing.assert_allclose(goals, [[0.55, 0.0, 0.2], [0.6, 0.05, 0.2]], atol=1e-12)
     with pytest.raises(ValueError, match="no body"):
         true_subgoals(video, np.zeros((4, 4), bool), np.zeros(3))
+
+
+def test_the_results_section_counts_good_plans_overall_and_on_the_hard_tasks():
+    from benchmarks.flow_precision_bound import SETTINGS, summarize
+    from benchmarks.part_results import precision_bound_section
+
+    def episode(task: str, error: float) -> dict:
+        rows = {name: {"end_error_m": error, "lost_at": None} for name in SETTINGS}
+        rows["learned"] = {"end_error_m": 0.3, "lost_at": 1}
+        return {"task": task, "camera": "corner", "seed": 1002, "rows": rows}
+
+    episodes = [episode("basketball-v3", 0.01), episode("door-open-v3", 0.02), episode("hammer-v3", 0.2)]
+    bound = {"commit": "abc1234", "tasks": ["basketball-v3", "door-open-v3", "hammer-v3"], "cameras": ["corner"],
+             "seeds": [1002], "image_size": 128, "good_plan_m": 0.05, "colour_check_rgb": 80.0,
+             "consistency_px": 1.0, "summary": summarize(episodes), "episodes": episodes}
+    lines = precision_bound_section(bound)
+    exact = next(line for line in lines if line.startswith("| exact |"))
+    assert "| 0.020 | 0.077 | 2 / 3 [" in exact and "| 1 / 2 | 0 / 3 |" in exact
+    learned = next(line for line in lines if line.startswith("| learned |"))
+    assert "| 0 / 3 [0%, " in learned and "| 0 / 2 | 3 / 3 |" in learned
