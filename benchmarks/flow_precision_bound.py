@@ -8,9 +8,9 @@ pose at each kept frame (the body that most of the mask's pixels belong to): the
 
 Settings: `exact` (the true flow, each point reading the pixel it falls in, as `--flow true`); `exact bilinear`
 (read bilinearly: a blend across body edges); `exact cells N` (averaged over N x N cells and upsampled bilinearly:
-the best a flow network that predicts a 1/N grid and upsamples it bilinearly can give; RAFT-small predicts the 1/8
-grid); `exact convex N` (each pixel takes the one of the 3 x 3 cells around its own whose average is nearest its
-true flow: the best RAFT's convex upsampler, which mixes those 9 cells, can give with one-hot weights);
+a flow network's 1/N grid fitted to every pixel of a cell alike and upsampled as RAFT-small upsamples its 1/8 grid);
+`exact convex N` (each pixel takes the one of the 3 x 3 cells around its own whose average is nearest its true
+flow: a one-hot choice of RAFT's convex upsampler, which mixes those 9 cells);
 `learned` (the shipped weights); `dis-medium x4` (the oracle's DIS).
 
     python benchmarks/flow_precision_bound.py [--tasks ...] [--cameras corner,corner2,corner3] [--first-seed 1002]
@@ -53,7 +53,7 @@ SETTINGS = ("exact", "exact bilinear", *(f"exact cells {n}" for n in CELLS), *(f
 
 def cell_average_flow(flow: np.ndarray, cell: int) -> np.ndarray:
     """(H, W, 2) flow averaged over `cell` x `cell` blocks, upsampled back to (H, W) bilinearly (H, W multiples of
-    `cell`): what a network predicting the 1/`cell` grid and upsampling it bilinearly gives at best."""
+    `cell`): a 1/`cell` grid fitted to every pixel of its cell alike, upsampled as RAFT-small upsamples."""
     h, w = flow.shape[:2]
     if h % cell or w % cell:
         raise ValueError(f"flow of {h}x{w} pixels does not split into {cell}x{cell} cells")

@@ -332,10 +332,10 @@ def precision_bound_section(bound: dict[str, Any]) -> list[str]:
               f"setting with the forward-backward check at {bound['consistency_px']:g} px (its own backward flow) and "
               f"the colour check at {bound['colour_check_rgb']:g}; the error of the last subgoal against the grasp "
               "point carried by the object's true pose. `exact`: the simulator's flow read at the pixel a point falls "
-              "in; `bilinear`: read bilinearly; `cells N`: averaged over N x N cells and upsampled bilinearly (the "
-              "best a network predicting the 1/N grid can give; RAFT-small's is 1/8); `convex N`: each pixel takes "
-              "the nearest of the 3 x 3 cell averages around it (the best RAFT's convex upsampler can give with "
-              "one-hot weights)."), "",
+              "in; `bilinear`: read bilinearly; `cells N`: averaged over N x N cells and upsampled bilinearly (a "
+              "network's 1/N grid fitted to every pixel of a cell alike, upsampled as RAFT-small upsamples its 1/8 "
+              "grid); `convex N`: each pixel takes the nearest of the 3 x 3 cell averages around it (RAFT's convex "
+              "upsampler mixes those 9 cells)."), "",
              (f"| setting | median error (m) | mean error (m) | within {good_m * 100:g} cm | "
               f"within {good_m * 100:g} cm, {', '.join(t.removesuffix('-v3') for t in HARD_TASKS)} | plans lost |"),
              "|---|---|---|---|---|---|"]
