@@ -8,7 +8,8 @@ Backends (`make_flow_estimator(name, **options)`):
     "farneback"  OpenCV's Farneback.
     "raft"       torchvision's RAFT (small or large); needs a weights file, since nothing is downloaded here.
     "learned"    RAFT-small trained from scratch on Meta-World renders with exact flow (`videoglue-train-flow`);
-                 loads the shipped `LEARNED_FLOW_WEIGHTS` unless given `weights`.
+                 loads the shipped `LEARNED_FLOW_WEIGHTS` unless given `weights` (upsampled bilinearly, or with
+                 RAFT's convex upsampler when the weights hold one: `build_raft`).
 Every backend takes `upsample`: the AVDC trick of computing flow on frames resized by that factor (the reference
 resized its 128x128 / 320x240 frames to 640x480 for GMFlow), then resizing the flow back and scaling it.
 `rigid_flow` computes the true flow of a scene of rigid bodies from depth and their motions (diagnostics, tests,
@@ -33,6 +34,9 @@ FlowBackend = Literal["dis", "farneback", "raft", "learned"]
 FLOW_BACKENDS: tuple[str, ...] = get_args(FlowBackend)
 DEFAULT_FLOW_BACKEND: FlowBackend = "dis"
 RAFT_MIN_SIDE = 128
+RAFT_SMALL_HIDDEN = 96  # RAFT-small's update block hidden state: what a convex upsampler reads
+CONVEX_HIDDEN = 256  # RAFT-large's mask predictor width (torchvision's `_raft`)
+MASK_PREDICTOR_PREFIX = "mask_predictor."  # state dict keys of a convex upsampler
 LEARNED_FLOW_WEIGHTS = Path(__file__).parent / "weights" / "raft_small_metaworld.pt"
 DISPreset = Literal["ultrafast", "fast", "medium"]
 _DIS_PRESETS = {
@@ -152,7 +156,8 @@ def raft_flow(
     """torchvision RAFT with weights from a local file (a state dict, e.g. torchvision's `raft_small` weights file).
 
     Frames smaller than 128 pixels are resized up to it (RAFT's correlation pyramid needs that much), then padded
-    to a multiple of 8 by repeating the last row and column. Weights saved from GPU tensors load on the CPU first.
+    to a multiple of 8 by repeating the last row and column. Weights saved from GPU tensors load on the CPU first;
+    RAFT-small weights with a convex upsampler (`MASK_PREDICTOR_PREFIX` keys) build the net with it.
     Nothing is downloaded: without `weights` this raises.
 
     Raises:
@@ -171,10 +176,10 @@ def raft_flow(
     if not path.is_file():
         raise FileNotFoundError(f"RAFT weights file not found: {path}")
     import torch
-    from torchvision.models import optical_flow
 
-    net = (optical_flow.raft_small if model == "small" else optical_flow.raft_large)(weights=None)
-    net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    net = build_raft(model, convex_upsampling=any(k.startswith(MASK_PREDICTOR_PREFIX) for k in state))
+    net.load_state_dict(state)
     net = net.eval().to(device)
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -191,6 +196,21 @@ def raft_flow(
         return resize_flow(flow[:, :big_h, :big_w].permute(1, 2, 0).cpu().numpy(), (h, w))  # float32
 
     return _PairwiseFlow(f"raft-{model}", pair, upsample)
+
+
+def build_raft(model: Literal["small", "large"] = "small", convex_upsampling: bool = False) -> "torch.nn.Module":
+    """torchvision's RAFT, randomly initialised (nothing is downloaded). Both predict flow on the 1/8 grid; RAFT-large
+    upsamples it with its learned convex upsampler (a mask predictor on the update block's hidden state choosing, for
+    each pixel, weights over the 3 x 3 cells around its own), RAFT-small bilinearly, or with `convex_upsampling`
+    through the same upsampler as RAFT-large's (torchvision's `MaskPredictor`, 256 wide, on RAFT-small's 96-channel
+    hidden state). A state dict with `MASK_PREDICTOR_PREFIX` keys is a RAFT-small with that upsampler."""
+    from torchvision.models import optical_flow
+    from torchvision.models.optical_flow.raft import MaskPredictor
+
+    if model == "large":
+        return optical_flow.raft_large(weights=None)
+    mask_predictor = MaskPredictor(in_channels=RAFT_SMALL_HIDDEN, hidden_size=CONVEX_HIDDEN, multiplier=0.25)
+    return optical_flow.raft_small(weights=None, mask_predictor=mask_predictor if convex_upsampling else None)
 
 
 def raft_input(frames: "torch.Tensor") -> "torch.Tensor":

@@ -1,14 +1,17 @@
 """`videoglue-train-flow`: RAFT-small trained from scratch on Meta-World renders whose flow is exact.
 
     videoglue-train-flow --out outputs/flow [--pairs outputs/flow/pairs] [--seeds 4] [--steps 100000]
-        [--batch-size 10] [--device cuda] [--init WEIGHTS] [--object-weight 1] [--both-ways]
+        [--batch-size 10] [--device cuda] [--init WEIGHTS] [--object-weight 1] [--both-ways] [--convex-upsampling]
 
 It generates the training pairs first where they are missing (`flow_pairs`: every task but `HELD_OUT_TASKS`, the
 fixed cameras, perturbed scenes; the held-out tasks' unperturbed scenes for validation), then trains, keeping
 `<out>/checkpoint.pt` (model, optimizer, schedule, step, curve) every `--checkpoint-every` steps: rerun the same
 command to continue a stopped run. `--both-ways` adds every video played backwards to training and validation (in
 `train_both_ways/` and `val_both_ways/`): the backward pairs the plan's forward-backward check asks for. `--init`
-starts from a weights file (a fine-tune) instead of random weights. It writes `<out>/flow_weights.pt` (the model's
+starts from a weights file (a fine-tune) instead of random weights. `--convex-upsampling` replaces RAFT-small's
+bilinear upsampling of its 1/8-grid flow by RAFT-large's learned convex upsampler (`flow.build_raft`), started as
+bilinear upsampling so that `--init` weights without one start close to their output; the weights file holds it, the
+learned backend builds the net that way. It writes `<out>/flow_weights.pt` (the model's
 state dict in float16, what `make_flow_estimator("learned", weights=...)` loads; copy it to
 `correspondence.flow.LEARNED_FLOW_WEIGHTS` to ship it), and `<out>/curve.json` (training loss, and the validation
 end-point error on the object and on all moving pixels, at every `--eval-every` steps).
@@ -38,7 +41,7 @@ from torch import nn
 from tqdm import tqdm
 
 from lerobot_videoglue.atomic_files import replace_atomically, write_json_atomic
-from lerobot_videoglue.correspondence.flow import RAFT_MIN_SIDE, raft_input
+from lerobot_videoglue.correspondence.flow import MASK_PREDICTOR_PREFIX, RAFT_MIN_SIDE, build_raft, raft_input
 from lerobot_videoglue.correspondence.flow_pairs import ScenePairs, generate_pairs, load_scene_pairs
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, FIXED_CAMERAS, parse_cameras, parse_tasks, task_names
 
@@ -70,13 +73,44 @@ class FlowTrainConfig:
     checkpoint_every: int = 250
     eval_pairs: int = 64  # validation pairs (the same ones every time)
     object_weight: float = 0.0  # weight of a third term: the mean error over the visible object pixels (0: off)
+    convex_upsampling: bool = False  # RAFT-large's convex upsampler on RAFT-small (RAFT-small's own: bilinear)
 
 
-def build_flow_net() -> nn.Module:
-    """torchvision's RAFT-small, randomly initialised (nothing is downloaded)."""
-    from torchvision.models.optical_flow import raft_small
+def bilinear_upsampling_logits(factor: int = 8, floor: float = 1e-6) -> torch.Tensor:
+    """(9 * factor^2,) convex-upsampler logits (before `MaskPredictor`'s 0.25 multiplier, in torchvision's order:
+    neighbour cell (3 x 3, row-major), then the pixel's row and column inside its cell) whose softmax weights are
+    bilinear interpolation between cell centres (pixel-centre convention), `floor` standing in for a zero weight."""
+    offset = (torch.arange(factor) + 0.5) / factor - 0.5  # a pixel's position from its cell's centre, in cells
+    along = torch.stack([(-offset).clamp(min=0), 1 - offset.abs(), offset.clamp(min=0)])  # (3 neighbours, factor)
+    weights = along[:, None, :, None] * along[None, :, None, :]  # (ky, kx, row, column)
+    return torch.log(weights.clamp(min=floor)).flatten() / 0.25
 
-    return raft_small(weights=None)
+
+def build_flow_net(convex_upsampling: bool = False) -> nn.Module:
+    """torchvision's RAFT-small, randomly initialised (nothing is downloaded); with `convex_upsampling`, its convex
+    upsampler starts as bilinear upsampling (`bilinear_upsampling_logits`, the last layer's weights zero), so that
+    weights trained without it keep their output when loaded."""
+    net = build_raft("small", convex_upsampling=convex_upsampling)
+    if convex_upsampling:
+        last = net.mask_predictor.conv
+        nn.init.zeros_(last.weight)
+        with torch.no_grad():
+            last.bias.copy_(bilinear_upsampling_logits())
+    return net
+
+
+def load_init(net: nn.Module, path: Path, device: str) -> None:
+    """Load `path`'s weights into `net`; a net with a convex upsampler keeps its own when the file has none.
+
+    Raises:
+        ValueError: the file holds a convex upsampler the net lacks, or keys that do not fit the net.
+    """
+    state = {k: v.float() for k, v in torch.load(path, map_location=device, weights_only=True).items()}
+    missing, unexpected = net.load_state_dict(state, strict=False)
+    if any(k.startswith(MASK_PREDICTOR_PREFIX) for k in unexpected):
+        raise ValueError(f"--init {path} has a convex upsampler: train with --convex-upsampling")
+    if unexpected or any(not k.startswith(MASK_PREDICTOR_PREFIX) for k in missing):
+        raise ValueError(f"--init {path} does not fit RAFT-small: missing {missing}, unexpected {unexpected}")
 
 
 def sequence_loss(predictions: list[torch.Tensor], target: torch.Tensor, visible: torch.Tensor,
@@ -167,9 +201,9 @@ def train_flow(train: list[dict[str, np.ndarray]], val: list[dict[str, np.ndarra
     file (`flow_weights.pt`) to start from instead of random weights (a continuing checkpoint wins over it)."""
     out.mkdir(parents=True, exist_ok=True)
     torch.manual_seed(config.seed)
-    net = build_flow_net().to(device).train()
+    net = build_flow_net(config.convex_upsampling).to(device).train()
     if init is not None:
-        net.load_state_dict({k: v.float() for k, v in torch.load(init, map_location=device, weights_only=True).items()})
+        load_init(net, init, device)
     optimizer = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay, eps=1e-8)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimizer, config.lr, total_steps=config.steps + 100,
                                                    pct_start=0.05, cycle_momentum=False, anneal_strategy="linear")
@@ -260,8 +294,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--both-ways", action="store_true",
                         help="also train and validate on every video played backwards (its own pairs folders)")
     for field in fields(FlowTrainConfig):
-        parser.add_argument(f"--{field.name.replace('_', '-')}", type=type(getattr(defaults, field.name)),
-                            default=getattr(defaults, field.name))
+        default = getattr(defaults, field.name)
+        if isinstance(default, bool):
+            parser.add_argument(f"--{field.name.replace('_', '-')}", action=argparse.BooleanOptionalAction,
+                                default=default)
+        else:
+            parser.add_argument(f"--{field.name.replace('_', '-')}", type=type(default), default=default)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     config = FlowTrainConfig(**{f.name: getattr(args, f.name) for f in fields(FlowTrainConfig)})

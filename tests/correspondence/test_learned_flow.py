@@ -614,6 +614,11 @@ def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, caps
     assert curve["data"]["train_tasks"] == ["reach-v3"] and curve["data"]["train_pairs"] == 7
     assert curve["machine"]["torch_threads"] == 1 and len(curve["load_average_end"]) == 3
     assert curve["init"] is None and curve["data"]["both_ways"] is False
+    assert curve["config"]["convex_upsampling"] is False
+    assert tf.main([*args[:1], str(tmp_path / "convex"), *args[2:], "--convex-upsampling"]) == 0
+    assert json.loads((tmp_path / "convex" / tf.CURVE_FILE).read_text())["config"]["convex_upsampling"] is True
+    assert any(k.startswith("mask_predictor.") for k in torch.load(tmp_path / "convex" / tf.WEIGHTS_FILE,
+                                                                    weights_only=True))
     assert tf.main([*args[:1], str(tmp_path / "both"), *args[2:], "--both-ways"]) == 0
     both = json.loads((tmp_path / "both" / tf.CURVE_FILE).read_text())["data"]
     assert both["both_ways"] is True and sorted(p.name for p in (tmp_path / "both" / "pairs").iterdir()) == [
@@ -637,3 +642,45 @@ def test_the_command_generates_pairs_trains_and_refuses_bad_flags(tmp_path, caps
         with pytest.raises(SystemExit):
             tf.main([*args, *bad])
         assert message in capsys.readouterr().err
+
+
+def test_the_convex_upsamplers_starting_logits_are_bilinear_interpolation_between_cell_centres():
+    import torch.nn.functional as F
+    from torchvision.models.optical_flow._utils import upsample_flow
+
+    coarse = torch.randn(2, 2, 6, 5, generator=torch.Generator().manual_seed(0))
+    logits = tf.bilinear_upsampling_logits() * 0.25  # what MaskPredictor's multiplier makes of them
+    up = upsample_flow(coarse, logits[None, :, None, None].expand(2, 576, 6, 5).contiguous())
+    reference = 8 * F.interpolate(coarse, scale_factor=8, mode="bilinear", align_corners=False)
+    # Inside the frame (the upsampler's 3 x 3 cells are zero-padded, bilinear interpolation repeats the edge).
+    np.testing.assert_allclose(up[..., 4:-4, 4:-4], reference[..., 4:-4, 4:-4], atol=1e-3)
+    assert tf.build_flow_net(convex_upsampling=True).mask_predictor.conv.weight.abs().max() == 0
+
+
+def test_convex_upsampling_weights_load_into_the_learned_backend_and_fine_tune_from_plain_ones(tmp_path, one_thread):
+    torch.manual_seed(0)
+    convex = tf.build_flow_net(convex_upsampling=True)
+    with torch.no_grad():
+        convex.mask_predictor.conv.weight.normal_(std=0.1)  # a trained upsampler, not the bilinear start
+    torch.save(convex.state_dict(), tmp_path / "convex.pt")
+    rng = np.random.default_rng(0)
+    texture = cv2.GaussianBlur(rng.integers(0, 256, (136, 136, 3), dtype=np.uint8), (5, 5), 1.5)
+    frames = np.stack([texture[4:132, 4:132], texture[4:132, 2:130]])
+    x = torch.from_numpy(frames).permute(0, 3, 1, 2).float() / 127.5 - 1.0
+    with torch.inference_mode():
+        expected = convex.eval()(x[:1], x[1:], num_flow_updates=4)[-1][0].permute(1, 2, 0).numpy()
+    flows = make_flow_estimator("learned", weights=tmp_path / "convex.pt", num_flow_updates=4)(frames)
+    np.testing.assert_allclose(flows[0], expected, atol=1e-4)
+
+    plain = tf.build_flow_net().state_dict()
+    torch.save(plain, tmp_path / "plain.pt")
+    net = tf.build_flow_net(convex_upsampling=True)
+    tf.load_init(net, tmp_path / "plain.pt", "cpu")
+    state = net.state_dict()
+    assert all(torch.equal(state[k], plain[k]) for k in plain)
+    np.testing.assert_allclose(state["mask_predictor.conv.bias"], tf.bilinear_upsampling_logits())
+    with pytest.raises(ValueError, match=r"convex\.pt has a convex upsampler: train with --convex-upsampling"):
+        tf.load_init(tf.build_flow_net(), tmp_path / "convex.pt", "cpu")
+    torch.save({**plain, "extra.weight": torch.zeros(1)}, tmp_path / "odd.pt")
+    with pytest.raises(ValueError, match=r"odd\.pt does not fit RAFT-small"):
+        tf.load_init(tf.build_flow_net(), tmp_path / "odd.pt", "cpu")
