@@ -11,10 +11,11 @@ Settings: `exact` (the true flow, each point reading the pixel it falls in, as `
 a flow network's 1/N grid fitted to every pixel of a cell alike and upsampled as RAFT-small upsamples its 1/8 grid);
 `exact convex N` (each pixel takes the one of the 3 x 3 cells around its own whose average is nearest its true
 flow: a one-hot choice of RAFT's convex upsampler, which mixes those 9 cells);
-`learned` (the shipped weights); `dis-medium x4` (the oracle's DIS).
+`learned` (the shipped weights); `dis-medium x4` (the oracle's DIS); `learned NAME` for each `--learned NAME=PATH`
+(other weights of the learned backend).
 
     python benchmarks/flow_precision_bound.py [--tasks ...] [--cameras corner,corner2,corner3] [--first-seed 1002]
-        [--seeds 3] [--json benchmarks/results/flow_precision_bound.json]
+        [--seeds 3] [--learned NAME=PATH ...] [--json benchmarks/results/flow_precision_bound.json]
 """
 
 import argparse
@@ -47,8 +48,6 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_cameras, pa
 
 GOOD_PLAN_M = 0.05  # a plan whose last subgoal lands this close to the true one counts as good
 CELLS = (2, 4, 8)
-SETTINGS = ("exact", "exact bilinear", *(f"exact cells {n}" for n in CELLS), *(f"exact convex {n}" for n in CELLS),
-            "learned", "dis-medium x4")
 
 
 def cell_average_flow(flow: np.ndarray, cell: int) -> np.ndarray:
@@ -106,8 +105,7 @@ def episode_rows(video: ExpertVideo, estimators: dict[str, Any], seed: int) -> d
     for name, estimator in estimators.items():
         flows[name] = (estimator(frames), estimator(frames[::-1])[::-1], "bilinear")
     rows, truth = {}, None
-    for name in SETTINGS:
-        fwd, bwd, lookup = flows[name]
+    for name, (fwd, bwd, lookup) in flows.items():
         plan = plan_object_motion(frames, depth, mask, video.camera_matrix, fwd, fit=solver_options("prior"),
                                   rng=seed, max_color_change=COLOUR_CHECK_RGB, consistency_px=CONSISTENCY_PX,
                                   backward_flows=bwd, flow_lookup=lookup, keep_flows=False)
@@ -120,9 +118,10 @@ def episode_rows(video: ExpertVideo, estimators: dict[str, Any], seed: int) -> d
 
 
 def summarize(episodes: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
-    """Per setting: median and mean last-frame error, the share of good plans (Wilson 95 %) and of lost plans."""
+    """Per setting (in the episodes' order): median and mean last-frame error, the share of good plans (Wilson
+    95 %) and of lost plans."""
     out = {}
-    for name in SETTINGS:
+    for name in episodes[0]["rows"]:
         errors = np.array([e["rows"][name]["end_error_m"] for e in episodes])
         good = wilson(int((errors < GOOD_PLAN_M).sum()), len(errors))
         out[name] = {"median_error_m": round(float(np.median(errors)), 4),
@@ -138,8 +137,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cameras", default=",".join(CAMERAS))
     parser.add_argument("--first-seed", type=int, default=1002, help="dev seeds (the protocol's are 0-24)")
     parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--learned", action="append", default=[], metavar="NAME=PATH",
+                        help="also the learned backend with these weights, as the row `learned NAME`")
     parser.add_argument("--json", type=Path, default=Path("benchmarks/results/flow_precision_bound.json"))
     args = parser.parse_args(argv)
+    extra = dict(spec.split("=", 1) for spec in args.learned if "=" in spec)
+    if len(extra) != len(args.learned) or not all(Path(p).is_file() for p in extra.values()):
+        parser.error(f"--learned takes NAME=PATH with an existing weights file, got {args.learned}")
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     from tqdm import tqdm
@@ -147,7 +151,8 @@ def main(argv: list[str] | None = None) -> int:
     cv2.setNumThreads(1)
     load, t0 = os.getloadavg(), time.perf_counter()
     estimators = {"learned": make_flow_estimator("learned"),
-                  "dis-medium x4": make_flow_estimator("dis", preset="medium", upsample=4.0)}
+                  "dis-medium x4": make_flow_estimator("dis", preset="medium", upsample=4.0),
+                  **{f"learned {name}": make_flow_estimator("learned", weights=path) for name, path in extra.items()}}
     episodes = []
     with tqdm(total=len(tasks) * len(cameras) * len(seeds), desc="episodes") as bar:
         for task in tasks:
@@ -169,7 +174,8 @@ def main(argv: list[str] | None = None) -> int:
                  ("good", "good", 5), ("lost", "lost", 5)], [{"setting": k, **v} for k, v in summary.items()])
     write_result(args.json, {"tasks": tasks, "cameras": cameras, "seeds": seeds, "image_size": 128,
                              "good_plan_m": GOOD_PLAN_M, "colour_check_rgb": COLOUR_CHECK_RGB,
-                             "consistency_px": CONSISTENCY_PX, "wall_s": round(time.perf_counter() - t0, 1),
+                             "consistency_px": CONSISTENCY_PX, "learned_weights": extra,
+                             "wall_s": round(time.perf_counter() - t0, 1),
                              "summary": summary, "episodes": episodes}, load)
     return 0
 

@@ -335,7 +335,9 @@ def precision_bound_section(bound: dict[str, Any]) -> list[str]:
               "in; `bilinear`: read bilinearly; `cells N`: averaged over N x N cells and upsampled bilinearly (a "
               "network's 1/N grid fitted to every pixel of a cell alike, upsampled as RAFT-small upsamples its 1/8 "
               "grid); `convex N`: each pixel takes the nearest of the 3 x 3 cell averages around it (RAFT's convex "
-              "upsampler mixes those 9 cells)."), "",
+              "upsampler mixes those 9 cells)."
+              + "".join(f" `learned {name}`: the learned backend with `{path}`." for name, path in
+                        bound.get("learned_weights", {}).items())), "",
              (f"| setting | median error (m) | mean error (m) | within {good_m * 100:g} cm | "
               f"within {good_m * 100:g} cm, {', '.join(t.removesuffix('-v3') for t in HARD_TASKS)} | plans lost |"),
              "|---|---|---|---|---|---|"]

@@ -78,19 +78,21 @@ def test_true_subgoals_carry_the_grasp_point_with_the_masks_body():
 
 
 def test_the_results_section_counts_good_plans_overall_and_on_the_hard_tasks():
-    from benchmarks.flow_precision_bound import SETTINGS, summarize
+    from benchmarks.flow_precision_bound import summarize
     from benchmarks.part_results import precision_bound_section
 
     def episode(task: str, error: float) -> dict:
-        rows = {name: {"end_error_m": error, "lost_at": None} for name in SETTINGS}
+        rows = {name: {"end_error_m": error, "lost_at": None} for name in ("exact", "exact cells 8")}
         rows["learned"] = {"end_error_m": 0.3, "lost_at": 1}
         return {"task": task, "camera": "corner", "seed": 1002, "rows": rows}
 
     episodes = [episode("basketball-v3", 0.01), episode("door-open-v3", 0.02), episode("hammer-v3", 0.2)]
     bound = {"commit": "abc1234", "tasks": ["basketball-v3", "door-open-v3", "hammer-v3"], "cameras": ["corner"],
              "seeds": [1002], "image_size": 128, "good_plan_m": 0.05, "colour_check_rgb": 80.0,
-             "consistency_px": 1.0, "summary": summarize(episodes), "episodes": episodes}
+             "consistency_px": 1.0, "summary": summarize(episodes), "episodes": episodes,
+             "learned_weights": {"convex": "w/convex.pt"}}
     lines = precision_bound_section(bound)
+    assert "`learned convex`: the learned backend with `w/convex.pt`." in lines[2]
     exact = next(line for line in lines if line.startswith("| exact |"))
     assert "| 0.020 | 0.077 | 2 / 3 [" in exact and "| 1 / 2 | 0 / 3 |" in exact
     learned = next(line for line in lines if line.startswith("| learned |"))
