@@ -14,7 +14,9 @@ SWEEPS = {
                                  "colour_none.json"),
     "avdc_oracle_learned_consistency_sweep": (("the forward-backward check's tolerance (`--consistency`, px; off: "
                                                "no check) with the learned flow, and the flow fine-tuned both ways "
-                                               "(`consistency_1_both_ways.json`, the weights shipped at its commit)"),
+                                               "(`consistency_1_both_ways.json`, the weights shipped at its commit; "
+                                               "with the colour check in `consistency_1_both_ways_colour80.json`, "
+                                               "whose `flow_weights = None` is the same file, shipped at 88a1ffe)"),
                                               "consistency_1.json"),
 }
 
@@ -40,11 +42,16 @@ def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[st
     """The settings and controller thresholds `run` sets differently from `baseline`: name -> run's value."""
     mine, theirs = _flat_settings(run), _flat_settings(baseline)
     return {k: mine.get(k) for k in sorted(mine.keys() | theirs.keys()) if mine.get(k) != theirs.get(k)}
+# folder -> {run: the run it changes one more thing from}: paired below the table as well
+SWEEP_PAIRS = {
+    "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json"},
+}
 
 
-def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
+def sweep_section(folder: Path, varies: str, baseline_name: str, pairs: dict[str, str] | None = None) -> list[str]:
     """One sweep's table: per run its commit, what it changes, success per task and overall (Wilson 95 %), and the
-    paired difference against the baseline."""
+    paired difference against the baseline; then each of `pairs` (run -> the run it changes one more thing from)
+    present in the folder as a paired difference of its own."""
     from benchmarks.suite.stats import paired_difference, wilson
 
     runs = {path.name: json.loads(path.read_text()) for path in sorted(folder.glob("*.json"))}
@@ -77,6 +84,16 @@ def sweep_section(folder: Path, varies: str, baseline_name: str) -> list[str]:
         lost, plans = lost_at_first_pair(run)
         lines.append(f"| `{name}` | {run.get('commit', 'not recorded')} | {changes} | " + " | ".join(per_task)
                      + f" | {every.rate:.1%} [{every.low:.1%}, {every.high:.1%}] | {paired} | {lost} / {plans} |")
+    extra = [(run, other) for run, other in (pairs or {}).items() if run in runs and other in runs]
+    if extra:
+        lines.append("")
+    for name, other_name in extra:
+        mine, theirs = episode_outcomes(runs[name]), episode_outcomes(runs[other_name])
+        shared = sorted(set(mine) & set(theirs))
+        d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
+        changes = ", ".join(f"{k} = {v}" for k, v in differing_settings(runs[name], runs[other_name]).items())
+        lines.append(f"- `{name}` - `{other_name}` ({changes or 'no setting differs'}): {d.mean:+.1%} "
+                     f"[{d.low:+.1%}, {d.high:+.1%}] (n = {d.n}){' (within noise)' if d.low <= 0 <= d.high else ''}")
     return [*lines, ""]
 
 
@@ -85,5 +102,5 @@ def sweep_sections(root: Path) -> list[str]:
     lines: list[str] = []
     for folder, (varies, baseline) in SWEEPS.items():
         if (root / folder).is_dir():
-            lines += sweep_section(root / folder, varies, baseline)
+            lines += sweep_section(root / folder, varies, baseline, SWEEP_PAIRS.get(folder))
     return ["## AVDC's pipeline on dev seeds: sweeps", "", *lines] if lines else []

@@ -46,3 +46,19 @@ def test_settings_and_thresholds_that_differ_are_named_with_the_runs_value():
     assert differing_settings(base, base) == {}
     assert differing_settings(oracle_run({"t": [True]}, 40.0, grasp_shift=0.0), base) == {
         "grasp_shift_m": 0.0, "max_color_change": 40.0}
+
+
+def test_a_run_that_changes_one_more_thing_is_also_paired_with_the_run_it_changes(tmp_path):
+    folder = tmp_path / "sweep"
+    folder.mkdir()
+    base = oracle_run({"hammer-v3": [False, False, False, False]}, None)
+    step = oracle_run({"hammer-v3": [True, True, False, False]}, None, grasp_shift=0.0)
+    both = oracle_run({"hammer-v3": [True, False, False, False]}, 40.0, grasp_shift=0.0)
+    for name, run in (("base.json", base), ("step.json", step), ("both.json", both)):
+        (folder / name).write_text(json.dumps(run))
+    lines = sweep_section(folder, "two things", "base.json", {"both.json": "step.json", "gone.json": "step.json"})
+    pairs = [line for line in lines if line.startswith("- ")]
+    # 4 shared episodes: one success lost, none gained: -25 points, its interval across zero
+    assert len(pairs) == 1
+    assert pairs[0].startswith("- `both.json` - `step.json` (max_color_change = 40.0): -25.0% [")
+    assert pairs[0].endswith("(n = 4) (within noise)")
