@@ -286,7 +286,8 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
         data = curve.get("data", {})
         ways = ", each video also played backwards (`--both-ways`)" if data.get("both_ways") else ""
         pairs = f" ({data['train_pairs']} training pairs{ways})" if "train_pairs" in data else ""
-        lines += [(f"`videoglue-train-flow` (RAFT-small {start} on exact-flow Meta-World renders{pairs}): "
+        convex = " with RAFT-large's convex upsampler (`--convex-upsampling`)" if c.get("convex_upsampling") else ""
+        lines += [(f"`videoglue-train-flow` (RAFT-small{convex} {start} on exact-flow Meta-World renders{pairs}): "
                    f"{last['step']} steps of batch {c['batch_size']} at peak rate {c['lr']:g}, "
                    f"{c['num_flow_updates']} flow updates{extra}; validation on the "
                    f"held-out tasks{' (both ways)' if ways else ''}: EPE {last['epe_object_px']:.2f} px on the "

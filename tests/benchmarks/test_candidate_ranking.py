@@ -303,3 +303,15 @@ def test_oracle_subgoal_runs_that_recorded_agreement_show_it_per_task():
     without = {**result, "variants": {"r": {"train_steps": 1, "episodes": {
         t: [{"seed": 0, "success": True}] for t in result["tasks"]}}}}
     assert not any("cosine" in line for line in oracle_subgoals_section({"oracle_subgoals.json": without}))
+
+
+def test_the_flow_section_names_the_convex_upsampler_when_the_curve_trained_one():
+    from benchmarks.part_results import flow_section
+
+    curve = {"config": {"batch_size": 8, "lr": 3e-4, "num_flow_updates": 8, "convex_upsampling": True},
+             "init": "w/raft_small_metaworld.pt", "data": {"train_pairs": 10, "both_ways": True},
+             "eval": [{"step": 5, "epe_object_px": 1.5, "epe_moving_px": 1.2}]}
+    text = "\n".join(flow_section(curve, None))
+    assert "(RAFT-small with RAFT-large's convex upsampler (`--convex-upsampling`) fine-tuned from " in text
+    plain = {**curve, "config": {**curve["config"], "convex_upsampling": False}}
+    assert "convex" not in "\n".join(flow_section(plain, None))
