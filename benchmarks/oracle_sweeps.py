@@ -16,7 +16,9 @@ SWEEPS = {
                                                "no check) with the learned flow, and the flow fine-tuned both ways "
                                                "(`consistency_1_both_ways.json`, the weights shipped at its commit; "
                                                "with the colour check in `consistency_1_both_ways_colour80.json`, "
-                                               "whose `flow_weights = None` is the same file, shipped at 88a1ffe)"),
+                                               "whose `flow_weights = None` is the same file, shipped at 88a1ffe; "
+                                               "`consistency_1_convex.json`: then fine-tuned with the convex "
+                                               "upsampler (a257fbb), the weights shipped since)"),
                                               "consistency_1.json"),
 }
 
@@ -44,7 +46,8 @@ def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[st
     return {k: mine.get(k) for k in sorted(mine.keys() | theirs.keys()) if mine.get(k) != theirs.get(k)}
 # folder -> {run: the run it changes one more thing from}: paired below the table as well
 SWEEP_PAIRS = {
-    "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json"},
+    "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json",
+                                              "consistency_1_convex.json": "consistency_1_both_ways.json"},
 }
 
 

@@ -558,10 +558,14 @@ def test_training_lowers_the_end_point_error_and_the_learned_backend_runs_its_we
 
 
 def _torchvision_raft_small(state: dict, frames: np.ndarray, updates: int) -> np.ndarray:
-    """torchvision's RAFT-small with `state` on two (H, W, 3) uint8 frames (sides multiples of 8, >= 128): (H, W, 2)."""
+    """torchvision's RAFT-small with `state` on two (H, W, 3) uint8 frames (sides multiples of 8, >= 128): (H, W, 2);
+    with RAFT-large's mask predictor where `state` holds one."""
     from torchvision.models.optical_flow import raft_small
+    from torchvision.models.optical_flow.raft import MaskPredictor
 
-    net = raft_small(weights=None).eval()
+    convex = any(k.startswith("mask_predictor.") for k in state)
+    net = raft_small(weights=None, mask_predictor=MaskPredictor(in_channels=96, hidden_size=256, multiplier=0.25)
+                     if convex else None).eval()
     net.load_state_dict(state)
     x = torch.from_numpy(frames).permute(0, 3, 1, 2).float() / 127.5 - 1.0  # RAFT's [-1, 1] input
     with torch.inference_mode():
