@@ -36,6 +36,7 @@ DEFAULT_FLOW_BACKEND: FlowBackend = "dis"
 RAFT_MIN_SIDE = 128
 RAFT_SMALL_HIDDEN = 96  # RAFT-small's update block hidden state: what a convex upsampler reads
 CONVEX_HIDDEN = 256  # RAFT-large's mask predictor width (torchvision's `_raft`)
+CONVEX_MULTIPLIER = 0.25  # RAFT's scaling of the mask predictor's logits (it damps that branch's gradients)
 MASK_PREDICTOR_PREFIX = "mask_predictor."  # state dict keys of a convex upsampler
 LEARNED_FLOW_WEIGHTS = Path(__file__).parent / "weights" / "raft_small_metaworld.pt"
 DISPreset = Literal["ultrafast", "fast", "medium"]
@@ -209,7 +210,8 @@ def build_raft(model: Literal["small", "large"] = "small", convex_upsampling: bo
 
     if model == "large":
         return optical_flow.raft_large(weights=None)
-    mask_predictor = MaskPredictor(in_channels=RAFT_SMALL_HIDDEN, hidden_size=CONVEX_HIDDEN, multiplier=0.25)
+    mask_predictor = MaskPredictor(in_channels=RAFT_SMALL_HIDDEN, hidden_size=CONVEX_HIDDEN,
+                                   multiplier=CONVEX_MULTIPLIER)
     return optical_flow.raft_small(weights=None, mask_predictor=mask_predictor if convex_upsampling else None)
 
 

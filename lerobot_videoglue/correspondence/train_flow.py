@@ -41,7 +41,13 @@ from torch import nn
 from tqdm import tqdm
 
 from lerobot_videoglue.atomic_files import replace_atomically, write_json_atomic
-from lerobot_videoglue.correspondence.flow import MASK_PREDICTOR_PREFIX, RAFT_MIN_SIDE, build_raft, raft_input
+from lerobot_videoglue.correspondence.flow import (
+    CONVEX_MULTIPLIER,
+    MASK_PREDICTOR_PREFIX,
+    RAFT_MIN_SIDE,
+    build_raft,
+    raft_input,
+)
 from lerobot_videoglue.correspondence.flow_pairs import ScenePairs, generate_pairs, load_scene_pairs
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, FIXED_CAMERAS, parse_cameras, parse_tasks, task_names
 
@@ -77,19 +83,19 @@ class FlowTrainConfig:
 
 
 def bilinear_upsampling_logits(factor: int = 8, floor: float = 1e-6) -> torch.Tensor:
-    """(9 * factor^2,) convex-upsampler logits (before `MaskPredictor`'s 0.25 multiplier, in torchvision's order:
+    """(9 * factor^2,) convex-upsampler logits (before `CONVEX_MULTIPLIER` scales them, in torchvision's order:
     neighbour cell (3 x 3, row-major), then the pixel's row and column inside its cell) whose softmax weights are
     bilinear interpolation between cell centres (pixel-centre convention), `floor` standing in for a zero weight."""
     offset = (torch.arange(factor) + 0.5) / factor - 0.5  # a pixel's position from its cell's centre, in cells
     along = torch.stack([(-offset).clamp(min=0), 1 - offset.abs(), offset.clamp(min=0)])  # (3 neighbours, factor)
     weights = along[:, None, :, None] * along[None, :, None, :]  # (ky, kx, row, column)
-    return torch.log(weights.clamp(min=floor)).flatten() / 0.25
+    return torch.log(weights.clamp(min=floor)).flatten() / CONVEX_MULTIPLIER
 
 
 def build_flow_net(convex_upsampling: bool = False) -> nn.Module:
     """torchvision's RAFT-small, randomly initialised (nothing is downloaded); with `convex_upsampling`, its convex
     upsampler starts as bilinear upsampling (`bilinear_upsampling_logits`, the last layer's weights zero), so that
-    weights trained without it keep their output when loaded."""
+    weights trained without it start close to their output."""
     net = build_raft("small", convex_upsampling=convex_upsampling)
     if convex_upsampling:
         last = net.mask_predictor.conv

@@ -653,7 +653,8 @@ def test_the_convex_upsamplers_starting_logits_are_bilinear_interpolation_betwee
     from torchvision.models.optical_flow._utils import upsample_flow
 
     coarse = torch.randn(2, 2, 6, 5, generator=torch.Generator().manual_seed(0))
-    logits = tf.bilinear_upsampling_logits() * 0.25  # what MaskPredictor's multiplier makes of them
+    multiplier = tf.build_flow_net(convex_upsampling=True).mask_predictor.multiplier  # what the net scales them by
+    logits = tf.bilinear_upsampling_logits() * multiplier
     up = upsample_flow(coarse, logits[None, :, None, None].expand(2, 576, 6, 5).contiguous())
     reference = 8 * F.interpolate(coarse, scale_factor=8, mode="bilinear", align_corners=False)
     # Inside the frame (the upsampler's 3 x 3 cells are zero-padded, bilinear interpolation repeats the edge).
