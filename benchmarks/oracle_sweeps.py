@@ -21,6 +21,11 @@ SWEEPS = {
                                                "upsampler (a257fbb), the weights shipped since)"),
                                               "consistency_1.json"),
 }
+# folder -> {run: the run it changes one more thing from}: paired below the table as well
+SWEEP_PAIRS = {
+    "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json",
+                                              "consistency_1_convex.json": "consistency_1_both_ways.json"},
+}
 
 
 def episode_outcomes(run: dict[str, Any]) -> dict[tuple[str, str, int], float]:
@@ -31,6 +36,16 @@ def episode_outcomes(run: dict[str, Any]) -> dict[tuple[str, str, int], float]:
 def _flat_settings(run: dict[str, Any]) -> dict[str, Any]:
     settings = run.get("settings", {})
     return {**{k: v for k, v in settings.items() if k != "thresholds"}, **settings.get("thresholds", {})}
+
+
+def paired_on_shared(mine: dict[Any, float], theirs: dict[Any, float]) -> Any:
+    """`paired_difference` of two runs' outcomes (key -> success) on the keys both hold; None for fewer than 2."""
+    from benchmarks.suite.stats import paired_difference
+
+    shared = sorted(set(mine) & set(theirs))
+    if len(shared) < 2:
+        return None
+    return paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
 
 
 def lost_at_first_pair(run: dict[str, Any]) -> tuple[int, int]:
@@ -44,18 +59,13 @@ def differing_settings(run: dict[str, Any], baseline: dict[str, Any]) -> dict[st
     """The settings and controller thresholds `run` sets differently from `baseline`: name -> run's value."""
     mine, theirs = _flat_settings(run), _flat_settings(baseline)
     return {k: mine.get(k) for k in sorted(mine.keys() | theirs.keys()) if mine.get(k) != theirs.get(k)}
-# folder -> {run: the run it changes one more thing from}: paired below the table as well
-SWEEP_PAIRS = {
-    "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json",
-                                              "consistency_1_convex.json": "consistency_1_both_ways.json"},
-}
 
 
 def sweep_section(folder: Path, varies: str, baseline_name: str, pairs: dict[str, str] | None = None) -> list[str]:
     """One sweep's table: per run its commit, what it changes, success per task and overall (Wilson 95 %), and the
     paired difference against the baseline; then each of `pairs` (run -> the run it changes one more thing from)
     present in the folder as a paired difference of its own."""
-    from benchmarks.suite.stats import paired_difference, wilson
+    from benchmarks.suite.stats import wilson
 
     runs = {path.name: json.loads(path.read_text()) for path in sorted(folder.glob("*.json"))}
     if baseline_name not in runs:
@@ -77,11 +87,12 @@ def sweep_section(folder: Path, varies: str, baseline_name: str, pairs: dict[str
             oks = [ok for (t, _, _), ok in mine.items() if t == task]
             per_task.append(f"{sum(oks):.0f} / {len(oks)}")
         every = wilson(int(sum(mine.values())), len(mine))
-        shared = sorted(set(mine) & set(base))
+        d = None if name == baseline_name else paired_on_shared(mine, base)
         if name == baseline_name:
             paired = "baseline"
+        elif d is None:
+            paired = "fewer than 2 shared episodes"
         else:
-            d = paired_difference([mine[k] for k in shared], [base[k] for k in shared])
             paired = f"{d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] (n = {d.n})"
         changes = ", ".join(f"{k} = {v}" for k, v in differing_settings(run, baseline).items()) or "none"
         lost, plans = lost_at_first_pair(run)
@@ -91,12 +102,12 @@ def sweep_section(folder: Path, varies: str, baseline_name: str, pairs: dict[str
     if extra:
         lines.append("")
     for name, other_name in extra:
-        mine, theirs = episode_outcomes(runs[name]), episode_outcomes(runs[other_name])
-        shared = sorted(set(mine) & set(theirs))
-        d = paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
+        d = paired_on_shared(episode_outcomes(runs[name]), episode_outcomes(runs[other_name]))
+        if d is None:
+            continue
         changes = ", ".join(f"{k} = {v}" for k, v in differing_settings(runs[name], runs[other_name]).items())
         lines.append(f"- `{name}` - `{other_name}` ({changes or 'no setting differs'}): {d.mean:+.1%} "
-                     f"[{d.low:+.1%}, {d.high:+.1%}] (n = {d.n}){' (within noise)' if d.low <= 0 <= d.high else ''}")
+                     f"[{d.low:+.1%}, {d.high:+.1%}] (n = {d.n}){' (within noise)' if d.within_noise else ''}")
     return [*lines, ""]
 
 

@@ -14,7 +14,7 @@ from statistics import fmean
 from typing import Any
 
 from benchmarks.lowlevel_fit import SUITE_DEMOS
-from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, sweep_sections
+from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, paired_on_shared, sweep_sections
 
 TRUE_FLOW_GAP = 0.05  # issue 21: the learned flow's oracle run within 5 points of the true flow's, same seeds
 LOWLEVEL_GOAL = 0.80  # issue 20: the low level reaches the suite's tasks with true subgoals
@@ -51,16 +51,6 @@ def _load(path: Path) -> dict[str, Any] | None:
 def _xyz(errors: list[float]) -> str:
     """The mean of an error's x, y, z entries (the first three), three decimals."""
     return f"{sum(errors[:3]) / 3:.3f}"
-
-
-def _paired_on_shared(mine: dict[Any, float], theirs: dict[Any, float]) -> Any:
-    """`paired_difference` of two runs' outcomes (key -> success) on the keys both hold; None for fewer than 2."""
-    from benchmarks.suite.stats import paired_difference
-
-    shared = sorted(set(mine) & set(theirs))
-    if len(shared) < 2:
-        return None
-    return paired_difference([mine[k] for k in shared], [theirs[k] for k in shared])
 
 
 def _share(value: float | None, ci: list[float] | None) -> str:
@@ -262,13 +252,13 @@ def oracle_subgoals_section(results: dict[str, dict[str, Any]],
                                                if name in ORACLE_SUBGOALS_CHANGED_FROM else []))
         for ref in dict.fromkeys(r for r in refs if r in results and r != name):
             for v, run in variants.items():
-                d = _paired_on_shared(subgoal_outcomes(run), outcomes(ref))
+                d = paired_on_shared(subgoal_outcomes(run), outcomes(ref))
                 if d is not None:
                     lines += [(f"{v} - `{ref}` on the {d.n} episodes both ran: {d.mean:+.1%} "
                                f"[{d.low:+.1%}, {d.high:+.1%}]."), ""]
         for v, run in variants.items():
             suite = (suite_runs or {}).get(ORACLE_SUBGOALS_OF_SUITE_RUNS.get(v, ""))
-            d = None if suite is None else _paired_on_shared(
+            d = None if suite is None else paired_on_shared(
                 subgoal_outcomes(run), {(e["task"], e["seed"]): bool(e["success"]) for e in suite["episodes"]})
             if d is not None:
                 lines += [(f"{v} - the same checkpoint on the suite with its own generator's subgoals "
@@ -370,7 +360,7 @@ def oracle_flow_lines(learned: dict[str, Any], others: dict[str, dict[str, Any]]
                  if learned.get("settings", {}).get("flow_weights") is None
                  else f"weights `{learned['settings']['flow_weights']}`") + ").")]
     for name, run in others.items():
-        d = _paired_on_shared(mine, episode_outcomes(run))
+        d = paired_on_shared(mine, episode_outcomes(run))
         if d is None:
             continue
         verdict = ""

@@ -204,7 +204,7 @@ def runs_section(runs: list[dict], suite: dict[str, Any], blind: dict[str, Any])
             d = paired_difference(values_a, values_b)
             lines.append(f"- {policy} - {name}: {d.mean:+.1%} [{d.low:+.1%}, {d.high:+.1%}] over {d.n} episodes"
                          + f", training seeds {', '.join(map(str, seeds))}"
-                         + (" (within noise)" if d.low <= 0 <= d.high else ""))
+                         + (" (within noise)" if d.within_noise else ""))
     lines += ["", "Runs: " + "; ".join(f"{r['policy']} seed {r['training_seed']} (commit {r['commit']})"
                                        for r in runs) + "."]
     return lines

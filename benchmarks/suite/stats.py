@@ -41,6 +41,11 @@ class Difference:
     low: float
     high: float
 
+    @property
+    def within_noise(self) -> bool:
+        """The interval holds zero: no difference shown."""
+        return self.low <= 0 <= self.high
+
 
 def paired_difference(a: list[float], b: list[float]) -> Difference:
     """a[i] - b[i] (success, or a success rate over training seeds, of the same episode i) averaged, with the
