@@ -7,9 +7,10 @@ until success + 10 steps or 500 steps; 8 frames are kept as AVDC's video model w
 of the paper: 11 tasks x cameras corner, corner2, corner3 x seeds 0..24, success within 500 steps.
 
     python benchmarks/avdc_oracle.py [--tasks door-open-v3,...] [--cameras corner2] [--seeds 25] [--workers 2]
-        [--flow dis|dis-tuned|farneback|learned|true] [--flow-weights PATH] [--solver prior|reference|pnp|pnp-prior]
-        [--image-size 128] [--video-size 128] [--upsample 4] [--json PATH] [--pictures DIR --picture-seeds 0]
-        [--flow-lookup bilinear|nearest] [--compare PATH] [--resume] [--save-every 25]
+        [--flow dis|dis-tuned|farneback|learned|true] [--flow-weights PATH] [--flow-refine dis]
+        [--solver prior|reference|pnp|pnp-prior] [--image-size 128] [--video-size 128] [--upsample 4]
+        [--json PATH] [--pictures DIR --picture-seeds 0] [--flow-lookup bilinear|nearest] [--compare PATH] [--resume]
+        [--save-every 25]
 
 `--flow true` tracks with the simulator's true flow (depth, segmentation and body poses): a diagnostic that
 separates flow error from geometry and control error. Its forward-backward check uses the true backward flow, and
@@ -33,7 +34,7 @@ import time
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 import cv2
 import numpy as np
@@ -47,7 +48,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 
 from benchmarks.common import RUN_COMMIT, write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
-from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, make_flow_estimator, resize_flow
+from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, FlowRefinement, make_flow_estimator, resize_flow
 from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, ObjectPlan, plan_object_motion
 from lerobot_videoglue.correspondence.points import LOOKUPS, Lookup
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
@@ -74,6 +75,7 @@ class OracleSettings:
     video_size: int | None = None  # the oracle frames resized to this (a video model's size); None: image_size
     flow: str = "dis"  # "dis" (medium preset), "dis-tuned", "farneback", "learned", "true" (the simulator's)
     flow_weights: str | None = None  # the learned flow's weights file (None: the shipped ones)
+    flow_refine: str | None = None  # the learned flow refined by DIS started from it ("dis"; `flow.dis_refinement`)
     upsample: float = 4.0  # flow computed on frames resized by this factor
     solver: str = "prior"
     mode_table: bool = True  # grasp/push from AVDC's per-task table (else from the first plan)
@@ -93,7 +95,7 @@ class OracleSettings:
         if self.flow == "farneback":
             return make_flow_estimator("farneback", upsample=self.upsample)
         if self.flow == "learned":  # trained on 128x128 renders: no upsampling
-            return make_flow_estimator("learned", weights=self.flow_weights)
+            return make_flow_estimator("learned", weights=self.flow_weights, refine=self.flow_refine)
         return None
 
     @property
@@ -378,6 +380,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser.add_argument("--workers", type=int, default=0)
     parser.add_argument("--flow", choices=FLOWS, default="dis")
     parser.add_argument("--flow-weights", default=None, help="--flow learned: weights file (default: shipped)")
+    parser.add_argument("--flow-refine", choices=get_args(FlowRefinement), default=None,
+                        help="--flow learned: refine each pair's flow with DIS started from it")
     parser.add_argument("--upsample", type=float, default=4.0, help="DIS / Farneback: frames resized by this")
     parser.add_argument("--solver", choices=sorted(SOLVER_PRESETS), default="prior")
     parser.add_argument("--image-size", type=int, default=128)
@@ -407,9 +411,12 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     args = parser.parse_args(argv)
     if args.save_every < 1:
         parser.error(f"--save-every must be >= 1, got {args.save_every}")
+    if args.flow_refine is not None and args.flow != "learned":
+        parser.error(f"--flow-refine refines the learned flow: it needs --flow learned, got --flow {args.flow}")
     tasks, cameras = parse_tasks(args.tasks, "--tasks"), parse_cameras(args.cameras, "--cameras")
     settings = OracleSettings(
         image_size=args.image_size, video_size=args.video_size, flow=args.flow, flow_weights=args.flow_weights,
+        flow_refine=args.flow_refine,
         upsample=args.upsample, solver=args.solver, mode_table=not args.mode_from_plan,
         max_color_change=colour_check(args.max_color_change, args.flow),
         carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,

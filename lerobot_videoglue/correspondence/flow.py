@@ -9,7 +9,8 @@ Backends (`make_flow_estimator(name, **options)`):
     "raft"       torchvision's RAFT (small or large); needs a weights file, since nothing is downloaded here.
     "learned"    RAFT-small trained from scratch on Meta-World renders with exact flow (`videoglue-train-flow`);
                  loads the shipped `LEARNED_FLOW_WEIGHTS` unless given `weights` (upsampled bilinearly, or with
-                 RAFT's convex upsampler when the weights hold one: `build_raft`).
+                 RAFT's convex upsampler when the weights hold one: `build_raft`); `refine="dis"` starts DIS
+                 (the AVDC policy's settings) from its flow, at full resolution (`dis_refinement`).
 Every backend takes `upsample`: the AVDC trick of computing flow on frames resized by that factor (the reference
 resized its 128x128 / 320x240 frames to 640x480 for GMFlow), then resizing the flow back and scaling it.
 `rigid_flow` computes the true flow of a scene of rigid bodies from depth and their motions (diagnostics, tests,
@@ -50,6 +51,8 @@ _DIS_PRESETS = {
 DIS_SMALL_OBJECTS: dict[str, int] = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0,
                                      "gradient_descent_iterations": 50}
 AVDC_FLOW_OPTIONS: dict[str, Any] = {"preset": "medium", "upsample": 4.0, **DIS_SMALL_OBJECTS}
+FlowRefinement = Literal["dis"]
+PairRefinement = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]  # frames a, b and a flow -> a better flow
 
 
 @runtime_checkable
@@ -114,24 +117,52 @@ def dis_flow(
         finest_scale: the pyramid level where refinement stops (0 = full resolution).
         gradient_descent_iterations, variational_refinement_iterations: per-level iteration counts.
     """
-    if preset not in _DIS_PRESETS:
-        raise ValueError(f"DIS preset must be one of {sorted(_DIS_PRESETS)}, got {preset!r}")
     if upsample <= 0:
         raise ValueError(f"`upsample` must be positive, got {upsample}")
-    dis = cv2.DISOpticalFlow_create(_DIS_PRESETS[preset])
-    for setter, value in (
-        (dis.setPatchSize, patch_size), (dis.setPatchStride, patch_stride), (dis.setFinestScale, finest_scale),
-        (dis.setGradientDescentIterations, gradient_descent_iterations),
-        (dis.setVariationalRefinementIterations, variational_refinement_iterations),
-    ):
-        if value is not None:
-            setter(int(value))
+    dis = _dis(preset, patch_size=patch_size, patch_stride=patch_stride, finest_scale=finest_scale,
+               gradient_descent_iterations=gradient_descent_iterations,
+               variational_refinement_iterations=variational_refinement_iterations)
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         gray_a, gray_b = (cv2.cvtColor(x, cv2.COLOR_RGB2GRAY) for x in (a, b))
         return dis.calc(gray_a, gray_b, None)  # float32
 
     return _PairwiseFlow(f"dis-{preset}", pair, upsample)
+
+
+def _dis(preset: DISPreset, **overrides: int | None) -> "cv2.DISOpticalFlow":
+    """OpenCV's DIS with a preset, each override given (a `dis_flow` parameter name) replacing the preset's."""
+    if preset not in _DIS_PRESETS:
+        raise ValueError(f"DIS preset must be one of {sorted(_DIS_PRESETS)}, got {preset!r}")
+    dis = cv2.DISOpticalFlow_create(_DIS_PRESETS[preset])
+    for name, value in overrides.items():
+        if value is not None:
+            getattr(dis, "set" + name.title().replace("_", ""))(int(value))
+    return dis
+
+
+def dis_refinement(upsample: float = AVDC_FLOW_OPTIONS["upsample"]) -> PairRefinement:
+    """A refinement `(a, b, flow) -> flow` of one pair's flow ((H, W, 3) uint8 frames, (H, W, 2) float32 pixels):
+    DIS with the AVDC policy's settings (`AVDC_FLOW_OPTIONS`: on frames resized by `upsample`, patches refined down
+    to full resolution) started from `flow` instead of from zero. A flow network's output is smooth over its coarse
+    grid; DIS's patches at every pixel put the edges of small objects back, while its start keeps it from the large
+    motions and textureless regions where DIS alone goes wrong."""
+    if upsample <= 0:
+        raise ValueError(f"`upsample` must be positive, got {upsample}")
+    dis = _dis(AVDC_FLOW_OPTIONS["preset"], **DIS_SMALL_OBJECTS)
+
+    def refine(a: np.ndarray, b: np.ndarray, flow: np.ndarray) -> np.ndarray:
+        h, w = a.shape[:2]
+        big_h, big_w = round(h * upsample), round(w * upsample)
+        gray_a, gray_b = (cv2.resize(cv2.cvtColor(x, cv2.COLOR_RGB2GRAY), (big_w, big_h),
+                                     interpolation=cv2.INTER_LINEAR) for x in (a, b))
+        start = np.ascontiguousarray(resize_flow(flow, (big_h, big_w)))
+        return resize_flow(dis.calc(gray_a, gray_b, start), (h, w))
+
+    return refine
+
+
+_REFINEMENTS: dict[str, Callable[[], PairRefinement]] = {"dis": dis_refinement}
 
 
 def farneback_flow(
@@ -152,19 +183,22 @@ def farneback_flow(
 
 def raft_flow(
     weights: str | Path | None = None, model: Literal["small", "large"] = "small", upsample: float = 1.0,
-    num_flow_updates: int = 12, device: str = "cpu",
+    num_flow_updates: int = 12, device: str = "cpu", refine: FlowRefinement | None = None,
 ) -> FlowEstimator:
     """torchvision RAFT with weights from a local file (a state dict, e.g. torchvision's `raft_small` weights file).
 
     Frames smaller than 128 pixels are resized up to it (RAFT's correlation pyramid needs that much), then padded
     to a multiple of 8 by repeating the last row and column. Weights saved from GPU tensors load on the CPU first;
     RAFT-small weights with a convex upsampler (`MASK_PREDICTOR_PREFIX` keys) build the net with it.
-    Nothing is downloaded: without `weights` this raises.
+    Nothing is downloaded: without `weights` this raises. `refine="dis"`: each pair's flow, at the frames' own size,
+    is the start of `dis_refinement`.
 
     Raises:
-        ValueError: no weights given, or an unknown model.
+        ValueError: no weights given, an unknown model or refinement.
         FileNotFoundError: the weights file does not exist.
     """
+    if refine is not None and refine not in _REFINEMENTS:
+        raise ValueError(f"flow refinement must be one of {sorted(_REFINEMENTS)} or None, got {refine!r}")
     if weights is None:
         raise ValueError(
             "the 'raft' flow backend needs `weights`: a local file with torchvision's RAFT state dict "
@@ -182,21 +216,22 @@ def raft_flow(
     net = build_raft(model, convex_upsampling=any(k.startswith(MASK_PREDICTOR_PREFIX) for k in state))
     net.load_state_dict(state)
     net = net.eval().to(device)
+    refinement = _REFINEMENTS[refine]() if refine is not None else None
 
     def pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         h, w = a.shape[:2]
         scale = max(1.0, RAFT_MIN_SIDE / min(h, w))  # RAFT's correlation pyramid needs >= 128 pixels
-        if scale > 1.0:
-            size = (round(w * scale), round(h * scale))
-            a, b = (cv2.resize(x, size, interpolation=cv2.INTER_LINEAR) for x in (a, b))
-        big_h, big_w = a.shape[:2]
-        x = raft_input(torch.from_numpy(np.stack([a, b])).to(device))
-        x = torch.nn.functional.pad(x, (0, -big_w % 8, 0, -big_h % 8), mode="replicate")
+        size = (round(w * scale), round(h * scale))
+        big_a, big_b = (cv2.resize(x, size, interpolation=cv2.INTER_LINEAR) if scale > 1.0 else x for x in (a, b))
+        x = raft_input(torch.from_numpy(np.stack([big_a, big_b])).to(device))
+        x = torch.nn.functional.pad(x, (0, -size[0] % 8, 0, -size[1] % 8), mode="replicate")
         with torch.inference_mode():
             flow = net(x[:1], x[1:], num_flow_updates=num_flow_updates)[-1][0]
-        return resize_flow(flow[:, :big_h, :big_w].permute(1, 2, 0).cpu().numpy(), (h, w))  # float32
+        flow = resize_flow(flow[:, :size[1], :size[0]].permute(1, 2, 0).cpu().numpy(), (h, w))  # float32
+        return refinement(a, b, flow) if refinement is not None else flow
 
-    return _PairwiseFlow(f"raft-{model}", pair, upsample)
+    name = f"raft-{model}" if refine is None else f"raft-{model}+{refine}"
+    return _PairwiseFlow(name, pair, upsample)
 
 
 def build_raft(model: Literal["small", "large"] = "small", convex_upsampling: bool = False) -> "torch.nn.Module":
@@ -221,9 +256,11 @@ def raft_input(frames: "torch.Tensor") -> "torch.Tensor":
 
 
 def learned_flow(
-    weights: str | Path | None = None, upsample: float = 1.0, num_flow_updates: int = 12, device: str = "cpu"
+    weights: str | Path | None = None, upsample: float = 1.0, num_flow_updates: int = 12, device: str = "cpu",
+    refine: FlowRefinement | None = None,
 ) -> FlowEstimator:
-    """RAFT-small with the weights `videoglue-train-flow` wrote (default: the shipped `LEARNED_FLOW_WEIGHTS`).
+    """RAFT-small with the weights `videoglue-train-flow` wrote (default: the shipped `LEARNED_FLOW_WEIGHTS`);
+    `refine="dis"` starts DIS from its flow at every pair (`dis_refinement`).
 
     Raises:
         FileNotFoundError: no weights file (neither given nor shipped), with how to train one.
@@ -232,8 +269,8 @@ def learned_flow(
     if not path.is_file():
         raise FileNotFoundError(f"learned flow weights not found at {path}: train them with `videoglue-train-flow "
                                 "--out DIR` and pass weights=DIR/flow_weights.pt")
-    estimator = raft_flow(path, "small", upsample, num_flow_updates, device)
-    estimator.name = "learned"
+    estimator = raft_flow(path, "small", upsample, num_flow_updates, device, refine)
+    estimator.name = "learned" if refine is None else f"learned+{refine}"
     return estimator
 
 

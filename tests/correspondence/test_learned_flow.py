@@ -597,7 +597,9 @@ def test_the_learned_backend_builds_raft_small_with_the_settings_and_device_it_i
     monkeypatch.setattr(flow_module, "raft_flow", lambda *args: built.append(args) or type("E", (), {})())
     (tmp_path / "w.pt").write_bytes(b"")
     estimator = flow_module.learned_flow(tmp_path / "w.pt", upsample=2.0, num_flow_updates=6, device="cuda:1")
-    assert built == [(tmp_path / "w.pt", "small", 2.0, 6, "cuda:1")] and estimator.name == "learned"
+    assert built == [(tmp_path / "w.pt", "small", 2.0, 6, "cuda:1", None)] and estimator.name == "learned"
+    refined = flow_module.learned_flow(tmp_path / "w.pt", refine="dis")
+    assert built[-1] == (tmp_path / "w.pt", "small", 1.0, 12, "cpu", "dis") and refined.name == "learned+dis"
 
 
 def test_the_learned_backend_without_weights_says_how_to_train_them(tmp_path, monkeypatch):

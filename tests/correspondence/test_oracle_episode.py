@@ -110,6 +110,14 @@ def test_the_colour_check_is_on_by_default_only_for_the_true_flow():
     assert colour_check(0.0, "true") is None and colour_check(25.0, "learned") == 25.0
 
 
+def test_the_dis_refinement_refines_the_learned_flow_only(capsys):
+    assert OracleSettings(flow="learned", flow_refine="dis").flow_estimator().name == "learned+dis"
+    assert OracleSettings(flow="learned").flow_estimator().name == "learned"
+    with pytest.raises(SystemExit):
+        main(["--flow", "dis", "--flow-refine", "dis"])
+    assert "--flow-refine refines the learned flow: it needs --flow learned, got --flow dis" in capsys.readouterr().err
+
+
 def test_jobs_go_seed_by_seed_so_a_stopped_run_is_the_whole_protocol_on_fewer_seeds(tmp_path):
     settings = OracleSettings()
     jobs = episode_jobs(["a-v3", "b-v3"], ["corner", "corner2"], range(3, 5), settings, (tmp_path, 4))
