@@ -59,6 +59,7 @@ SETTINGS: dict[str, tuple[str, dict[str, Any]]] = {
     "farneback x2": ("farneback", {"upsample": 2.0}),
     "learned": ("learned", {}),  # RAFT-small trained by videoglue-train-flow (skipped without weights)
     "learned x2": ("learned", {"upsample": 2.0}),  # the same on frames upsampled 2x (a finer 1/8 grid)
+    "learned+dis": ("learned", {"refine": "dis"}),  # the same refined by DIS-tuned x4 started from it
 }
 MAX_PIXELS = 640 * 480  # settings whose upsampled frames exceed this many pixels are skipped (minutes per run)
 

@@ -11,8 +11,9 @@ Settings: `exact` (the true flow, each point reading the pixel it falls in, as `
 a flow network's 1/N grid fitted to every pixel of a cell alike and upsampled as RAFT-small upsamples its 1/8 grid);
 `exact convex N` (each pixel takes the one of the 3 x 3 cells around its own whose average is nearest its true
 flow: a one-hot choice of RAFT's convex upsampler, which mixes those 9 cells);
-`learned` (the shipped weights); `dis-medium x4` (the oracle's DIS); `learned NAME` for each `--learned NAME=PATH`
-(other weights of the learned backend).
+`learned` (the shipped weights); `learned+dis` (refined by DIS started from it: `flow.dis_refinement`);
+`dis-medium x4` (the oracle's DIS); `dis-tuned x4` (the AVDC policy's default DIS, the one the refinement runs, from
+zero); `learned NAME` for each `--learned NAME=PATH` (other weights of the learned backend).
 
     python benchmarks/flow_precision_bound.py [--tasks ...] [--cameras corner,corner2,corner3] [--first-seed 1002]
         [--seeds 3] [--learned NAME=PATH ...] [--json benchmarks/results/flow_precision_bound.json]
@@ -39,7 +40,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 from benchmarks.avdc_oracle import CAMERAS, COLOUR_CHECK_RGB
 from benchmarks.common import print_table, write_result
 from benchmarks.suite.stats import wilson
-from lerobot_videoglue.correspondence.flow import make_flow_estimator
+from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
 from lerobot_videoglue.envs.metaworld_oracle import ExpertVideo, avdc_frame_steps, expert_video
@@ -151,7 +152,9 @@ def main(argv: list[str] | None = None) -> int:
     cv2.setNumThreads(1)
     load, t0 = os.getloadavg(), time.perf_counter()
     estimators = {"learned": make_flow_estimator("learned"),
+                  "learned+dis": make_flow_estimator("learned", refine="dis"),
                   "dis-medium x4": make_flow_estimator("dis", preset="medium", upsample=4.0),
+                  "dis-tuned x4": make_flow_estimator("dis", **AVDC_FLOW_OPTIONS),
                   **{f"learned {name}": make_flow_estimator("learned", weights=path) for name, path in extra.items()}}
     episodes = []
     with tqdm(total=len(tasks) * len(cameras) * len(seeds), desc="episodes") as bar:
