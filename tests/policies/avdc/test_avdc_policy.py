@@ -283,6 +283,8 @@ def test_flow_options_follow_the_flow_backend_and_unknown_backends_are_refused()
     assert AVDCConfig(flow_backend="learned").flow_options == {}  # the DIS tuning would not fit RAFT
     assert AVDCConfig(flow_backend="raft", flow_options={"weights": "w.pt"}).flow_options == {"weights": "w.pt"}
     assert AVDCConfig(flow_options={"preset": "fast"}).flow_options == {"preset": "fast"}
+    refined = AVDCPolicy(tiny_config(flow_backend="learned", flow_options={"refine": "dis"}))
+    assert refined.flow.name == "learned+dis"  # the shipped weights, refined by DIS at every pair
     with pytest.raises(ValueError, match=r"`policy.flow_backend` must be one of \('dis', 'farneback', 'raft', "
                                          r"'learned'\), got 'gmflow'"):
         AVDCConfig(flow_backend="gmflow")
