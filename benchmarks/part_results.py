@@ -37,6 +37,7 @@ ORACLE_SUBGOALS_OF_SUITE_RUNS = {"suite_goalstate_seed0": "videoglue-susie-goals
                                  "suite_sync_seed0": "videoglue-susie-sync_seed0.json"}
 PICK_GOAL, PICK_LOWER = 0.65, 0.5  # issue 20: the pick beats a random candidate in >= 65 %, interval above 50 %
 EPE_GOAL_PX = 0.5  # issue 21: end-point error on the object at 128x128
+LEARNED_SETTINGS = ("learned", "learned+dis")  # bench_flow's settings of the learned backend the goal is read on
 PIPELINE_GOAL, HARD_TASK_GOAL = 0.85, 0.60  # issue 21: true flow, full protocol: the mean, and each hard task
 HARD_TASKS = ("basketball-v3", "shelf-place-v3", "hammer-v3", "assembly-v3")
 EARLIER_TRUE_FLOW = "avdc_oracle_true_flow_without_colour_check.json"  # the full protocol before the colour check
@@ -309,10 +310,11 @@ def flow_section(curve: dict[str, Any] | None, bench: dict[str, Any] | None) -> 
                   + (f"{r['object_round_trip']:.0%} | " if round_trip else "")
                   + (f"{r['epe_object_backward_px']:.2f} | " if back else "") + f"{r['epe_moving_px']:.2f} |"
                   for r in bench["rows"]]
-        learned = [r["epe_object_px"] for r in bench["rows"] if r["setting"] == "learned" and r["size"] == "128x128"]
-        if learned:
-            verdict = "met" if learned[0] < EPE_GOAL_PX else "missed"
-            lines += ["", f"EPE < {EPE_GOAL_PX} px on the object at 128x128: {verdict} ({learned[0]:.2f} px)."]
+        verdicts = [f"{'met' if r['epe_object_px'] < EPE_GOAL_PX else 'missed'} by `{r['setting']}` "
+                    f"({r['epe_object_px']:.2f} px)" for r in bench["rows"]
+                    if r["setting"] in LEARNED_SETTINGS and r["size"] == "128x128"]
+        if verdicts:
+            lines += ["", f"EPE < {EPE_GOAL_PX} px on the object at 128x128: {'; '.join(verdicts)}."]
     return [*lines, ""] if len(lines) > 2 else []
 
 

@@ -112,15 +112,20 @@ def test_the_results_section_says_whether_the_pick_goal_is_met(share, ci, verdic
     assert "| progress (reward, 0-10) | 2.00 | 1.50 | 3.00 | 2.50 |" in text and "similarity n/a" in text
 
 
-def test_the_flow_section_states_the_epe_goal_from_the_learned_row():
+def test_the_flow_section_states_the_epe_goal_from_the_learned_rows():
     from benchmarks.part_results import flow_section
 
     row = {"size": "128x128", "setting": "learned", "ms_per_pair": 200.0, "epe_object_px": 0.41,
            "epe_object_median_px": 0.2, "object_within_1px": 0.9, "epe_moving_px": 1.0}
     bench = {"tasks": ["drawer-open-v3"], "seeds": 1, "rows": [row, {**row, "setting": "dis-medium",
-                                                                      "epe_object_px": 1.7}]}
+                                                                      "epe_object_px": 0.3}]}
     text = "\n".join(flow_section(None, bench))
-    assert "EPE < 0.5 px on the object at 128x128: met (0.41 px)." in text and "| 128x128 | dis-medium |" in text
+    assert "EPE < 0.5 px on the object at 128x128: met by `learned` (0.41 px)." in text
+    assert "| 128x128 | dis-medium |" in text
+    refined = {**bench, "rows": [{**row, "epe_object_px": 0.88}, {**row, "setting": "learned+dis",
+                                                                   "epe_object_px": 0.37}]}
+    assert ("EPE < 0.5 px on the object at 128x128: missed by `learned` (0.88 px); met by `learned+dis` (0.37 px)."
+            in "\n".join(flow_section(None, refined)))
     assert "round trip" not in text
     kept = {**bench, "rows": [{**r, "object_round_trip": share} for r, share in zip(bench["rows"], (0.9, 0.35))]}
     text = "\n".join(flow_section(None, kept))
