@@ -20,14 +20,17 @@ SWEEPS = {
                                                "`consistency_1_convex.json`: then fine-tuned with the convex "
                                                "upsampler (a257fbb), the weights shipped since; "
                                                "`consistency_1_convex_dis_refine.json`: those weights refined by DIS "
-                                               "started from them, `--flow-refine dis`)"),
+                                               "started from them, `--flow-refine dis`, and with the colour check "
+                                               "in `consistency_1_convex_dis_refine_colour80.json`)"),
                                               "consistency_1.json"),
 }
 # folder -> {run: the run it changes one more thing from}: paired below the table as well
 SWEEP_PAIRS = {
     "avdc_oracle_learned_consistency_sweep": {"consistency_1_both_ways_colour80.json": "consistency_1_both_ways.json",
                                               "consistency_1_convex.json": "consistency_1_both_ways.json",
-                                              "consistency_1_convex_dis_refine.json": "consistency_1_convex.json"},
+                                              "consistency_1_convex_dis_refine.json": "consistency_1_convex.json",
+                                              "consistency_1_convex_dis_refine_colour80.json":
+                                                  "consistency_1_convex_dis_refine.json"},
 }
 
 
