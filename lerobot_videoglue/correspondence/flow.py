@@ -145,8 +145,8 @@ def dis_refinement(upsample: float = AVDC_FLOW_OPTIONS["upsample"]) -> PairRefin
     """A refinement `(a, b, flow) -> flow` of one pair's flow ((H, W, 3) uint8 frames, (H, W, 2) float32 pixels):
     DIS with the AVDC policy's settings (`AVDC_FLOW_OPTIONS`: on frames resized by `upsample`, patches refined down
     to full resolution) started from `flow` instead of from zero. A flow network's output is smooth over its coarse
-    grid; DIS's patches at every pixel put the edges of small objects back, while its start keeps it from the large
-    motions and textureless regions where DIS alone goes wrong."""
+    grid; DIS's patches at every pixel put the edges of small objects back, and the start carries DIS past motions
+    its pyramid loses from zero."""
     if upsample <= 0:
         raise ValueError(f"`upsample` must be positive, got {upsample}")
     dis = _dis(AVDC_FLOW_OPTIONS["preset"], **DIS_SMALL_OBJECTS)
