@@ -49,6 +49,16 @@ from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_cameras, pa
 
 GOOD_PLAN_M = 0.05  # a plan whose last subgoal lands this close to the true one counts as good
 CELLS = (2, 4, 8)
+# the estimated flows compared with the exact one: name -> (what it is, for RESULTS.md; backend; its options)
+ESTIMATED_FLOWS: dict[str, tuple[str, str, dict[str, Any]]] = {
+    "learned": ("the learned backend with the weights shipped at the JSON's commit", "learned", {}),
+    "learned+dis": ("the same, each pair refined by DIS started from it (`refine=\"dis\"`)", "learned",
+                    {"refine": "dis"}),
+    "dis-medium x4": ("DIS's medium preset on frames upsampled 4x (the oracle's `--flow dis`)", "dis",
+                      {"preset": "medium", "upsample": 4.0}),
+    "dis-tuned x4": (("the AVDC policy's default DIS (small patches down to full resolution, 4x), the one the "
+                      "refinement runs, started from zero"), "dis", AVDC_FLOW_OPTIONS),
+}
 
 
 def cell_average_flow(flow: np.ndarray, cell: int) -> np.ndarray:
@@ -151,10 +161,8 @@ def main(argv: list[str] | None = None) -> int:
 
     cv2.setNumThreads(1)
     load, t0 = os.getloadavg(), time.perf_counter()
-    estimators = {"learned": make_flow_estimator("learned"),
-                  "learned+dis": make_flow_estimator("learned", refine="dis"),
-                  "dis-medium x4": make_flow_estimator("dis", preset="medium", upsample=4.0),
-                  "dis-tuned x4": make_flow_estimator("dis", **AVDC_FLOW_OPTIONS),
+    estimators = {**{name: make_flow_estimator(backend, **options)
+                     for name, (_, backend, options) in ESTIMATED_FLOWS.items()},
                   **{f"learned {name}": make_flow_estimator("learned", weights=path) for name, path in extra.items()}}
     episodes = []
     with tqdm(total=len(tasks) * len(cameras) * len(seeds), desc="episodes") as bar:

@@ -13,6 +13,7 @@ from pathlib import Path
 from statistics import fmean
 from typing import Any
 
+from benchmarks.flow_precision_bound import ESTIMATED_FLOWS
 from benchmarks.lowlevel_fit import SUITE_DEMOS
 from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, paired_on_shared, sweep_sections
 
@@ -43,12 +44,6 @@ HARD_TASKS = ("basketball-v3", "shelf-place-v3", "hammer-v3", "assembly-v3")
 EARLIER_TRUE_FLOW = "avdc_oracle_true_flow_without_colour_check.json"  # the full protocol before the colour check
 # Oracle settings that choose the flow itself: what a comparison of flows varies, so not named as a difference
 FLOW_SETTINGS = ("flow", "flow_weights", "flow_refine", "upsample", "flow_lookup")
-# flow_precision_bound.py's estimated flows, as RESULTS.md explains them
-BOUND_ESTIMATORS = {"learned": "the learned backend with the weights shipped at the JSON's commit",
-                    "learned+dis": "the same, each pair refined by DIS started from it (`refine=\"dis\"`)",
-                    "dis-medium x4": "DIS's medium preset on frames upsampled 4x (the oracle's `--flow dis`)",
-                    "dis-tuned x4": ("the AVDC policy's default DIS (small patches down to full resolution, 4x), the "
-                                     "one the refinement runs, started from zero")}
 
 
 def _load(path: Path) -> dict[str, Any] | None:
@@ -335,7 +330,8 @@ def precision_bound_section(bound: dict[str, Any]) -> list[str]:
               "network's 1/N grid fitted to every pixel of a cell alike, upsampled as RAFT-small upsamples its 1/8 "
               "grid); `convex N`: each pixel takes the nearest of the 3 x 3 cell averages around it (RAFT's convex "
               "upsampler mixes those 9 cells)."
-              + "".join(f" `{name}`: {what}." for name, what in BOUND_ESTIMATORS.items() if name in bound["summary"])
+              + "".join(f" `{name}`: {what}." for name, (what, _, _) in ESTIMATED_FLOWS.items()
+                        if name in bound["summary"])
               + "".join(f" `learned {name}`: the learned backend with `{path}`." for name, path in
                         bound.get("learned_weights", {}).items())), "",
              (f"| setting | median error (m) | mean error (m) | within {good_m * 100:g} cm | "
