@@ -49,7 +49,12 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 from benchmarks.common import RUN_COMMIT, write_result
 from lerobot_videoglue.correspondence.controller import AVDCController, ControllerThresholds
 from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, FlowRefinement, make_flow_estimator, resize_flow
-from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, ObjectPlan, plan_object_motion
+from lerobot_videoglue.correspondence.object_plan import (
+    CONSISTENCY_PX,
+    POINT_WEIGHTS,
+    ObjectPlan,
+    plan_object_motion,
+)
 from lerobot_videoglue.correspondence.points import LOOKUPS, Lookup
 from lerobot_videoglue.correspondence.rigid import SOLVER_PRESETS, solver_options
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
@@ -82,6 +87,7 @@ class OracleSettings:
     num_points: int = 500
     max_color_change: float | None = None  # drop points whose colour changes by more (RGB); None: no check
     carry_hidden: bool = False  # hidden points ride along with the object (else: dropped, as the reference)
+    point_weights: str | None = None  # "pixel": each flow pixel counts once in the fits; None: each point (reference)
     consistency_px: float | None = CONSISTENCY_PX  # forward-backward check (None: off); true flow: the true backward
     flow_lookup: Lookup | None = None  # None: nearest for the true flow, bilinear otherwise
     min_motion_m: float = 0.0  # a plan whose subgoals move less than this counts as no plan
@@ -134,6 +140,7 @@ def make_plan(env: MetaWorldRGBDEnv, camera: str, settings: OracleSettings, esti
             num_points=settings.num_points, fit=solver_options(settings.solver), rng=rng,
             max_color_change=settings.max_color_change, carry_hidden=settings.carry_hidden,
             consistency_px=settings.consistency_px, backward_flows=backward, flow_lookup=settings.lookup,
+            point_weights=settings.point_weights,
         )
     except ValueError as err:  # an empty mask (the object hidden) is the only error a valid video can raise
         record.update(error=str(err), timing={"rollout_s": round(rollout_s, 4)})
@@ -397,6 +404,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                         help=f"drop points whose colour changes by more than this, RGB distance (<= 0: off; default: "
                              f"{COLOUR_CHECK_RGB:g} for --flow true, else off)")
     parser.add_argument("--carry-hidden", action="store_true", help="hidden points ride along with the object")
+    parser.add_argument("--point-weights", choices=POINT_WEIGHTS, default=None,
+                        help="pixel: each flow pixel the points read counts once in the fits (default: each point)")
     parser.add_argument("--consistency", type=float, default=CONSISTENCY_PX,
                         help="forward-backward check, px (<= 0: off)")
     parser.add_argument("--flow-lookup", choices=LOOKUPS, default=None,
@@ -419,7 +428,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         flow_refine=args.flow_refine,
         upsample=args.upsample, solver=args.solver, mode_table=not args.mode_from_plan,
         max_color_change=colour_check(args.max_color_change, args.flow),
-        carry_hidden=args.carry_hidden, consistency_px=args.consistency if args.consistency > 0 else None,
+        carry_hidden=args.carry_hidden, point_weights=args.point_weights,
+        consistency_px=args.consistency if args.consistency > 0 else None,
         flow_lookup=args.flow_lookup,
         thresholds=ControllerThresholds.tuned(grasp_shift_m=args.grasp_shift, grasp_close_steps=args.grasp_close_steps,
                                               push_backoff_3d=args.backoff == "3d"),

@@ -13,6 +13,7 @@ through `camera.resize_pixels` / `camera.resize_camera_matrix`.
 
 import time
 from dataclasses import asdict, dataclass, field, replace
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -21,6 +22,8 @@ from lerobot_videoglue.correspondence.flow import FlowEstimator
 from lerobot_videoglue.correspondence.points import Lookup, bilinear, inside, medoid, sample_mask, warp
 from lerobot_videoglue.correspondence.rigid import FitOptions, RigidFit, fit_object_motion
 
+PointWeights = Literal["pixel"]  # `plan_object_motion(point_weights=...)`
+POINT_WEIGHTS: tuple[str, ...] = get_args(PointWeights)
 CONSISTENCY_PX = 1.0  # the forward-backward check's tolerance, video pixels (`plan_object_motion`'s default)
 CONSISTENCY_SLOPE = 0.05  # the tolerance grows by this share of a point's displacement
 
@@ -31,6 +34,13 @@ def round_trip_consistent(uv: np.ndarray, landed: np.ndarray, backward_flow: np.
     (h, w, 2), read at `landed`, brings back within `consistency_px` + `CONSISTENCY_SLOPE` x displacement pixels."""
     miss = np.linalg.norm(warp(backward_flow, landed, lookup) - uv, axis=1)
     return miss <= consistency_px + CONSISTENCY_SLOPE * np.linalg.norm(landed - uv, axis=1)
+
+
+def pixel_share_weights(uv: np.ndarray) -> np.ndarray:
+    """(N,) weights of points at `uv` (N, 2) pixels: 1 / the number of the points in the same pixel, so that the
+    points in one pixel weigh 1 together."""
+    _, inverse, counts = np.unique(np.floor(uv).astype(np.int64), axis=0, return_inverse=True, return_counts=True)
+    return 1.0 / counts[inverse.ravel()]
 
 
 @dataclass
@@ -130,7 +140,7 @@ def plan_object_motion(
     flow: FlowEstimator | np.ndarray, *, num_points: int = 500, fit: FitOptions | None = None,
     rng: np.random.Generator | int | None = 0, grasp_radius_px: float = 5.0, max_color_change: float | None = None,
     consistency_px: float | None = CONSISTENCY_PX, backward_flows: np.ndarray | None = None, carry_hidden: bool = False,
-    keep_flows: bool = True, flow_lookup: Lookup = "bilinear",
+    keep_flows: bool = True, flow_lookup: Lookup = "bilinear", point_weights: PointWeights | None = None,
 ) -> ObjectPlan:
     """AVDC's object plan from a video.
 
@@ -165,6 +175,11 @@ def plan_object_motion(
             or "nearest" (the flow of the pixel it falls in: for the simulator's exact flow, which jumps at body
             edges, so that a point on a few-pixel object reads that object's motion, not a blend with the
             background's).
+        point_weights: how each step's fit weighs the points against its small-motion prior. None: every point
+            counts once (the reference). "pixel": every video pixel whose flow the points read counts once
+            (`pixel_share_weights`): `num_points` samples of a small mask read the same flow pixels many times
+            over, and counted each time they outweigh the prior, so that the poorly seen motion along the viewing
+            ray follows the flow's noise.
     Returns:
         `ObjectPlan` with T-1 motions; its `subgoals` are the T 3-D subgoals.
     Raises:
@@ -182,6 +197,8 @@ def plan_object_motion(
         raise ValueError(f"depth and mask must both be (H, W), got {depth.shape} and {mask.shape}")
     if proj.shape != (3, 4):
         raise ValueError(f"camera_matrix must be (3, 4), got {proj.shape}")
+    if point_weights is not None and point_weights not in POINT_WEIGHTS:
+        raise ValueError(f"point_weights must be None or one of {POINT_WEIGHTS}, got {point_weights!r}")
     video_hw, image_hw = frames.shape[1:3], depth.shape
     timing = PlanTiming()
 
@@ -233,7 +250,9 @@ def plan_object_motion(
         timing.tracking_s += time.perf_counter() - t0
         t0 = time.perf_counter()
         try:
-            step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng)
+            weights = pixel_share_weights(uv[visible]) if point_weights == "pixel" else None
+            step_fit = fit_object_motion(current[visible], landed[visible], video_proj, options=fit, rng=rng,
+                                         weights=weights)
             motion = step_fit.matrix
         except ValueError:
             step_fit = None

@@ -190,9 +190,10 @@ def _project(proj: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 def _levenberg_marquardt(
     points: np.ndarray, pixels: np.ndarray, proj: np.ndarray, center: np.ndarray, noise_var: float,
-    prior_precision: np.ndarray, x0: np.ndarray, max_iterations: int,
+    prior_precision: np.ndarray, x0: np.ndarray, max_iterations: int, weights: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Minimise sum |proj(exp(w)(X - c) + c + tau) - uv|^2 / noise_var + sum(prior_precision * x^2), x = (w, tau).
+    """Minimise sum_i weights_i |proj(exp(w)(X_i - c) + c + tau) - uv_i|^2 / noise_var + sum(prior_precision * x^2),
+    x = (w, tau); weights (N,) default to 1.
 
     Returns x (6,). Analytic Jacobian of the left-perturbed rotation; steps that increase the cost (or put a
     point behind the camera) are refused and the damping raised.
@@ -200,6 +201,7 @@ def _levenberg_marquardt(
     rel = points - center
     lin, offset = proj[:, :3], proj[:, 3] + center @ proj[:, :3].T
     target = pixels.ravel()
+    row_weights = np.ones(2 * len(points)) if weights is None else np.repeat(weights, 2)  # u and v of each point
 
     def evaluate(x: np.ndarray) -> tuple[float, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         rotated = rel @ so3_exp(x[:3]).T
@@ -209,7 +211,7 @@ def _levenberg_marquardt(
             return np.inf, rotated, rotated, w, rotated
         uv = hom[:, :2] / w[:, None]
         r = uv.ravel() - target
-        return float(r @ r / noise_var + prior_precision @ (x * x)), r, uv, w, rotated
+        return float(r @ (row_weights * r) / noise_var + prior_precision @ (x * x)), r, uv, w, rotated
 
     x = x0.astype(np.float64).copy()
     cost, r, uv, w, rotated = evaluate(x)
@@ -225,8 +227,9 @@ def _levenberg_marquardt(
                           q[:, 0] * a[:, 1] - q[:, 1] * a[:, 0]], axis=1)
         jac[:, :3] = cross @ so3_left_jacobian(x[:3])
         jac[:, 3:] = a
-        hessian = jac.T @ jac / noise_var + np.diag(prior_precision)
-        gradient = jac.T @ r / noise_var + prior_precision * x
+        weighted = jac * row_weights[:, None]
+        hessian = weighted.T @ jac / noise_var + np.diag(prior_precision)
+        gradient = weighted.T @ r / noise_var + prior_precision * x
         while True:
             step = np.linalg.solve(hessian + damping * np.diag(np.diag(hessian)), -gradient)
             new = evaluate(x + step)
@@ -321,7 +324,8 @@ def _world_to_params(rotation: np.ndarray, translation: np.ndarray, center: np.n
 
 def fit_object_motion(
     points_world: np.ndarray, pixels_next: np.ndarray, camera_matrix: np.ndarray, *,
-    options: FitOptions | None = None, rng: np.random.Generator | int | None = 0, **overrides: object,
+    options: FitOptions | None = None, rng: np.random.Generator | int | None = 0, weights: np.ndarray | None = None,
+    **overrides: object,
 ) -> RigidFit:
     """The rigid motion that carries 3-D points onto their pixels in the next frame.
 
@@ -331,6 +335,9 @@ def fit_object_motion(
         camera_matrix: (3, 4) world-to-pixel projection of the next frame's image.
         options: how to fit (default: `FitOptions()`, the "prior" preset); keyword `overrides` replace its fields.
         rng: RANSAC's random generator or seed (a fixed default keeps fits reproducible).
+        weights: (N,) positive weight of each correspondence's pixel residual against the prior (default: 1 each).
+            Correspondences that repeat one measurement (points that read the same flow pixel) should share its
+            weight, so that repeating it does not outweigh the prior. Inliers are chosen without weights.
     Returns:
         `RigidFit` with rotation (3, 3), translation (3,), inliers (N,) and the inliers' mean reprojection error.
     Raises:
@@ -338,6 +345,7 @@ def fit_object_motion(
             correspondences that agree on one motion.
     """
     points, pixels, proj = _check_inputs(points_world, pixels_next, camera_matrix)
+    weights = _check_weights(weights, len(points))
     options = replace(options or FitOptions(), **overrides)
     rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
     if options.solver == "pnp":
@@ -355,7 +363,7 @@ def fit_object_motion(
     # measure the noise, and pick the inliers of the rigid motion (not of a 2-D similarity).
     if options.solver == "local" or options.prior or options.reselect_inliers:
         x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center, floor_var, precision, start,
-                                 options.max_iterations)
+                                 options.max_iterations, weights[inliers])
     else:
         x = start
     sigma = _robust_sigma(points, pixels, proj, center, x)
@@ -371,10 +379,20 @@ def fit_object_motion(
         # may have run off along the viewing ray), else from the clean-data fit.
         start = np.zeros(6) if options.prior and noise_var > 100.0 * floor_var else x
         x = _levenberg_marquardt(points[inliers], pixels[inliers], proj, center,
-                                 noise_var if options.prior else floor_var, precision, start, options.max_iterations)
+                                 noise_var if options.prior else floor_var, precision, start, options.max_iterations,
+                                 weights[inliers])
     rotation, translation = _params_to_world(x, center)
     residual = _residual_norms(points[inliers], pixels[inliers], proj, center, x)
     return RigidFit(rotation, translation, inliers, float(residual.mean()))
+
+
+def _check_weights(weights: np.ndarray | None, count: int) -> np.ndarray:
+    if weights is None:
+        return np.ones(count)
+    weights = np.asarray(weights, dtype=np.float64)
+    if weights.shape != (count,) or not (np.isfinite(weights).all() and (weights > 0).all()):
+        raise ValueError(f"weights must be ({count},) positive and finite, got shape {weights.shape}")
+    return weights
 
 
 def _check_consensus(points: np.ndarray, inliers: np.ndarray) -> None:

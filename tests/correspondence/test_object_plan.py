@@ -5,8 +5,14 @@ import numpy as np
 import pytest
 from scenes import about, look_at, plane_flows
 
-from lerobot_videoglue.camera import resize_camera_matrix
-from lerobot_videoglue.correspondence.object_plan import ObjectPlan, plan_consistency, plan_object_motion
+from lerobot_videoglue.camera import camera_center, resize_camera_matrix
+from lerobot_videoglue.correspondence import object_plan
+from lerobot_videoglue.correspondence.object_plan import (
+    ObjectPlan,
+    pixel_share_weights,
+    plan_consistency,
+    plan_object_motion,
+)
 from lerobot_videoglue.correspondence.rigid import so3_exp
 
 CAMERA = look_at(np.array([1.2, -0.6, 1.1]), np.array([0.0, 0.7, 0.1]))
@@ -110,6 +116,59 @@ def test_a_small_object_on_a_still_background_reads_its_own_flow_with_the_neares
         plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, consistency_px=None, flow_lookup=lookup)
         error[lookup] = np.linalg.norm(plan.subgoals[1] - chain(plan.grasp_point, m[None]))
     assert error["nearest"] < 0.003 and error["bilinear"] > 0.01, error
+
+
+def test_points_in_one_pixel_share_its_weight():
+    uv = np.array([[2.1, 3.9], [2.9, 3.1], [3.0, 3.5], [10.0, 10.0], [2.5, 3.0], [-0.5, 0.2]])
+    np.testing.assert_allclose(pixel_share_weights(uv), [1 / 3, 1 / 3, 1.0, 1.0, 1 / 3, 1.0])
+
+
+def test_pixel_weights_are_what_each_step_fits_with(monkeypatch):
+    """With `point_weights="pixel"` every fit gets the pixel-share weights of the points it fits, whose sum is the
+    number of flow pixels those points read; without, none."""
+    flows, depth, mask, _ = scene()
+    seen = []
+
+    def spy(points, pixels, proj, weights=None, **kwargs):
+        seen.append(weights)
+        return fit(points, pixels, proj, weights=weights, **kwargs)
+
+    fit = object_plan.fit_object_motion
+    monkeypatch.setattr(object_plan, "fit_object_motion", spy)
+    frames = np.zeros((1, 128, 128, 3), np.uint8)
+    plan = plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0, point_weights="pixel")
+    assert len(seen) == 7
+    for k, weights in enumerate(seen):
+        pixels = np.floor(plan.tracks[k][np.isfinite(plan.tracks[k, :, 0])])
+        np.testing.assert_allclose(weights, pixel_share_weights(plan.tracks[k][np.isfinite(plan.tracks[k, :, 0])]))
+        assert weights.sum() == pytest.approx(len(np.unique(pixels, axis=0)))
+    assert seen[0].sum() < 0.5 * len(seen[0])  # 500 points on a 20 x 16 pixel patch: many share a pixel
+    seen.clear()
+    plan_object_motion(frames, depth, mask, CAMERA, flows, rng=0)
+    assert seen == [None] * 7
+    with pytest.raises(ValueError, match="point_weights must be None or one of \\('pixel',\\), got 'point'"):
+        plan_object_motion(frames, depth, mask, CAMERA, flows, point_weights="point")
+
+
+def test_pixel_weights_keep_a_small_objects_motion_along_the_viewing_ray_from_following_the_flows_noise():
+    """A 35-pixel object moving mostly along the viewing ray, its flow with 0.3 px of noise per pixel: 500 samples
+    counted as 500 measurements outweigh the small-motion prior and the plan follows the noise along the ray,
+    where the pixels barely see the motion; counted as the 35 pixels they read, the prior holds it."""
+    ray = CENTER - camera_center(CAMERA)
+    ray /= np.linalg.norm(ray)
+    motions = [about(CENTER, np.eye(3), 0.012 * ray + np.array([0.004, 0.0, 0.0]))] * 6
+    flows, depth = plane_flows(CAMERA, NORMAL, NORMAL @ CENTER, motions, (128, 128))
+    rows, cols = np.mgrid[0:128, 0:128]
+    mask = (np.abs(cols - 64) < 4) & (np.abs(rows - 64) < 3)
+    errors = {}
+    for weights in (None, "pixel"):
+        errors[weights] = []
+        for seed in range(12):
+            noisy = flows + np.random.default_rng(seed).normal(0, 0.3, flows.shape).astype(np.float32)
+            plan = plan_object_motion(np.zeros((1, 128, 128, 3), np.uint8), depth, mask, CAMERA, noisy, rng=seed,
+                                      consistency_px=None, flow_lookup="nearest", point_weights=weights)
+            errors[weights].append(np.linalg.norm(plan.subgoals[-1] - chain(plan.grasp_point, np.stack(motions))))
+    assert np.mean(errors["pixel"]) < 0.7 * np.mean(errors[None]), errors
 
 
 def test_a_plan_moves_with_a_new_grasp_point_and_checks_its_inputs():

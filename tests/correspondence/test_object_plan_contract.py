@@ -297,7 +297,8 @@ def test_the_fit_options_and_generator_reach_every_fit(monkeypatch):
     seen = []
     real = object_plan.fit_object_motion
 
-    def spy(points, pixels, camera_matrix, *, options, rng):
+    def spy(points, pixels, camera_matrix, *, options, rng, weights):
+        assert weights is None  # the default: every point counts once
         seen.append((options, rng, camera_matrix))
         return real(points, pixels, camera_matrix, options=options, rng=rng)
 

@@ -118,6 +118,20 @@ def test_the_dis_refinement_refines_the_learned_flow_only(capsys):
     assert "--flow-refine refines the learned flow: it needs --flow learned, got --flow dis" in capsys.readouterr().err
 
 
+def test_point_weights_go_from_the_command_line_to_every_plan_and_the_json(tmp_path, monkeypatch):
+    from benchmarks import avdc_oracle
+
+    seen = []
+    plan = avdc_oracle.plan_object_motion
+    monkeypatch.setattr(avdc_oracle, "plan_object_motion",
+                        lambda *args, **kwargs: seen.append(kwargs["point_weights"]) or plan(*args, **kwargs))
+    out = tmp_path / "oracle.json"
+    main(["--tasks", "button-press-v3", "--cameras", "corner2", "--seeds", "1", "--first-seed", "2",
+          "--flow", "true", "--point-weights", "pixel", "--json", str(out)])
+    assert json.loads(out.read_text())["settings"]["point_weights"] == "pixel"
+    assert seen and set(seen) == {"pixel"}
+
+
 def test_jobs_go_seed_by_seed_so_a_stopped_run_is_the_whole_protocol_on_fewer_seeds(tmp_path):
     settings = OracleSettings()
     jobs = episode_jobs(["a-v3", "b-v3"], ["corner", "corner2"], range(3, 5), settings, (tmp_path, 4))

@@ -74,10 +74,12 @@ def test_left_jacobian_is_the_derivative_of_exp(scale):
     np.testing.assert_allclose(so3_left_jacobian(w), numeric, atol=1e-8, rtol=0)
 
 
-def map_cost_residuals(points, pixels, center, noise_var, precision):
+def map_cost_residuals(points, pixels, center, noise_var, precision, weights=None):
+    row_scale = np.ones(2 * len(points)) if weights is None else np.sqrt(np.repeat(weights, 2))
+
     def residuals(x):
         moved = (points - center) @ Rotation.from_rotvec(x[:3]).as_matrix().T + center + x[3:]
-        return np.r_[(project(moved) - pixels).ravel() / np.sqrt(noise_var), np.sqrt(precision) * x]
+        return np.r_[row_scale * (project(moved) - pixels).ravel() / np.sqrt(noise_var), np.sqrt(precision) * x]
     return residuals
 
 
@@ -96,6 +98,64 @@ def test_levenberg_marquardt_reaches_scipys_map_optimum_in_few_iterations(prior)
     np.testing.assert_allclose(ours, reference, atol=3e-7, rtol=0)  # LM stops at a 1e-10 relative decrease
     if prior:
         assert np.linalg.norm(reference - x_true) > 1e-3  # the prior moved the optimum: its sign and size matter
+
+
+def test_weighted_levenberg_marquardt_reaches_scipys_weighted_map_optimum():
+    """Each point's residual counts `weights` times against the prior: scipy on sqrt(weight)-scaled residuals."""
+    points, x_true = scene()
+    center = points.mean(0)
+    moved = (points - center) @ so3_exp(x_true[:3]).T + center + x_true[3:]
+    pixels = project(moved) + np.random.default_rng(2).normal(0, 0.5, size=(len(points), 2))
+    precision = np.r_[np.full(3, 0.02**-2), np.full(3, 0.004**-2)]
+    weights = np.random.default_rng(3).uniform(0.05, 3.0, len(points))
+    reference = least_squares(map_cost_residuals(points, pixels, center, 0.25, precision, weights), np.zeros(6),
+                              method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    ours = rigid._levenberg_marquardt(points, pixels, PROJ, center, 0.25, precision, np.zeros(6), 30, weights)
+    np.testing.assert_allclose(ours, reference, atol=3e-7, rtol=0)
+    unweighted = rigid._levenberg_marquardt(points, pixels, PROJ, center, 0.25, precision, np.zeros(6), 30)
+    assert np.abs(unweighted - reference).max() > 1e-4  # the weights moved the optimum
+
+
+def test_a_point_repeated_k_times_with_weight_1_over_k_fits_as_the_point_once():
+    """What `plan_object_motion(point_weights="pixel")` relies on: copies that share one measurement's weight
+    leave the fit (inliers, noise estimate, prior's weight) as the measurement alone; unweighted, the copies
+    outweigh the prior."""
+    rng = np.random.default_rng(4)
+    points, x_true = scene(30, seed=4)
+    rotation, translation = rigid._params_to_world(0.3 * x_true, points.mean(0))
+    pixels = project(points @ rotation.T + translation) + rng.normal(0, 0.3, (30, 2))
+    once = fit_object_motion(points, pixels, PROJ, ransac_threshold_px=3.0)
+    copies = fit_object_motion(np.repeat(points, 5, axis=0), np.repeat(pixels, 5, axis=0), PROJ,
+                               ransac_threshold_px=3.0, weights=np.full(150, 0.2))
+    np.testing.assert_array_equal(copies.inliers, np.repeat(once.inliers, 5))
+    np.testing.assert_allclose(copies.rotation, once.rotation, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(copies.translation, once.translation, atol=1e-9, rtol=0)
+    counted = fit_object_motion(np.repeat(points, 5, axis=0), np.repeat(pixels, 5, axis=0), PROJ,
+                                ransac_threshold_px=3.0)
+    assert np.abs(counted.translation - once.translation).max() > 1e-5
+
+
+def test_weights_scale_against_the_prior_as_its_variance_does():
+    """Every weight c: the same fit as a prior whose standard deviations are sqrt(c) times the options'."""
+    rng = np.random.default_rng(5)
+    points, x_true = scene(40, seed=5)
+    rotation, translation = rigid._params_to_world(0.3 * x_true, points.mean(0))
+    pixels = project(points @ rotation.T + translation) + rng.normal(0, 0.3, (40, 2))
+    options = FitOptions(ransac_threshold_px=3.0)
+    weighted = fit_object_motion(points, pixels, PROJ, options=options, weights=np.full(40, 0.25))
+    tighter = fit_object_motion(points, pixels, PROJ, options=options, prior_rotation_rad=0.05,
+                                prior_translation_m=0.01)
+    np.testing.assert_allclose(weighted.translation, tighter.translation, atol=1e-9, rtol=0)
+    np.testing.assert_allclose(weighted.rotation, tighter.rotation, atol=1e-9, rtol=0)
+
+
+@pytest.mark.parametrize("weights", [np.ones(5), np.r_[np.ones(5), 0.0], np.r_[np.ones(5), -1.0],
+                                     np.r_[np.ones(5), np.nan], np.ones((6, 1))])
+def test_fit_refuses_weights_of_the_wrong_shape_or_not_positive(weights):
+    points, _ = scene(6)
+    with pytest.raises(ValueError, match=re.escape(f"weights must be (6,) positive and finite, got shape "
+                                                   f"{np.shape(weights)}")):
+        fit_object_motion(points, project(points), PROJ, weights=weights)
 
 
 def test_prior_precision_is_the_inverse_variance_of_each_parameter():
