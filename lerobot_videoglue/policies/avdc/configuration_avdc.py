@@ -18,6 +18,7 @@ from lerobot.optim.optimizers import AdamConfig
 from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS, FLOW_BACKENDS
+from lerobot_videoglue.correspondence.object_plan import POINT_WEIGHTS
 from lerobot_videoglue.envs.metaworld_tasks import ACTION_DIM
 from lerobot_videoglue.keys import IMAGE_PREFIX, camera_keys
 from lerobot_videoglue.models.diffusion import DiffusionConfig, Sampler, check_sampling
@@ -85,6 +86,9 @@ class AVDCConfig(PreTrainedConfig):
         fit_solver: rigid-fit preset (`correspondence.rigid.SOLVER_PRESETS`); num_points: object points (500).
         max_color_change: drop a tracked point whose colour changes by more than this (RGB distance; the gripper
             covers it); None: no check (the reference).
+        point_weights: how each step's rigid fit counts the points (`plan_object_motion`): None, each point once
+            (the reference); 'pixel', each flow pixel they read once, so that many samples of a small object do not
+            outweigh the fit's small-motion prior along the viewing ray.
         grasp_mode: 'grasp', 'push', None to decide from the first plan (vertical motion > 0.1 m: grasp, the paper),
             or 'table' for the reference's per-task table (Meta-World instructions only).
         tuned_controller: the controller values the oracle run chose where they differ from the reference
@@ -134,6 +138,7 @@ class AVDCConfig(PreTrainedConfig):
     fit_solver: str = "prior"
     num_points: int = 500
     max_color_change: float | None = None
+    point_weights: str | None = None
     grasp_mode: str | None = None
     tuned_controller: bool = False
     lr: float = 1e-4
@@ -194,6 +199,9 @@ class AVDCConfig(PreTrainedConfig):
                              f"its video's frames; there is no plan to rank), got {self.num_videos}")
         if self.flow_scale <= 0:
             raise ValueError(f"`policy.flow_scale` must be positive (pixels), got {self.flow_scale}")
+        if self.point_weights is not None and self.point_weights not in POINT_WEIGHTS:
+            raise ValueError(f"`policy.point_weights` must be None or one of {POINT_WEIGHTS}, got "
+                             f"{self.point_weights!r}")
         if self.flow_backend not in FLOW_BACKENDS:
             raise ValueError(f"`policy.flow_backend` must be one of {FLOW_BACKENDS}, got {self.flow_backend!r}")
         if self.flow_backend != "dis" and self.flow_options == AVDC_FLOW_OPTIONS:

@@ -290,6 +290,22 @@ def test_flow_options_follow_the_flow_backend_and_unknown_backends_are_refused()
         AVDCConfig(flow_backend="gmflow")
 
 
+@pytest.mark.parametrize("point_weights", [None, "pixel"])
+def test_point_weights_reach_the_plan_and_unknown_ones_are_refused(monkeypatch, point_weights) -> None:
+    from lerobot_videoglue.policies.avdc import modeling_avdc
+
+    seen = []
+    monkeypatch.setattr(modeling_avdc, "plan_object_motion",
+                        lambda *args, **kwargs: seen.append(kwargs["point_weights"]) or "plan")
+    policy = AVDCPolicy(tiny_config(variant="flow", point_weights=point_weights))
+    obs = modeling_avdc._Observation(torch.zeros(3, 32, 32), np.ones((32, 32)), np.ones((32, 32), bool),
+                                     np.eye(3, 4), np.zeros(3), "task")
+    assert policy._plan_video(obs, torch.zeros(3, 32, 32), torch.zeros(2, 7, 32, 32), seed=0)[0] == "plan"
+    assert seen == [point_weights]
+    with pytest.raises(ValueError, match=r"`policy.point_weights` must be None or one of \('pixel',\), got 'px'"):
+        AVDCConfig(point_weights="px")
+
+
 def test_k_videos_come_from_one_sampler_call_and_the_most_consistent_plan_is_kept() -> None:
     """Flow variant, 3 imagined flows per env: one moves the object as one rigid piece 1 px right per step, the
     others tear it (a different random flow per pixel). Every env keeps the rigid one, wherever it sits."""
