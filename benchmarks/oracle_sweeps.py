@@ -21,7 +21,9 @@ SWEEPS = {
                                                "upsampler (a257fbb), the weights shipped since; "
                                                "`consistency_1_convex_dis_refine.json`: those weights refined by DIS "
                                                "started from them, `--flow-refine dis`, and with the colour check "
-                                               "in `consistency_1_convex_dis_refine_colour80.json`)"),
+                                               "in `consistency_1_convex_dis_refine_colour80.json`; "
+                                               "`consistency_1_convex_dis_refine_pixel_weights.json`: with every "
+                                               "flow pixel counted once in the fits, `--point-weights pixel`)"),
                                               "consistency_1.json"),
 }
 # folder -> {run: the run it changes one more thing from}: paired below the table as well
@@ -30,6 +32,8 @@ SWEEP_PAIRS = {
                                               "consistency_1_convex.json": "consistency_1_both_ways.json",
                                               "consistency_1_convex_dis_refine.json": "consistency_1_convex.json",
                                               "consistency_1_convex_dis_refine_colour80.json":
+                                                  "consistency_1_convex_dis_refine.json",
+                                              "consistency_1_convex_dis_refine_pixel_weights.json":
                                                   "consistency_1_convex_dis_refine.json"},
 }
 
