@@ -13,7 +13,9 @@ a flow network's 1/N grid fitted to every pixel of a cell alike and upsampled as
 flow: a one-hot choice of RAFT's convex upsampler, which mixes those 9 cells);
 `learned` (the shipped weights); `learned+dis` (refined by DIS started from it: `flow.dis_refinement`);
 `dis-medium x4` (the oracle's DIS); `dis-tuned x4` (the AVDC policy's default DIS, the one the refinement runs, from
-zero); `learned NAME` for each `--learned NAME=PATH` (other weights of the learned backend).
+zero); `learned NAME` for each `--learned NAME=PATH` (other weights of the learned backend). `PLAN_VARIANTS`: plans
+from one of those flows made another way (`exact, pixel weights`, `learned+dis, pixel weights`: every flow pixel
+counted once in the fits).
 
     python benchmarks/flow_precision_bound.py [--tasks ...] [--cameras corner,corner2,corner3] [--first-seed 1002]
         [--seeds 3] [--learned NAME=PATH ...] [--json benchmarks/results/flow_precision_bound.json]
@@ -58,6 +60,13 @@ ESTIMATED_FLOWS: dict[str, tuple[str, str, dict[str, Any]]] = {
                       {"preset": "medium", "upsample": 4.0}),
     "dis-tuned x4": (("the AVDC policy's default DIS (small patches down to full resolution, 4x), the one the "
                       "refinement runs, started from zero"), "dis", AVDC_FLOW_OPTIONS),
+}
+
+# plans from one of the flows above made another way: name -> (what it is, for RESULTS.md; the flow; plan options)
+PLAN_VARIANTS: dict[str, tuple[str, str, dict[str, Any]]] = {
+    "exact, pixel weights": (("the exact flow's plan with every flow pixel counted once in its fits "
+                              "(`point_weights=\"pixel\"`)"), "exact", {"point_weights": "pixel"}),
+    "learned+dis, pixel weights": ("the same for `learned+dis`", "learned+dis", {"point_weights": "pixel"}),
 }
 
 
@@ -115,11 +124,14 @@ def episode_rows(video: ExpertVideo, estimators: dict[str, Any], seed: int) -> d
             flows[name] = (degraded(fn, forward, n), degraded(fn, backward, n), "bilinear")
     for name, estimator in estimators.items():
         flows[name] = (estimator(frames), estimator(frames[::-1])[::-1], "bilinear")
+    plans = [(name, name, {}) for name in flows] + [(name, flow, options)
+                                                      for name, (_, flow, options) in PLAN_VARIANTS.items()]
     rows, truth = {}, None
-    for name, (fwd, bwd, lookup) in flows.items():
+    for name, flow, options in plans:
+        fwd, bwd, lookup = flows[flow]
         plan = plan_object_motion(frames, depth, mask, video.camera_matrix, fwd, fit=solver_options("prior"),
                                   rng=seed, max_color_change=COLOUR_CHECK_RGB, consistency_px=CONSISTENCY_PX,
-                                  backward_flows=bwd, flow_lookup=lookup, keep_flows=False)
+                                  backward_flows=bwd, flow_lookup=lookup, keep_flows=False, **options)
         if truth is None:  # every setting samples the same points (same seed): one grasp point
             truth = true_subgoals(video, mask, plan.grasp_point)
         rows[name] = {"end_error_m": round(float(np.linalg.norm(plan.subgoals[-1] - truth[-1])), 4),

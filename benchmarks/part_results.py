@@ -13,7 +13,7 @@ from pathlib import Path
 from statistics import fmean
 from typing import Any
 
-from benchmarks.flow_precision_bound import ESTIMATED_FLOWS
+from benchmarks.flow_precision_bound import ESTIMATED_FLOWS, PLAN_VARIANTS
 from benchmarks.lowlevel_fit import SUITE_DEMOS
 from benchmarks.oracle_sweeps import differing_settings, episode_outcomes, paired_on_shared, sweep_sections
 
@@ -330,7 +330,7 @@ def precision_bound_section(bound: dict[str, Any]) -> list[str]:
               "network's 1/N grid fitted to every pixel of a cell alike, upsampled as RAFT-small upsamples its 1/8 "
               "grid); `convex N`: each pixel takes the nearest of the 3 x 3 cell averages around it (RAFT's convex "
               "upsampler mixes those 9 cells)."
-              + "".join(f" `{name}`: {what}." for name, (what, _, _) in ESTIMATED_FLOWS.items()
+              + "".join(f" `{name}`: {what}." for name, (what, _, _) in {**ESTIMATED_FLOWS, **PLAN_VARIANTS}.items()
                         if name in bound["summary"])
               + "".join(f" `learned {name}`: the learned backend with `{path}`." for name, path in
                         bound.get("learned_weights", {}).items())), "",

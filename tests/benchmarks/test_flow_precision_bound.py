@@ -97,3 +97,31 @@ def test_the_results_section_counts_good_plans_overall_and_on_the_hard_tasks():
     assert "| 0.020 | 0.077 | 2 / 3 [" in exact and "| 1 / 2 | 0 / 3 |" in exact
     learned = next(line for line in lines if line.startswith("| learned |"))
     assert "| 0 / 3 [0%, " in learned and "| 0 / 2 | 3 / 3 |" in learned
+
+
+def test_plan_variants_plan_from_their_flow_with_their_options(monkeypatch):
+    """Each `PLAN_VARIANTS` row is the plan of its flow's forward and backward fields with its own options; every
+    other row plans with none."""
+    from types import SimpleNamespace
+
+    from benchmarks import flow_precision_bound as bound
+
+    calls = {}
+
+    def plan(frames, depth, mask, camera, forward, **kwargs):
+        options = {k: v for k, v in kwargs.items() if k == "point_weights"}
+        calls.setdefault((float(forward.flat[0]), float(kwargs["backward_flows"].flat[0])), []).append(options)
+        return SimpleNamespace(grasp_point=np.zeros(3), subgoals=np.zeros((2, 3)), lost_at=None)
+
+    monkeypatch.setattr(bound, "plan_object_motion", plan)
+    monkeypatch.setattr(bound, "true_subgoals", lambda video, mask, grasp: np.zeros((2, 3)))
+    shape = (1, 8, 8, 2)
+    video = SimpleNamespace(views={"rgb": np.zeros((2, 8, 8, 3), np.uint8), "depth": np.ones((2, 8, 8)),
+                                   "mask": np.ones((2, 8, 8), np.uint8)}, camera_matrix=np.eye(3, 4),
+                            true_flows=lambda backward=False: np.full(shape, 2.0 if backward else 1.0, np.float32))
+    estimators = {"learned+dis": lambda frames: np.full(shape, 3.0, np.float32)}
+    monkeypatch.setattr(bound, "CELLS", ())
+    rows = bound.episode_rows(video, estimators, seed=0)
+    assert set(rows) == {"exact", "exact bilinear", "learned+dis", *bound.PLAN_VARIANTS}
+    assert calls[(1.0, 2.0)] == [{}, {}, {"point_weights": "pixel"}]  # exact, exact bilinear, its variant
+    assert calls[(3.0, 3.0)] == [{}, {"point_weights": "pixel"}]
