@@ -35,15 +35,15 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.common import print_table, write_result
-from lerobot_videoglue.correspondence.flow import LEARNED_FLOW_WEIGHTS, make_flow_estimator
+from lerobot_videoglue.correspondence.flow import DIS_SMALL_OBJECTS, LEARNED_FLOW_WEIGHTS, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, round_trip_consistent
 from lerobot_videoglue.correspondence.points import inside
 from lerobot_videoglue.envs.metaworld_oracle import avdc_frame_steps, expert_video
 from lerobot_videoglue.envs.metaworld_rgbd import MetaWorldRGBDEnv
 from lerobot_videoglue.envs.metaworld_tasks import AVDC_TASKS, parse_tasks
 
-TUNED = {"patch_size": 4, "patch_stride": 1, "finest_scale": 0, "gradient_descent_iterations": 50}
-TUNED_FAST = {"patch_size": 4, "patch_stride": 2, "finest_scale": 0, "gradient_descent_iterations": 16}
+TUNED = DIS_SMALL_OBJECTS  # the AVDC policy's DIS settings for small objects
+TUNED_FAST = {**DIS_SMALL_OBJECTS, "patch_stride": 2, "gradient_descent_iterations": 16}
 SETTINGS: dict[str, tuple[str, dict[str, Any]]] = {
     "dis-ultrafast": ("dis", {"preset": "ultrafast"}),
     "dis-fast": ("dis", {"preset": "fast"}),
