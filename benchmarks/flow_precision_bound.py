@@ -193,7 +193,7 @@ def main(argv: list[str] | None = None) -> int:
                     env.close()
     summary = summarize(episodes)
     print_table("first plan's last subgoal against the object's true pose",
-                [("setting", "setting", 18), ("median m", "median_error_m", 9), ("mean m", "mean_error_m", 8),
+                [("setting", "setting", 26), ("median m", "median_error_m", 9), ("mean m", "mean_error_m", 8),
                  ("good", "good", 5), ("lost", "lost", 5)], [{"setting": k, **v} for k, v in summary.items()])
     write_result(args.json, {"tasks": tasks, "cameras": cameras, "seeds": seeds, "image_size": 128,
                              "good_plan_m": GOOD_PLAN_M, "colour_check_rgb": COLOUR_CHECK_RGB,

@@ -23,7 +23,9 @@ SWEEPS = {
                                                "started from them, `--flow-refine dis`, and with the colour check "
                                                "in `consistency_1_convex_dis_refine_colour80.json`; "
                                                "`consistency_1_convex_dis_refine_pixel_weights.json`: with every "
-                                               "flow pixel counted once in the fits, `--point-weights pixel`)"),
+                                               "flow pixel counted once in the fits, `--point-weights pixel`, and "
+                                               "with hidden points carried along in "
+                                               "`consistency_1_convex_dis_refine_pixel_weights_carry.json`)"),
                                               "consistency_1.json"),
 }
 # folder -> {run: the run it changes one more thing from}: paired below the table as well
@@ -34,7 +36,9 @@ SWEEP_PAIRS = {
                                               "consistency_1_convex_dis_refine_colour80.json":
                                                   "consistency_1_convex_dis_refine.json",
                                               "consistency_1_convex_dis_refine_pixel_weights.json":
-                                                  "consistency_1_convex_dis_refine.json"},
+                                                  "consistency_1_convex_dis_refine.json",
+                                              "consistency_1_convex_dis_refine_pixel_weights_carry.json":
+                                                  "consistency_1_convex_dis_refine_pixel_weights.json"},
 }
 
 
