@@ -20,7 +20,7 @@ Public API (stable; the AVDC policy builds on it):
         `videoglue-train-flow`: RAFT-small from scratch on those pairs (RAFT's recipe), resumable; HELD_OUT_TASKS.
     rigid.py
         fit_object_motion(points_world (N, 3) m, pixels_next (N, 2) px, camera_matrix (3, 4), *, options=None,
-                          rng=0, **option_overrides) -> RigidFit(rotation (3, 3), translation (3,) m,
+                          rng=0, weights=None (N,), **option_overrides) -> RigidFit(rotation (3, 3), translation (3,) m,
                           inliers (N,) bool, reprojection_px); a point X moves to rotation @ X + translation.
                           ValueError for fewer than 4 points, a degenerate set, or no consensus.
         FitOptions (solver "local" | "pnp", prior, RANSAC settings), SOLVER_PRESETS ("prior" = default,
@@ -28,11 +28,12 @@ Public API (stable; the AVDC policy builds on it):
     object_plan.py
         plan_object_motion(frames (T, h, w, 3) uint8, depth (H, W), mask (H, W), camera_matrix (3, 4) of (H, W),
                            flow: FlowEstimator | precomputed flows (T-1, h, w, 2), *, num_points=500, fit=None,
-                           rng=0) -> ObjectPlan
+                           rng=0, point_weights=None | "pixel", ...) -> ObjectPlan
         ObjectPlan: grasp_point (3,), motions (T-1, 4, 4), subgoals (T, 3) (property), grasp_pixel, points_world,
                     tracks (T, N, 2) (NaN once dropped), fits, lost_at, timing (PlanTiming: flow_s, tracking_s,
                     fit_s, total_s), flows, camera_matrix (of the video's size); with_grasp_point(p),
                     displacement_m, ObjectPlan.from_motions(grasp, motions).
+        pixel_share_weights(uv (N, 2)) -> (N,) 1 / points in the same pixel (`point_weights="pixel"`).
         plan_consistency(plan) -> (tracked share at the last frame, -mean reprojection px): ranks plans made from
                     several imagined videos (higher is better).
     controller.py
