@@ -387,6 +387,7 @@ def fit_object_motion(
 
 
 def _check_weights(weights: np.ndarray | None, count: int) -> np.ndarray:
+    """(count,) float64 weights: ones for None; anything but `count` positive finite weights is refused."""
     if weights is None:
         return np.ones(count)
     weights = np.asarray(weights, dtype=np.float64)
