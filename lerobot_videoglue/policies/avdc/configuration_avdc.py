@@ -89,6 +89,8 @@ class AVDCConfig(PreTrainedConfig):
         point_weights: how each step's rigid fit counts the points (`plan_object_motion`): None, each point once
             (the reference); 'pixel', each flow pixel they read once, so that many samples of a small object do not
             outweigh the fit's small-motion prior along the viewing ray.
+        carry_hidden: tracked points that the plan's checks hide (covered, out of frame) ride along with the fitted
+            motion and count again once visible; False drops them for good (the reference).
         grasp_mode: 'grasp', 'push', None to decide from the first plan (vertical motion > 0.1 m: grasp, the paper),
             or 'table' for the reference's per-task table (Meta-World instructions only).
         tuned_controller: the controller values the oracle run chose where they differ from the reference
@@ -139,6 +141,7 @@ class AVDCConfig(PreTrainedConfig):
     num_points: int = 500
     max_color_change: float | None = None
     point_weights: str | None = None
+    carry_hidden: bool = False
     grasp_mode: str | None = None
     tuned_controller: bool = False
     lr: float = 1e-4

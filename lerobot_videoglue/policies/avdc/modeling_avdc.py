@@ -352,7 +352,7 @@ class AVDCPolicy(PreTrainedPolicy):
         flow = rearrange(imagined, "c t h w -> t h w c").cpu().numpy() if c.variant == "flow" else self.flow
         plan = plan_object_motion(frames, obs.depth, obs.mask, obs.camera_matrix, flow, num_points=c.num_points,
                                   fit=solver_options(c.fit_solver), rng=seed, max_color_change=c.max_color_change,
-                                  point_weights=c.point_weights)
+                                  point_weights=c.point_weights, carry_hidden=c.carry_hidden)
         return plan, frames
 
     def _mode(self, task: str) -> str | None:

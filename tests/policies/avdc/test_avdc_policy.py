@@ -290,18 +290,21 @@ def test_flow_options_follow_the_flow_backend_and_unknown_backends_are_refused()
         AVDCConfig(flow_backend="gmflow")
 
 
-@pytest.mark.parametrize("point_weights", [None, "pixel"])
-def test_point_weights_reach_the_plan_and_unknown_ones_are_refused(monkeypatch, point_weights) -> None:
+@pytest.mark.parametrize(("point_weights", "carry_hidden"), [(None, False), ("pixel", True)])
+def test_point_weights_and_carried_points_reach_the_plan_and_unknown_weights_are_refused(
+    monkeypatch, point_weights, carry_hidden
+) -> None:
     from lerobot_videoglue.policies.avdc import modeling_avdc
 
     seen = []
-    monkeypatch.setattr(modeling_avdc, "plan_object_motion",
-                        lambda *args, **kwargs: seen.append(kwargs["point_weights"]) or "plan")
-    policy = AVDCPolicy(tiny_config(variant="flow", point_weights=point_weights))
+    monkeypatch.setattr(modeling_avdc, "plan_object_motion", lambda *args, **kwargs: seen.append(
+        (kwargs["point_weights"], kwargs["carry_hidden"])) or "plan")
+    policy = AVDCPolicy(tiny_config(variant="flow", point_weights=point_weights, carry_hidden=carry_hidden))
     obs = modeling_avdc._Observation(torch.zeros(3, 32, 32), np.ones((32, 32)), np.ones((32, 32), bool),
                                      np.eye(3, 4), np.zeros(3), "task")
     assert policy._plan_video(obs, torch.zeros(3, 32, 32), torch.zeros(2, 7, 32, 32), seed=0)[0] == "plan"
-    assert seen == [point_weights]
+    assert seen == [(point_weights, carry_hidden)]
+    assert AVDCConfig().carry_hidden is False  # the reference drops hidden points
     with pytest.raises(ValueError, match=r"`policy.point_weights` must be None or one of \('pixel',\), got 'px'"):
         AVDCConfig(point_weights="px")
 
