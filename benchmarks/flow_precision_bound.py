@@ -15,7 +15,8 @@ flow: a one-hot choice of RAFT's convex upsampler, which mixes those 9 cells);
 `dis-medium x4` (the oracle's DIS); `dis-tuned x4` (the AVDC policy's default DIS, the one the refinement runs, from
 zero); `learned NAME` for each `--learned NAME=PATH` (other weights of the learned backend). `PLAN_VARIANTS`: plans
 from one of those flows made another way (`exact, pixel weights`, `learned+dis, pixel weights`: every flow pixel
-counted once in the fits).
+counted once in the fits; `learned+dis, pixel weights, carried`: and hidden points carried along, as the
+full-protocol oracle run plans). Each error is also split along the camera's viewing ray and across it.
 
     python benchmarks/flow_precision_bound.py [--tasks ...] [--cameras corner,corner2,corner3] [--first-seed 1002]
         [--seeds 3] [--learned NAME=PATH ...] [--json benchmarks/results/flow_precision_bound.json]
@@ -42,6 +43,7 @@ if __package__ in (None, ""):  # run as a script: the repository root makes `ben
 from benchmarks.avdc_oracle import CAMERAS, COLOUR_CHECK_RGB
 from benchmarks.common import print_table, write_result
 from benchmarks.suite.stats import wilson
+from lerobot_videoglue.camera import camera_center
 from lerobot_videoglue.correspondence.flow import AVDC_FLOW_OPTIONS, make_flow_estimator
 from lerobot_videoglue.correspondence.object_plan import CONSISTENCY_PX, plan_object_motion
 from lerobot_videoglue.correspondence.rigid import solver_options
@@ -67,6 +69,9 @@ PLAN_VARIANTS: dict[str, tuple[str, str, dict[str, Any]]] = {
     "exact, pixel weights": (("the exact flow's plan with every flow pixel counted once in its fits "
                               "(`point_weights=\"pixel\"`)"), "exact", {"point_weights": "pixel"}),
     "learned+dis, pixel weights": ("the same for `learned+dis`", "learned+dis", {"point_weights": "pixel"}),
+    "learned+dis, pixel weights, carried": (("and with hidden points carried along (`carry_hidden=True`): the "
+                                             "full-protocol oracle run's plan"), "learned+dis",
+                                            {"point_weights": "pixel", "carry_hidden": True}),
 }
 
 
@@ -108,13 +113,26 @@ def true_subgoals(video: ExpertVideo, mask: np.ndarray, grasp_point: np.ndarray)
     return np.einsum("kij,j->ki", poses[:, :, :3], local) + poses[:, :, 3]
 
 
+def ray_split(planned: np.ndarray, true: np.ndarray, camera_matrix: np.ndarray) -> tuple[float, float]:
+    """The error of a planned point (3,) against the true one (3,), metres, split into its size along the camera's
+    viewing ray through the true point (the depth a flow shows only as a few-pixel object's change of scale) and its
+    size across it (what the image shows as motion)."""
+    ray = true - camera_center(camera_matrix)
+    ray = ray / np.linalg.norm(ray)
+    error = planned - true
+    along = float(error @ ray)
+    return abs(along), float(np.linalg.norm(error - along * ray))
+
+
 def degraded(transform: Callable[[np.ndarray, int], np.ndarray], flows: np.ndarray, cell: int) -> np.ndarray:
     """(K-1, H, W, 2) `transform(flow, cell)` of each flow."""
     return np.stack([transform(f, cell) for f in flows]).astype(np.float32)
 
 
 def episode_rows(video: ExpertVideo, estimators: dict[str, Any], seed: int) -> dict[str, dict[str, Any]]:
-    """Per setting: the first plan's last-frame error (m), its farthest true displacement and where it was lost."""
+    """Per setting: the first plan's last-frame error (m), in all and split along and across the viewing ray
+    (`ray_split`), where the plan was lost; in the `exact` row, the farthest true displacement and the true motion's
+    part along the ray."""
     frames, depth, mask = video.views["rgb"], video.views["depth"][0], video.views["mask"][0].astype(bool)
     forward, backward = video.true_flows(), video.true_flows(backward=True)
     flows: dict[str, tuple[np.ndarray, np.ndarray, str]] = {"exact": (forward, backward, "nearest"),
@@ -134,21 +152,25 @@ def episode_rows(video: ExpertVideo, estimators: dict[str, Any], seed: int) -> d
                                   backward_flows=bwd, flow_lookup=lookup, keep_flows=False, **options)
         if truth is None:  # every setting samples the same points (same seed): one grasp point
             truth = true_subgoals(video, mask, plan.grasp_point)
+        along, across = ray_split(plan.subgoals[-1], truth[-1], video.camera_matrix)
         rows[name] = {"end_error_m": round(float(np.linalg.norm(plan.subgoals[-1] - truth[-1])), 4),
-                      "lost_at": plan.lost_at}
+                      "along_ray_m": round(along, 4), "across_ray_m": round(across, 4), "lost_at": plan.lost_at}
     rows["exact"]["true_displacement_m"] = round(float(np.linalg.norm(truth - truth[0], axis=1).max()), 4)
+    rows["exact"]["true_along_ray_m"] = round(ray_split(truth[0], truth[-1], video.camera_matrix)[0], 4)
     return rows
 
 
 def summarize(episodes: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
-    """Per setting (in the episodes' order): median and mean last-frame error, the share of good plans (Wilson
-    95 %) and of lost plans."""
+    """Per setting (in the episodes' order): median and mean last-frame error, the medians of its parts along and
+    across the viewing ray, the share of good plans (Wilson 95 %) and of lost plans."""
     out = {}
     for name in episodes[0]["rows"]:
         errors = np.array([e["rows"][name]["end_error_m"] for e in episodes])
         good = wilson(int((errors < GOOD_PLAN_M).sum()), len(errors))
         out[name] = {"median_error_m": round(float(np.median(errors)), 4),
                      "mean_error_m": round(float(errors.mean()), 4),
+                     **{f"median_{part}_m": round(float(np.median([e["rows"][name][f"{part}_m"] for e in episodes])), 4)
+                        for part in ("along_ray", "across_ray")},
                      "good": good.successes, "good_low": round(good.low, 4), "good_high": round(good.high, 4),
                      "lost": sum(e["rows"][name]["lost_at"] is not None for e in episodes), "episodes": len(errors)}
     return out
@@ -187,6 +209,7 @@ def main(argv: list[str] | None = None) -> int:
                         video = expert_video(env, avdc_frame_steps, camera,
                                              views=("rgb", "depth", "mask", "segmentation"), poses=True)
                         episodes.append({"task": task, "camera": camera, "seed": seed,
+                                         "mask_pixels": int(video.views["mask"][0].astype(bool).sum()),
                                          "rows": episode_rows(video, estimators, seed)})
                         bar.update()
                 finally:

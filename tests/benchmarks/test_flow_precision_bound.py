@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from benchmarks.flow_precision_bound import best_convex_flow, cell_average_flow, true_subgoals
+from benchmarks.flow_precision_bound import best_convex_flow, cell_average_flow, ray_split, true_subgoals
 from lerobot_videoglue.envs.metaworld_oracle import ExpertVideo
 
 
@@ -77,14 +77,28 @@ def test_true_subgoals_carry_the_grasp_point_with_the_masks_body():
         true_subgoals(video, np.zeros((4, 4), bool), np.zeros(3))
 
 
+def test_ray_split_takes_the_error_apart_along_and_across_the_ray_through_the_true_point():
+    """A camera at c = (1, 0, 0) looking down +z (P = [I | -c]): the ray through the true point (1, 0, 2) is +z, so an
+    error (0.03, 0.04, -0.1) is 0.1 along it and 0.05 across; seen from the true point's side the ray turns too."""
+    camera = np.concatenate([np.eye(3), [[-1.0], [0.0], [0.0]]], axis=1)
+    true = np.array([1.0, 0.0, 2.0])
+    along, across = ray_split(true + [0.03, 0.04, -0.1], true, camera)
+    assert along == pytest.approx(0.1, abs=1e-12) and across == pytest.approx(0.05, abs=1e-12)
+    beside = np.array([3.0, 0.0, 2.0])  # ray direction (2, 0, 2) / |.|: an error along x is half along, half across
+    along, across = ray_split(beside + [0.1, 0.0, 0.0], beside, camera)
+    assert along == pytest.approx(0.1 / np.sqrt(2), abs=1e-12) and across == pytest.approx(0.1 / np.sqrt(2), abs=1e-12)
+
+
 def test_the_results_section_counts_good_plans_overall_and_on_the_hard_tasks():
     from benchmarks.flow_precision_bound import summarize
     from benchmarks.part_results import precision_bound_section
 
     def episode(task: str, error: float) -> dict:
-        rows = {name: {"end_error_m": error, "lost_at": None} for name in ("exact", "exact cells 8")}
-        rows["learned"] = {"end_error_m": 0.3, "lost_at": 1}
-        return {"task": task, "camera": "corner", "seed": 1002, "rows": rows}
+        rows = {name: {"end_error_m": error, "along_ray_m": 0.8 * error, "across_ray_m": 0.6 * error, "lost_at": None}
+                for name in ("exact", "exact cells 8")}
+        rows["learned"] = {"end_error_m": 0.3, "along_ray_m": 0.3, "across_ray_m": 0.0, "lost_at": 1}
+        rows["exact"]["true_along_ray_m"] = 2 * error
+        return {"task": task, "camera": "corner", "seed": 1002, "mask_pixels": int(1000 * error), "rows": rows}
 
     episodes = [episode("basketball-v3", 0.01), episode("door-open-v3", 0.02), episode("hammer-v3", 0.2)]
     bound = {"commit": "abc1234", "tasks": ["basketball-v3", "door-open-v3", "hammer-v3"], "cameras": ["corner"],
@@ -109,12 +123,12 @@ def test_plan_variants_plan_from_their_flow_with_their_options(monkeypatch):
     calls = {}
 
     def plan(frames, depth, mask, camera, forward, **kwargs):
-        options = {k: v for k, v in kwargs.items() if k == "point_weights"}
+        options = {k: v for k, v in kwargs.items() if k in ("point_weights", "carry_hidden")}
         calls.setdefault((float(forward.flat[0]), float(kwargs["backward_flows"].flat[0])), []).append(options)
         return SimpleNamespace(grasp_point=np.zeros(3), subgoals=np.zeros((2, 3)), lost_at=None)
 
     monkeypatch.setattr(bound, "plan_object_motion", plan)
-    monkeypatch.setattr(bound, "true_subgoals", lambda video, mask, grasp: np.zeros((2, 3)))
+    monkeypatch.setattr(bound, "true_subgoals", lambda video, mask, grasp: np.ones((2, 3)))  # off the camera centre
     shape = (1, 8, 8, 2)
     video = SimpleNamespace(views={"rgb": np.zeros((2, 8, 8, 3), np.uint8), "depth": np.ones((2, 8, 8)),
                                    "mask": np.ones((2, 8, 8), np.uint8)}, camera_matrix=np.eye(3, 4),
@@ -124,4 +138,4 @@ def test_plan_variants_plan_from_their_flow_with_their_options(monkeypatch):
     rows = bound.episode_rows(video, estimators, seed=0)
     assert set(rows) == {"exact", "exact bilinear", "learned+dis", *bound.PLAN_VARIANTS}
     assert calls[(1.0, 2.0)] == [{}, {}, {"point_weights": "pixel"}]  # exact, exact bilinear, its variant
-    assert calls[(3.0, 3.0)] == [{}, {"point_weights": "pixel"}]
+    assert calls[(3.0, 3.0)] == [{}, {"point_weights": "pixel"}, {"point_weights": "pixel", "carry_hidden": True}]
