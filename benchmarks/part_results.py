@@ -10,7 +10,7 @@ oracle's dev-seed sweeps (`benchmarks.oracle_sweeps`). A section whose JSON is n
 
 import json
 from pathlib import Path
-from statistics import fmean
+from statistics import fmean, median
 from typing import Any
 
 from benchmarks.flow_precision_bound import ESTIMATED_FLOWS, PLAN_VARIANTS
@@ -319,29 +319,41 @@ def precision_bound_section(bound: dict[str, Any]) -> list[str]:
     episodes = bound["episodes"]
     hard = [e for e in episodes if e["task"] in HARD_TASKS]
     good_m = bound["good_plan_m"]
+    hard_names = ", ".join(t.removesuffix("-v3") for t in HARD_TASKS)
     lines = ["## How precise the flow must be", "",
              (f"`benchmarks/flow_precision_bound.py` (`flow_precision_bound.json`, commit {bound['commit']}): the "
               f"first plan at reset of {len(bound['tasks'])} tasks x cameras {', '.join(bound['cameras'])} x dev seeds "
               f"{seeds[0]}-{seeds[-1]} ({len(episodes)} plans, {bound['image_size']}x{bound['image_size']}), every "
               f"setting with the forward-backward check at {bound['consistency_px']:g} px (its own backward flow) and "
               f"the colour check at {bound['colour_check_rgb']:g}; the error of the last subgoal against the grasp "
-              "point carried by the object's true pose. `exact`: the simulator's flow read at the pixel a point falls "
-              "in; `bilinear`: read bilinearly; `cells N`: averaged over N x N cells and upsampled bilinearly (a "
-              "network's 1/N grid fitted to every pixel of a cell alike, upsampled as RAFT-small upsamples its 1/8 "
-              "grid); `convex N`: each pixel takes the nearest of the 3 x 3 cell averages around it (RAFT's convex "
-              "upsampler mixes those 9 cells)."
+              "point carried by the object's true pose, in all and split along the camera's viewing ray through the "
+              "true point (a motion the image shows only as the object's change of scale) and across it. `exact`: "
+              "the simulator's flow read at the pixel a point falls in; `bilinear`: read bilinearly; `cells N`: "
+              "averaged over N x N cells and upsampled bilinearly (a network's 1/N grid fitted to every pixel of a "
+              "cell alike, upsampled as RAFT-small upsamples its 1/8 grid); `convex N`: each pixel takes the nearest "
+              "of the 3 x 3 cell averages around it (RAFT's convex upsampler mixes those 9 cells)."
               + "".join(f" `{name}`: {what}." for name, (what, _, _) in {**ESTIMATED_FLOWS, **PLAN_VARIANTS}.items()
                         if name in bound["summary"])
               + "".join(f" `learned {name}`: the learned backend with `{path}`." for name, path in
                         bound.get("learned_weights", {}).items())), "",
-             (f"| setting | median error (m) | mean error (m) | within {good_m * 100:g} cm | "
-              f"within {good_m * 100:g} cm, {', '.join(t.removesuffix('-v3') for t in HARD_TASKS)} | plans lost |"),
-             "|---|---|---|---|---|---|"]
+             (f"| setting | median error (m) | mean error (m) | median along / across the ray (m) | "
+              f"within {good_m * 100:g} cm | within {good_m * 100:g} cm, {hard_names} | along / across, {hard_names} "
+              "| plans lost |"),
+             "|---|---|---|---|---|---|---|---|"]
     for name, row in bound["summary"].items():
         hard_good = sum(e["rows"][name]["end_error_m"] < good_m for e in hard)
+        hard_along, hard_across = (median([e["rows"][name][f"{part}_m"] for e in hard])
+                                   for part in ("along_ray", "across_ray"))
         lines.append(f"| {name} | {row['median_error_m']:.3f} | {row['mean_error_m']:.3f} | "
+                     f"{row['median_along_ray_m']:.3f} / {row['median_across_ray_m']:.3f} | "
                      f"{row['good']} / {row['episodes']} [{row['good_low']:.0%}, {row['good_high']:.0%}] | "
-                     f"{hard_good} / {len(hard)} | {row['lost']} / {row['episodes']} |")
+                     f"{hard_good} / {len(hard)} | {hard_along:.3f} / {hard_across:.3f} | "
+                     f"{row['lost']} / {row['episodes']} |")
+    lines += ["", (f"The object's mask at reset (median pixels of {bound['image_size']}x{bound['image_size']}): "
+                   f"{median([e['mask_pixels'] for e in episodes]):g} over all plans, "
+                   f"{median([e['mask_pixels'] for e in hard]):g} on {hard_names}; there the true motion's part "
+                   f"along the ray has a median of {median([e['rows']['exact']['true_along_ray_m'] for e in hard]):.3f}"
+                   " m.")]
     return [*lines, ""]
 
 

@@ -108,9 +108,12 @@ def test_the_results_section_counts_good_plans_overall_and_on_the_hard_tasks():
     lines = precision_bound_section(bound)
     assert "`learned convex`: the learned backend with `w/convex.pt`." in lines[2]
     exact = next(line for line in lines if line.startswith("| exact |"))
-    assert "| 0.020 | 0.077 | 2 / 3 [" in exact and "| 1 / 2 | 0 / 3 |" in exact
+    assert "| 0.020 | 0.077 | 0.016 / 0.012 | 2 / 3 [" in exact  # the medians along and across the ray
+    assert "| 1 / 2 | 0.084 / 0.063 | 0 / 3 |" in exact  # on basketball and hammer, medians of 0.01 and 0.2
     learned = next(line for line in lines if line.startswith("| learned |"))
-    assert "| 0 / 3 [0%, " in learned and "| 0 / 2 | 3 / 3 |" in learned
+    assert "| 0.300 / 0.000 | 0 / 3 [0%, " in learned and "| 0 / 2 | 0.300 / 0.000 | 3 / 3 |" in learned
+    sizes = next(line for line in lines if line.startswith("The object's mask"))
+    assert "20 over all plans, 105 on " in sizes and "a median of 0.210 m." in sizes
 
 
 def test_plan_variants_plan_from_their_flow_with_their_options(monkeypatch):
