@@ -79,7 +79,7 @@ def test_true_subgoals_carry_the_grasp_point_with_the_masks_body():
 
 def test_ray_split_takes_the_error_apart_along_and_across_the_ray_through_the_true_point():
     """A camera at c = (1, 0, 0) looking down +z (P = [I | -c]): the ray through the true point (1, 0, 2) is +z, so an
-    error (0.03, 0.04, -0.1) is 0.1 along it and 0.05 across; seen from the true point's side the ray turns too."""
+    error (0.03, 0.04, -0.1) is 0.1 along it and 0.05 across; through a true point off the axis the ray is oblique."""
     camera = np.concatenate([np.eye(3), [[-1.0], [0.0], [0.0]]], axis=1)
     true = np.array([1.0, 0.0, 2.0])
     along, across = ray_split(true + [0.03, 0.04, -0.1], true, camera)
