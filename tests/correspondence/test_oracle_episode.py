@@ -132,6 +132,16 @@ def test_point_weights_go_from_the_command_line_to_every_plan_and_the_json(tmp_p
     assert seen and set(seen) == {"pixel"}
 
 
+def test_the_oracle_and_the_avdc_policy_name_their_shared_plan_options_alike_with_the_references_defaults():
+    """A setting that the oracle's sweeps measure is the policy's field of the same name and default, so that a
+    measured setting carries over to `--policy.<name>` unchanged."""
+    from lerobot_videoglue.policies.avdc.configuration_avdc import AVDCConfig
+
+    shared = {"num_points": 500, "max_color_change": None, "point_weights": None, "carry_hidden": False}
+    assert {name: getattr(OracleSettings(), name) for name in shared} == shared
+    assert {name: getattr(AVDCConfig(), name) for name in shared} == shared
+
+
 def test_jobs_go_seed_by_seed_so_a_stopped_run_is_the_whole_protocol_on_fewer_seeds(tmp_path):
     settings = OracleSettings()
     jobs = episode_jobs(["a-v3", "b-v3"], ["corner", "corner2"], range(3, 5), settings, (tmp_path, 4))
